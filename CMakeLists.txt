@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(ttr VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(TTR_WARNINGS -Wall -Wextra)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(ttr_helpers)
+
+# All dependencies come from Debian bookworm packages (scripts/setup.sh).
+find_package(Threads REQUIRED)
+find_package(Protobuf REQUIRED)            # CMake's FindProtobuf module
+find_package(gRPC CONFIG REQUIRED)
+find_package(absl CONFIG REQUIRED)
+find_package(spdlog CONFIG REQUIRED)
+find_package(GTest CONFIG REQUIRED)
+find_package(benchmark CONFIG REQUIRED)
+find_package(Eigen3 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
+pkg_check_modules(LINKGRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
+find_library(WORDNET_LIBRARY NAMES wordnet REQUIRED)
+find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
+add_library(wordnet::wordnet UNKNOWN IMPORTED)
+set_target_properties(wordnet::wordnet PROPERTIES
+  IMPORTED_LOCATION ${WORDNET_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${WORDNET_INCLUDE_DIR})
+find_program(GRPC_CPP_PLUGIN grpc_cpp_plugin REQUIRED)
+
+enable_testing()
+
+add_subdirectory(proto)
+add_subdirectory(common)
+add_subdirectory(services)
+add_subdirectory(clients)
+add_subdirectory(tools)
+add_subdirectory(tests)

@@ -1,0 +1,11 @@
+ttr_cc_library(NAME ttr_common_status SRCS grpc_status.cc
+  DEPS gRPC::grpc++ absl::status absl::statusor)
+ttr_cc_library(NAME ttr_common_validation SRCS validation.cc
+  DEPS ttr_common_proto absl::status absl::strings)
+ttr_cc_library(NAME ttr_common_logging SRCS logging.cc DEPS spdlog::spdlog absl::status absl::strings)
+ttr_cc_library(NAME ttr_common_flags SRCS flags.cc
+  DEPS absl::flags absl::flags_parse absl::flags_usage absl::flags_reflection absl::strings)
+# Server start-up: links gRPC's reflection library (servers only; see clients/).
+ttr_cc_library(NAME ttr_common_server SRCS server.cc server_flags.cc
+  DEPS ttr_common_flags ttr_common_logging ttr_common_status gRPC::grpc++ gRPC::grpc++_reflection
+       absl::flags absl::statusor absl::time)

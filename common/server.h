@@ -1,0 +1,78 @@
+// Shared gRPC server start-up for every service binary and ttr-stack: callback
+// services, health checking with a status per service name, reflection, message
+// size limits, in-process channels, and graceful shutdown on SIGTERM/SIGINT.
+//
+//   auto server = common::GrpcServer::Start(options, {&service}, {"ttr.v1.X"});
+//   if (!server.ok()) ...
+//   return common::ServeUntilSignal(**server);
+#ifndef TTR_COMMON_SERVER_H_
+#define TTR_COMMON_SERVER_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <grpcpp/grpcpp.h>
+
+#include "absl/status/statusor.h"
+#include "absl/time/time.h"
+
+namespace common {
+
+struct ServerOptions {
+  // HOST:PORT to listen on; port 0 lets the OS pick (see GrpcServer::port()).
+  std::string address = "127.0.0.1:50051";
+  // Largest request or response message, bytes. Default 16 MiB.
+  int max_message_bytes = 16 << 20;
+  // How long in-flight calls may run after SIGTERM before being cancelled.
+  absl::Duration shutdown_deadline = absl::Seconds(5);
+  // Report SERVING as soon as the server starts. ttr-stack sets false, wires its
+  // in-process channels, then calls SetServing(true).
+  bool serving_at_start = true;
+};
+
+// A started server. Thread-safe.
+class GrpcServer {
+ public:
+  // Registers `services` (not owned; must outlive the server), enables health
+  // checking with SERVING for each name in `health_names` and for "", turns on
+  // reflection and starts listening. Fails with UNAVAILABLE when the address
+  // cannot be bound.
+  static absl::StatusOr<std::unique_ptr<GrpcServer>> Start(
+      const ServerOptions& options, const std::vector<grpc::Service*>& services,
+      const std::vector<std::string>& health_names);
+
+  ~GrpcServer();
+
+  int port() const { return port_; }
+  // "host:port" with the port actually bound.
+  std::string bound_address() const;
+  // A channel to this server that skips the network stack.
+  std::shared_ptr<grpc::Channel> InProcessChannel() const;
+  // Marks every health name NOT_SERVING, then shuts down with the options' deadline.
+  void Shutdown();
+  void Wait();
+  // Sets every health name (and "") SERVING or NOT_SERVING.
+  void SetServing(bool serving);
+
+ private:
+  GrpcServer(ServerOptions options, std::unique_ptr<grpc::Server> server, int port,
+             std::vector<std::string> health_names);
+
+  ServerOptions options_;
+  std::unique_ptr<grpc::Server> server_;
+  int port_;
+  std::vector<std::string> health_names_;
+};
+
+// Blocks until SIGTERM or SIGINT, then shuts `server` down gracefully. Returns
+// the process exit code (0).
+int ServeUntilSignal(GrpcServer& server);
+
+// Installs the SIGTERM/SIGINT handlers used by ServeUntilSignal. Call it early in
+// main (before threads start) so no signal is missed; calling it twice is harmless.
+void InstallShutdownSignalHandlers();
+
+}  // namespace common
+
+#endif  // TTR_COMMON_SERVER_H_

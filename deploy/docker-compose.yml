@@ -1,0 +1,74 @@
+# The multi-process stack: five services and Redis for sessions.
+#   docker compose -f deploy/docker-compose.yml up --build
+# The session service is the entry point (localhost:50051). Same variables as
+# deploy/local/stack.sh. Health checks use the servers' grpc.health.v1 service.
+x-ttr-service: &ttr-service
+  build:
+    context: ..
+    dockerfile: Dockerfile
+  image: ttr:latest
+  restart: unless-stopped
+  environment: &ttr-env
+    TTR_ADDRESS: 0.0.0.0:50051
+    TTR_LOG_JSON: "true"
+    TTR_LOG_LEVEL: info
+  healthcheck: &ttr-health
+    test: ["CMD", "/opt/ttr/bin/ttr-client", "wait", "--address=127.0.0.1:50051", "--timeout=3s"]
+    interval: 10s
+    timeout: 5s
+    retries: 3
+    start_period: 20s
+
+services:
+  captioning:
+    <<: *ttr-service
+    environment:
+      <<: *ttr-env
+      TTR_SERVER: captioning
+  language:
+    <<: *ttr-service
+    environment:
+      <<: *ttr-env
+      TTR_SERVER: language
+  grounding:
+    <<: *ttr-service
+    environment:
+      <<: *ttr-env
+      TTR_SERVER: grounding
+  dialogue:
+    <<: *ttr-service
+    environment:
+      <<: *ttr-env
+      TTR_SERVER: dialogue
+  session:
+    <<: *ttr-service
+    environment:
+      <<: *ttr-env
+      TTR_SERVER: session
+      TTR_CAPTIONING_ADDRESS: captioning:50051
+      TTR_LANGUAGE_ADDRESS: language:50051
+      TTR_GROUNDING_ADDRESS: grounding:50051
+      TTR_DIALOGUE_ADDRESS: dialogue:50051
+      TTR_SESSION_STORE: redis
+      TTR_REDIS_ADDRESS: redis:6379
+    ports:
+      - "50051:50051"
+    depends_on:
+      captioning: {condition: service_healthy}
+      language: {condition: service_healthy}
+      grounding: {condition: service_healthy}
+      dialogue: {condition: service_healthy}
+      redis: {condition: service_healthy}
+  redis:
+    image: redis:7-bookworm
+    command: ["redis-server", "--appendonly", "yes"]
+    healthcheck:
+      test: ["CMD", "redis-cli", "ping"]
+      interval: 5s
+      timeout: 3s
+      retries: 5
+    volumes:
+      - redis-data:/data
+
+volumes:
+  redis-data: {}

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Runs the whole test suite on a fresh or built machine: setup (install + build),
+# then every CTest test. Tests start what they need themselves (servers and
+# redis-server on free loopback ports, stopped by PID). Exits non-zero on failure.
+#   scripts/test.sh [extra ctest args, e.g. -L unit]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+cd build
+ctest --output-on-failure --timeout 900 -j "${TTR_TEST_JOBS:-2}" "$@"

@@ -1,0 +1,6 @@
+add_subdirectory(captioning)
+add_subdirectory(language)
+add_subdirectory(grounding)
+add_subdirectory(dialogue)
+add_subdirectory(session)
+add_subdirectory(stack)

@@ -1,0 +1,17 @@
+// ttr-grounding: the grounding service as its own process.
+#include "common/server_flags.h"
+#include "services/grounding/grounding_service.h"
+#include "spdlog/spdlog.h"
+
+int main(int argc, char** argv) {
+  common::ServerOptions options = common::InitServerProcess(
+      argc, argv, "grounding", "ttr-grounding --address=HOST:PORT: SWI ranking and ambiguity states");
+  grounding::GroundingServiceImpl service;
+  auto server = common::GrpcServer::Start(options, {&service}, {"ttr.v1.GroundingService"});
+  if (!server.ok()) {
+    spdlog::critical("{}", server.status().ToString());
+    return 1;
+  }
+  spdlog::info("ttr.v1.GroundingService listening on {}", (*server)->bound_address());
+  return common::ServeUntilSignal(**server);
+}

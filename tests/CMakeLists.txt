@@ -1,0 +1,6 @@
+add_subdirectory(common)
+add_subdirectory(e2e)
+add_test(NAME deploy_test COMMAND ${PROJECT_SOURCE_DIR}/tests/deploy/deploy_test.sh
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(deploy_test PROPERTIES LABELS e2e TIMEOUT 300
+  ENVIRONMENT "TTR_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
