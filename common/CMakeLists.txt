@@ -9,3 +9,4 @@ ttr_cc_library(NAME ttr_common_flags SRCS flags.cc
 ttr_cc_library(NAME ttr_common_server SRCS server.cc server_flags.cc
   DEPS ttr_common_flags ttr_common_logging ttr_common_status gRPC::grpc++ gRPC::grpc++_reflection
        absl::flags absl::statusor absl::time)
+ttr_cc_library(NAME ttr_common_phrase SRCS phrase.cc phrase_proto.cc DEPS ttr_common_proto)

@@ -1,1 +1,1 @@
-# tools: ttr-eval and data builders arrive with the language and grounding issues.
+add_subdirectory(eval)
