@@ -9,9 +9,10 @@
 #include "absl/time/time.h"
 #include "absl/strings/str_join.h"
 #include "clients/grpc_tools.h"
+#include "clients/commands.h"
 #include "common/flags.h"
 
-ABSL_FLAG(std::string, address, "127.0.0.1:50051", "Server HOST:PORT. Env: TTR_ADDRESS");
+
 ABSL_FLAG(absl::Duration, timeout, absl::Seconds(30), "wait: how long to wait for SERVING");
 ABSL_FLAG(std::string, service, "", "health: the service name to check (\"\" = all of ttr)");
 
@@ -75,6 +76,10 @@ int main(int argc, char** argv) {
   if (command == "health") return Health(*channel);
   if (command == "services") return Services(*channel);
   if (command == "wait") return Wait(*channel);
-  std::fprintf(stderr, "ttr-client: unknown command '%s' (health, services, wait)\n", command.c_str());
+  auto it = clients::Commands().find(command);
+  if (it != clients::Commands().end()) return it->second(args);
+  std::string names = "health, services, wait";
+  for (const auto& [name, fn] : clients::Commands()) names += ", " + name;
+  std::fprintf(stderr, "ttr-client: unknown command '%s' (%s)\n", command.c_str(), names.c_str());
   return 2;
 }

@@ -1,0 +1,1 @@
+# Tests for services/captioning (or clients/). Targets use ttr_cc_test(...).
