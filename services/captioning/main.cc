@@ -1,13 +1,17 @@
 // ttr-captioning: the captioning service as its own process.
 #include "common/server_flags.h"
-#include "services/captioning/captioning_service.h"
+#include "services/captioning/service_factory.h"
 #include "spdlog/spdlog.h"
 
 int main(int argc, char** argv) {
   common::ServerOptions options = common::InitServerProcess(
       argc, argv, "captioning", "ttr-captioning --address=HOST:PORT: dense regions from images");
-  captioning::CaptioningServiceImpl service;
-  auto server = common::GrpcServer::Start(options, {&service}, {"ttr.v1.CaptioningService"});
+  auto service = captioning::NewServiceFromFlags();
+  if (!service.ok()) {
+    spdlog::critical("{}", service.status().ToString());
+    return 1;
+  }
+  auto server = common::GrpcServer::Start(options, {service->get()}, {"ttr.v1.CaptioningService"});
   if (!server.ok()) {
     spdlog::critical("{}", server.status().ToString());
     return 1;

@@ -1,13 +1,17 @@
 // ttr-grounding: the grounding service as its own process.
 #include "common/server_flags.h"
-#include "services/grounding/grounding_service.h"
+#include "services/grounding/service_factory.h"
 #include "spdlog/spdlog.h"
 
 int main(int argc, char** argv) {
   common::ServerOptions options = common::InitServerProcess(
       argc, argv, "grounding", "ttr-grounding --address=HOST:PORT: SWI ranking and ambiguity states");
-  grounding::GroundingServiceImpl service;
-  auto server = common::GrpcServer::Start(options, {&service}, {"ttr.v1.GroundingService"});
+  auto service = grounding::NewServiceFromFlags();
+  if (!service.ok()) {
+    spdlog::critical("{}", service.status().ToString());
+    return 1;
+  }
+  auto server = common::GrpcServer::Start(options, {service->get()}, {"ttr.v1.GroundingService"});
   if (!server.ok()) {
     spdlog::critical("{}", server.status().ToString());
     return 1;

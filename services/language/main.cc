@@ -1,13 +1,17 @@
 // ttr-language: the language service as its own process.
 #include "common/server_flags.h"
-#include "services/language/language_service.h"
+#include "services/language/service_factory.h"
 #include "spdlog/spdlog.h"
 
 int main(int argc, char** argv) {
   common::ServerOptions options = common::InitServerProcess(
       argc, argv, "language", "ttr-language --address=HOST:PORT: tokens, CRFs, embeddings");
-  language::LanguageServiceImpl service;
-  auto server = common::GrpcServer::Start(options, {&service}, {"ttr.v1.LanguageService"});
+  auto service = language::NewServiceFromFlags();
+  if (!service.ok()) {
+    spdlog::critical("{}", service.status().ToString());
+    return 1;
+  }
+  auto server = common::GrpcServer::Start(options, {service->get()}, {"ttr.v1.LanguageService"});
   if (!server.ok()) {
     spdlog::critical("{}", server.status().ToString());
     return 1;

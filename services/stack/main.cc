@@ -1,32 +1,46 @@
 // ttr-stack: all five services in one process behind one port. The session
 // service reaches the others through an in-process channel over the same
-// contracts, exactly as it would over the network.
+// contracts, exactly as it would over the network. Takes every service's flags.
 #include "common/server_flags.h"
-#include "services/captioning/captioning_service.h"
-#include "services/dialogue/dialogue_service.h"
-#include "services/grounding/grounding_service.h"
-#include "services/language/language_service.h"
-#include "services/session/session_service.h"
+#include "services/captioning/service_factory.h"
+#include "services/dialogue/service_factory.h"
+#include "services/grounding/service_factory.h"
+#include "services/language/service_factory.h"
+#include "services/session/service_factory.h"
 #include "spdlog/spdlog.h"
+
+namespace {
+
+template <typename T>
+std::unique_ptr<T> OrExit(absl::StatusOr<std::unique_ptr<T>> service) {
+  if (!service.ok()) {
+    spdlog::critical("{}", service.status().ToString());
+    std::exit(1);
+  }
+  return std::move(*service);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   common::ServerOptions options = common::InitServerProcess(
       argc, argv, "stack", "ttr-stack --address=HOST:PORT: the five ttr services in one process");
   options.serving_at_start = false;
-  captioning::CaptioningServiceImpl captioning;
-  language::LanguageServiceImpl language;
-  grounding::GroundingServiceImpl grounding;
-  dialogue::DialogueServiceImpl dialogue;
-  session::SessionServiceImpl session;
+  auto captioning = OrExit(captioning::NewServiceFromFlags());
+  auto language = OrExit(language::NewServiceFromFlags());
+  auto grounding = OrExit(grounding::NewServiceFromFlags());
+  auto dialogue = OrExit(dialogue::NewServiceFromFlags());
+  auto session = OrExit(session::NewServiceFromFlags());
   auto server = common::GrpcServer::Start(
-      options, {&captioning, &language, &grounding, &dialogue, &session},
+      options,
+      {captioning.get(), language.get(), grounding.get(), dialogue.get(), session.get()},
       {"ttr.v1.CaptioningService", "ttr.v1.LanguageService", "ttr.v1.GroundingService",
        "ttr.v1.DialogueService", "ttr.v1.SessionService"});
   if (!server.ok()) {
     spdlog::critical("{}", server.status().ToString());
     return 1;
   }
-  session.Connect(session::BackendsOverChannel((*server)->InProcessChannel()));
+  session->Connect(session::BackendsOverChannel((*server)->InProcessChannel()));
   (*server)->SetServing(true);
   spdlog::info("ttr-stack listening on {} (5 services); stop with SIGTERM or Ctrl-C",
                (*server)->bound_address());
