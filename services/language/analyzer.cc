@@ -1,0 +1,236 @@
+#include "services/language/analyzer.h"
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "common/status_macros.h"
+#include "services/language/attribute_lexicon.h"
+#include "services/language/tokenizer.h"
+
+namespace language {
+namespace {
+
+using common::SemanticClass;
+
+bool IsColourModifier(absl::string_view w) {
+  return w == "light" || w == "dark" || w == "bright" || w == "pale" || w == "deep";
+}
+
+bool IsColourWord(const std::string& w) {
+  return AttributeKindOf(w) == common::AttributeKind::kColour;
+}
+
+// Joined text of the last token of the first run of `cls`, as lemma; "" if none.
+std::string HeadOfFirstRun(const std::vector<common::Token>& tokens, SemanticClass cls) {
+  for (size_t i = 0; i < tokens.size(); ++i) {
+    if (tokens[i].semantic_class != cls) continue;
+    size_t j = i;
+    while (j + 1 < tokens.size() && tokens[j + 1].semantic_class == cls) ++j;
+    return tokens[j].lemma;
+  }
+  return "";
+}
+
+std::string ModelPath(const AnalyzerOptions& o, const char* name) {
+  return absl::StrCat(o.models_dir, "/", name, o.use_link_grammar ? "-lg" : "", ".crf");
+}
+
+}  // namespace
+
+std::vector<float> Swi(const common::AnnotatedPhrase& phrase, const ClassWeights& weights) {
+  std::vector<float> out;
+  for (int c = 0; c < common::kNumSemanticClasses; ++c) {
+    const std::vector<float>& v = phrase.class_vectors[c];
+    if (v.empty()) continue;
+    if (out.empty()) out.assign(v.size(), 0.0f);
+    for (size_t i = 0; i < v.size() && i < out.size(); ++i) out[i] += weights[c] * v[i];
+  }
+  return out;
+}
+
+std::vector<common::Attribute> ExtractAttributes(const std::vector<common::Token>& tokens) {
+  std::vector<common::Attribute> out;
+  const size_t n = tokens.size();
+  auto is_attr = [&](size_t i) {
+    return i < n && tokens[i].semantic_class == SemanticClass::kAttribute;
+  };
+  for (size_t i = 0; i < n; ++i) {
+    if (!is_attr(i)) continue;
+    std::string text = tokens[i].text;
+    bool colour = IsColourWord(text);
+    // "light blue": a colour modifier joins the colour after it.
+    while (IsColourModifier(tokens[i].text) && is_attr(i + 1) && IsColourWord(tokens[i + 1].text)) {
+      ++i;
+      text = absl::StrCat(text, " ", tokens[i].text);
+      colour = true;
+    }
+    // "red and white": colours joined by "and" (or "&", "/") are one attribute.
+    while (colour && i + 2 < n &&
+           (tokens[i + 1].text == "and" || tokens[i + 1].text == "&" ||
+            tokens[i + 1].text == "/") &&
+           is_attr(i + 2) && IsColourWord(tokens[i + 2].text)) {
+      text = absl::StrCat(text, " ", tokens[i + 1].text, " ", tokens[i + 2].text);
+      i += 2;
+    }
+    common::Attribute a;
+    a.text = std::move(text);
+    a.kind = AttributeKindOf(a.text);
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+absl::StatusOr<std::unique_ptr<Analyzer>> Analyzer::Load(const AnalyzerOptions& options) {
+  TTR_ASSIGN_OR_RETURN(std::unique_ptr<WordNet> wordnet, WordNet::Open());
+  TTR_ASSIGN_OR_RETURN(CrfModel classes, CrfModel::Load(ModelPath(options, "classes")));
+  TTR_ASSIGN_OR_RETURN(CrfModel task, CrfModel::Load(ModelPath(options, "task")));
+  TTR_ASSIGN_OR_RETURN(CrfModel args, CrfModel::Load(ModelPath(options, "args")));
+  const std::string vectors_path =
+      options.vectors_path.empty() ? options.models_dir + "/vectors.txt" : options.vectors_path;
+  TTR_ASSIGN_OR_RETURN(std::unique_ptr<Embeddings> embeddings, Embeddings::Load(vectors_path));
+  return FromModels(options, std::move(wordnet), std::move(classes), std::move(task),
+                    std::move(args), std::move(embeddings));
+}
+
+absl::StatusOr<std::unique_ptr<Analyzer>> Analyzer::FromModels(
+    const AnalyzerOptions& options, std::unique_ptr<WordNet> wordnet, CrfModel classes,
+    CrfModel task, CrfModel args, std::unique_ptr<Embeddings> embeddings) {
+  if (wordnet == nullptr) return absl::InvalidArgumentError("analyzer: wordnet is required");
+  for (const char* name : {"object", "attribute", "spatial_landmark", "other"}) {
+    if (classes.LabelIndex(name) < 0 && classes.num_labels() > 0 &&
+        std::string(name) == "other") {
+      return absl::FailedPreconditionError("analyzer: class model has no 'other' label");
+    }
+  }
+  std::unique_ptr<Analyzer> a(new Analyzer());
+  a->options_ = options;
+  TTR_ASSIGN_OR_RETURN(a->extractor_,
+                       FeatureExtractor::Create(wordnet.get(), options.use_link_grammar));
+  a->wordnet_ = std::move(wordnet);
+  a->classes_ = std::move(classes);
+  a->task_ = std::move(task);
+  a->args_ = std::move(args);
+  a->embeddings_ = std::move(embeddings);
+  return a;
+}
+
+int Analyzer::dimension() const { return embeddings_ ? embeddings_->dimension() : 0; }
+
+common::AnnotatedPhrase Analyzer::AnnotateUncached(const std::vector<std::string>& words,
+                                                   absl::string_view text,
+                                                   bool with_vectors) const {
+  common::AnnotatedPhrase phrase;
+  phrase.text = std::string(text);
+  const std::vector<TokenInfo> info = extractor_->Analyze(words);
+  const CrfDecoding dec = classes_.Decode(extractor_->TokenFeatures(info));
+  phrase.tokens.resize(info.size());
+  for (size_t i = 0; i < info.size(); ++i) {
+    common::Token& t = phrase.tokens[i];
+    t.text = info[i].word;
+    t.lemma = info[i].lemma;
+    t.pos = info[i].pos;
+    SemanticClass c = SemanticClass::kOther;
+    common::ParseSemanticClass(classes_.label_name(dec.labels[i]), &c);
+    t.semantic_class = c;
+    t.confidence = dec.confidence[i];
+  }
+  phrase.object_head = HeadOfFirstRun(phrase.tokens, SemanticClass::kObject);
+  phrase.landmark = HeadOfFirstRun(phrase.tokens, SemanticClass::kSpatialLandmark);
+  phrase.attributes = ExtractAttributes(phrase.tokens);
+  if (with_vectors && embeddings_ != nullptr) {
+    const int d = embeddings_->dimension();
+    for (auto& v : phrase.class_vectors) v.assign(d, 0.0f);
+    for (const common::Token& t : phrase.tokens) {
+      const float* e = embeddings_->Lookup(t.text, t.lemma);
+      if (e == nullptr) continue;
+      std::vector<float>& v = phrase.class_vectors[static_cast<int>(t.semantic_class)];
+      for (int k = 0; k < d; ++k) v[k] += e[k];
+    }
+  }
+  return phrase;
+}
+
+absl::StatusOr<common::AnnotatedPhrase> Analyzer::Annotate(absl::string_view text,
+                                                           bool with_vectors) const {
+  const std::string key(text);
+  if (options_.cache_entries > 0) {
+    absl::MutexLock lock(&cache_mu_);
+    auto it = cache_.find(key);
+    if (it != cache_.end()) {
+      lru_.splice(lru_.begin(), lru_, it->second);
+      common::AnnotatedPhrase copy = it->second->second;
+      if (!with_vectors) {
+        for (auto& v : copy.class_vectors) v.clear();
+      }
+      return copy;
+    }
+  }
+  const std::vector<std::string> words = Tokenize(text);
+  if (words.empty()) {
+    return absl::InvalidArgumentError("text: has no words (only spaces or punctuation)");
+  }
+  // Cached entries always carry vectors so one entry serves both kinds of call.
+  common::AnnotatedPhrase phrase = AnnotateUncached(words, text, true);
+  if (options_.cache_entries > 0) {
+    absl::MutexLock lock(&cache_mu_);
+    if (!cache_.contains(key)) {
+      lru_.emplace_front(key, phrase);
+      cache_[key] = lru_.begin();
+      while (lru_.size() > options_.cache_entries) {
+        cache_.erase(lru_.back().first);
+        lru_.pop_back();
+      }
+    }
+  }
+  if (!with_vectors) {
+    for (auto& v : phrase.class_vectors) v.clear();
+  }
+  return phrase;
+}
+
+absl::StatusOr<ParsedInstruction> Analyzer::ParseInstruction(absl::string_view text) const {
+  const std::vector<std::string> words = Tokenize(text);
+  if (words.empty()) {
+    return absl::InvalidArgumentError("text: has no words (only spaces or punctuation)");
+  }
+  const std::vector<TokenInfo> info = extractor_->Analyze(words);
+  ParsedInstruction out;
+  const CrfDecoding task = task_.Decode(extractor_->SentenceFeatures(info));
+  out.task = task_.label_name(task.labels[0]);
+  out.task_confidence = task.confidence[0];
+  FeatureSequence features = extractor_->TokenFeatures(info);
+  for (auto& f : features) f.push_back("t=" + out.task);
+  const CrfDecoding args = args_.Decode(features);
+  for (const TokenInfo& t : info) {
+    common::Token token;
+    token.text = t.word;
+    token.lemma = t.lemma;
+    token.pos = t.pos;
+    out.tokens.push_back(std::move(token));
+  }
+  // BIO -> spans; a stray I-x starts a span of its own.
+  const int n = static_cast<int>(info.size());
+  for (int i = 0; i < n;) {
+    const std::string& tag = args_.label_name(args.labels[i]);
+    if (tag.size() < 3 || (tag[0] != 'B' && tag[0] != 'I')) {
+      ++i;
+      continue;
+    }
+    const std::string role = tag.substr(2);
+    int j = i + 1;
+    while (j < n && args_.label_name(args.labels[j]) == "I-" + role) ++j;
+    ArgumentSpan span;
+    span.role = role;
+    span.begin = i;
+    span.end = j;
+    std::vector<std::string> span_words(words.begin() + i, words.begin() + j);
+    span.text = absl::StrJoin(span_words, " ");
+    float sum = 0;
+    for (int k = i; k < j; ++k) sum += args.confidence[k];
+    span.confidence = sum / static_cast<float>(j - i);
+    out.arguments.push_back(std::move(span));
+    i = j;
+  }
+  return out;
+}
+
+}  // namespace language

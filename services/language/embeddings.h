@@ -1,0 +1,50 @@
+// Word embeddings read from a GloVe-format text file ("word v1 v2 ... vd" per
+// line, any dimension, words may contain underscores for multi-word lemmas).
+// Stored compactly: one contiguous float array plus a word -> row index.
+// Lookup is by surface form, then by lemma; an out-of-vocabulary word has no
+// vector (Find returns nullptr) and contributes nothing to SWI sums.
+// Immutable after Load; thread-safe.
+#ifndef TTR_SERVICES_LANGUAGE_EMBEDDINGS_H_
+#define TTR_SERVICES_LANGUAGE_EMBEDDINGS_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/container/flat_hash_map.h"
+#include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
+
+namespace language {
+
+class Embeddings {
+ public:
+  // Reads `path`. Fails with kNotFound when the file is missing and
+  // kInvalidArgument (naming the line) when a row has a different dimension
+  // than the first, a non-finite value, or no values. An optional word2vec-style
+  // header line "<count> <dimension>" is skipped.
+  static absl::StatusOr<std::unique_ptr<Embeddings>> Load(const std::string& path);
+  // Builds from rows in memory (tests, tools). All rows must have `dimension` values.
+  static absl::StatusOr<std::unique_ptr<Embeddings>> FromRows(
+      int dimension, const std::vector<std::pair<std::string, std::vector<float>>>& rows);
+
+  int dimension() const { return dimension_; }
+  size_t size() const { return words_.size(); }
+  // The vector of `word` (spaces are looked up as underscores), or nullptr when OOV.
+  const float* Find(absl::string_view word) const;
+  // Find(surface), else Find(lemma), else nullptr.
+  const float* Lookup(absl::string_view surface, absl::string_view lemma) const;
+  // Cosine of two vectors of this dimension; 0 when either is all zero.
+  float Cosine(const float* a, const float* b) const;
+
+ private:
+  Embeddings() = default;
+  int dimension_ = 0;
+  std::vector<float> data_;                       // size() * dimension_ floats.
+  std::vector<std::string> words_;                // Row order.
+  absl::flat_hash_map<std::string, int> index_;   // word -> row.
+};
+
+}  // namespace language
+
+#endif  // TTR_SERVICES_LANGUAGE_EMBEDDINGS_H_

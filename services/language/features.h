@@ -1,0 +1,57 @@
+// Token analysis and CRF feature templates shared by training (tools), the
+// analyzer and the evaluation: per token the lemma (WordNet morphology), a POS
+// guess, WordNet POS mask and lexicographer file, suffixes, word shape,
+// attribute-lexicon kind, the same for neighbours at -2..+2, and optionally
+// link-grammar link labels to neighbours. Thread-safe (WordNet is serialised;
+// link-grammar keeps one dictionary and parses under its own mutex).
+#ifndef TTR_SERVICES_LANGUAGE_FEATURES_H_
+#define TTR_SERVICES_LANGUAGE_FEATURES_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "common/phrase.h"
+#include "services/language/crf.h"
+#include "services/language/wordnet.h"
+
+namespace language {
+
+// What the feature templates see of one token.
+struct TokenInfo {
+  std::string word;     // Lowercased surface.
+  std::string lemma;    // WordNet base form (word when none).
+  std::string pos;      // "n", "v", "a", "r" or "x" (closed-class / unknown).
+  int wn_mask = 0;      // kWn* bits.
+  std::string lexfile;  // First-sense lexicographer file of the guessed POS.
+  std::string link_left, link_right;  // Link-grammar labels to neighbours ("" when off).
+  std::string lg_pos;   // Link-grammar subscript (n, v, a, ...), "" when off.
+};
+
+class LinkGrammarParser;  // features.cc
+
+class FeatureExtractor {
+ public:
+  // `wordnet` must outlive the extractor. With `use_link_grammar`, opens the
+  // English dictionary (kFailedPrecondition when missing).
+  static absl::StatusOr<std::unique_ptr<FeatureExtractor>> Create(const WordNet* wordnet,
+                                                                  bool use_link_grammar);
+  ~FeatureExtractor();
+
+  std::vector<TokenInfo> Analyze(const std::vector<std::string>& words) const;
+  // Per-token features for the semantic-class and argument CRFs.
+  FeatureSequence TokenFeatures(const std::vector<TokenInfo>& tokens) const;
+  // One position with the bag of sentence features for the task model.
+  FeatureSequence SentenceFeatures(const std::vector<TokenInfo>& tokens) const;
+  bool use_link_grammar() const { return parser_ != nullptr; }
+
+ private:
+  FeatureExtractor() = default;
+  const WordNet* wordnet_ = nullptr;
+  std::unique_ptr<LinkGrammarParser> parser_;
+};
+
+}  // namespace language
+
+#endif  // TTR_SERVICES_LANGUAGE_FEATURES_H_
