@@ -1,0 +1,51 @@
+"""Shared helpers for the language corpora tools: the team tokeniser and the
+label/role inventories. Pure functions, no state; safe to import anywhere."""
+
+CLASSES = ("object", "attribute", "spatial_landmark", "other")
+
+TASK_ROLES = {
+    "bringing": ("object", "beneficiary", "source", "goal"),
+    "change_state": ("device", "state"),
+    "check_state": ("object", "state"),
+    "motion": ("goal",),
+    "placing": ("object", "goal"),
+    "searching": ("object", "area"),
+    "taking": ("object", "source"),
+}
+
+_PUNCT = ",.!?;:"
+_SPECIAL = {"can't": ["ca", "n't"], "won't": ["wo", "n't"], "cannot": ["can", "not"]}
+
+
+def tokenize(text):
+    """Team convention: lowercase; whitespace split; , . ! ? ; : separate tokens;
+    PTB contractions (don't -> do n't, i'm -> i 'm); hyphenated words and numbers
+    stay one token."""
+    text = text.lower().replace("\u2019", "'")
+    out = []
+    for raw in text.split():
+        # Peel leading/trailing punctuation marks into their own tokens.
+        lead, trail = [], []
+        while raw and raw[0] in _PUNCT:
+            lead.append(raw[0])
+            raw = raw[1:]
+        while raw and raw[-1] in _PUNCT:
+            # keep decimal numbers like 2.5 intact (only trailing marks peeled)
+            trail.insert(0, raw[-1])
+            raw = raw[:-1]
+        out.extend(lead)
+        if raw:
+            out.extend(_split_contraction(raw))
+        out.extend(trail)
+    return out
+
+
+def _split_contraction(word):
+    if word in _SPECIAL:
+        return list(_SPECIAL[word])
+    if word.endswith("n't") and len(word) > 3:
+        return [word[:-3], "n't"]
+    for suf in ("'m", "'s", "'re", "'ve", "'ll", "'d"):
+        if word.endswith(suf) and len(word) > len(suf):
+            return [word[: -len(suf)], suf]
+    return [word]
