@@ -36,6 +36,16 @@ absl::StatusOr<std::vector<std::string>> ListMethodsByReflection(
     grpc::Channel& channel, const std::string& service,
     absl::Duration timeout = absl::Seconds(5));
 
+// grpcurl-style call: resolves `full_method` ("ttr.v1.LanguageService/ParseInstruction"
+// or with a leading '/') through reflection, builds the request from protobuf JSON
+// with a DynamicMessageFactory, calls it and returns the response as protobuf JSON.
+// INVALID_ARGUMENT for a malformed method name or request JSON (naming the field),
+// NOT_FOUND for an unknown service or method, otherwise the RPC's own status.
+absl::StatusOr<std::string> CallByReflection(grpc::Channel& channel,
+                                             const std::string& full_method,
+                                             const std::string& request_json,
+                                             absl::Duration timeout = absl::Seconds(30));
+
 }  // namespace clients
 
 #endif  // TTR_CLIENTS_GRPC_TOOLS_H_

@@ -2,6 +2,8 @@
 //   ttr-client health   --address A [--service S]   health status per service
 //   ttr-client services --address A                 services and methods via reflection
 //   ttr-client wait     --address A [--timeout 30s] until the server reports SERVING
+// and the registered commands (clients/cmd_*.cc): resolve, parse, ground, call,
+// interactive, ... Every command takes --tls, --tls_ca, --tls_server_name, --token_file.
 #include <cstdio>
 #include <string>
 
@@ -72,7 +74,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string command = args[1];
-  auto channel = clients::InsecureChannel(absl::GetFlag(FLAGS_address));
+  auto channel = clients::ChannelFromFlagsOrExit();
   if (command == "health") return Health(*channel);
   if (command == "services") return Services(*channel);
   if (command == "wait") return Wait(*channel);

@@ -6,7 +6,9 @@ ttr_cc_library(NAME ttr_common_logging SRCS logging.cc DEPS spdlog::spdlog absl:
 ttr_cc_library(NAME ttr_common_flags SRCS flags.cc
   DEPS absl::flags absl::flags_parse absl::flags_usage absl::flags_reflection absl::strings)
 # Server start-up: links gRPC's reflection library (servers only; see clients/).
+ttr_cc_library(NAME ttr_common_metrics SRCS metrics.cc
+  DEPS gRPC::grpc++ absl::statusor absl::strings absl::synchronization absl::time)
 ttr_cc_library(NAME ttr_common_server SRCS server.cc server_flags.cc
-  DEPS ttr_common_flags ttr_common_logging ttr_common_status gRPC::grpc++ gRPC::grpc++_reflection
+  DEPS ttr_common_metrics ttr_common_flags ttr_common_logging ttr_common_status gRPC::grpc++ gRPC::grpc++_reflection
        absl::flags absl::statusor absl::time)
 ttr_cc_library(NAME ttr_common_phrase SRCS phrase.cc phrase_proto.cc DEPS ttr_common_proto)

@@ -6,6 +6,9 @@
 
 #include <atomic>
 #include <cerrno>
+#include <fstream>
+#include <map>
+#include <sstream>
 
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/health_check_service_interface.h>
@@ -24,6 +27,87 @@ void OnShutdownSignal(int signo) {
   char byte = 1;
   // write(2) is async-signal-safe; the result cannot be acted on here.
   [[maybe_unused]] ssize_t n = write(g_signal_pipe[1], &byte, 1);
+}
+
+absl::StatusOr<std::string> ReadWholeFile(const std::string& path, const char* flag) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return absl::InvalidArgumentError(absl::StrCat(flag, ": cannot read '", path, "'"));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// Accepts a call when its "authorization" metadata is "Bearer <token>" for a token
+// of the file; records the token's name as the auth context property "ttr-client".
+class BearerTokenProcessor : public grpc::AuthMetadataProcessor {
+ public:
+  explicit BearerTokenProcessor(std::map<std::string, std::string> tokens)
+      : tokens_(std::move(tokens)) {}
+  bool IsBlocking() const override { return false; }
+  grpc::Status Process(const InputMetadata& auth_metadata, grpc::AuthContext* context,
+                       OutputMetadata* consumed_auth_metadata, OutputMetadata*) override {
+    auto it = auth_metadata.find("authorization");
+    if (it == auth_metadata.end()) {
+      return grpc::Status(grpc::StatusCode::UNAUTHENTICATED,
+                          "authorization: missing; send 'Bearer <token>'");
+    }
+    const std::string value(it->second.data(), it->second.size());
+    const std::string kPrefix = "Bearer ";
+    auto token = value.size() > kPrefix.size() && value.compare(0, kPrefix.size(), kPrefix) == 0
+                     ? tokens_.find(value.substr(kPrefix.size()))
+                     : tokens_.end();
+    if (token == tokens_.end()) {
+      return grpc::Status(grpc::StatusCode::UNAUTHENTICATED, "authorization: unknown token");
+    }
+    context->AddProperty("ttr-client", token->second);
+    consumed_auth_metadata->insert(std::make_pair(std::string("authorization"), value));
+    return grpc::Status::OK;
+  }
+
+ private:
+  std::map<std::string, std::string> tokens_;  // token -> name
+};
+
+// Insecure, or TLS from the options' PEM files with an optional token check.
+absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> ServerCredentialsFor(
+    const ServerOptions& options) {
+  if (options.tls_cert_file.empty() != options.tls_key_file.empty()) {
+    return absl::InvalidArgumentError("--tls_cert and --tls_key: give both or neither");
+  }
+  if (options.tls_cert_file.empty()) {
+    if (!options.auth_tokens_file.empty()) {
+      return absl::InvalidArgumentError(
+          "--auth_tokens_file: needs --tls_cert and --tls_key (tokens never travel in plaintext)");
+    }
+    return grpc::InsecureServerCredentials();
+  }
+  absl::StatusOr<std::string> cert = ReadWholeFile(options.tls_cert_file, "--tls_cert");
+  if (!cert.ok()) return cert.status();
+  absl::StatusOr<std::string> key = ReadWholeFile(options.tls_key_file, "--tls_key");
+  if (!key.ok()) return key.status();
+  grpc::SslServerCredentialsOptions ssl;
+  ssl.pem_key_cert_pairs.push_back({*key, *cert});
+  std::shared_ptr<grpc::ServerCredentials> credentials = grpc::SslServerCredentials(ssl);
+  if (!options.auth_tokens_file.empty()) {
+    absl::StatusOr<std::string> text = ReadWholeFile(options.auth_tokens_file, "--auth_tokens_file");
+    if (!text.ok()) return text.status();
+    std::map<std::string, std::string> tokens;
+    std::istringstream lines(*text);
+    std::string line;
+    while (std::getline(lines, line)) {
+      std::istringstream words(line);
+      std::string token, name;
+      if (!(words >> token) || token[0] == '#') continue;
+      words >> name;
+      tokens[token] = name.empty() ? token.substr(0, 4) + "..." : name;
+    }
+    if (tokens.empty()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("--auth_tokens_file: '", options.auth_tokens_file, "' has no token"));
+    }
+    credentials->SetAuthMetadataProcessor(std::make_shared<BearerTokenProcessor>(std::move(tokens)));
+  }
+  return credentials;
 }
 
 }  // namespace
@@ -48,9 +132,22 @@ absl::StatusOr<std::unique_ptr<GrpcServer>> GrpcServer::Start(
     const std::vector<std::string>& health_names) {
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> credentials =
+      ServerCredentialsFor(options);
+  if (!credentials.ok()) return credentials.status();
+  std::unique_ptr<MetricsEndpoint> metrics;
+  if (!options.metrics_address.empty()) {
+    absl::StatusOr<std::unique_ptr<MetricsEndpoint>> endpoint =
+        MetricsEndpoint::Start(options.metrics_address);
+    if (!endpoint.ok()) return endpoint.status();
+    metrics = std::move(*endpoint);
+  }
   grpc::ServerBuilder builder;
   int port = 0;
-  builder.AddListeningPort(options.address, grpc::InsecureServerCredentials(), &port);
+  builder.AddListeningPort(options.address, *credentials, &port);
+  std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> interceptors;
+  interceptors.push_back(NewRpcMetricsInterceptorFactory());
+  builder.experimental().SetInterceptorCreators(std::move(interceptors));
   builder.SetMaxReceiveMessageSize(options.max_message_bytes);
   builder.SetMaxSendMessageSize(options.max_message_bytes);
   for (grpc::Service* service : services) builder.RegisterService(service);
@@ -62,6 +159,12 @@ absl::StatusOr<std::unique_ptr<GrpcServer>> GrpcServer::Start(
   }
   std::unique_ptr<GrpcServer> started(
       new GrpcServer(options, std::move(server), port, health_names));
+  started->metrics_ = std::move(metrics);
+  if (started->metrics_ != nullptr) {
+    spdlog::info("metrics on http://{}:{}/metrics",
+                 options.metrics_address.substr(0, options.metrics_address.rfind(':')),
+                 started->metrics_->port());
+  }
   started->SetServing(options.serving_at_start);
   return started;
 }
@@ -74,6 +177,8 @@ GrpcServer::GrpcServer(ServerOptions options, std::unique_ptr<grpc::Server> serv
       health_names_(std::move(health_names)) {}
 
 GrpcServer::~GrpcServer() { Shutdown(); }
+
+int GrpcServer::metrics_port() const { return metrics_ == nullptr ? 0 : metrics_->port(); }
 
 std::string GrpcServer::bound_address() const {
   std::string host = options_.address.substr(0, options_.address.rfind(':'));

@@ -16,6 +16,7 @@
 
 #include "absl/status/statusor.h"
 #include "absl/time/time.h"
+#include "common/metrics.h"
 
 namespace common {
 
@@ -29,6 +30,15 @@ struct ServerOptions {
   // Report SERVING as soon as the server starts. ttr-stack sets false, wires its
   // in-process channels, then calls SetServing(true).
   bool serving_at_start = true;
+  // HOST:PORT of a Prometheus text endpoint (common/metrics.h); "" = none (default).
+  std::string metrics_address;
+  // PEM files of the server certificate chain and key; both empty (default) = plaintext.
+  std::string tls_cert_file;
+  std::string tls_key_file;
+  // File of accepted bearer tokens, one "TOKEN [ROBOT_OR_CLIENT_NAME]" per line ('#'
+  // comments). Non-empty requires TLS; every RPC then needs "authorization: Bearer
+  // TOKEN" or fails with UNAUTHENTICATED. Default "" = no token check.
+  std::string auth_tokens_file;
 };
 
 // A started server. Thread-safe.
@@ -36,8 +46,9 @@ class GrpcServer {
  public:
   // Registers `services` (not owned; must outlive the server), enables health
   // checking with SERVING for each name in `health_names` and for "", turns on
-  // reflection and starts listening. Fails with UNAVAILABLE when the address
-  // cannot be bound.
+  // reflection, per-RPC metrics (and the metrics endpoint, TLS and token checks when
+  // the options ask) and starts listening. Fails with UNAVAILABLE when the address
+  // cannot be bound, INVALID_ARGUMENT for unreadable TLS or token files.
   static absl::StatusOr<std::unique_ptr<GrpcServer>> Start(
       const ServerOptions& options, const std::vector<grpc::Service*>& services,
       const std::vector<std::string>& health_names);
@@ -45,6 +56,8 @@ class GrpcServer {
   ~GrpcServer();
 
   int port() const { return port_; }
+  // Port of the metrics endpoint, 0 when --metrics_address is off.
+  int metrics_port() const;
   // "host:port" with the port actually bound.
   std::string bound_address() const;
   // A channel to this server that skips the network stack.
@@ -63,6 +76,7 @@ class GrpcServer {
   std::unique_ptr<grpc::Server> server_;
   int port_;
   std::vector<std::string> health_names_;
+  std::unique_ptr<MetricsEndpoint> metrics_;
 };
 
 // Blocks until SIGTERM or SIGINT, then shuts `server` down gracefully. Returns

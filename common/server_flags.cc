@@ -12,6 +12,15 @@ ABSL_FLAG(int, max_message_bytes, 16 << 20,
           "Largest request or response, in bytes. Env: TTR_MAX_MESSAGE_BYTES");
 ABSL_FLAG(absl::Duration, shutdown_deadline, absl::Seconds(5),
           "Grace period for in-flight calls on SIGTERM. Env: TTR_SHUTDOWN_DEADLINE");
+ABSL_FLAG(std::string, metrics_address, "",
+          "HOST:PORT serving Prometheus text metrics at /metrics; empty = off. "
+          "Env: TTR_METRICS_ADDRESS");
+ABSL_FLAG(std::string, tls_cert, "",
+          "PEM certificate chain; with --tls_key serves TLS instead of plaintext. Env: TTR_TLS_CERT");
+ABSL_FLAG(std::string, tls_key, "", "PEM private key for --tls_cert. Env: TTR_TLS_KEY");
+ABSL_FLAG(std::string, auth_tokens_file, "",
+          "Accepted bearer tokens, one 'TOKEN [NAME]' per line; needs TLS. "
+          "Env: TTR_AUTH_TOKENS_FILE");
 ABSL_FLAG(bool, log_json, false, "Log JSON lines instead of text. Env: TTR_LOG_JSON");
 ABSL_FLAG(std::string, log_level, "info",
           "trace, debug, info, warn, error, critical or off. Env: TTR_LOG_LEVEL");
@@ -30,6 +39,10 @@ absl::StatusOr<ServerOptions> ServerOptionsFromFlags() {
     return absl::InvalidArgumentError("--max_message_bytes: must be at least 4096");
   }
   options.shutdown_deadline = absl::GetFlag(FLAGS_shutdown_deadline);
+  options.metrics_address = absl::GetFlag(FLAGS_metrics_address);
+  options.tls_cert_file = absl::GetFlag(FLAGS_tls_cert);
+  options.tls_key_file = absl::GetFlag(FLAGS_tls_key);
+  options.auth_tokens_file = absl::GetFlag(FLAGS_auth_tokens_file);
   if (options.shutdown_deadline < absl::ZeroDuration()) {
     return absl::InvalidArgumentError("--shutdown_deadline: must not be negative");
   }

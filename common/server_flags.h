@@ -1,5 +1,5 @@
 // Flags every server shares (--address, --max_message_bytes, --shutdown_deadline,
-// --log_json, --log_level) and the environment-variable fallback that deploy files
+// --metrics_address, --tls_cert, --tls_key, --auth_tokens_file, --log_json, --log_level) and the environment-variable fallback that deploy files
 // use: a flag --foo_bar can also be set as TTR_FOO_BAR; the command line wins.
 #ifndef TTR_COMMON_SERVER_FLAGS_H_
 #define TTR_COMMON_SERVER_FLAGS_H_
@@ -22,7 +22,8 @@ ABSL_DECLARE_FLAG(std::string, log_level);
 
 namespace common {
 
-// ServerOptions from --address, --max_message_bytes, --shutdown_deadline.
+// ServerOptions from --address, --max_message_bytes, --shutdown_deadline,
+// --metrics_address, --tls_cert, --tls_key and --auth_tokens_file.
 absl::StatusOr<ServerOptions> ServerOptionsFromFlags();
 
 // LoggingOptions from --log_json and --log_level, named `component`.

@@ -1,0 +1,1 @@
+# ttr-load (clients/load/)
