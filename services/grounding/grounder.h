@@ -1,0 +1,69 @@
+// The grounding algorithm of DESIGN.md section 3: rank the scene's captions by
+// f(A, c), prune by alpha, suppress object and caption redundancy (IoU > beta
+// and f(c_i, c_1) > alpha; merge attributes and union boxes when c_i names c_1's
+// object), then decide the ambiguity state from the candidates naming the
+// argument's object. Entry point:
+//
+//   grounding::BuiltinLexicon lexicon;
+//   grounding::Grounder grounder(&lexicon, grounding::ParamsByVariant{});
+//   absl::StatusOr<GroundResult> r = grounder.Ground(argument, regions, Variant::kTtr);
+//
+// Thread-safe: Ground is const and keeps no state; the Lexicon must outlive it.
+#ifndef TTR_SERVICES_GROUNDING_GROUNDER_H_
+#define TTR_SERVICES_GROUNDING_GROUNDER_H_
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "absl/types/span.h"
+#include "services/grounding/lexicon.h"
+#include "services/grounding/types.h"
+
+namespace grounding {
+
+// Tuned parameters of every variant, indexed by Variant.
+using ParamsByVariant = std::array<GroundingParams, kAllVariants.size()>;
+
+struct GrounderOptions {
+  size_t max_regions = 10000;  // More regions -> INVALID_ARGUMENT naming "regions".
+};
+
+// Decides the state from the candidates that name the argument's object
+// (`matching` holds indices into `candidates`). Returns the state and, for NQ,
+// the grounded candidate index (else -1); `reason` gets a readable explanation.
+AmbiguityState DecideState(const std::vector<common::Attribute>& argument_attributes,
+                           const std::vector<Candidate>& candidates,
+                           const std::vector<int>& matching, int* grounded_index,
+                           std::string* reason);
+
+// The attributes of a caption that describe its object, not its landmark:
+// "a cup on a wooden table" -> {} (wooden belongs to the table).
+std::vector<common::Attribute> ObjectAttributes(const common::AnnotatedPhrase& phrase);
+
+class Grounder {
+ public:
+  Grounder(const Lexicon* lexicon, const ParamsByVariant& params, GrounderOptions options = {});
+
+  // Grounds `argument` in `regions` with `variant`. INVALID_ARGUMENT (naming the
+  // field) for: more than max_regions regions, a non-finite or empty box, a
+  // non-finite score, class vectors of mismatching size or with NaN/inf, an
+  // argument naming no object. Zero regions -> NF. Empty captions are skipped
+  // (traced). The `params` override the constructor's for this call when given.
+  absl::StatusOr<GroundResult> Ground(const common::AnnotatedPhrase& argument,
+                                      absl::Span<const Region> regions, Variant variant,
+                                      const GroundingParams* params = nullptr) const;
+
+  const GroundingParams& params(Variant v) const { return params_[static_cast<int>(v)]; }
+  const Lexicon& lexicon() const { return *lexicon_; }
+
+ private:
+  const Lexicon* lexicon_;
+  ParamsByVariant params_;
+  GrounderOptions options_;
+};
+
+}  // namespace grounding
+
+#endif  // TTR_SERVICES_GROUNDING_GROUNDER_H_

@@ -1,0 +1,51 @@
+// Object and attribute matching between an argument and a caption, robust to the
+// captioner's vocabulary: synonyms and close hypernyms (through a Lexicon),
+// plural/singular, noun compounds ("coffee table"), colour synonyms and
+// multi-token attributes ("red and white" matches "red"). Pure functions;
+// thread-safe when the Lexicon is.
+#ifndef TTR_SERVICES_GROUNDING_MATCHING_H_
+#define TTR_SERVICES_GROUNDING_MATCHING_H_
+
+#include <string>
+#include <vector>
+
+#include "common/phrase.h"
+#include "services/grounding/lexicon.h"
+
+namespace grounding {
+
+// The object a phrase names: its head lemma and, for a noun compound, the
+// modifier noun(s) before it ("coffee table" -> head "table", modifier "coffee").
+struct ObjectTerm {
+  std::string head;      // "" when the phrase names no object.
+  std::string modifier;  // "" when not a compound.
+  bool empty() const { return head.empty(); }
+};
+
+// Head: phrase.object_head, or the lemma of the last object-class token when the
+// annotation left object_head empty. Modifier: object-class tokens right before the head.
+ObjectTerm ObjectOf(const common::AnnotatedPhrase& phrase);
+
+// True when `caption` names the argument's object. Heads (or whole compounds)
+// must be the same object for `lexicon`; when both have a compound modifier the
+// modifiers must agree too ("coffee table" vs "dining table" differ).
+bool NamesObject(const ObjectTerm& argument, const ObjectTerm& caption, const Lexicon& lexicon);
+
+// The attribute kind: `attribute.kind` when set, else looked up in a small table
+// of colour, material, size, pattern, shape and state words; kUnspecified otherwise.
+common::AttributeKind KindOf(const common::Attribute& attribute);
+
+// Canonical words of an attribute: split on "and", '/', ',' and '-', colour
+// synonyms mapped ("gray" -> "grey", "golden" -> "gold"). "red and white" -> {red, white}.
+std::vector<std::string> AttributeWords(const std::string& text);
+
+// True when the candidate attribute matches the argument attribute: they share a
+// canonical word (so "red and white" matches "red").
+bool AttributeMatches(const common::Attribute& argument, const common::Attribute& candidate);
+
+// Canonical key of an attribute set, order-free, for "all the same" tests.
+std::string AttributeSetKey(const std::vector<common::Attribute>& attributes);
+
+}  // namespace grounding
+
+#endif  // TTR_SERVICES_GROUNDING_MATCHING_H_
