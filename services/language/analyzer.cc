@@ -4,6 +4,7 @@
 #include "absl/strings/str_join.h"
 #include "common/status_macros.h"
 #include "services/language/attribute_lexicon.h"
+#include "services/language/corpus.h"
 #include "services/language/tokenizer.h"
 
 namespace language {
@@ -53,8 +54,12 @@ std::vector<common::Attribute> ExtractAttributes(const std::vector<common::Token
   auto is_attr = [&](size_t i) {
     return i < n && tokens[i].semantic_class == SemanticClass::kAttribute;
   };
+  auto is_connector = [&](size_t i) {
+    const std::string& w = tokens[i].text;
+    return w == "and" || w == "&" || w == "/" || w == "," || w == "or" || w == "with";
+  };
   for (size_t i = 0; i < n; ++i) {
-    if (!is_attr(i)) continue;
+    if (!is_attr(i) || is_connector(i)) continue;
     std::string text = tokens[i].text;
     bool colour = IsColourWord(text);
     // "light blue": a colour modifier joins the colour after it.
@@ -66,7 +71,7 @@ std::vector<common::Attribute> ExtractAttributes(const std::vector<common::Token
     // "red and white": colours joined by "and" (or "&", "/") are one attribute.
     while (colour && i + 2 < n &&
            (tokens[i + 1].text == "and" || tokens[i + 1].text == "&" ||
-            tokens[i + 1].text == "/") &&
+            tokens[i + 1].text == "/" || tokens[i + 1].text == "or") &&
            is_attr(i + 2) && IsColourWord(tokens[i + 2].text)) {
       text = absl::StrCat(text, " ", tokens[i + 1].text, " ", tokens[i + 2].text);
       i += 2;
@@ -121,7 +126,7 @@ common::AnnotatedPhrase Analyzer::AnnotateUncached(const std::vector<std::string
   common::AnnotatedPhrase phrase;
   phrase.text = std::string(text);
   const std::vector<TokenInfo> info = extractor_->Analyze(words);
-  const CrfDecoding dec = classes_.Decode(extractor_->TokenFeatures(info));
+  const CrfDecoding dec = PredictClasses(*extractor_, classes_, info);
   phrase.tokens.resize(info.size());
   for (size_t i = 0; i < info.size(); ++i) {
     common::Token& t = phrase.tokens[i];
@@ -187,19 +192,26 @@ absl::StatusOr<common::AnnotatedPhrase> Analyzer::Annotate(absl::string_view tex
   return phrase;
 }
 
+common::AnnotatedPhrase Analyzer::AnnotateWords(const std::vector<std::string>& words,
+                                                bool with_vectors) const {
+  return AnnotateUncached(words, absl::StrJoin(words, " "), with_vectors);
+}
+
 absl::StatusOr<ParsedInstruction> Analyzer::ParseInstruction(absl::string_view text) const {
   const std::vector<std::string> words = Tokenize(text);
   if (words.empty()) {
     return absl::InvalidArgumentError("text: has no words (only spaces or punctuation)");
   }
-  const std::vector<TokenInfo> info = extractor_->Analyze(words);
+  return ParseWords(words);
+}
+
+ParsedInstruction Analyzer::ParseWords(const std::vector<std::string>& words) const {
   ParsedInstruction out;
-  const CrfDecoding task = task_.Decode(extractor_->SentenceFeatures(info));
-  out.task = task_.label_name(task.labels[0]);
-  out.task_confidence = task.confidence[0];
-  FeatureSequence features = extractor_->TokenFeatures(info);
-  for (auto& f : features) f.push_back("t=" + out.task);
-  const CrfDecoding args = args_.Decode(features);
+  if (words.empty()) return out;
+  const std::vector<TokenInfo> info = extractor_->Analyze(words);
+  const InstructionPrediction pred = PredictInstruction(*extractor_, task_, args_, info);
+  out.task = pred.task;
+  out.task_confidence = pred.task_confidence;
   for (const TokenInfo& t : info) {
     common::Token token;
     token.text = t.word;
@@ -207,28 +219,18 @@ absl::StatusOr<ParsedInstruction> Analyzer::ParseInstruction(absl::string_view t
     token.pos = t.pos;
     out.tokens.push_back(std::move(token));
   }
-  // BIO -> spans; a stray I-x starts a span of its own.
-  const int n = static_cast<int>(info.size());
-  for (int i = 0; i < n;) {
-    const std::string& tag = args_.label_name(args.labels[i]);
-    if (tag.size() < 3 || (tag[0] != 'B' && tag[0] != 'I')) {
-      ++i;
-      continue;
-    }
-    const std::string role = tag.substr(2);
-    int j = i + 1;
-    while (j < n && args_.label_name(args.labels[j]) == "I-" + role) ++j;
+  const std::vector<float>& conf = pred.confidence;
+  for (const Span& s : SpansFromTags(pred.tags)) {
     ArgumentSpan span;
-    span.role = role;
-    span.begin = i;
-    span.end = j;
-    std::vector<std::string> span_words(words.begin() + i, words.begin() + j);
+    span.role = s.role;
+    span.begin = s.begin;
+    span.end = s.end;
+    std::vector<std::string> span_words(words.begin() + s.begin, words.begin() + s.end);
     span.text = absl::StrJoin(span_words, " ");
     float sum = 0;
-    for (int k = i; k < j; ++k) sum += args.confidence[k];
-    span.confidence = sum / static_cast<float>(j - i);
+    for (int k = s.begin; k < s.end; ++k) sum += conf[k];
+    span.confidence = sum / static_cast<float>(s.end - s.begin);
     out.arguments.push_back(std::move(span));
-    i = j;
   }
   return out;
 }

@@ -90,6 +90,12 @@ class Analyzer {
   // Task type and argument spans. kInvalidArgument for text with no tokens.
   absl::StatusOr<ParsedInstruction> ParseInstruction(absl::string_view text) const;
 
+  // The same on tokens already split by the team convention (evaluation data).
+  // `words` must not be empty.
+  common::AnnotatedPhrase AnnotateWords(const std::vector<std::string>& words,
+                                        bool with_vectors = true) const;
+  ParsedInstruction ParseWords(const std::vector<std::string>& words) const;
+
   int dimension() const;  // 0 without embeddings.
   const Embeddings& embeddings() const { return *embeddings_; }
   bool has_embeddings() const { return embeddings_ != nullptr; }

@@ -131,8 +131,24 @@ class LinkGrammarParser {
         ++cut;
       }
       label = label.substr(0, std::max<size_t>(cut, 1));
-      if (r >= 0 && r < n) (*tokens)[r].link_left = label;
-      if (l >= 0 && l < n && r < n) (*tokens)[l].link_right = label;
+      const int other_r = r < n ? r : -1;
+      if (r >= 0 && r < n) (*tokens)[r].links.emplace_back(label, l);
+      if (l >= 0 && l < n) (*tokens)[l].links.emplace_back(label, other_r);
+    }
+    // Labels of the links to the nearest word on each side.
+    for (int i = 0; i < n; ++i) {
+      TokenInfo& t = (*tokens)[i];
+      int best_left = -1, best_right = n + 1;
+      for (const auto& [label, other] : t.links) {
+        if (other >= 0 && other < i && other > best_left) {
+          best_left = other;
+          t.link_left = label;
+        }
+        if (other > i && other < best_right) {
+          best_right = other;
+          t.link_right = label;
+        }
+      }
     }
   }
 

@@ -27,6 +27,8 @@ struct TokenInfo {
   std::string lexfile;  // First-sense lexicographer file of the guessed POS.
   std::string link_left, link_right;  // Link-grammar labels to neighbours ("" when off).
   std::string lg_pos;   // Link-grammar subscript (n, v, a, ...), "" when off.
+  // Every link of the token: (major label, other token index; -1 for a wall).
+  std::vector<std::pair<std::string, int>> links;
 };
 
 class LinkGrammarParser;  // features.cc

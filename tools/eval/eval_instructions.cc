@@ -1,0 +1,188 @@
+// ttr-eval instructions --data F [--cv K] [--json]: task type and argument
+// spans. "accuracy" is the task-type accuracy, "span_f1" the exact-span micro
+// F1 of the arguments (role, first and last token must all match) and
+// per_class is keyed by role. Systems as in `labels`: "crf", "crf+parse" and
+// the link-grammar "grammar" baseline; --cv K trains in-process (item i in fold
+// i % K), otherwise the models in --models are evaluated.
+#include <iostream>
+#include <map>
+
+#include "absl/flags/declare.h"
+#include "absl/flags/flag.h"
+#include "services/language/corpus.h"
+#include "tools/eval/eval_flags.h"
+#include "tools/eval/eval_tasks.h"
+#include "tools/eval/jsonl.h"
+#include "tools/eval/metrics.h"
+#include "tools/language/grammar_baseline.h"
+
+ABSL_DECLARE_FLAG(int, cv);  // Defined in eval_labels.cc.
+
+namespace eval {
+namespace {
+
+struct SpanCounts {
+  std::map<std::string, int> tp, fp, fn;
+  int tasks = 0, tasks_correct = 0;
+  ConfusionCounter task_counter{language::TaskTypes()};
+
+  void Add(const language::LabelledInstruction& gold, const std::string& task,
+           const std::vector<std::string>& tags) {
+    ++tasks;
+    if (task == gold.task) ++tasks_correct;
+    task_counter.Add(gold.task, task.empty() ? "none" : task);
+    const std::vector<language::Span> g = language::SpansFromTags(gold.tags);
+    const std::vector<language::Span> p = language::SpansFromTags(tags);
+    for (const auto& s : p) {
+      bool hit = false;
+      for (const auto& x : g) hit = hit || x == s;
+      ++(hit ? tp : fp)[s.role];
+    }
+    for (const auto& s : g) {
+      bool hit = false;
+      for (const auto& x : p) hit = hit || x == s;
+      if (!hit) ++fn[s.role];
+    }
+  }
+
+  SystemReport Report(const std::string& name) const {
+    SystemReport r;
+    r.name = name;
+    int TP = 0, FP = 0, FN = 0, classes = 0;
+    double f1_sum = 0;
+    auto get = [](const std::map<std::string, int>& m, const std::string& k) {
+      auto it = m.find(k);
+      return it == m.end() ? 0 : it->second;
+    };
+    for (const std::string& role : language::Roles()) {
+      const int t = get(tp, role), f = get(fp, role), n = get(fn, role);
+      TP += t;
+      FP += f;
+      FN += n;
+      if (t + f + n == 0) continue;
+      ClassMetrics m;
+      m.precision = t + f ? static_cast<double>(t) / (t + f) : 0;
+      m.recall = t + n ? static_cast<double>(t) / (t + n) : 0;
+      m.f1 = m.precision + m.recall > 0 ? 2 * m.precision * m.recall / (m.precision + m.recall) : 0;
+      m.support = t + n;
+      r.per_class[role] = m;
+      f1_sum += m.f1;
+      ++classes;
+    }
+    r.macro_f1 = classes ? f1_sum / classes : 0;
+    r.accuracy = tasks ? static_cast<double>(tasks_correct) / tasks : 0;
+    const double p = TP + FP ? static_cast<double>(TP) / (TP + FP) : 0;
+    const double rc = TP + FN ? static_cast<double>(TP) / (TP + FN) : 0;
+    r.extra["span_f1"] = p + rc > 0 ? 2 * p * rc / (p + rc) : 0;
+    r.extra["task_macro_f1"] = task_counter.MacroF1();
+    return r;
+  }
+};
+
+std::vector<std::string> Lower(std::vector<std::string> words) {
+  for (std::string& w : words) {
+    for (char& c : w) {
+      if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    }
+  }
+  return words;
+}
+
+int RunInstructions() {
+  const std::string data = absl::GetFlag(FLAGS_data);
+  if (data.empty()) {
+    std::cerr << "ttr-eval instructions: --data is required\n";
+    return 2;
+  }
+  std::vector<language::LabelledInstruction> items;
+  auto stats = ReadJsonLines(data, [&](int, const nlohmann::json& j) -> absl::Status {
+    auto p = language::InstructionFromJson(j);
+    if (!p.ok()) return p.status();
+    items.push_back(*std::move(p));
+    return absl::OkStatus();
+  });
+  if (!stats.ok()) {
+    std::cerr << "ttr-eval instructions: " << stats.status() << "\n";
+    return 1;
+  }
+  auto wordnet = language::WordNet::Open();
+  if (!wordnet.ok()) {
+    std::cerr << wordnet.status() << "\n";
+    return 1;
+  }
+  auto plain = language::FeatureExtractor::Create(wordnet->get(), false);
+  auto parsed = language::FeatureExtractor::Create(wordnet->get(), true);
+  if (!plain.ok() || !parsed.ok()) {
+    std::cerr << "ttr-eval instructions: " << (plain.ok() ? parsed.status() : plain.status())
+              << "\n";
+    return 1;
+  }
+  std::vector<std::vector<language::TokenInfo>> info;
+  for (const auto& item : items) info.push_back((*parsed)->Analyze(Lower(item.tokens)));
+  SpanCounts crf, crf_parse, grammar;
+  for (size_t i = 0; i < items.size(); ++i) {
+    const language::GrammarInstruction g = language::GrammarParse(info[i]);
+    grammar.Add(items[i], g.task, g.tags);
+  }
+  auto count = [&](SpanCounts* c, const language::FeatureExtractor& fx,
+                   const language::CrfModel& task, const language::CrfModel& args, size_t i) {
+    const language::InstructionPrediction p = language::PredictInstruction(fx, task, args, info[i]);
+    c->Add(items[i], p.task, p.tags);
+  };
+  bool have_parse = false;
+  const int folds = absl::GetFlag(FLAGS_cv);
+  if (folds > 1) {
+    have_parse = true;
+    for (int f = 0; f < folds; ++f) {
+      std::vector<language::LabelledInstruction> train;
+      for (size_t i = 0; i < items.size(); ++i) {
+        if (static_cast<int>(i % folds) != f) train.push_back(items[i]);
+      }
+      auto t_plain = language::TrainTaskModel(**plain, train);
+      auto a_plain = language::TrainArgModel(**plain, train);
+      auto t_parse = language::TrainTaskModel(**parsed, train);
+      auto a_parse = language::TrainArgModel(**parsed, train);
+      if (!t_plain.ok() || !a_plain.ok() || !t_parse.ok() || !a_parse.ok()) {
+        std::cerr << "ttr-eval instructions: training failed\n";
+        return 1;
+      }
+      for (size_t i = f; i < items.size(); i += folds) {
+        count(&crf, **plain, *t_plain, *a_plain, i);
+        count(&crf_parse, **parsed, *t_parse, *a_parse, i);
+      }
+    }
+  } else {
+    const std::string dir = absl::GetFlag(FLAGS_models);
+    auto t_plain = language::CrfModel::Load(dir + "/task.crf");
+    auto a_plain = language::CrfModel::Load(dir + "/args.crf");
+    if (!t_plain.ok() || !a_plain.ok()) {
+      std::cerr << "ttr-eval instructions: " << (t_plain.ok() ? a_plain.status() : t_plain.status())
+                << "\n";
+      return 1;
+    }
+    auto t_parse = language::CrfModel::Load(dir + "/task-lg.crf");
+    auto a_parse = language::CrfModel::Load(dir + "/args-lg.crf");
+    have_parse = t_parse.ok() && a_parse.ok();
+    for (size_t i = 0; i < items.size(); ++i) {
+      count(&crf, **plain, *t_plain, *a_plain, i);
+      if (have_parse) count(&crf_parse, **parsed, *t_parse, *a_parse, i);
+    }
+  }
+  std::vector<SystemReport> systems = {crf.Report("crf")};
+  if (have_parse) systems.push_back(crf_parse.Report("crf+parse"));
+  systems.push_back(grammar.Report("grammar"));
+  const std::string title = folds > 1 ? data + " (" + std::to_string(folds) + "-fold cv)" : data;
+  if (absl::GetFlag(FLAGS_json)) {
+    nlohmann::json j = ToJson("instructions", data, static_cast<int>(items.size()), systems);
+    if (folds > 1) j["cv_folds"] = folds;
+    std::cout << j.dump() << "\n";
+  } else {
+    PrintTable(std::cout, "instructions", title, static_cast<int>(items.size()), systems);
+  }
+  return 0;
+}
+
+const bool kRegistered = RegisterTask("instructions", &RunInstructions);
+
+}  // namespace
+}  // namespace eval

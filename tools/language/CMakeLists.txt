@@ -1,0 +1,5 @@
+# Builders of the language model artefacts (run by scripts/models/10-language.sh).
+ttr_cc_binary(NAME ttr-train-language SRCS train_language.cc
+  DEPS language_lib absl::flags absl::flags_parse)
+# Grammar baselines and cross-validation helpers for ttr-eval.
+ttr_cc_library(NAME language_eval_lib SRCS grammar_baseline.cc DEPS language_lib)
