@@ -8,7 +8,8 @@ and that every token list follows the team tokenisation convention (re-tokenisin
 the joined tokens gives the same tokens). Prints counts per class / task / role.
 Exit status 1 when any error is found.
 
-Usage: python3 data/language/tools/check.py [DIR]
+Usage: python3 data/language/tools/check.py [DIR] [--update-guidelines]
+(--update-guidelines also writes the counts into DIR/GUIDELINES.md)
 """
 
 import collections
@@ -176,20 +177,41 @@ def check_pairs(path):
 
 
 def main():
-    d = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(
-        os.path.dirname(os.path.abspath(__file__)))
-    check_phrases(os.path.join(d, "phrases.jsonl"))
-    check_instructions(os.path.join(d, "instructions.jsonl"))
-    if os.path.exists(os.path.join(d, "word_pairs.tsv")):
-        check_pairs(os.path.join(d, "word_pairs.tsv"))
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    update = "--update-guidelines" in sys.argv
+    d = args[0] if args else os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    if update:
+        import contextlib
+        import io
+        buf = io.StringIO()
+        with contextlib.redirect_stdout(buf):
+            run(d)
+        print(buf.getvalue(), end="")
+        path = os.path.join(d, "GUIDELINES.md")
+        text = open(path, encoding="utf-8").read()
+        start = text.index("<!-- counts")
+        start = text.index("\n", start) + 1
+        end = text.index("<!-- /counts -->")
+        text = text[:start] + "```\n" + buf.getvalue() + "```\n" + text[end:]
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
     else:
-        errors.append("word_pairs.tsv missing")
+        run(d)
     if errors:
         print("%d error(s):" % len(errors))
         for e in errors[:200]:
             print("  " + e)
         sys.exit(1)
     print("OK: no errors")
+
+
+def run(d):
+    check_phrases(os.path.join(d, "phrases.jsonl"))
+    check_instructions(os.path.join(d, "instructions.jsonl"))
+    if os.path.exists(os.path.join(d, "word_pairs.tsv")):
+        check_pairs(os.path.join(d, "word_pairs.tsv"))
+    else:
+        errors.append("word_pairs.tsv missing")
 
 
 if __name__ == "__main__":

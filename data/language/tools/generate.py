@@ -158,23 +158,43 @@ def det(rng, plural_form=False, first_word="x"):
     return rng.choice(["this", "that", "my", "one", "another", "your"])
 
 
-def landmark_np(rng, room_ok=True):
-    """Returns (det, words labelled spatial_landmark)."""
-    if room_ok and rng.random() < 0.15:
-        return "the", rng.choice(L.ROOMS)
-    lm = rng.choice(L.FURNITURE)
+def lm_pieces(rng, prep, room_p=0.15, det_p=0.93, ext_p=0.1):
+    """Landmark NP fitting the preposition, as [(text, label)]: determiners
+    `other`, every content word `spatial_landmark`; sometimes extended with
+    "in the <room>" ("the table in the kitchen")."""
+    cands = L.REL_CLASS.get(prep, L.NEAR)
+    out = []
+    if prep in L.ROOM_PREPS and (not cands or rng.random() < room_p):
+        if rng.random() < det_p:
+            out.append(("the", OT))
+        out.append((rng.choice(L.ROOMS), LM))
+        return out
+    lm = rng.choice(cands or L.NEAR)
     mod = ""
     r = rng.random()
-    if r < 0.15:
-        mod = rng.choice(L.BASIC_COLOURS) + " "
-    elif r < 0.25:
-        mod = rng.choice(L.MATERIALS["furniture"]) + " "
-    elif r < 0.3:
-        mod = rng.choice(["small", "big", "large", "low", "round", "old", "white"]) + " "
-    d = rng.choice(["the"] * 6 + ["a", ""])
+    if r < 0.08:
+        mod = rng.choice(L.BASIC_COLOURS)
+    elif r < 0.14:
+        mod = rng.choice(L.MATERIALS["furniture"])
+    elif r < 0.18:
+        mod = rng.choice(["small", "big", "large", "low", "round", "old", "main",
+                          "little", "new"])
+    d = "the" if rng.random() < det_p else rng.choice(["a", "", "my", "that"])
     if d == "a":
-        d = article((mod + lm).strip())
-    return d, (mod + lm).strip()
+        d = article(mod or lm)
+    if d:
+        out.append((d, OT))
+    if mod:
+        out.append((mod, LM))
+    out.append((lm, LM))
+    if rng.random() < ext_p:
+        out.append((rng.choice(["in the", "in the", "of the"]), OT))
+        out.append((rng.choice(L.ROOMS), LM))
+    return out
+
+
+def lm_text(pieces):
+    return " ".join(t for t, _ in pieces)
 
 
 # ----------------------------------------------------------------------------
@@ -201,12 +221,10 @@ def ph_np(rng, p, n_attr=None, allow_two_colour=True, plural_form=False,
 
 
 def ph_relation(rng, p):
-    d, lm = landmark_np(rng)
-    rel = rng.choice(L.IN_ROOM if lm in L.ROOMS else L.RELATIONS)
+    rel = rng.choice(L.RELATIONS)
     p.add(rel, OT)
-    if d:
-        p.add(d, OT)
-    p.add(lm, LM)
+    for text, label in lm_pieces(rng, rel):
+        p.add(text, label)
 
 
 def gen_phrase(rng):
@@ -217,10 +235,6 @@ def gen_phrase(rng):
     elif r < 0.50:  # NP + relation
         ph_np(rng, p)
         ph_relation(rng, p)
-        if rng.random() < 0.12:
-            p.add(rng.choice(["in", "of"]), OT)
-            p.add("the", OT)
-            p.add(rng.choice(L.ROOMS), LM)
     elif r < 0.58:  # the X is ATTR (and ATTR)
         noun, kind = rng.choice(SMALL_ALL)
         pl = rng.random() < 0.2
@@ -316,12 +330,16 @@ def gen_phrase(rng):
             p.add(noun, O)
             rel = rng.choice(["on", "in", "next to", "near", "on top of", "under"])
             p.add(rel, OT)
-            p.add(rng.choice(L.FURNITURE), LM)
+            p.add(rng.choice(L.REL_CLASS.get(rel, L.NEAR)), LM)
     elif r < 0.93:  # relative clause / participle
         ph_np(rng, p, n_attr=rng.choice([0, 1]))
         p.add(rng.choice(["that is", "which is", "that's", "sitting", "lying",
-                          "standing", "placed", "left"]), OT)
-        ph_relation(rng, p)
+                          "standing", "placed", "left", "kept", "resting"]), OT)
+        rel = rng.choice(["on", "on", "in", "near", "next to", "under", "on top of",
+                          "beside", "inside", "behind"])
+        p.add(rel, OT)
+        for text, label in lm_pieces(rng, rel):
+            p.add(text, label)
     elif r < 0.96:  # "with" feature
         ph_np(rng, p, n_attr=rng.choice([0, 1]))
         p.add("with", OT)
@@ -331,7 +349,6 @@ def gen_phrase(rng):
         p.add(rng.choice(["lid", "handle", "label", "stripe", "logo", "sticker",
                           "zipper", "strap", "button", "pattern", "hood", "spout"]), A)
     else:  # rooms / scene-level
-        d, lm = landmark_np(rng)
         noun, kind = rng.choice(SMALL_ALL)
         p.add(rng.choice(["a", "the"]), OT)
         p.add(noun, O)
@@ -452,13 +469,14 @@ def typo(rng, w):
     return w[:i] + near.get(c, c) + w[i + 1:]
 
 
-def obj_np(rng, rel_p=0.12, allow_plural=True, allow_pronoun=False, kinds=None):
+def obj_np(rng, rel_p=0.12, allow_plural=True, allow_pronoun=False, kinds=None,
+           bare_pp=True):
     """Noun phrase for a graspable object, as a text string."""
     if allow_pronoun and rng.random() < 0.05:
         return rng.choice(["it", "them", "this", "that"])
     pool = SMALL_ALL if kinds is None else [x for x in SMALL_ALL if x[1] in kinds]
     noun, kind = rng.choice(pool)
-    n_attr = rng.choice([0, 0, 0, 1, 1, 1, 1, 2])
+    n_attr = rng.choice([0, 0, 0, 0, 0, 1, 1, 1, 1, 2])
     attrs = attrs_for(rng, kind, n_attr)
     if rng.random() < 0.04:
         attrs = [two_colour(rng)]
@@ -474,24 +492,31 @@ def obj_np(rng, rel_p=0.12, allow_plural=True, allow_pronoun=False, kinds=None):
                        ["that", "this", "your", "our", "his", "her", "one", ""])
         words = ([d] if d else []) + attrs + [noun]
     if rng.random() < rel_p:
-        words += [rel_clause(rng)]
+        words += [rel_clause(rng, bare_pp)]
     return " ".join(words)
 
 
-def rel_clause(rng):
+def rel_clause(rng, bare_pp=True):
+    """Post-modifier of an object NP: relative clause, participle, "with" or
+    (bare_pp) a bare locative PP."""
     r = rng.random()
-    d, lm = landmark_np(rng)
-    lmtxt = (d + " " + lm).strip()
+    if not bare_pp and 0.35 <= r < 0.55:
+        r = 0.1
     if r < 0.35:
-        return "%s %s %s" % (rng.choice(["that is", "which is", "that 's", "that's"]),
-                             rng.choice(["on", "in", "near", "next to", "under",
-                                         "behind", "beside", "on top of"]), lmtxt)
+        prep = rng.choice(["on", "in", "near", "next to", "under", "behind", "beside",
+                           "on top of", "inside"])
+        return "%s %s %s" % (rng.choice(["that is", "which is", "that 's", "that's",
+                                         "which 's"]),
+                             prep, lm_text(lm_pieces(rng, prep, room_p=0.2)))
     if r < 0.55:
-        return "%s %s" % (rng.choice(["on", "in", "near", "next to", "beside"]), lmtxt)
+        prep = rng.choice(["on", "in", "near", "next to", "beside", "on", "in", "by"])
+        return "%s %s" % (prep, lm_text(lm_pieces(rng, prep, room_p=0.25)))
     if r < 0.7:
-        return "that %s %s" % (rng.choice(["i left", "i put", "you saw", "we left",
-                                           "is lying", "is sitting"]),
-                               rng.choice(["on", "in", "near"]) + " " + lmtxt)
+        prep = rng.choice(["on", "in", "near"])
+        return "%s %s %s" % (rng.choice(["that i left", "i left", "that i put", "you saw",
+                                         "we left", "that is lying", "sitting",
+                                         "lying", "that you found"]),
+                             prep, lm_text(lm_pieces(rng, prep, room_p=0.3)))
     if r < 0.85:
         return "with the %s %s" % (rng.choice(L.BASIC_COLOURS),
                                    rng.choice(["lid", "handle", "label", "cap", "cover",
@@ -499,85 +524,100 @@ def rel_clause(rng):
     return "that %s" % rng.choice(["belongs to john", "my mother gave me",
                                    "is broken", "is empty", "i bought yesterday",
                                    "is on the left", "is next to you",
-                                   "you used this morning"])
+                                   "you used this morning", "has a red lid",
+                                   "i was using", "is full", "mary likes",
+                                   "we bought last week", "is on the right"])
 
 
-def loc_np(rng, rooms=0.35, det_p=0.93):
-    if rng.random() < rooms:
-        room = rng.choice(L.ROOMS)
-        d = "the" if rng.random() < det_p else ""
-        return (d + " " + room).strip(), "room"
-    d, lm = landmark_np(rng, room_ok=False)
-    txt = (d + " " + lm).strip()
-    if rng.random() < 0.15:
-        txt += " " + rng.choice(["in the", "of the"]) + " " + rng.choice(L.ROOMS)
-    return txt, "thing"
-
-
-GOAL_PREPS_ROOM = ["to", "to", "to", "into", "in", "towards", "inside"]
-GOAL_PREPS_THING = ["to", "to", "near", "next to", "in front of", "close to",
+GOAL_PREPS_ROOM = ["to", "to", "to", "to", "into", "in", "towards", "inside"]
+GOAL_PREPS_THING = ["to", "to", "to", "near", "next to", "in front of", "close to",
                     "towards", "beside", "behind", "to the left of",
                     "to the right of", "by", "in front of", "at", "up to",
-                    "over to", "nearby"]
+                    "over to", "near"]
 PLACE_PREPS = ["on", "on", "on", "in", "in", "into", "onto", "inside", "on top of",
                "under", "next to", "beside", "near", "behind", "in front of",
-               "back on", "back in", "underneath", "at", "by", "against", "between"]
-SOURCE_PREPS = ["from", "from", "from", "from", "off", "out of", "from inside",
+               "back on", "back in", "underneath", "by", "against", "between"]
+SOURCE_PREPS = ["from", "from", "from", "from", "from", "off", "out of", "from inside",
                 "from under", "from on top of", "from behind", "from the top of"]
-AREA_PREPS = ["in", "in", "in", "inside", "around", "on", "under", "near",
-              "behind", "in", "all over", "throughout", "at", "in front of"]
+AREA_PREPS = ["in", "in", "in", "in", "inside", "around", "on", "under", "near",
+              "behind", "all over", "throughout", "in front of", "next to"]
 
 
-def goal_phrase(rng, prep_override=None):
-    loc, kind = loc_np(rng)
-    if kind == "room":
-        prep = prep_override or rng.choice(GOAL_PREPS_ROOM)
+def goal_phrase(rng, prep_override=None, room_p=0.45):
+    if prep_override:
+        prep = prep_override
+        room = prep in L.ROOM_PREPS and rng.random() < room_p
     else:
-        prep = prep_override or rng.choice(GOAL_PREPS_THING)
-    if prep == "between":
-        return "between %s and %s" % (loc, loc_np(rng, rooms=0)[0])
-    if prep == "nearby":
-        prep = "near"
-    return "%s %s" % (prep, loc)
+        room = rng.random() < room_p
+        prep = rng.choice(GOAL_PREPS_ROOM if room else GOAL_PREPS_THING)
+    if room:
+        d = "the " if rng.random() < 0.93 else ""
+        return "%s %s%s" % (prep, d, rng.choice(L.ROOMS))
+    return "%s %s" % (prep, lm_text(lm_pieces(rng, prep if prep in L.REL_CLASS else "near",
+                                              room_p=0)))
 
 
 def place_phrase(rng):
     prep = rng.choice(PLACE_PREPS)
-    loc, _ = loc_np(rng, rooms=0.15)
     if prep == "between":
-        return "between %s and %s" % (loc, loc_np(rng, rooms=0)[0])
-    return "%s %s" % (prep, loc)
+        a = lm_text(lm_pieces(rng, "near", ext_p=0))
+        b = lm_text(lm_pieces(rng, "near", ext_p=0))
+        return "between %s and %s" % (a, b)
+    return "%s %s" % (prep, lm_text(lm_pieces(rng, prep, room_p=0.1)))
 
 
 def source_phrase(rng):
     prep = rng.choice(SOURCE_PREPS)
-    loc, _ = loc_np(rng, rooms=0.3)
-    return "%s %s" % (prep, loc)
+    inner = {"from": "near", "off": "on", "from on top of": "on", "from behind": "near",
+             "from the top of": "on"}.get(prep, prep)
+    room_p = 0.35 if prep in ("from", "out of") else 0
+    if prep == "from" and rng.random() < 0.5:
+        inner = "on"
+    pieces = lm_pieces(rng, inner, room_p=room_p)
+    if prep == "from" and room_p and rng.random() < 0.35:
+        pieces = [("the", OT), (rng.choice(L.ROOMS), LM)]
+    return "%s %s" % (prep, lm_text(pieces))
 
 
 def area_phrase(rng):
     prep = rng.choice(AREA_PREPS)
-    loc, _ = loc_np(rng, rooms=0.55)
-    return "%s %s" % (prep, loc)
+    room_p = 0.75 if prep in ("in", "inside", "throughout", "all over", "around") else 0
+    if prep in ("throughout", "all over", "around") :
+        return "%s the %s" % (prep, rng.choice(L.ROOMS)) if rng.random() < 0.8 else \
+            "%s %s" % (prep, lm_text(lm_pieces(rng, "near", room_p=0)))
+    return "%s %s" % (prep, lm_text(lm_pieces(rng, prep, room_p=room_p)))
 
 
-POLITE_PRE = ["", "", "", "", "", "please", "please", "could you", "could you please",
+def loc_np(rng, rooms=0.35, det_p=0.93):
+    """A bare landmark/room NP (reach/approach/enter ...)."""
+    if rng.random() < rooms:
+        d = "the " if rng.random() < det_p else ""
+        return d + rng.choice(L.ROOMS), "room"
+    return lm_text(lm_pieces(rng, "near", room_p=0)), "thing"
+
+
+POLITE_PRE = [""] * 28 + ["please", "please", "could you", "could you please",
               "can you", "can you please", "would you", "would you please",
               "robot ,", "hey robot ,", "i want you to", "i need you to",
               "i would like you to", "i 'd like you to", "now", "ok ,", "okay",
               "hey ,", "robot", "will you", "could you maybe", "you should",
               "quickly", "first", "try to", "please , robot ,", "i 'd like you to please"]
-POLITE_POST = ["", "", "", "", "", "", "please", ", please", "now", "right now",
+POLITE_POST = [""] * 40 + ["please", "please", ", please", "now", "right now",
                "quickly", ", thanks", ", thank you", "thanks", "when you can",
                "as soon as possible", ".", "!", "please .", "for a moment",
                "if you can", "immediately"]
+
+
+# Set while generating the second half of a compound command, whose verb must
+# stay in the base form ("go and bring ...", never "go and bringing ...").
+_NO_GERUND = [False]
 
 
 def polite(rng, ins, body_fn, gerund=None):
     """Wraps body_fn(ins, verb_form) with politeness. gerund: True when the
     verb must be in -ing form (would you mind ...)."""
     pre = rng.choice(POLITE_PRE)
-    if gerund is not None and rng.random() < 0.06:
+    if gerund is not None and not _NO_GERUND[0] and rng.random() < 0.06:
         pre = rng.choice(["would you mind", "do you mind"])
         ins.add(pre)
         body_fn(ins, True)
@@ -620,14 +660,14 @@ def gen_bringing(rng):
 
     def body(ins, g):
         V = (lambda v: ing(v) if g else v)
-        if r < 0.38:  # bring me X [from S]
+        if r < 0.25:  # bring me X [from S]
             v = rng.choice(BRING_V_BEN[:-1])
             ins.add(V(v))
             ins.add(beneficiary(rng) if rng.random() < 0.75 else "me", "beneficiary")
             ins.add(obj_np(rng), "object")
             if rng.random() < 0.3:
                 ins.add(source_phrase(rng), "source")
-        elif r < 0.55:  # bring X to PERSON / for PERSON
+        elif r < 0.36:  # bring X to PERSON / for PERSON
             v = rng.choice(["bring", "give", "take", "hand", "pass", "carry", "deliver",
                             "bring", "get", "fetch"])
             ins.add(V(v))
@@ -658,14 +698,14 @@ def gen_bringing(rng):
         else:  # bring X / fetch the X for me
             v = rng.choice(["bring", "fetch", "get", "deliver", "bring over"])
             ins.add(V(v))
-            ins.add(obj_np(rng, rel_p=0.2), "object")
+            ins.add(obj_np(rng, rel_p=0.2, bare_pp=False), "object")
             if rng.random() < 0.5:
                 ins.add("for me", "beneficiary")
             elif rng.random() < 0.5:
                 ins.add("here", "goal")
 
     if rng.random() < 0.08:  # indirect: i need / i want
-        ins.add(rng.choice(["i need", "i want", "i would like", "i 'd like", "i need you to bring me",
+        ins.add(rng.choice(["i need", "i want", "i would like", "i 'd like",
                             "can i have", "could i have", "i 'd love", "i wish i had"]))
         ins.add(obj_np(rng), "object")
         if rng.random() < 0.3:
@@ -740,12 +780,12 @@ def gen_placing(rng):
         v = rng.choice(PLACE_V)
         if r < 0.1 and " " not in v:  # put X down on the table
             ins.add(V(v))
-            ins.add(obj_np(rng, allow_pronoun=True), "object")
+            ins.add(obj_np(rng, allow_pronoun=True, bare_pp=False), "object")
             ins.add(rng.choice(["down", "back", "away"]))
             ins.add(place_phrase(rng), "goal")
             return
         ins.add(V(v))
-        ins.add(obj_np(rng, rel_p=0.1, allow_pronoun=True), "object")
+        ins.add(obj_np(rng, rel_p=0.1, allow_pronoun=True, bare_pp=False), "object")
         if rng.random() < 0.93:
             if v == "throw":
                 ins.add(rng.choice(["in the trash", "into the bin", "in the trash can",
@@ -798,15 +838,15 @@ def gen_searching(rng):
         words = v.split()
         if words[-1] == "for":
             ins.add(V(" ".join(words[:-1])))
-            ins.add("for " + obj_np(rng, rel_p=0.1), "object")
+            ins.add("for " + obj_np(rng, rel_p=0.1, bare_pp=False), "object")
         else:
             if v == "search":
                 v = "search for"
                 ins.add(V("search"))
-                ins.add("for " + obj_np(rng, rel_p=0.1), "object")
+                ins.add("for " + obj_np(rng, rel_p=0.1, bare_pp=False), "object")
             else:
                 ins.add(V(v))
-                ins.add(obj_np(rng, rel_p=0.1), "object")
+                ins.add(obj_np(rng, rel_p=0.1, bare_pp=False), "object")
         if rng.random() < 0.5:
             ins.add(area_phrase(rng), "area")
 
@@ -949,12 +989,29 @@ CHECK_STATES = ["open", "closed", "on", "off", "switched on", "switched off",
                 "wet", "hot", "cold"]
 
 
-def check_obj(rng):
-    if rng.random() < 0.55:
-        n = rng.choice(L.OPENABLE + L.DEVICES)
+OPEN_STATES = ["open", "closed", "locked", "unlocked", "ajar", "shut", "wide open",
+               "open or closed", "still open", "closed properly"]
+DEVICE_STATES = ["on", "off", "switched on", "switched off", "turned on", "turned off",
+                 "working", "running", "plugged in", "unplugged", "still on",
+                 "on or off", "broken", "ready", "hot", "charged"]
+THING_STATES = ["empty", "full", "clean", "dirty", "broken", "charged", "dry", "wet",
+                "hot", "cold", "ready", "tidy", "folded", "there", "open", "closed"]
+
+
+def check_obj_state(rng):
+    r = rng.random()
+    if r < 0.35:
+        n, sts = rng.choice(L.OPENABLE), OPEN_STATES
+    elif r < 0.7:
+        n, sts = rng.choice(L.DEVICES), DEVICE_STATES
     else:
-        n = rng.choice([x[0] for x in SMALL_ALL])
-    return (rng.choice(["the"] * 8 + ["my", "that", "your", ""]) + " " + n).strip()
+        n, sts = rng.choice([x[0] for x in SMALL_ALL]), THING_STATES
+    o = (rng.choice(["the"] * 8 + ["my", "that", "your", ""]) + " " + n).strip()
+    return o, rng.choice(sts)
+
+
+def check_obj(rng):
+    return check_obj_state(rng)[0]
 
 
 def gen_check_state(rng):
@@ -972,7 +1029,7 @@ def gen_check_state(rng):
                     "ensure": ["that", ""], "confirm": ["that", "whether"],
                     "look": ["if", "whether"]}.get(v, ["if", "whether", "if"])
             ins.add(rng.choice(conj))
-            o = check_obj(rng)
+            o, st = check_obj_state(rng)
             ins.add(o, "object")
             plural_o = o.endswith(("lights", "curtains", "blinds", "shutters", "windows",
                                    "doors")) or o.endswith("s") and not o.endswith("ss")
@@ -980,7 +1037,7 @@ def gen_check_state(rng):
                                ["is", "is", "is still", "has been", "is already", "'s"]))
             if rng.random() < 0.12:
                 ins.add("not")
-            ins.add(rng.choice(CHECK_STATES), "state")
+            ins.add(st, "state")
             if rng.random() < 0.1:
                 ins.add(rng.choice(["or not", "yet", "already"]))
         elif r < 0.9:  # check the X
@@ -990,12 +1047,19 @@ def gen_check_state(rng):
             ins.add(check_obj(rng), "object")
             if rng.random() < 0.2:
                 ins.add(rng.choice(["in the kitchen", "in the bedroom", "for me"]))
-        else:  # is the X STATE ?
-            ins.add(rng.choice(["is", "is the", "are"]) if False else "is")
+        else:  # check the X [room]
+            v = rng.choice(["check", "inspect", "examine"])
+            ins.add(V(v))
             ins.add(check_obj(rng), "object")
-            ins.add(rng.choice(CHECK_STATES[:12]), "state")
-            ins.add("?")
 
+    if rng.random() < 0.07:  # is the X STATE ?
+        ins.add(rng.choice(["is", "robot , is", "hey , is"]))
+        o, st = check_obj_state(rng)
+        ins.add(o, "object")
+        ins.add(rng.choice(["", "", "still"]) if not st.startswith("still") else "")
+        ins.add(st, "state")
+        ins.add("?")
+        return ins
     polite(rng, ins, body, gerund=True)
     return ins
 
@@ -1010,7 +1074,9 @@ def gen_compound(rng):
     second = rng.choice([gen_bringing, gen_taking, gen_placing, gen_change_state,
                          gen_searching, gen_motion, gen_check_state])
     a = first(rng)
+    _NO_GERUND[0] = True
     b = second(rng)
+    _NO_GERUND[0] = False
     # Strip politeness suffix pieces from a and prefix pieces of b roughly by
     # regenerating without them is complex; instead keep a's pieces and append
     # b's pieces as O.
@@ -1018,9 +1084,8 @@ def gen_compound(rng):
     joined.pieces = [p for p in a.pieces if p[0] not in POLITE_POST]
     joined.add(rng.choice(["and", "and", "and then", ", then", "then", ", and", "and after that",
                            ". then", "and also"]))
-    for text, _role in b.pieces:
-        if text in ("please", "could you", "can you", "could you please", "can you please",
-                    "would you", "would you please", "robot ,", "hey robot ,"):
+    for i, (text, _role) in enumerate(b.pieces):
+        if i == 0 and text in POLITE_PRE:
             continue
         joined.add(text, None)
     if rng.random() < 0.3:
@@ -1038,12 +1103,12 @@ def gen_go_and(rng):
     if rng.random() < 0.55:
         ins.add(goal_phrase(rng), "goal")
     ins.add(rng.choice(["and", "and", "and then", ", then"]))
+    _NO_GERUND[0] = True
     b = rng.choice([gen_bringing, gen_taking, gen_searching, gen_placing,
                     gen_change_state, gen_check_state])(rng)
-    for text, _role in b.pieces:
-        if text in ("please", "could you", "can you", "could you please", "can you please",
-                    "would you", "would you please", "robot ,", "hey robot ,",
-                    "would you mind", "do you mind"):
+    _NO_GERUND[0] = False
+    for i, (text, _role) in enumerate(b.pieces):
+        if i == 0 and text in POLITE_PRE + ["would you mind", "do you mind"]:
             continue
         ins.add(text, None)
     return ins
@@ -1077,13 +1142,15 @@ def main():
     gen_ph = []
     while len(gen_ph) < args.phrases:
         item = gen_answer(rng) if rng.random() < 0.16 else gen_phrase(rng)
+        if len(item["tokens"]) > 15:  # phrases are 1-15 tokens
+            continue
         gen_ph.append(item)
         gen_ph = dedupe(gen_ph, lambda x: tuple(x["tokens"]))
     phrases = dedupe(hand_ph + gen_ph, lambda x: tuple(x["tokens"]))
 
-    mix = [(gen_bringing, 0.19), (gen_motion, 0.15), (gen_searching, 0.14),
-           (gen_taking, 0.14), (gen_placing, 0.13), (gen_change_state, 0.09),
-           (gen_check_state, 0.08), (gen_compound, 0.05), (gen_go_and, 0.03)]
+    mix = [(gen_bringing, 0.18), (gen_motion, 0.14), (gen_searching, 0.13),
+           (gen_taking, 0.13), (gen_placing, 0.12), (gen_change_state, 0.11),
+           (gen_check_state, 0.10), (gen_compound, 0.06), (gen_go_and, 0.03)]
     gen_in = []
     while len(gen_in) < args.instructions:
         x = rng.random()

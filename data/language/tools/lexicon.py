@@ -274,3 +274,60 @@ PLURAL_IRREG = {
     "heating": "heating", "lights": "lights", "curtains": "curtains",
     "blinds": "blinds", "shutters": "shutters",
 }
+
+# Landmarks by what a preposition needs (keeps "in the wall" / "under the
+# bathroom" out of the data).
+SURFACES = [
+    "table", "desk", "counter", "kitchen counter", "shelf", "bookshelf", "bed",
+    "sofa", "couch", "armchair", "chair", "floor", "windowsill", "nightstand",
+    "bedside table", "dresser", "coffee table", "dining table", "kitchen table",
+    "side table", "tv stand", "stool", "bench", "tray", "mantelpiece", "ottoman",
+    "sideboard", "kitchen island", "washing machine", "fridge", "microwave",
+    "rug", "carpet", "countertop", "top shelf", "bottom shelf", "cabinet",
+    "night table", "desk chair", "office chair", "piano", "filing cabinet",
+    "stove", "radiator", "bar stool", "shoe rack", "plate", "pillow", "box",
+    "cupboard", "ironing board", "mat", "doormat", "bathroom counter",
+]
+CONTAINERS = [
+    "drawer", "cabinet", "cupboard", "fridge", "refrigerator", "box", "basket",
+    "sink", "oven", "microwave", "wardrobe", "closet", "bin", "trash can", "bag",
+    "backpack", "dishwasher", "washing machine", "laundry basket", "bucket",
+    "suitcase", "toolbox", "shoebox", "bowl", "bathtub", "top drawer",
+    "kitchen cabinet", "freezer", "pantry", "cardboard box", "shopping bag",
+    "desk drawer", "medicine cabinet", "mug", "cup", "jar", "container",
+    "chest", "crate", "pot",
+]
+UNDER = ["table", "desk", "bed", "sofa", "couch", "chair", "sink", "bench",
+         "coffee table", "stairs", "dining table", "kitchen table", "armchair",
+         "pillow", "blanket", "cushion", "newspaper", "counter", "window", "shelf"]
+NEAR = sorted(set(SURFACES + [
+    "door", "window", "wall", "fireplace", "tv", "television", "stairs",
+    "doorway", "piano", "mirror", "plant", "lamp", "computer", "printer",
+    "front door", "sink", "oven", "bathtub", "toilet", "shower", "wardrobe",
+    "closet", "fridge", "refrigerator", "dishwasher", "entrance", "balcony door",
+    "laptop", "monitor", "bookcase", "coat rack", "bin", "trash can",
+    "kitchen door", "window sill", "heater", "air conditioner", "vase",
+]) - {"plate", "pillow", "mat", "floor", "top shelf", "bottom shelf", "tray"})
+WALLISH = ["wall", "door", "fridge", "hook", "coat rack", "cabinet door",
+           "bathroom door", "towel rail", "window", "mirror"]
+
+REL_CLASS = {
+    "on": SURFACES, "on top of": SURFACES, "onto": SURFACES, "back on": SURFACES,
+    "lying on": SURFACES, "standing on": SURFACES, "sitting on": SURFACES,
+    "resting on": SURFACES, "placed on": SURFACES, "on the edge of": SURFACES,
+    "at the edge of": SURFACES, "in the middle of": SURFACES + ["rug", "floor"],
+    "in the center of": SURFACES, "on the side of": SURFACES,
+    "in": CONTAINERS, "inside": CONTAINERS, "into": CONTAINERS, "back in": CONTAINERS,
+    "at the bottom of": CONTAINERS + ["stairs"], "from inside": CONTAINERS,
+    "out of": CONTAINERS,
+    "under": UNDER, "underneath": UNDER, "beneath": UNDER, "from under": UNDER,
+    "hanging on": WALLISH, "mounted on": WALLISH, "attached to": WALLISH,
+    "hanging from": WALLISH + ["ceiling"], "leaning against": ["wall", "door", "table",
+                                                               "desk", "sofa", "bed"],
+    "against": ["wall", "door", "table", "desk", "sofa", "bed", "window"],
+    "in the corner of": [], "at the back of": [],
+}
+# Prepositions that can also take a room ("in the kitchen").
+ROOM_PREPS = {"in", "inside", "into", "in the corner of", "at the back of", "to",
+              "towards", "from", "out of", "in the middle of", "back in",
+              "from inside"}
