@@ -1,2 +1,3 @@
 add_subdirectory(eval)
+add_subdirectory(detector)
 add_subdirectory(language)

@@ -1,0 +1,57 @@
+// Object detectors behind one interface, chosen by DetectorOptions::kind (flag
+// --captioning_detector). The default backend is NanoDet converted to ONNX and run
+// with OpenCV DNN (opencv_dnn_detector.h); another backend (an ONNX model with its own
+// decoding, or a remote DenseCap-style captioner) is added by implementing Detector and
+// a case in NewDetector. Implementations must be safe to call from several threads.
+#ifndef TTR_SERVICES_CAPTIONING_DETECTOR_H_
+#define TTR_SERVICES_CAPTIONING_DETECTOR_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "opencv2/core.hpp"
+
+namespace captioning {
+
+// One detected object in image pixels.
+struct Detection {
+  cv::Rect2f box;     // Clipped to the image.
+  int class_id = -1;  // COCO class index (coco_classes.h).
+  float score = 0;    // In [0, 1].
+};
+
+class Detector {
+ public:
+  virtual ~Detector() = default;
+  // Detections in `bgr` (8-bit, 3 channels), best score first. Fails with
+  // INVALID_ARGUMENT for an empty or non-BGR image, INTERNAL when inference fails.
+  virtual absl::StatusOr<std::vector<Detection>> Detect(const cv::Mat& bgr) const = 0;
+  // Short backend name, e.g. "nanodet".
+  virtual std::string Name() const = 0;
+};
+
+struct DetectorOptions {
+  std::string kind = "nanodet";        // Backend; "nanodet" (OpenCV DNN) is the only one built in.
+  std::string model_path;              // Converted model file (nanodet.onnx); required.
+  std::string dnn_backend = "cpu";     // OpenCV DNN target: cpu | opencl | cuda.
+  int input_size = 416;                // Network input side (NanoDet-g: 416).
+  bool letterbox = true;               // Keep aspect, centred, zero fill (upstream); false = stretch.
+  float score_threshold = 0.35f;       // Minimum class score kept.
+  float nms_iou = 0.6f;                // Class-wise NMS IoU.
+  int max_detections = 50;             // After NMS.
+};
+
+// Builds the detector the options name and loads its model. Fails with NOT_FOUND
+// naming the model path when it is missing, DATA_LOSS when it does not load,
+// INVALID_ARGUMENT for an unknown kind or backend, FAILED_PRECONDITION when the
+// backend is not available in this OpenCV.
+absl::StatusOr<std::unique_ptr<Detector>> NewDetector(const DetectorOptions& options);
+
+// Intersection over union of two boxes (0 when either is empty).
+float BoxIou(const cv::Rect2f& a, const cv::Rect2f& b);
+
+}  // namespace captioning
+
+#endif  // TTR_SERVICES_CAPTIONING_DETECTOR_H_

@@ -1,0 +1,48 @@
+// NanoDet (GFL head, strides 8/16/32, reg_max 10) run with OpenCV DNN from the ONNX
+// file that ttr-convert-detector writes. Pre-processing: resize (stretch or letterbox)
+// to a square input, BGR, (px - mean) / std. Post-processing: per-point max class
+// score, distribution-to-distance box decoding, class-wise NMS. Thread-safe: the
+// network runs under a mutex (cv::dnn::Net is not re-entrant).
+#ifndef TTR_SERVICES_CAPTIONING_OPENCV_DNN_DETECTOR_H_
+#define TTR_SERVICES_CAPTIONING_OPENCV_DNN_DETECTOR_H_
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "opencv2/dnn.hpp"
+#include "services/captioning/detector.h"
+
+namespace captioning {
+
+class OpenCvDnnDetector final : public Detector {
+ public:
+  // Loads options.model_path. See NewDetector for the errors.
+  static absl::StatusOr<std::unique_ptr<OpenCvDnnDetector>> Load(const DetectorOptions& options);
+
+  absl::StatusOr<std::vector<Detection>> Detect(const cv::Mat& bgr) const override;
+  std::string Name() const override { return "nanodet"; }
+
+  // Decodes raw head outputs (scores [1,N,80] and box logits [1,N,44] per stride) into
+  // detections in network-input pixels, before NMS. Exposed for tests.
+  static std::vector<Detection> DecodeHead(const std::vector<cv::Mat>& outputs, int input_size,
+                                           float score_threshold);
+
+ private:
+  OpenCvDnnDetector(const DetectorOptions& options, cv::dnn::Net net)
+      : options_(options), net_(std::move(net)) {}
+
+  DetectorOptions options_;
+  mutable std::mutex mu_;
+  mutable cv::dnn::Net net_;
+};
+
+// Class-wise greedy NMS; returns kept detections, best score first, at most `max_keep`.
+std::vector<Detection> NonMaxSuppression(std::vector<Detection> detections, float iou,
+                                         int max_keep);
+
+}  // namespace captioning
+
+#endif  // TTR_SERVICES_CAPTIONING_OPENCV_DNN_DETECTOR_H_
