@@ -7,6 +7,9 @@ std::shared_ptr<grpc::Channel> ChannelTo(const std::string& address, int max_mes
   grpc::ChannelArguments args;
   args.SetMaxReceiveMessageSize(max_message_bytes);
   args.SetMaxSendMessageSize(max_message_bytes);
+  // Spread calls over every address the name resolves to (a Kubernetes headless
+  // Service lists one per replica); with one address it behaves like pick_first.
+  args.SetLoadBalancingPolicyName("round_robin");
   return grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), args);
 }
 
