@@ -12,6 +12,10 @@ x-ttr-service: &ttr-service
     TTR_ADDRESS: 0.0.0.0:50051
     TTR_LOG_JSON: "true"
     TTR_LOG_LEVEL: info
+    TTR_METRICS_ADDRESS: 0.0.0.0:9464              # Prometheus text at :9464/metrics.
+    TTR_CAPTIONING_MODELS_DIR: /opt/ttr/models     # Model artefacts baked into the image.
+    TTR_LANGUAGE_MODELS_DIR: /opt/ttr/models
+    TTR_SESSION_MAP: /opt/ttr/data/maps/home.json
   healthcheck: &ttr-health
     test: ["CMD", "/opt/ttr/bin/ttr-client", "wait", "--address=127.0.0.1:50051", "--timeout=3s"]
     interval: 10s
@@ -52,7 +56,8 @@ services:
       TTR_SESSION_STORE: redis
       TTR_REDIS_ADDRESS: redis:6379
     ports:
-      - "50051:50051"
+      - "50051:50051"   # Resolve, the robots' entry point.
+      - "9464:9464"     # The session service's metrics.
     depends_on:
       captioning: {condition: service_healthy}
       language: {condition: service_healthy}

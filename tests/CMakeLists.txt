@@ -10,3 +10,6 @@ add_test(NAME deploy_test COMMAND ${PROJECT_SOURCE_DIR}/tests/deploy/deploy_test
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(deploy_test PROPERTIES LABELS e2e TIMEOUT 300
   ENVIRONMENT "TTR_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
+add_test(NAME k8s_manifests_test COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/deploy/k8s_manifests_test.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(k8s_manifests_test PROPERTIES LABELS unit TIMEOUT 60)
