@@ -10,6 +10,10 @@
 
 namespace dialogue {
 
+// Dialogue options from --dialogue_max_candidates, --dialogue_max_listed and
+// --dialogue_correct_typos; INVALID_ARGUMENT naming the flag when out of range.
+absl::StatusOr<DialogueOptions> DialogueOptionsFromFlags();
+
 // Loads whatever the service needs (models, params) as the flags say. Fails with
 // a message naming the flag when a file is missing or malformed.
 absl::StatusOr<std::unique_ptr<DialogueServiceImpl>> NewServiceFromFlags();

@@ -1,0 +1,428 @@
+#include "services/dialogue/question.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "services/dialogue/geometry.h"
+#include "services/dialogue/text.h"
+
+namespace dialogue {
+namespace {
+
+using common::Attribute;
+using common::AttributeKind;
+
+// splitmix64: spreads consecutive seeds over the phrasings.
+uint64_t Mix(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+int Phrasing(uint64_t seed, int attempt, int n) {
+  return static_cast<int>((Mix(seed) % static_cast<uint64_t>(n) +
+                           static_cast<uint64_t>(std::max(attempt, 0))) %
+                          static_cast<uint64_t>(n));
+}
+
+std::string WithArticle(const std::string& phrase) {
+  return IndefiniteArticle(phrase) + " " + phrase;
+}
+
+std::string NounPhrase(const std::vector<Attribute>& attributes, const std::string& head) {
+  std::string attrs = JoinAttributes(attributes);
+  return attrs.empty() ? head : attrs + " " + head;
+}
+
+// "a, b and c".
+std::string JoinList(const std::vector<std::string>& items, const std::string& last_sep) {
+  if (items.empty()) return "";
+  if (items.size() == 1) return items[0];
+  std::vector<std::string> head(items.begin(), items.end() - 1);
+  return absl::StrCat(absl::StrJoin(head, ", "), " ", last_sep, " ", items.back());
+}
+
+std::string HeadOf(const Candidate& c, const common::AnnotatedPhrase& argument) {
+  if (!c.object_head.empty()) return c.object_head;
+  if (!argument.object_head.empty()) return argument.object_head;
+  return "object";
+}
+
+bool HasAttribute(const std::vector<Attribute>& attrs, const std::string& text) {
+  for (const Attribute& a : attrs) {
+    if (a.text == text) return true;
+  }
+  return false;
+}
+
+bool MatchesAny(const Attribute& wanted, const std::vector<Attribute>& seen) {
+  for (const Attribute& s : seen) {
+    if (AttributeMatches(wanted.text, s.text)) return true;
+  }
+  return false;
+}
+
+int FocusCandidate(const std::vector<Candidate>& candidates) {
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    if (candidates[i].matches_argument) return static_cast<int>(i);
+  }
+  return 0;
+}
+
+absl::Status ValidateInput(const AskInput& input, const AskOptions& options) {
+  if (input.state == State::kUnspecified) {
+    return absl::InvalidArgumentError("state: must be one of NQ AA IMA AM ANF AOA NF");
+  }
+  if (static_cast<int>(input.candidates.size()) > options.max_candidates) {
+    return absl::InvalidArgumentError(absl::StrCat("candidates: ", input.candidates.size(),
+                                                   " exceeds the limit of ",
+                                                   options.max_candidates));
+  }
+  for (size_t i = 0; i < input.candidates.size(); ++i) {
+    const Box& b = input.candidates[i].box;
+    if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.w) ||
+        !std::isfinite(b.h) || b.w <= 0 || b.h <= 0) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("candidates[", i, "].box: must be finite with w > 0 and h > 0"));
+    }
+  }
+  size_t needed = 0;
+  if (input.state == State::kAA || input.state == State::kAOA) needed = 2;
+  if (input.state == State::kIMA || input.state == State::kAM || input.state == State::kANF) {
+    needed = 1;
+  }
+  if (input.candidates.size() < needed) {
+    return absl::InvalidArgumentError(absl::StrCat("candidates: state ", StateName(input.state),
+                                                   " needs at least ", needed, ", got ",
+                                                   input.candidates.size()));
+  }
+  return absl::OkStatus();
+}
+
+// ---- per-state renderers ----
+
+Question RenderAA(const AskInput& in, const AskOptions& options) {
+  std::vector<int> set = QuestionCandidates(in.argument, in.candidates);
+  // Attributes shared by every candidate in the set do not tell them apart.
+  std::vector<Attribute> shared = in.candidates[set[0]].attributes;
+  for (int i : set) {
+    std::vector<Attribute> keep;
+    for (const Attribute& a : shared) {
+      if (HasAttribute(in.candidates[i].attributes, a.text)) keep.push_back(a);
+    }
+    shared = keep;
+  }
+  std::vector<std::string> labels(set.size());
+  std::map<std::string, std::vector<size_t>> groups;  // distinguishing label -> members
+  for (size_t k = 0; k < set.size(); ++k) {
+    const Candidate& c = in.candidates[set[k]];
+    std::vector<Attribute> own;
+    for (const Attribute& a : c.attributes) {
+      if (!HasAttribute(shared, a.text)) own.push_back(a);
+    }
+    labels[k] = NounPhrase(own, HeadOf(c, in.argument));
+    groups[own.empty() ? std::string() : labels[k]].push_back(k);
+  }
+  std::vector<Box> set_boxes;
+  for (int i : set) set_boxes.push_back(in.candidates[i].box);
+  std::vector<std::string> set_positions = PositionPhrases(set_boxes);
+  for (const auto& [label, members] : groups) {
+    if (members.size() > 1) {
+      std::vector<Box> boxes;
+      for (size_t k : members) boxes.push_back(set_boxes[k]);
+      std::vector<std::string> pos = PositionPhrases(boxes);
+      for (size_t m = 0; m < members.size(); ++m) {
+        labels[members[m]] += " " + pos[m];
+      }
+    } else if (label.empty()) {
+      labels[members[0]] += " " + set_positions[members[0]];
+    }
+  }
+  Question q;
+  q.state = State::kAA;
+  q.expected_answer = AnswerKind::kChoice;
+  std::vector<std::string> listed, listed_the;
+  for (size_t k = 0; k < set.size(); ++k) {
+    q.options.push_back({set[k], labels[k]});
+    if (static_cast<int>(k) < options.max_listed) {
+      listed.push_back(WithArticle(labels[k]));
+      listed_the.push_back("the " + labels[k]);
+    }
+  }
+  if (static_cast<int>(set.size()) > options.max_listed) {
+    const size_t more = set.size() - options.max_listed;
+    listed.push_back(absl::StrCat(more, " more"));
+    listed_the.push_back(absl::StrCat("one of the ", more, " others"));
+  }
+  q.phrasing = Phrasing(in.seed, in.attempt, NumPhrasings(State::kAA));
+  switch (q.phrasing) {
+    case 0:
+      q.text = absl::StrCat("I see ", JoinList(listed, "and"), ". Which one did you mean?");
+      break;
+    case 1:
+      q.text = absl::StrCat("There are ", JoinList(listed, "and"), " here. Which one do you want?");
+      break;
+    default:
+      q.text = absl::StrCat("Do you mean ", JoinList(listed_the, "or"), "?");
+      break;
+  }
+  return q;
+}
+
+Question RenderAOA(const AskInput& in) {
+  std::vector<int> set = QuestionCandidates(in.argument, in.candidates);
+  std::vector<Attribute> shared = in.candidates[set[0]].attributes;
+  std::map<std::string, int> head_count;
+  for (int i : set) {
+    std::vector<Attribute> keep;
+    for (const Attribute& a : shared) {
+      if (HasAttribute(in.candidates[i].attributes, a.text)) keep.push_back(a);
+    }
+    shared = keep;
+    ++head_count[HeadOf(in.candidates[i], in.argument)];
+  }
+  std::string head = HeadOf(in.candidates[set[0]], in.argument);
+  for (const auto& [h, n] : head_count) {
+    if (n > head_count[head]) head = h;
+  }
+  std::string noun = NounPhrase(shared, Plural(head));
+  // Options left to right, named by position.
+  std::vector<int> order = set;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return in.candidates[a].box.center_x() < in.candidates[b].box.center_x();
+  });
+  std::vector<Box> boxes;
+  for (int i : order) boxes.push_back(in.candidates[i].box);
+  std::vector<std::string> pos = PositionPhrases(boxes);
+  Question q;
+  q.state = State::kAOA;
+  q.expected_answer = AnswerKind::kChoice;
+  std::vector<std::string> ones;
+  for (size_t k = 0; k < order.size(); ++k) {
+    q.options.push_back({order[k], "the one " + pos[k]});
+    ones.push_back("one " + pos[k]);
+  }
+  std::string n = std::to_string(set.size());
+  q.phrasing = Phrasing(in.seed, in.attempt, NumPhrasings(State::kAOA));
+  switch (q.phrasing) {
+    case 0:
+      q.text = absl::StrCat("I see ", n, " ", noun, ". Which one did you mean?");
+      break;
+    case 1:
+      q.text = absl::StrCat("There are ", n, " ", noun, " here. Which one do you want?");
+      break;
+    default:
+      if (set.size() <= 3) {
+        q.text = absl::StrCat("I can see ", n, " ", noun, ", ", JoinList(ones, "and"),
+                              ". Which one should it be?");
+      } else {
+        q.text = absl::StrCat("I found ", n, " ", noun, " that look alike. Which one should it be?");
+      }
+      break;
+  }
+  return q;
+}
+
+Question SingleCandidateQuestion(const AskInput& in, State state) {
+  int focus = FocusCandidate(in.candidates);
+  const Candidate& c = in.candidates[focus];
+  std::string head = HeadOf(c, in.argument);
+  Question q;
+  q.state = state;
+  q.expected_answer = AnswerKind::kYesNo;
+  q.options.push_back({focus, NounPhrase(c.attributes, head)});
+  q.phrasing = Phrasing(in.seed, in.attempt, NumPhrasings(state));
+  const std::string full = WithArticle(NounPhrase(c.attributes, head));
+  const std::string arg_attr = JoinAttributes(in.argument.attributes);
+  if (state == State::kIMA) {
+    const char* kText[] = {"I see %s. Should I continue?", "There is %s here. Is that the one?",
+                           "I found %s. Shall I go ahead with it?"};
+    std::string t = kText[q.phrasing];
+    q.text = t.replace(t.find("%s"), 2, full);
+  } else if (state == State::kAM) {
+    // The candidate's attributes of the kinds the argument named, and that differ.
+    std::vector<Attribute> differing, rest;
+    for (const Attribute& a : c.attributes) {
+      bool same_kind = false;
+      for (const Attribute& w : in.argument.attributes) {
+        if (w.kind == a.kind && a.kind != AttributeKind::kUnspecified) same_kind = true;
+      }
+      (same_kind && !MatchesAny(a, in.argument.attributes) ? differing : rest).push_back(a);
+    }
+    if (differing.empty()) std::swap(differing, rest);
+    std::string seen = JoinAttributes(differing);
+    std::string noun = NounPhrase(rest, head);
+    switch (q.phrasing) {
+      case 0:
+        q.text = absl::StrCat("I see ", WithArticle(noun), ", but it's ", seen,
+                              ". Should I continue?");
+        break;
+      case 1:
+        q.text = absl::StrCat("The only ", noun, " I can see is ", seen, ". Is that OK?");
+        break;
+      default:
+        q.text = absl::StrCat("I found ", WithArticle(noun), ", but it's ", seen,
+                              arg_attr.empty() ? "" : ", not " + arg_attr,
+                              ". Should I go ahead?");
+        break;
+    }
+  } else {  // ANF
+    switch (q.phrasing) {
+      case 0:
+        q.text = absl::StrCat("I see ", full, ", but I'm not sure if it's ", arg_attr,
+                              ". Should I continue?");
+        break;
+      case 1:
+        q.text = absl::StrCat("There is ", full, " here, but I can't tell if it's ", arg_attr,
+                              ". Is that the one?");
+        break;
+      default:
+        q.text = absl::StrCat("I found ", full, "; I can't see whether it's ", arg_attr,
+                              ". Should I go ahead?");
+        break;
+    }
+  }
+  return q;
+}
+
+Question RenderNF(const AskInput& in) {
+  std::string head = in.argument.object_head.empty() ? "object" : in.argument.object_head;
+  std::string noun = NounPhrase(in.argument.attributes, head);
+  Question q;
+  q.state = State::kNF;
+  q.expected_answer = AnswerKind::kDescription;
+  q.phrasing = Phrasing(in.seed, in.attempt, NumPhrasings(State::kNF));
+  switch (q.phrasing) {
+    case 0: q.text = absl::StrCat("I can't find any ", noun, ". What should I do?"); break;
+    case 1:
+      q.text = absl::StrCat("I don't see any ", noun, " here. What would you like me to do?");
+      break;
+    default:
+      q.text = absl::StrCat("There is no ", noun, " that I can see. What should I do instead?");
+      break;
+  }
+  return q;
+}
+
+bool TaskTextHas(const std::string& task_text, const std::string& word) {
+  for (const std::string& t : Tokenize(task_text)) {
+    if (t == word) return true;
+  }
+  return false;
+}
+
+std::string Acknowledgement(const AskInput& in) {
+  std::string head = in.argument.object_head;
+  if (head.empty() && !in.candidates.empty()) head = HeadOf(in.candidates[0], in.argument);
+  if (head.empty()) head = "object";
+  std::string the = "the " + NounPhrase(in.argument.attributes, head);
+  std::string verb;
+  switch (in.task) {
+    case TaskType::kBringing: verb = "bring " + the; break;
+    case TaskType::kTaking: verb = "take " + the; break;
+    case TaskType::kPlacing: verb = "place " + the; break;
+    case TaskType::kSearching: verb = "find " + the; break;
+    case TaskType::kCheckState: verb = "check " + the; break;
+    case TaskType::kMotion: verb = "go to " + the; break;
+    case TaskType::kChangeState: {
+      std::string particle;
+      for (const char* p : {"on", "off"}) {
+        if (TaskTextHas(in.task_text, p)) particle = p;
+      }
+      if (TaskTextHas(in.task_text, "open")) {
+        verb = "open " + the;
+      } else if (TaskTextHas(in.task_text, "close")) {
+        verb = "close " + the;
+      } else {
+        verb = particle.empty() ? "switch " + the : "switch " + particle + " " + the;
+      }
+      break;
+    }
+    case TaskType::kUnspecified: verb = "go ahead with " + the; break;
+  }
+  switch (Phrasing(in.seed, in.attempt, NumPhrasings(State::kNQ))) {
+    case 0: return absl::StrCat("OK, I'll ", verb, ".");
+    case 1: return absl::StrCat("Sure, I'll ", verb, " now.");
+    default: return absl::StrCat("Got it. I'll ", verb, ".");
+  }
+}
+
+}  // namespace
+
+int NumPhrasings(State state) { return state == State::kUnspecified ? 0 : 3; }
+
+Candidate CompleteCandidate(Candidate candidate) {
+  if (candidate.object_head.empty() || candidate.attributes.empty()) {
+    Description d = ReadDescription(candidate.caption);
+    if (candidate.object_head.empty()) candidate.object_head = d.object_head;
+    if (candidate.attributes.empty()) candidate.attributes = d.attributes;
+  }
+  for (Attribute& a : candidate.attributes) {
+    if (a.kind == AttributeKind::kUnspecified) a.kind = AttributeKindOf(a.text);
+  }
+  return candidate;
+}
+
+common::AnnotatedPhrase CompleteArgument(common::AnnotatedPhrase argument) {
+  if (argument.object_head.empty() || argument.attributes.empty()) {
+    Description d = ReadDescription(argument.text);
+    if (argument.object_head.empty()) argument.object_head = d.object_head;
+    if (argument.attributes.empty()) argument.attributes = d.attributes;
+    if (argument.landmark.empty()) argument.landmark = d.landmark;
+  }
+  for (Attribute& a : argument.attributes) {
+    if (a.kind == AttributeKind::kUnspecified) a.kind = AttributeKindOf(a.text);
+  }
+  return argument;
+}
+
+std::vector<int> QuestionCandidates(const common::AnnotatedPhrase& argument,
+                                    const std::vector<Candidate>& candidates) {
+  std::vector<int> set;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    if (candidates[i].matches_argument) set.push_back(static_cast<int>(i));
+  }
+  if (set.size() < 2) {
+    set.resize(candidates.size());
+    std::iota(set.begin(), set.end(), 0);
+  }
+  if (!argument.attributes.empty()) {
+    std::vector<int> matching;
+    for (int i : set) {
+      bool all = true;
+      for (const Attribute& w : argument.attributes) {
+        if (!MatchesAny(w, candidates[i].attributes)) all = false;
+      }
+      if (all) matching.push_back(i);
+    }
+    if (matching.size() >= 2) set = matching;
+  }
+  return set;
+}
+
+absl::StatusOr<AskResult> Ask(const AskInput& raw, const AskOptions& options) {
+  absl::Status status = ValidateInput(raw, options);
+  if (!status.ok()) return status;
+  AskInput in = raw;
+  in.argument = CompleteArgument(in.argument);
+  for (Candidate& c : in.candidates) c = CompleteCandidate(std::move(c));
+  AskResult result;
+  switch (in.state) {
+    case State::kNQ: result.acknowledgement = Acknowledgement(in); break;
+    case State::kAA: result.question = RenderAA(in, options); break;
+    case State::kAOA: result.question = RenderAOA(in); break;
+    case State::kIMA:
+    case State::kAM:
+    case State::kANF: result.question = SingleCandidateQuestion(in, in.state); break;
+    case State::kNF: result.question = RenderNF(in); break;
+    case State::kUnspecified: break;
+  }
+  return result;
+}
+
+}  // namespace dialogue

@@ -1,0 +1,91 @@
+// Text helpers of the dialogue library: the team tokeniser, English noun
+// morphology (plurals, "a"/"an"), the attribute lexicon (colour, material,
+// size, pattern, shape, state), object synonyms, typo-tolerant word lookup and
+// a lexicon-based reader of short descriptions ("a red and white mug on the
+// table"). Built-in tables only, no model files, so the dialogue service stays
+// free of language models. Pure functions over immutable tables; thread-safe.
+#ifndef TTR_SERVICES_DIALOGUE_TEXT_H_
+#define TTR_SERVICES_DIALOGUE_TEXT_H_
+
+#include <string>
+#include <vector>
+
+#include "absl/strings/string_view.h"
+#include "common/phrase.h"
+
+namespace dialogue {
+
+// Lowercases and splits `text` by the team convention: , . ! ? ; : are separate
+// tokens, PTB contractions ("don't" -> "do" "n't", "it's" -> "it" "'s"; also the
+// apostrophe-less "dont", "doesnt", "thats"), hyphenated words and numbers stay
+// one token; quotes and brackets are dropped.
+std::vector<std::string> Tokenize(absl::string_view text);
+
+// Plural of a singular English noun: "cup" -> "cups", "glass" -> "glasses",
+// "knife" -> "knives", "battery" -> "batteries", "person" -> "people". A
+// multi-word noun pluralises its last word.
+std::string Plural(const std::string& noun);
+
+// Singular of a plural noun ("cups" -> "cup", "boxes" -> "box"); words that are
+// not recognisable plurals come back unchanged.
+std::string Singular(const std::string& word);
+
+// "a" or "an" for the phrase that follows: "an orange cup", "a unicorn",
+// "an hour", "a one-way sign".
+std::string IndefiniteArticle(const std::string& phrase);
+
+// Kind of an attribute word or multi-word attribute ("red", "light blue",
+// "red and white"); kUnspecified when not in the lexicon.
+common::AttributeKind AttributeKindOf(absl::string_view attribute);
+
+// Canonical spelling of a colour: "grey" -> "gray", "golden" -> "gold".
+std::string NormalizeColour(absl::string_view word);
+
+// The words of an attribute that carry meaning, normalised: "red and white" ->
+// {"red", "white"}, "light blue" -> {"light", "blue"}.
+std::vector<std::string> AttributeWords(absl::string_view attribute);
+
+// True when the attribute `wanted` (from the person) is satisfied by `seen` (on
+// a candidate): every word of `wanted` is a word of `seen` after normalisation,
+// so "red" matches "red and white" and "grey" matches "gray".
+bool AttributeMatches(absl::string_view wanted, absl::string_view seen);
+
+// True when two object lemmas name the same kind of thing: equal, or synonyms
+// ("mug" ~ "cup", "couch" ~ "sofa", "tv" ~ "television").
+bool SameObject(const std::string& a, const std::string& b);
+
+// Levenshtein distance with adjacent transpositions counted as one edit.
+int EditDistance(absl::string_view a, absl::string_view b);
+
+// Edits allowed when matching a misspelt word of this length: 0 below 4
+// letters, 1 up to 7, 2 from 8.
+int AllowedEdits(size_t length);
+
+// Words that only glue a description together (articles, "one", pronouns).
+bool IsFunctionWord(const std::string& word);
+
+// A preposition that introduces a spatial landmark ("on", "next", "near").
+bool IsSpatialPreposition(const std::string& word);
+
+// A short description read with the built-in lexicon.
+struct Description {
+  std::vector<std::string> tokens;         // Tokenised text.
+  std::string object_head;                 // Singular head noun; "" when none.
+  std::vector<common::Attribute> attributes;  // In phrase order; "red and white" kept whole.
+  std::string landmark;                    // Singular landmark noun; "" when none.
+};
+
+// Reads "a red and white plastic mug on the table": attributes are the lexicon
+// words before the head (joined by "and" when they are colours), the head is
+// the last other content word before the first spatial preposition, the
+// landmark the last content word after it.
+Description ReadDescription(absl::string_view text);
+
+// Orders attributes the English way (size, state, shape, colour, pattern,
+// material) and joins them: {"plastic", "red"} -> "red plastic"; two separate
+// colours become "red and white".
+std::string JoinAttributes(const std::vector<common::Attribute>& attributes);
+
+}  // namespace dialogue
+
+#endif  // TTR_SERVICES_DIALOGUE_TEXT_H_
