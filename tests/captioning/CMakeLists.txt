@@ -1,1 +1,7 @@
-# Tests for services/captioning (or clients/). Targets use ttr_cc_test(...).
+# Tests for services/captioning and the detector converter.
+ttr_cc_test(NAME captioning_converter_test SRCS converter_test.cc
+  DEPS ttr_detector_converter ${OpenCV_LIBS} LABELS unit)
+ttr_cc_test(NAME captioning_colour_test SRCS colour_test.cc
+  DEPS captioning_lib nlohmann_json::nlohmann_json LABELS unit)
+ttr_cc_test(NAME captioning_detector_test SRCS detector_test.cc
+  DEPS captioning_lib nlohmann_json::nlohmann_json LABELS unit)

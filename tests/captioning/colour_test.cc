@@ -1,0 +1,124 @@
+// Colour naming: exact terms for unambiguous pixels, background discounting, two-colour
+// objects, and the accuracy over the hand-labelled rendered crops in
+// data/captioning/colour_crops.jsonl (test split; >= 80% required).
+#include "services/captioning/colour.h"
+
+#include <fstream>
+#include <string>
+
+#include "gtest/gtest.h"
+#include "nlohmann/json.hpp"
+#include "tests/captioning/render.h"
+
+namespace captioning {
+namespace {
+
+TEST(NameBgrPixelTest, NamesUnambiguousColours) {
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(0, 0, 255)), "red");
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(0, 165, 255)), "orange");
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(0, 255, 255)), "yellow");
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(0, 160, 0)), "green");
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(255, 0, 0)), "blue");
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(128, 0, 128)), "purple");
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(180, 105, 255)), "pink");
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(19, 69, 139)), "brown");
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(5, 5, 5)), "black");
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(250, 250, 250)), "white");
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(128, 128, 128)), "gray");
+}
+
+TEST(DescribeColourTest, EmptyBoxGivesNoColour) {
+  cv::Mat image(50, 50, CV_8UC3, cv::Scalar(0, 0, 255));
+  EXPECT_EQ(DescribeColour(image, cv::Rect2f(60, 60, 10, 10)).text, "");
+  EXPECT_TRUE(DescribeColour(image, cv::Rect2f(60, 60, 10, 10)).shares.empty());
+}
+
+TEST(DescribeColourTest, DiscountsTheBackgroundAroundALooseBox) {
+  // A blue disc filling ~45% of its box on a white table: blue, not white.
+  captioning_test::RenderSpec spec;
+  spec.object_rgb = {30, 70, 190};
+  spec.object_area = {55, 55, 50, 50};
+  cv::Rect tight;
+  cv::Mat image = captioning_test::RenderObject(spec, &tight);
+  const cv::Rect2f loose(40, 40, 80, 80);
+  EXPECT_EQ(DescribeColour(image, loose).text, "blue");
+}
+
+TEST(DescribeColourTest, NamesTwoColourObjects) {
+  // Left half red, right half white, on a dark background.
+  cv::Mat image(120, 120, CV_8UC3, cv::Scalar(40, 40, 40));
+  cv::rectangle(image, cv::Rect(20, 20, 40, 80), cv::Scalar(30, 30, 220), cv::FILLED);
+  cv::rectangle(image, cv::Rect(60, 20, 40, 80), cv::Scalar(245, 245, 245), cv::FILLED);
+  const ColourDescription d = DescribeColour(image, cv::Rect2f(20, 20, 80, 80));
+  EXPECT_TRUE(d.text == "red and white" || d.text == "white and red") << d.text;
+}
+
+TEST(DescribeColourTest, SmallSecondColourIsNotNamed) {
+  // 10% white stripe on a red object: just red.
+  cv::Mat image(120, 120, CV_8UC3, cv::Scalar(40, 40, 40));
+  cv::rectangle(image, cv::Rect(20, 20, 80, 80), cv::Scalar(30, 30, 220), cv::FILLED);
+  cv::rectangle(image, cv::Rect(20, 56, 80, 8), cv::Scalar(245, 245, 245), cv::FILLED);
+  EXPECT_EQ(DescribeColour(image, cv::Rect2f(20, 20, 80, 80)).text, "red");
+}
+
+cv::Vec3b Rgb(const nlohmann::json& j) {
+  return cv::Vec3b(j[0].get<int>(), j[1].get<int>(), j[2].get<int>());
+}
+
+double CropAccuracy(const std::string& split, int* items) {
+  std::ifstream in("data/captioning/colour_crops.jsonl");
+  EXPECT_TRUE(in.good()) << "run from the repository root";
+  std::string line;
+  int right = 0, total = 0;
+  unsigned seed = 100;
+  while (std::getline(in, line)) {
+    const nlohmann::json item = nlohmann::json::parse(line);
+    if (item["split"] != split) continue;
+    captioning_test::RenderSpec spec;
+    spec.object_rgb = Rgb(item["rgb"]);
+    spec.shape = item["shape"];
+    spec.background = item["background"]["kind"];
+    spec.background_rgb = Rgb(item["background"]["rgb"]);
+    if (item["background"].contains("rgb2")) spec.background_rgb2 = Rgb(item["background"]["rgb2"]);
+    spec.shading = item["shading"];
+    spec.noise = item["noise"];
+    spec.highlight = item["highlight"];
+    spec.seed = seed++;
+    cv::Rect object;
+    cv::Mat image = captioning_test::RenderObject(spec, &object);
+    // A detector-like box: 10% larger than the object on each side.
+    const float mx = 0.1f * object.width, my = 0.1f * object.height;
+    const cv::Rect2f box(object.x - mx, object.y - my, object.width + 2 * mx,
+                         object.height + 2 * my);
+    const ColourDescription d = DescribeColour(image, box);
+    const std::string dominant = d.shares.empty() ? "" : ColourTermName(d.shares[0].term);
+    ++total;
+    if (dominant == item["label"]) {
+      ++right;
+    } else {
+      std::cout << "  " << item["id"] << ": labelled " << item["label"] << ", named "
+                << dominant << " (" << d.text << ")\n";
+    }
+  }
+  *items = total;
+  return total > 0 ? static_cast<double>(right) / total : 0.0;
+}
+
+TEST(ColourCropsTest, DominantColourRightOnAtLeast80PercentOfLabelledCrops) {
+  int items = 0;
+  const double accuracy = CropAccuracy("test", &items);
+  std::cout << "colour crops (test split): " << items << " items, accuracy " << accuracy << "\n";
+  EXPECT_GE(items, 30);
+  EXPECT_GE(accuracy, 0.8);
+}
+
+TEST(ColourCropsTest, ValidationSplitIsReported) {
+  int items = 0;
+  const double accuracy = CropAccuracy("val", &items);
+  std::cout << "colour crops (val split): " << items << " items, accuracy " << accuracy << "\n";
+  EXPECT_GE(items, 10);
+  EXPECT_GE(accuracy, 0.7);
+}
+
+}  // namespace
+}  // namespace captioning

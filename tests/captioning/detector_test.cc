@@ -1,0 +1,175 @@
+// The NanoDet detector: box decoding and NMS on hand-made head outputs (exact values
+// either side of thresholds), loader errors, and the real model on Debian's darknet
+// sample photos against hand-annotated boxes (data/captioning/darknet_boxes.jsonl).
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "nlohmann/json.hpp"
+#include "opencv2/imgcodecs.hpp"
+#include "services/captioning/coco_classes.h"
+#include "services/captioning/opencv_dnn_detector.h"
+#include "tests/captioning/fake_detector.h"
+#include "tests/captioning/test_paths.h"
+
+namespace captioning {
+namespace {
+
+using captioning_test::Det;
+
+TEST(BoxIouTest, ComputesOverlap) {
+  EXPECT_FLOAT_EQ(BoxIou({0, 0, 10, 10}, {0, 0, 10, 10}), 1.0f);
+  EXPECT_FLOAT_EQ(BoxIou({0, 0, 10, 10}, {5, 0, 10, 10}), 50.0f / 150.0f);
+  EXPECT_FLOAT_EQ(BoxIou({0, 0, 10, 10}, {20, 20, 5, 5}), 0.0f);
+  EXPECT_FLOAT_EQ(BoxIou({0, 0, 0, 0}, {0, 0, 0, 0}), 0.0f);
+}
+
+TEST(NonMaxSuppressionTest, SuppressesSameClassAboveThresholdOnly) {
+  // IoU of these two boxes is 50/150 = 0.333.
+  std::vector<Detection> d = {Det(1, 0, 0, 10, 10, 0.9f), Det(1, 5, 0, 10, 10, 0.8f)};
+  EXPECT_EQ(NonMaxSuppression(d, 0.33f, 10).size(), 1u);  // 0.333 > 0.33: suppressed
+  EXPECT_EQ(NonMaxSuppression(d, 0.34f, 10).size(), 2u);  // 0.333 <= 0.34: kept
+}
+
+TEST(NonMaxSuppressionTest, KeepsOtherClassesAndOrdersByScore) {
+  std::vector<Detection> d = {Det(2, 0, 0, 10, 10, 0.5f), Det(1, 0, 0, 10, 10, 0.9f),
+                              Det(1, 0, 0, 10, 10, 0.7f)};
+  std::vector<Detection> kept = NonMaxSuppression(d, 0.6f, 10);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[0].class_id, 1);
+  EXPECT_FLOAT_EQ(kept[0].score, 0.9f);
+  EXPECT_EQ(kept[1].class_id, 2);
+  EXPECT_EQ(NonMaxSuppression(d, 0.6f, 1).size(), 1u);
+}
+
+// Head outputs for a 64x64 input: strides 8/16/32 -> 8x8, 4x4, 2x2 points.
+std::vector<cv::Mat> EmptyHead() {
+  std::vector<cv::Mat> outs;
+  for (int n : {64, 16, 4}) outs.push_back(cv::Mat::zeros(n, 80, CV_32F));
+  for (int n : {64, 16, 4}) outs.push_back(cv::Mat::zeros(n, 44, CV_32F));
+  return outs;
+}
+
+TEST(DecodeHeadTest, DecodesDistributionDistancesAtTheRightPoint) {
+  std::vector<cv::Mat> outs = EmptyHead();
+  // Stride 16, point (x=1, y=2) -> row 9, centre (24, 40); class 41 (cup) score 0.5.
+  outs[1].at<float>(9, 41) = 0.5f;
+  float* logits = outs[4].ptr<float>(9);
+  // Sides l, t, r, b peaked at bins 1, 2, 0, 3 (logit 30: softmax is one-hot to 1e-12).
+  const int peaks[4] = {1, 2, 0, 3};
+  for (int side = 0; side < 4; ++side) logits[side * 11 + peaks[side]] = 30.0f;
+  std::vector<Detection> d = OpenCvDnnDetector::DecodeHead(outs, 64, 0.5f);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].class_id, 41);
+  EXPECT_NEAR(d[0].box.x, 24 - 16, 1e-3);
+  EXPECT_NEAR(d[0].box.y, 40 - 32, 1e-3);
+  EXPECT_NEAR(d[0].box.width, 16 + 0, 1e-3);
+  EXPECT_NEAR(d[0].box.height, 32 + 48, 1e-3);
+  // Just below the threshold: nothing.
+  EXPECT_TRUE(OpenCvDnnDetector::DecodeHead(outs, 64, 0.5001f).empty());
+}
+
+TEST(DecodeHeadTest, UniformLogitsGiveTheMeanBin) {
+  std::vector<cv::Mat> outs = EmptyHead();
+  outs[0].at<float>(0, 0) = 0.9f;  // stride 8, point (0, 0), centre (4, 4)
+  std::vector<Detection> d = OpenCvDnnDetector::DecodeHead(outs, 64, 0.35f);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NEAR(d[0].box.x, 4 - 5 * 8, 1e-3);  // mean of bins 0..10 is 5
+  EXPECT_NEAR(d[0].box.width, 10 * 8, 1e-3);
+}
+
+TEST(NewDetectorTest, MissingModelIsNotFoundNamingThePath) {
+  DetectorOptions options;
+  options.model_path = "/nonexistent/nanodet.onnx";
+  auto d = NewDetector(options);
+  EXPECT_EQ(d.status().code(), absl::StatusCode::kNotFound);
+  EXPECT_THAT(std::string(d.status().message()), testing::HasSubstr("/nonexistent/nanodet.onnx"));
+}
+
+TEST(NewDetectorTest, UnknownKindAndBackendAreInvalid) {
+  DetectorOptions options;
+  options.model_path = captioning_test::ModelPath();
+  options.kind = "yolo9000";
+  EXPECT_EQ(NewDetector(options).status().code(), absl::StatusCode::kInvalidArgument);
+  options.kind = "nanodet";
+  options.dnn_backend = "tpu";
+  EXPECT_EQ(NewDetector(options).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+TEST(NewDetectorTest, CorruptModelIsDataLoss) {
+  const std::string path = testing::TempDir() + "/corrupt.onnx";
+  std::ofstream(path) << "not an onnx file";
+  DetectorOptions options;
+  options.model_path = path;
+  EXPECT_EQ(NewDetector(options).status().code(), absl::StatusCode::kDataLoss);
+}
+
+TEST(OpenCvDnnDetectorTest, RejectsEmptyImage) {
+  DetectorOptions options;
+  options.model_path = captioning_test::ModelPath();
+  auto d = NewDetector(options);
+  ASSERT_TRUE(d.ok()) << d.status() << "; " << captioning_test::kSetupHint;
+  EXPECT_EQ((*d)->Detect(cv::Mat()).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+// Classes the detector may confuse with the truth and still count ("near classes").
+const std::map<std::string, std::set<std::string>>& NearClasses() {
+  static const auto* near = new std::map<std::string, std::set<std::string>>{
+      {"horse", {"horse", "cow", "sheep", "zebra"}},
+      {"dog", {"dog", "cat", "sheep", "bear"}},
+      {"truck", {"truck", "car", "bus"}},
+      {"bicycle", {"bicycle", "motorcycle"}},
+      {"person", {"person"}},
+  };
+  return *near;
+}
+
+TEST(OpenCvDnnDetectorTest, FindsTheMainObjectsOfTheDarknetPhotos) {
+  DetectorOptions options;
+  options.model_path = captioning_test::ModelPath();
+  auto detector = NewDetector(options);
+  ASSERT_TRUE(detector.ok()) << detector.status() << "; " << captioning_test::kSetupHint;
+  std::ifstream in("data/captioning/darknet_boxes.jsonl");
+  ASSERT_TRUE(in.good());
+  std::string line;
+  int photos = 0, objects = 0, found = 0;
+  while (std::getline(in, line)) {
+    const nlohmann::json truth = nlohmann::json::parse(line);
+    const std::string path = captioning_test::PhotoPath(truth["image"]);
+    cv::Mat image = cv::imread(path);
+    ASSERT_FALSE(image.empty()) << path << " missing; " << captioning_test::kSetupHint;
+    ASSERT_EQ(image.cols, truth["width"].get<int>());
+    ++photos;
+    auto detections = (*detector)->Detect(image);
+    ASSERT_TRUE(detections.ok()) << detections.status();
+    for (const auto& object : truth["objects"]) {
+      ++objects;
+      const auto& b = object["box"];
+      const cv::Rect2f box(b[0], b[1], b[2], b[3]);
+      const std::set<std::string>& ok_names = NearClasses().at(object["class"]);
+      float best_iou = 0;
+      std::string best_name = "(none)";
+      for (const Detection& d : *detections) {
+        const std::string name = CocoClassAt(d.class_id).name;
+        if (ok_names.count(name) && BoxIou(d.box, box) > best_iou) {
+          best_iou = BoxIou(d.box, box);
+          best_name = name;
+        }
+      }
+      std::cout << "  " << truth["image"].get<std::string>() << " "
+                << object["class"].get<std::string>() << ": " << best_name << " IoU "
+                << best_iou << "\n";
+      EXPECT_GE(best_iou, 0.5f) << truth["image"] << " " << object["class"];
+      if (best_iou >= 0.5f) ++found;
+    }
+  }
+  EXPECT_EQ(photos, 3);
+  std::cout << "darknet photos: " << found << "/" << objects << " main objects found\n";
+}
+
+}  // namespace
+}  // namespace captioning
