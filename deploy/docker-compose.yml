@@ -54,7 +54,7 @@ services:
       TTR_GROUNDING_ADDRESS: grounding:50051
       TTR_DIALOGUE_ADDRESS: dialogue:50051
       TTR_SESSION_STORE: redis
-      TTR_REDIS_ADDRESS: redis:6379
+      TTR_SESSION_REDIS_ADDRESS: redis:6379
     ports:
       - "50051:50051"   # Resolve, the robots' entry point.
       - "9464:9464"     # The session service's metrics.

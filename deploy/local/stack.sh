@@ -42,7 +42,7 @@ case "${1:-}" in
       redis-server --port "$(port_of redis)" --bind 127.0.0.1 --save "" --appendonly no \
         --daemonize no >"$RUN/redis.log" 2>&1 &
       echo $! >"$RUN/redis.pid"
-      export TTR_SESSION_STORE="redis" TTR_REDIS_ADDRESS="127.0.0.1:$(port_of redis)"
+      export TTR_SESSION_STORE="redis" TTR_SESSION_REDIS_ADDRESS="127.0.0.1:$(port_of redis)"
     fi
     for s in "${SERVICES[@]}"; do
       TTR_ADDRESS="127.0.0.1:$(port_of "$s")" "$BIN/ttr-$s" >"$RUN/$s.log" 2>&1 &

@@ -1,6 +1,10 @@
 #include "services/session/service_factory.h"
 
+#include <fstream>
+
 #include "absl/flags/flag.h"
+#include "absl/strings/str_cat.h"
+#include "spdlog/spdlog.h"
 
 ABSL_FLAG(std::string, captioning_address, "127.0.0.1:50052",
           "ttr-session: ttr.v1.CaptioningService HOST:PORT. Env: TTR_CAPTIONING_ADDRESS");
@@ -10,11 +14,59 @@ ABSL_FLAG(std::string, grounding_address, "127.0.0.1:50054",
           "ttr-session: ttr.v1.GroundingService HOST:PORT. Env: TTR_GROUNDING_ADDRESS");
 ABSL_FLAG(std::string, dialogue_address, "127.0.0.1:50055",
           "ttr-session: ttr.v1.DialogueService HOST:PORT. Env: TTR_DIALOGUE_ADDRESS");
+ABSL_FLAG(std::string, session_store, "memory",
+          "Where sessions live: memory (this process) or redis (shared, survives restarts). "
+          "Env: TTR_SESSION_STORE");
+ABSL_FLAG(std::string, session_redis_address, "127.0.0.1:6379",
+          "Redis HOST:PORT for --session_store=redis. Env: TTR_SESSION_REDIS_ADDRESS");
+ABSL_FLAG(absl::Duration, session_ttl, absl::Minutes(30),
+          "A session without a turn for this long is forgotten. Env: TTR_SESSION_TTL");
+ABSL_FLAG(std::string, session_map, "data/maps/home.json",
+          "Deployment map (named areas with aliases and coordinates). Env: TTR_SESSION_MAP");
+ABSL_FLAG(int, session_workers, 8,
+          "Threads that run Resolve turns (each blocks on downstream calls). Env: TTR_SESSION_WORKERS");
+ABSL_FLAG(int, session_max_questions, 4,
+          "Questions per conversation before it is aborted. Env: TTR_SESSION_MAX_QUESTIONS");
+ABSL_FLAG(absl::Duration, session_backend_timeout, absl::Seconds(5),
+          "Deadline of a turn's downstream calls. Env: TTR_SESSION_BACKEND_TIMEOUT");
 
 namespace session {
 
 absl::StatusOr<std::unique_ptr<SessionServiceImpl>> NewServiceFromFlags() {
-  return std::make_unique<SessionServiceImpl>();
+  SessionStoreOptions store_options;
+  store_options.backend = absl::GetFlag(FLAGS_session_store);
+  store_options.redis_address = absl::GetFlag(FLAGS_session_redis_address);
+  store_options.ttl = absl::GetFlag(FLAGS_session_ttl);
+  auto store = NewSessionStore(store_options, common::RealClock::Get());
+  if (!store.ok()) return store.status();
+
+  SessionServiceOptions options;
+  options.worker_threads = absl::GetFlag(FLAGS_session_workers);
+  if (options.worker_threads < 1 || options.worker_threads > 256) {
+    return absl::InvalidArgumentError(absl::StrCat("session_workers: must be in [1, 256] (got ",
+                                                   options.worker_threads, ")"));
+  }
+  options.resolver.max_questions = absl::GetFlag(FLAGS_session_max_questions);
+  if (options.resolver.max_questions < 1) {
+    return absl::InvalidArgumentError("session_max_questions: must be >= 1");
+  }
+  options.resolver.backend_timeout = absl::GetFlag(FLAGS_session_backend_timeout);
+  if (options.resolver.backend_timeout <= absl::ZeroDuration()) {
+    return absl::InvalidArgumentError("session_backend_timeout: must be positive");
+  }
+  options.resolver.ttl = store_options.ttl;
+
+  DeploymentMap map;
+  const std::string map_path = absl::GetFlag(FLAGS_session_map);
+  if (!map_path.empty()) {
+    auto loaded = DeploymentMap::Load(map_path);
+    if (!loaded.ok()) return loaded.status();
+    map = std::move(*loaded);
+    spdlog::info("session: map {} with {} areas; store {}", map_path, map.areas().size(),
+                 store_options.backend);
+  }
+  return std::make_unique<SessionServiceImpl>(options, std::move(*store), std::move(map),
+                                              common::RealClock::Get());
 }
 
 BackendAddresses BackendAddressesFromFlags(int max_message_bytes) {

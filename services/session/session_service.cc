@@ -1,5 +1,7 @@
 #include "services/session/session_service.h"
 
+#include <chrono>
+
 #include "absl/strings/str_cat.h"
 #include "common/grpc_status.h"
 #include "common/validation.h"
@@ -37,42 +39,102 @@ absl::Status ValidateResolveRequest(const ttr::v1::ResolveRequest& request) {
   }
 }
 
+SessionServiceImpl::SessionServiceImpl(const SessionServiceOptions& options,
+                                       std::unique_ptr<SessionStore> store, DeploymentMap map,
+                                       common::Clock* clock)
+    : options_(options),
+      store_(std::move(store)),
+      map_(std::move(map)),
+      clock_(clock),
+      pool_(std::make_unique<WorkerPool>(options.worker_threads, options.max_queued_turns)) {}
+
+SessionServiceImpl::~SessionServiceImpl() { pool_.reset(); }
+
+void SessionServiceImpl::Connect(Backends backends) {
+  backends_ = std::move(backends);
+  resolver_ = std::make_unique<Resolver>(options_.resolver, &backends_, store_.get(), &map_, clock_);
+}
+
+template <typename Work>
+grpc::ServerUnaryReactor* SessionServiceImpl::OnPool(grpc::CallbackServerContext* context,
+                                                     Work work) {
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  if (resolver_ == nullptr) {
+    reactor->Finish(common::ToGrpcStatus(
+        absl::UnavailableError("session service: not connected to its backends yet")));
+    return reactor;
+  }
+  if (!pool_->Submit([reactor, work = std::move(work)]() mutable {
+        reactor->Finish(common::ToGrpcStatus(work()));
+      })) {
+    reactor->Finish(common::ToGrpcStatus(absl::ResourceExhaustedError(absl::StrCat(
+        "session service: more than ", options_.max_queued_turns, " turns are waiting"))));
+  }
+  return reactor;
+}
+
 grpc::ServerUnaryReactor* SessionServiceImpl::Resolve(grpc::CallbackServerContext* context,
                                                       const ttr::v1::ResolveRequest* request,
-                                                      ttr::v1::ResolveResponse*) {
+                                                      ttr::v1::ResolveResponse* response) {
   if (absl::Status s = ValidateResolveRequest(*request); !s.ok()) {
     return common::FinishUnary(context, s);
   }
-  return common::FinishUnary(
-      context, absl::UnimplementedError(
-                   "Resolve: sessions, planning and orchestration are not built yet"));
+  absl::Time deadline = clock_->Now() + options_.resolver.backend_timeout;
+  if (context->deadline() != std::chrono::system_clock::time_point::max()) {
+    deadline = std::min(deadline, absl::FromChrono(context->deadline()));
+  }
+  return OnPool(context, [this, request, response, deadline] {
+    absl::StatusOr<ttr::v1::ResolveResponse> r = resolver_->Resolve(*request, deadline);
+    if (r.ok()) response->Swap(&*r);
+    return r.status();
+  });
 }
 
 grpc::ServerUnaryReactor* SessionServiceImpl::GetSession(
     grpc::CallbackServerContext* context, const ttr::v1::GetSessionRequest* request,
-    ttr::v1::SessionInfo*) {
+    ttr::v1::SessionInfo* response) {
   if (absl::Status s = common::ValidateRobotId("robot_id", request->robot_id()); !s.ok()) {
     return common::FinishUnary(context, s);
   }
-  return common::FinishUnary(
-      context, absl::UnimplementedError("GetSession: the session store is not built yet"));
+  return OnPool(context, [this, request, response] {
+    absl::StatusOr<ttr::v1::SessionInfo> r = resolver_->GetSession(request->robot_id());
+    if (r.ok()) response->Swap(&*r);
+    return r.status();
+  });
 }
 
 grpc::ServerUnaryReactor* SessionServiceImpl::EndSession(
     grpc::CallbackServerContext* context, const ttr::v1::EndSessionRequest* request,
-    ttr::v1::EndSessionResponse*) {
+    ttr::v1::EndSessionResponse* response) {
   if (absl::Status s = common::ValidateRobotId("robot_id", request->robot_id()); !s.ok()) {
     return common::FinishUnary(context, s);
   }
-  return common::FinishUnary(
-      context, absl::UnimplementedError("EndSession: the session store is not built yet"));
+  return OnPool(context, [this, request, response] {
+    absl::StatusOr<bool> existed = resolver_->EndSession(request->robot_id());
+    if (existed.ok()) response->set_existed(*existed);
+    return existed.status();
+  });
 }
 
 grpc::ServerUnaryReactor* SessionServiceImpl::ListSessions(
-    grpc::CallbackServerContext* context, const ttr::v1::ListSessionsRequest*,
-    ttr::v1::ListSessionsResponse*) {
-  return common::FinishUnary(
-      context, absl::UnimplementedError("ListSessions: the session store is not built yet"));
+    grpc::CallbackServerContext* context, const ttr::v1::ListSessionsRequest* request,
+    ttr::v1::ListSessionsResponse* response) {
+  if (request->page_size() < 0 || request->page_size() > 1000) {
+    return common::FinishUnary(
+        context, absl::InvalidArgumentError(absl::StrCat(
+                     "page_size: must be in [0, 1000] (got ", request->page_size(), ")")));
+  }
+  if (absl::Status s = common::ValidateText("page_token", request->page_token(), 200,
+                                            /*allow_empty=*/true);
+      !s.ok()) {
+    return common::FinishUnary(context, s);
+  }
+  return OnPool(context, [this, request, response] {
+    absl::StatusOr<ttr::v1::ListSessionsResponse> r =
+        resolver_->ListSessions(request->page_size(), request->page_token());
+    if (r.ok()) response->Swap(&*r);
+    return r.status();
+  });
 }
 
 }  // namespace session

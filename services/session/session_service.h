@@ -1,25 +1,44 @@
-// gRPC adapter for ttr.v1.SessionService. Validates turns; the conversation
-// logic (sessions, planner, orchestration) is not built yet, so valid requests get
-// UNIMPLEMENTED. Thread-safe once Connect() has been called.
+// gRPC adapter for ttr.v1.SessionService. Handlers validate the request and hand
+// the work to a bounded worker pool, where the Resolver runs the turn with
+// blocking downstream calls; the reactor is finished from the worker, so gRPC's
+// callback threads never block (no deadlock through in-process channels).
+// Thread-safe once Connect() has been called.
 #ifndef TTR_SERVICES_SESSION_SESSION_SERVICE_H_
 #define TTR_SERVICES_SESSION_SESSION_SERVICE_H_
 
 #include <memory>
 
 #include "absl/status/status.h"
+#include "common/clock.h"
 #include "services/session/backends.h"
+#include "services/session/deployment_map.h"
+#include "services/session/resolver.h"
+#include "services/session/session_store.h"
+#include "services/session/worker_pool.h"
 #include "ttr/v1/session.grpc.pb.h"
 
 namespace session {
+
+struct SessionServiceOptions {
+  ResolverOptions resolver;
+  // Threads that run turns (each turn blocks on downstream calls). Default 8.
+  int worker_threads = 8;
+  // Turns waiting for a worker before new ones get RESOURCE_EXHAUSTED. Default 4096.
+  int max_queued_turns = 4096;
+};
 
 // Checks a Resolve request: robot id, turn number, turn kind, texts and scenes.
 absl::Status ValidateResolveRequest(const ttr::v1::ResolveRequest& request);
 
 class SessionServiceImpl final : public ttr::v1::SessionService::CallbackService {
  public:
-  SessionServiceImpl() = default;
-  // Gives the service its downstream stubs. Call once, before serving.
-  void Connect(Backends backends) { backends_ = std::move(backends); }
+  // `clock` (not owned) must outlive the service.
+  SessionServiceImpl(const SessionServiceOptions& options, std::unique_ptr<SessionStore> store,
+                     DeploymentMap map, common::Clock* clock);
+  ~SessionServiceImpl() override;
+  // Gives the service its downstream stubs. Call once, before serving; until
+  // then turns get UNAVAILABLE.
+  void Connect(Backends backends);
 
   grpc::ServerUnaryReactor* Resolve(grpc::CallbackServerContext* context,
                                     const ttr::v1::ResolveRequest* request,
@@ -35,7 +54,17 @@ class SessionServiceImpl final : public ttr::v1::SessionService::CallbackService
                                          ttr::v1::ListSessionsResponse* response) override;
 
  private:
+  // Runs `work` (returns absl::Status) on the pool and finishes the call with it.
+  template <typename Work>
+  grpc::ServerUnaryReactor* OnPool(grpc::CallbackServerContext* context, Work work);
+
+  const SessionServiceOptions options_;
+  std::unique_ptr<SessionStore> store_;
+  const DeploymentMap map_;
+  common::Clock* const clock_;
   Backends backends_;
+  std::unique_ptr<Resolver> resolver_;
+  std::unique_ptr<WorkerPool> pool_;  // Last: joined first on destruction.
 };
 
 }  // namespace session

@@ -1,1 +1,6 @@
-# Tests for services/session (or clients/). Targets use ttr_cc_test(...).
+# Tests for services/session: planner, map and store as pure libraries; Resolve
+# conversations against in-process fake backends; Redis with a real redis-server.
+ttr_cc_test(NAME session_planner_test SRCS planner_test.cc DEPS session_lib LABELS unit)
+ttr_cc_test(NAME session_store_test SRCS session_store_test.cc DEPS session_lib LABELS unit)
+ttr_cc_test(NAME session_conversation_test SRCS conversation_test.cc
+  DEPS session_service ttr_common_server LABELS unit)

@@ -1,0 +1,42 @@
+// SessionStore in process memory: a map from robot id to serialized session with
+// an expiry time from the injected clock. Lost when the process exits. Thread-safe.
+#ifndef TTR_SERVICES_SESSION_IN_MEMORY_SESSION_STORE_H_
+#define TTR_SERVICES_SESSION_IN_MEMORY_SESSION_STORE_H_
+
+#include <map>
+
+#include "absl/synchronization/mutex.h"
+#include "services/session/session_store.h"
+
+namespace session {
+
+class InMemorySessionStore final : public SessionStore {
+ public:
+  // `clock` (not owned) must outlive the store.
+  InMemorySessionStore(const SessionStoreOptions& options, common::Clock* clock);
+
+  absl::StatusOr<std::optional<ttr::v1::StoredSession>> Get(const std::string& robot_id) override;
+  absl::StatusOr<bool> CompareAndSet(const std::string& robot_id, int64_t expected_turn,
+                                     const ttr::v1::StoredSession& session) override;
+  absl::StatusOr<bool> Delete(const std::string& robot_id) override;
+  absl::StatusOr<SessionPage> List(int page_size, const std::string& page_token) override;
+
+ private:
+  struct Entry {
+    std::string bytes;  // Serialized StoredSession.
+    int64_t turn = 0;
+    absl::Time expires;
+  };
+  // Drops expired entries; called with mu_ held, at most once per second.
+  void SweepLocked(absl::Time now) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
+
+  const absl::Duration ttl_;
+  common::Clock* const clock_;
+  absl::Mutex mu_;
+  std::map<std::string, Entry> sessions_ ABSL_GUARDED_BY(mu_);  // Ordered for paging.
+  absl::Time last_sweep_ ABSL_GUARDED_BY(mu_) = absl::InfinitePast();
+};
+
+}  // namespace session
+
+#endif  // TTR_SERVICES_SESSION_IN_MEMORY_SESSION_STORE_H_
