@@ -136,6 +136,7 @@ KIND_ATTRS = {
     "toy": ("colour", "material", "size", "state"),
     "tool": ("colour", "material", "size", "state"),
     "furniture": ("colour", "material", "size", "shape", "state"),
+    "animate": ("size", "state", "colour"),
 }
 
 
@@ -230,7 +231,32 @@ def ph_relation(rng, p):
 def gen_phrase(rng):
     p = Phrase()
     r = rng.random()
-    if r < 0.22:  # NP
+    if r < 0.08:  # short automatic-captioner shapes
+        noun, kind = rng.choice(SMALL_ALL + [(f, "furniture") for f in L.FURNITURE[:40]])
+        col = rng.choice(L.BASIC_COLOURS + ["gray", "red and white", "black and white",
+                                            "blue and white"])
+        size = rng.choice(["small", "large", ""])
+        x = rng.random()
+        if x < 0.3:
+            p.add("the", OT).add(noun, O).add("is", OT).add(rng.choice([col, size or "small"]), A)
+        elif x < 0.55:
+            p.add("the", OT).add(noun, O)
+            prep, pos = position_pp(rng)
+            p.add(prep, OT).add(pos, LM)
+        elif x < 0.8:
+            words = [w for w in (size, col) if w]
+            p.add(article(words[0] if words else noun), OT)
+            for w in words:
+                p.add(w, A)
+            p.add(noun, O)
+            rel = rng.choice(["on the", "next to the", "near the", "on the", "in the"])
+            p.add(rel, OT)
+            p.add(rng.choice(L.REL_CLASS.get(rel.split()[0], L.NEAR)
+                             if rel.split()[0] in ("on", "in") else L.NEAR), LM)
+        else:
+            p.add(noun, O).add(rng.choice(["next to the", "on the", "near the"]), OT)
+            p.add(rng.choice(L.NEAR), LM)
+    elif r < 0.22:  # NP
         ph_np(rng, p)
     elif r < 0.50:  # NP + relation
         ph_np(rng, p)
@@ -368,6 +394,18 @@ POSITIONS = ["left", "right", "middle", "center", "front", "back", "top", "botto
              "corner", "end"]
 
 
+def position_pp(rng):
+    """ "on the left", "in the middle", "at the back" ..."""
+    pos = rng.choice(["left", "right", "left", "right", "middle", "center", "front",
+                      "back", "top", "bottom", "corner", "end", "far left",
+                      "far right", "left side", "right side"])
+    prep = {"middle": ["in the"], "center": ["in the"], "front": ["in the", "at the"],
+            "back": ["at the", "in the"], "top": ["on the", "at the"],
+            "bottom": ["at the", "on the"], "corner": ["in the"], "end": ["at the"]
+            }.get(pos, ["on the", "on the", "to the", "at the"])
+    return rng.choice(prep), pos
+
+
 def gen_answer(rng):
     p = Phrase()
     r = rng.random()
@@ -385,8 +423,8 @@ def gen_answer(rng):
     elif r < 0.45:  # the one REL LANDMARK / the one on the left
         p.add("the one", OT)
         if rng.random() < 0.5:
-            p.add(rng.choice(["on the", "in the", "at the", "to the"]), OT)
-            p.add(rng.choice(POSITIONS), LM)
+            prep, pos = position_pp(rng)
+            p.add(prep, OT).add(pos, LM)
         else:
             ph_relation(rng, p)
     elif r < 0.6:  # the ATTR NOUN
@@ -469,11 +507,18 @@ def typo(rng, w):
     return w[:i] + near.get(c, c) + w[i + 1:]
 
 
+# Set while generating the second command of "find the keys and bring them to me".
+_FORCE_PRONOUN = [False]
+
+
 def obj_np(rng, rel_p=0.12, allow_plural=True, allow_pronoun=False, kinds=None,
            bare_pp=True):
     """Noun phrase for a graspable object, as a text string."""
-    if allow_pronoun and rng.random() < 0.05:
-        return rng.choice(["it", "them", "this", "that"])
+    if _FORCE_PRONOUN[0]:
+        return rng.choice(["it", "it", "them"])
+    if allow_pronoun and rng.random() < 0.12:
+        return rng.choice(["it", "it", "it", "them", "them", "this", "that", "these",
+                           "those", "this one", "that one", "everything"])
     pool = SMALL_ALL if kinds is None else [x for x in SMALL_ALL if x[1] in kinds]
     noun, kind = rng.choice(pool)
     n_attr = rng.choice([0, 0, 0, 0, 0, 1, 1, 1, 1, 2])
@@ -652,6 +697,9 @@ BRING_V_BEN = ["bring", "bring", "bring", "get", "get", "fetch", "hand", "give",
                "pass", "grab", "take"]  # "take me X"? rare; kept via take-to below
 BRING_V = ["bring", "bring", "bring", "carry", "take", "fetch", "get", "deliver",
            "move", "bring back", "take back", "carry back"]
+# "take X to Y": a destination makes take/carry/move a bringing.
+TAKE_TO_V = ["take", "take", "take", "carry", "carry", "move", "bring back", "take back",
+             "bring", "carry back", "move back", "transport", "bring over", "take over"]
 
 
 def gen_bringing(rng):
@@ -660,14 +708,14 @@ def gen_bringing(rng):
 
     def body(ins, g):
         V = (lambda v: ing(v) if g else v)
-        if r < 0.25:  # bring me X [from S]
+        if r < 0.2:  # bring me X [from S]
             v = rng.choice(BRING_V_BEN[:-1])
             ins.add(V(v))
-            ins.add(beneficiary(rng) if rng.random() < 0.75 else "me", "beneficiary")
+            ins.add(beneficiary(rng) if rng.random() < 0.35 else "me", "beneficiary")
             ins.add(obj_np(rng), "object")
             if rng.random() < 0.3:
                 ins.add(source_phrase(rng), "source")
-        elif r < 0.36:  # bring X to PERSON / for PERSON
+        elif r < 0.3:  # bring X to PERSON / for PERSON
             v = rng.choice(["bring", "give", "take", "hand", "pass", "carry", "deliver",
                             "bring", "get", "fetch"])
             ins.add(V(v))
@@ -676,6 +724,23 @@ def gen_bringing(rng):
                 ins.add(source_phrase(rng), "source")
             prep = "to" if v in ("give", "hand", "pass", "deliver", "take") else rng.choice(["to", "for"])
             ins.add(prep + " " + beneficiary(rng), "beneficiary")
+        elif r < 0.6:  # take / carry / move X to GOAL
+            v = rng.choice(TAKE_TO_V)
+            ins.add(V(v))
+            ins.add(obj_np(rng, rel_p=0.06, allow_pronoun=True) if rng.random() < 0.78
+                    else rng.choice(["it", "them", "this", "these"]), "object")
+            if rng.random() < 0.15:
+                ins.add(source_phrase(rng), "source")
+            x = rng.random()
+            if x < 0.5:
+                ins.add(goal_phrase(rng, prep_override=rng.choice(
+                    ["to", "to", "to", "into", "in", "inside", "over to", "back to"]),
+                    room_p=0.55), "goal")
+            elif x < 0.85:
+                ins.add(place_phrase(rng), "goal")
+            else:
+                ins.add(rng.choice(["upstairs", "downstairs", "outside", "here", "there",
+                                    "over there", "back"]), "goal")
         elif r < 0.8:  # bring X (to|on|in) GOAL
             v = rng.choice(BRING_V)
             ins.add(V(v))
@@ -728,7 +793,7 @@ def gen_bringing(rng):
 
 TAKE_V = ["take", "take", "grab", "grab", "grasp", "pick up", "pick up", "pick up",
           "collect", "lift", "hold", "seize", "take hold of", "catch",
-          "retrieve", "take out", "pull"]
+          "retrieve", "take out"]
 
 
 def gen_taking(rng):
@@ -767,8 +832,8 @@ def gen_taking(rng):
 # --- placing ----------------------------------------------------------------
 
 PLACE_V = ["put", "put", "put", "place", "place", "leave", "drop", "set", "put down",
-           "lay", "set down", "position", "store", "stack", "hang", "throw", "move",
-           "return", "keep", "stick", "lay down"]
+           "lay", "set down", "position", "store", "stack", "hang", "throw",
+           "return", "keep", "stick", "lay down", "rest", "arrange"]
 
 
 def gen_placing(rng):
@@ -893,6 +958,14 @@ def gen_motion(rng):
 
     def body(ins, g):
         V = (lambda v: ing(v) if g else v)
+        if r >= 0.93:  # no goal: "go forward", "turn around"
+            ins.add(V(rng.choice(["go", "move", "walk", "turn", "step", "come", "drive",
+                                  "back up", "go", "move"])))
+            ins.add(rng.choice(["forward", "back", "backwards", "around", "left", "right",
+                                "a bit", "a little", "straight ahead", "away", "ahead",
+                                "two meters forward", "a little to the left",
+                                "one step back", "closer", "slowly"]))
+            return
         if r < 0.18:  # reach the table / approach the sofa / enter the kitchen
             v = rng.choice(MOTION_V_DIRECT)
             ins.add(V(v))
@@ -1020,7 +1093,7 @@ def gen_check_state(rng):
 
     def body(ins, g):
         V = (lambda v: ing(v) if g else v)
-        if r < 0.75:
+        if r < 0.64:
             v = rng.choice(["check", "check", "check", "see", "make sure", "verify",
                             "tell me", "find out", "control", "look", "ensure",
                             "check and tell me", "confirm", "figure out", "double check"])
@@ -1042,7 +1115,9 @@ def gen_check_state(rng):
                 ins.add(rng.choice(["or not", "yet", "already"]))
         elif r < 0.9:  # check the X
             v = rng.choice(["check", "inspect", "check on", "examine", "look at",
-                            "have a look at", "take a look at", "control", "monitor"])
+                            "have a look at", "take a look at", "control", "monitor",
+                            "inspect", "control", "verify", "check out", "look over",
+                            "make sure to check"])
             ins.add(V(v))
             ins.add(check_obj(rng), "object")
             if rng.random() < 0.2:
@@ -1075,8 +1150,10 @@ def gen_compound(rng):
                          gen_searching, gen_motion, gen_check_state])
     a = first(rng)
     _NO_GERUND[0] = True
+    _FORCE_PRONOUN[0] = a.task in ("taking", "searching", "bringing") and rng.random() < 0.6
     b = second(rng)
     _NO_GERUND[0] = False
+    _FORCE_PRONOUN[0] = False
     # Strip politeness suffix pieces from a and prefix pieces of b roughly by
     # regenerating without them is complex; instead keep a's pieces and append
     # b's pieces as O.
@@ -1131,7 +1208,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=ROOT)
     ap.add_argument("--phrases", type=int, default=620, help="generated phrases")
-    ap.add_argument("--instructions", type=int, default=760,
+    ap.add_argument("--instructions", type=int, default=880,
                     help="generated instructions")
     args = ap.parse_args()
     rng = random.Random(SEED)
@@ -1148,9 +1225,9 @@ def main():
         gen_ph = dedupe(gen_ph, lambda x: tuple(x["tokens"]))
     phrases = dedupe(hand_ph + gen_ph, lambda x: tuple(x["tokens"]))
 
-    mix = [(gen_bringing, 0.18), (gen_motion, 0.14), (gen_searching, 0.13),
-           (gen_taking, 0.13), (gen_placing, 0.12), (gen_change_state, 0.11),
-           (gen_check_state, 0.10), (gen_compound, 0.06), (gen_go_and, 0.03)]
+    mix = [(gen_bringing, 0.19), (gen_motion, 0.13), (gen_searching, 0.12),
+           (gen_taking, 0.11), (gen_placing, 0.11), (gen_change_state, 0.09),
+           (gen_check_state, 0.10), (gen_compound, 0.10), (gen_go_and, 0.05)]
     gen_in = []
     while len(gen_in) < args.instructions:
         x = rng.random()

@@ -16,7 +16,7 @@ SMALL = {
     "food": [
         "apple", "banana", "orange", "lemon", "pear", "sandwich", "cookie", "cake",
         "bread", "loaf", "donut", "muffin", "pizza", "carrot", "tomato", "potato",
-        "onion", "egg", "cheese", "yogurt", "cereal box", "milk carton", "juice box",
+        "onion", "egg", "cheese", "yogurt", "broccoli", "hot dog", "cucumber", "cereal box", "milk carton", "juice box",
         "soda can", "beer can", "chocolate bar", "candy", "pie", "croissant", "grapes",
     ],
     "office": [
@@ -31,7 +31,8 @@ SMALL = {
         "tablet", "charger", "cable", "headphones", "earphones", "mouse", "keyboard",
         "speaker", "camera", "watch", "game controller", "flashlight", "battery",
         "light bulb", "hard drive", "usb stick", "router", "alarm clock", "radio",
-        "power bank", "webcam", "microphone", "e-reader", "joystick",
+        "power bank", "webcam", "microphone", "e-reader", "joystick", "cell phone",
+        "toaster", "tv remote", "mobile phone", "printer", "scanner",
     ],
     "textile": [
         "towel", "pillow", "cushion", "blanket", "sheet", "duvet", "rug", "mat",
@@ -56,7 +57,7 @@ SMALL = {
         "paper towel", "cotton swabs", "lipstick", "mouthwash",
     ],
     "decor": [
-        "vase", "candle", "clock", "lamp", "plant", "flower pot", "picture frame",
+        "potted plant", "vase", "candle", "clock", "lamp", "plant", "flower pot", "picture frame",
         "photo", "painting", "poster", "mirror", "statue", "figurine", "ornament",
         "candle holder", "bowl of fruit", "desk lamp", "table lamp", "houseplant",
         "cactus", "flowers", "wreath", "globe",
@@ -71,7 +72,12 @@ SMALL = {
         "broom", "mop", "dustpan", "vacuum cleaner", "ladder", "extension cord",
         "umbrella", "keys", "key", "glasses", "sunglasses", "lighter", "matches",
         "spray bottle", "watering can", "bin", "trash can", "wastebasket",
-        "fire extinguisher", "first aid kit",
+        "fire extinguisher", "first aid kit", "hair drier", "baseball bat",
+        "tennis racket", "skateboard", "baseball glove", "sports ball", "iron",
+    ],
+    "animate": [
+        "person", "man", "woman", "child", "boy", "girl", "baby", "cat", "dog",
+        "kitten", "puppy", "bird", "lady", "toddler",
     ],
 }
 
@@ -146,6 +152,7 @@ MATERIALS = {
               "stone", "marble", "plastic", "clay"],
     "toy": ["plastic", "wooden", "rubber", "plush", "stuffed", "fabric"],
     "tool": ["metal", "plastic", "steel", "wooden", "rubber", "aluminium"],
+    "animate": [],
     "furniture": ["wooden", "wood", "metal", "glass", "marble", "leather",
                   "plastic", "oak", "pine", "stone", "wicker", "fabric", "velvet"],
 }
@@ -179,6 +186,7 @@ STATES = {
               "turned off", "hanging", "tilted"],
     "toy": ["broken", "old", "new", "deflated", "dirty"],
     "tool": ["broken", "old", "rusty", "new", "folded", "closed", "open"],
+    "animate": ["sitting", "standing", "sleeping", "lying", "smiling", "young", "old"],
     "furniture": ["open", "closed", "empty", "messy", "clean", "dirty", "unmade",
                   "made", "cluttered", "tidy", "broken", "old", "half open",
                   "switched on", "switched off"],
