@@ -22,17 +22,25 @@ cv::Rect ToRect(const ttr::v1::Box& box, int dy) {
                   std::max(1, static_cast<int>(std::lround(box.h()))));
 }
 
-// Text with a filled background so it stays readable over any image.
+// Text with a filled background so it stays readable over any image. Labels
+// already placed in `taken` are avoided by moving this one down.
 void Label(cv::Mat& image, const std::string& text, cv::Point at, const cv::Scalar& colour,
-           double scale = 0.45) {
+           std::vector<cv::Rect>& taken, double scale = 0.45) {
   int baseline = 0;
   cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
   at.x = std::clamp(at.x, 0, std::max(0, image.cols - size.width - 4));
-  at.y = std::clamp(at.y, size.height + 4, image.rows - 2);
-  cv::rectangle(image, cv::Point(at.x, at.y - size.height - 4),
-                cv::Point(at.x + size.width + 4, at.y + baseline), colour, cv::FILLED);
-  cv::putText(image, text, cv::Point(at.x + 2, at.y - 2), cv::FONT_HERSHEY_SIMPLEX, scale,
-              cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  at.y = std::clamp(at.y, kHeaderHeight + size.height + 4, image.rows - 2);
+  cv::Rect band(at.x, at.y - size.height - 4, size.width + 4, size.height + 4 + baseline);
+  for (int tries = 0; tries < 20; ++tries) {
+    bool clash = false;
+    for (const cv::Rect& r : taken) clash = clash || (r & band).area() > 0;
+    if (!clash || band.y + 2 * band.height >= image.rows) break;
+    band.y += band.height + 1;
+  }
+  taken.push_back(band);
+  cv::rectangle(image, band, colour, cv::FILLED);
+  cv::putText(image, text, cv::Point(band.x + 2, band.y + size.height + 1),
+              cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
 }
 
 }  // namespace
@@ -77,26 +85,27 @@ absl::StatusOr<cv::Mat> RenderAnnotation(const ttr::v1::Scene& scene,
   for (const auto& r : scene.regions().regions()) {
     cv::Rect rect = ToRect(r.box(), kHeaderHeight);
     cv::rectangle(canvas, rect, cv::Scalar(170, 170, 170), 1);
-    cv::putText(canvas, r.caption(), cv::Point(rect.x + 2, rect.y + rect.height - 4),
+    cv::putText(canvas, r.caption(), cv::Point(rect.x + 2, rect.y + 11),
                 cv::FONT_HERSHEY_SIMPLEX, 0.33, cv::Scalar(120, 120, 120), 1, cv::LINE_AA);
   }
   // Candidates: distinct colours (BGR), labelled with the merged caption and score.
   static const cv::Scalar kColours[] = {{200, 80, 0},  {0, 120, 255}, {180, 0, 180},
                                         {0, 160, 160}, {120, 60, 200}, {60, 60, 200}};
   const std::optional<ttr::v1::Candidate> chosen = ChosenObject(response);
+  std::vector<cv::Rect> taken;
   for (int i = 0; i < response.candidates_size(); ++i) {
     const auto& c = response.candidates(i);
     const cv::Scalar colour = kColours[i % 6];
     cv::Rect rect = ToRect(c.box(), kHeaderHeight);
     cv::rectangle(canvas, rect, colour, 2);
     Label(canvas, absl::StrFormat("#%d %s (%.2f)", i, c.caption(), c.score()),
-          cv::Point(rect.x, rect.y - 2), colour);
+          cv::Point(rect.x, rect.y - 2), colour, taken);
   }
   if (chosen.has_value()) {
     cv::Rect rect = ToRect(chosen->box(), kHeaderHeight);
     cv::rectangle(canvas, rect, cv::Scalar(0, 170, 0), 4);
     Label(canvas, absl::StrCat("CHOSEN: ", chosen->caption()),
-          cv::Point(rect.x, rect.y + rect.height + 18), cv::Scalar(0, 150, 0), 0.5);
+          cv::Point(rect.x, rect.y + rect.height + 18), cv::Scalar(0, 150, 0), taken, 0.5);
   }
   const std::string state =
       ttr::v1::AmbiguityState_Name(response.state()).substr(std::string("AMBIGUITY_STATE_").size());
