@@ -5,3 +5,9 @@ ttr_cc_test(NAME captioning_colour_test SRCS colour_test.cc
   DEPS captioning_lib nlohmann_json::nlohmann_json LABELS unit)
 ttr_cc_test(NAME captioning_detector_test SRCS detector_test.cc
   DEPS captioning_lib nlohmann_json::nlohmann_json LABELS unit)
+ttr_cc_test(NAME captioning_image_decode_test SRCS image_decode_test.cc
+  DEPS captioning_lib LABELS unit)
+ttr_cc_test(NAME captioning_captioner_test SRCS captioner_test.cc
+  DEPS captioning_lib LABELS unit)
+ttr_cc_test(NAME captioning_service_test SRCS captioning_service_test.cc
+  DEPS captioning_service ttr_common_server LABELS unit)

@@ -1,0 +1,166 @@
+// Dense captions: attributes and relations from detections, caption wording and box
+// variants, max_regions handling, and the unavailable-detector path.
+#include "services/captioning/captioner.h"
+
+#include <string>
+#include <vector>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "opencv2/imgcodecs.hpp"
+#include "opencv2/imgproc.hpp"
+#include "tests/captioning/fake_detector.h"
+
+namespace captioning {
+namespace {
+
+using captioning_test::Det;
+using captioning_test::FakeDetector;
+using testing::ElementsAre;
+
+constexpr int kPerson = 0, kBicycle = 1, kHorse = 17, kDog = 16, kCup = 41, kTable = 60,
+              kBed = 59;
+
+std::vector<std::string> Captions(const std::vector<DenseRegion>& regions) {
+  std::vector<std::string> out;
+  for (const DenseRegion& r : regions) out.push_back(r.caption);
+  return out;
+}
+
+TEST(ArticleTest, UsesAnBeforeVowels) {
+  EXPECT_STREQ(Article("orange cup"), "an");
+  EXPECT_STREQ(Article("red cup"), "a");
+  EXPECT_STREQ(Article(""), "a");
+}
+
+TEST(ComposeCaptionsTest, WritesVisualGenomeStyleVariants) {
+  ObjectDescription o;
+  o.detection = Det(kCup, 100, 100, 50, 60, 0.8f);
+  o.name = "cup";
+  o.colour = "red";
+  o.relation = "on the dining table";
+  o.side = "on the left";
+  const std::vector<DenseRegion> r = ComposeCaptions(o, cv::Size(640, 480), CaptionerOptions());
+  EXPECT_THAT(Captions(r), ElementsAre("a red cup on the dining table", "the cup is red",
+                                       "red cup", "the cup on the left"));
+  // Scores fall per variant; boxes differ slightly but overlap strongly.
+  EXPECT_FLOAT_EQ(r[0].score, 0.8f);
+  for (size_t k = 1; k < r.size(); ++k) {
+    EXPECT_LT(r[k].score, r[k - 1].score);
+    EXPECT_NE(r[k].box, r[0].box);
+    EXPECT_GT(BoxIou(r[k].box, r[0].box), 0.85f);
+  }
+}
+
+TEST(ComposeCaptionsTest, WithoutAttributesStillGivesSeveralCaptions) {
+  ObjectDescription o;
+  o.detection = Det(kPerson, 10, 10, 50, 100, 0.6f);
+  o.name = "person";
+  const std::vector<DenseRegion> r = ComposeCaptions(o, cv::Size(640, 480), CaptionerOptions());
+  EXPECT_THAT(Captions(r), ElementsAre("a person", "person", "the person"));
+}
+
+TEST(ComposeCaptionsTest, SizeAndTwoColourWording) {
+  ObjectDescription o;
+  o.detection = Det(kCup, 10, 10, 50, 50, 0.6f);
+  o.name = "cup";
+  o.colour = "red and white";
+  o.size = "large";
+  CaptionerOptions options;
+  options.captions_per_object = 10;
+  EXPECT_THAT(Captions(ComposeCaptions(o, cv::Size(640, 480), options)),
+              ElementsAre("a large red and white cup", "the cup is red and white",
+                          "red and white cup", "the cup is large"));
+  options.captions_per_object = 2;
+  EXPECT_EQ(ComposeCaptions(o, cv::Size(640, 480), options).size(), 2u);
+}
+
+TEST(DescribeObjectsTest, FindsSupportNeighbourAndSide) {
+  cv::Mat image(480, 640, CV_8UC3, cv::Scalar(128, 128, 128));
+  const std::vector<Detection> d = {
+      Det(kCup, 300, 180, 40, 50, 0.9f),    // base at y=230, inside the table's top part
+      Det(kTable, 150, 200, 400, 200, 0.8f),
+      Det(kDog, 20, 300, 100, 90, 0.7f),    // left, beside the table's leg? no vertical gap
+      Det(kBed, 560, 250, 80, 150, 0.6f),
+  };
+  const std::vector<ObjectDescription> o = DescribeObjects(image, d, CaptionerOptions());
+  EXPECT_EQ(o[0].relation, "on the dining table");
+  EXPECT_EQ(o[0].side, "");
+  EXPECT_EQ(o[2].relation, "next to the dining table");
+  EXPECT_EQ(o[2].side, "on the left");
+  EXPECT_EQ(o[3].side, "on the right");
+}
+
+TEST(DescribeObjectsTest, PeopleRideHorsesButCupsDoNot) {
+  cv::Mat image(480, 640, CV_8UC3, cv::Scalar(128, 128, 128));
+  const std::vector<Detection> d = {Det(kPerson, 300, 100, 60, 180, 0.9f),
+                                    Det(kHorse, 250, 200, 200, 200, 0.8f),
+                                    Det(kCup, 330, 150, 10, 100, 0.5f)};
+  const std::vector<ObjectDescription> o = DescribeObjects(image, d, CaptionerOptions());
+  EXPECT_EQ(o[0].relation, "on the horse");
+  EXPECT_NE(o[2].relation, "on the horse");
+}
+
+TEST(DescribeObjectsTest, SizeWordsFollowTheClassUsualSize) {
+  cv::Mat image(400, 400, CV_8UC3, cv::Scalar(128, 128, 128));
+  // Cup usual area 2% of the image (3200 px here): 3x = 9600 px is the "large" edge.
+  const std::vector<Detection> d = {Det(kCup, 0, 0, 100, 97, 0.9f),    // 9700 > 9600
+                                    Det(kCup, 200, 0, 100, 95, 0.9f),  // 9500 < 9600
+                                    Det(kBicycle, 0, 200, 20, 20, 0.9f)};
+  const std::vector<ObjectDescription> o = DescribeObjects(image, d, CaptionerOptions());
+  EXPECT_EQ(o[0].size, "large");
+  EXPECT_EQ(o[1].size, "");
+  EXPECT_EQ(o[2].size, "small");
+}
+
+std::string RedCupPng() {
+  cv::Mat image(480, 640, CV_8UC3, cv::Scalar(235, 235, 235));
+  cv::rectangle(image, cv::Rect(60, 200, 60, 80), cv::Scalar(30, 30, 210), cv::FILLED);
+  std::vector<unsigned char> png;
+  cv::imencode(".png", image, png);
+  return std::string(png.begin(), png.end());
+}
+
+TEST(CaptionerTest, CaptionsAnImageFromMeasuredPixels) {
+  FakeDetector detector({Det(kCup, 55, 195, 70, 90, 0.8f)});
+  Captioner captioner(&detector, CaptionerOptions());
+  auto result = captioner.CaptionImage("scene.image", RedCupPng(), 0);
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_EQ(result->width, 640);
+  EXPECT_EQ(result->height, 480);
+  EXPECT_THAT(Captions(result->regions),
+              ElementsAre("a red cup on the left", "the cup is red", "red cup", "cup on the left"));
+  EXPECT_EQ(captioner.Name(), "fake+attributes");
+}
+
+TEST(CaptionerTest, MaxRegionsLimitsAndValidates) {
+  FakeDetector detector({Det(kCup, 55, 195, 70, 90, 0.8f)});
+  Captioner captioner(&detector, CaptionerOptions());
+  auto two = captioner.CaptionImage("scene.image", RedCupPng(), 2);
+  ASSERT_TRUE(two.ok());
+  EXPECT_EQ(two->regions.size(), 2u);
+  EXPECT_EQ(captioner.CaptionImage("scene.image", RedCupPng(), -1).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_TRUE(captioner.EffectiveMaxRegions(10000).ok());
+  EXPECT_EQ(captioner.EffectiveMaxRegions(10001).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(*captioner.EffectiveMaxRegions(0), CaptionerOptions().default_max_regions);
+}
+
+TEST(CaptionerTest, BadImageIsInvalidArgument) {
+  FakeDetector detector({});
+  Captioner captioner(&detector, CaptionerOptions());
+  EXPECT_EQ(captioner.CaptionImage("scene.image", "GIF89a....", 0).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+TEST(CaptionerTest, MissingDetectorIsFailedPreconditionNamingTheModel) {
+  Captioner captioner(nullptr, CaptionerOptions(), "detector model /x/nanodet.onnx not found");
+  auto r = captioner.CaptionImage("scene.image", RedCupPng(), 0);
+  EXPECT_EQ(r.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(std::string(r.status().message()), testing::HasSubstr("/x/nanodet.onnx"));
+  EXPECT_EQ(captioner.Name(), "unavailable");
+}
+
+}  // namespace
+}  // namespace captioning
