@@ -6,11 +6,9 @@ ttr_cc_library(NAME grounding_lib
 ttr_cc_library(NAME grounding_proto_convert SRCS proto_convert.cc
   DEPS grounding_lib ttr_grounding_proto ttr_common_phrase)
 # WordNet-backed lexicon over the language library's thread-safe wrapper.
-if(TARGET language_lib)
-  ttr_cc_library(NAME grounding_wordnet SRCS wordnet_lexicon.cc
-    DEPS grounding_lib language_lib absl::synchronization absl::flat_hash_map)
-endif()
+ttr_cc_library(NAME grounding_wordnet SRCS wordnet_lexicon.cc
+  DEPS grounding_lib language_lib absl::synchronization absl::flat_hash_map)
 ttr_cc_library(NAME grounding_service SRCS grounding_service.cc service_factory.cc
-  DEPS grounding_lib grounding_proto_convert ttr_grounding_proto
-       ttr_common_status ttr_common_validation ttr_common_flags absl::strings absl::flags)
+  DEPS grounding_lib grounding_proto_convert grounding_wordnet ttr_grounding_proto ttr_common_phrase
+       ttr_common_status ttr_common_validation ttr_common_flags absl::strings absl::flags spdlog::spdlog)
 ttr_cc_binary(NAME ttr-grounding SRCS main.cc DEPS grounding_service ttr_common_server)

@@ -54,7 +54,7 @@ const std::vector<std::vector<const char*>>& Groups() {
 }
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 }  // namespace
@@ -86,7 +86,7 @@ std::string BuiltinLexicon::Stem(const std::string& word) const {
   static const char* kKeep[] = {"glass", "scissors", "trousers", "pants", "shears", "series",
                                 "species", "bus", "lens", "dress", "press", "grass", "mattress"};
   for (const char* k : kKeep) {
-    if (EndsWith(w, k) || w == k) return w;
+    if (EndsWith(w, k)) return w;
   }
   if (EndsWith(w, "ies")) return w.substr(0, w.size() - 3) + "y";
   if (EndsWith(w, "ves") && w.size() > 4) {

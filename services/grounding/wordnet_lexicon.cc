@@ -21,6 +21,9 @@ bool Contains(const std::vector<std::string>& v, const std::string& w) {
 WordNetLexicon::WordNetLexicon(const language::WordNet* wordnet, int hypernym_depth)
     : wordnet_(wordnet), hypernym_depth_(hypernym_depth) {}
 
+WordNetLexicon::WordNetLexicon(std::unique_ptr<language::WordNet> wordnet, int hypernym_depth)
+    : owned_(std::move(wordnet)), wordnet_(owned_.get()), hypernym_depth_(hypernym_depth) {}
+
 std::string WordNetLexicon::Stem(const std::string& word) const {
   const std::string lemma = wordnet_->AnyLemma(Spaced(NormaliseCompound(word)));
   return lemma.empty() ? builtin_.Stem(word) : NormaliseCompound(lemma);

@@ -6,6 +6,7 @@
 #ifndef TTR_SERVICES_GROUNDING_WORDNET_LEXICON_H_
 #define TTR_SERVICES_GROUNDING_WORDNET_LEXICON_H_
 
+#include <memory>
 #include <string>
 
 #include "absl/container/flat_hash_map.h"
@@ -19,6 +20,8 @@ class WordNetLexicon : public Lexicon {
  public:
   // `wordnet` must outlive the lexicon.
   explicit WordNetLexicon(const language::WordNet* wordnet, int hypernym_depth = 2);
+  // Owns `wordnet`.
+  explicit WordNetLexicon(std::unique_ptr<language::WordNet> wordnet, int hypernym_depth = 2);
   bool SameObject(const std::string& a, const std::string& b) const override;
   bool Synonyms(const std::string& a, const std::string& b) const override;
   std::string Stem(const std::string& word) const override;
@@ -26,6 +29,7 @@ class WordNetLexicon : public Lexicon {
  private:
   bool Uncached(const std::string& a, const std::string& b, bool nouns_only) const;
 
+  std::unique_ptr<language::WordNet> owned_;
   const language::WordNet* wordnet_;
   int hypernym_depth_;
   BuiltinLexicon builtin_;

@@ -1,0 +1,339 @@
+// The grounding pipeline: pruning, suppression with merging, the seven state
+// rules, the variants and the robustness of the input checks.
+#include "services/grounding/grounder.h"
+
+#include <cmath>
+#include <limits>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "services/grounding/matching.h"
+#include "services/grounding/similarity.h"
+#include "tests/grounding/phrase_builder.h"
+
+namespace grounding {
+namespace {
+
+using common::Attribute;
+using common::AttributeKind;
+using grounding_test::MakeRegion;
+using grounding_test::Phrase;
+using ::testing::HasSubstr;
+
+ParamsByVariant Params(float alpha, float beta) {
+  GroundingParams p;
+  p.alpha = alpha;
+  p.beta = beta;
+  p.weights = {1.0f, 0.5f, 0.1f, 0.0f};
+  ParamsByVariant all;
+  all.fill(p);
+  return all;
+}
+
+class GrounderTest : public ::testing::Test {
+ protected:
+  GroundResult Run(const std::string& arg, const std::string& classes,
+                   const std::vector<Region>& regions, Variant v = Variant::kTtr) {
+    auto r = grounder_.Ground(Phrase(arg, classes), regions, v);
+    EXPECT_TRUE(r.ok()) << r.status();
+    return r.ok() ? *r : GroundResult{};
+  }
+  BuiltinLexicon lexicon_;
+  Grounder grounder_{&lexicon_, Params(0.3f, 0.5f)};
+};
+
+// --- DecideState, the rules of DESIGN.md section 3 over candidates. ---
+
+Candidate Cand(std::vector<Attribute> attributes) {
+  Candidate c;
+  c.attributes = std::move(attributes);
+  c.matches_argument = true;
+  return c;
+}
+const Attribute kRed{"red", AttributeKind::kColour};
+const Attribute kBlue{"blue", AttributeKind::kColour};
+const Attribute kGreen{"green", AttributeKind::kColour};
+const Attribute kPlastic{"plastic", AttributeKind::kMaterial};
+const Attribute kCeramic{"ceramic", AttributeKind::kMaterial};
+
+AmbiguityState Decide(const std::vector<Attribute>& arg, const std::vector<Candidate>& cands,
+                      int* grounded = nullptr) {
+  std::vector<int> matching;
+  for (size_t i = 0; i < cands.size(); ++i) matching.push_back(static_cast<int>(i));
+  int g = -2;
+  std::string reason;
+  const AmbiguityState s = DecideState(arg, cands, matching, &g, &reason);
+  EXPECT_FALSE(reason.empty());
+  if (grounded) *grounded = g;
+  return s;
+}
+
+TEST(DecideStateTest, NoCandidateIsNotFound) {
+  int g = 0;
+  std::string reason;
+  EXPECT_EQ(DecideState({kRed}, {}, {}, &g, &reason), AmbiguityState::kNF);
+  EXPECT_EQ(g, -1);
+}
+
+TEST(DecideStateTest, OneCandidateWithoutAskedAttributes) {
+  int g = -2;
+  EXPECT_EQ(Decide({}, {Cand({})}, &g), AmbiguityState::kNQ);
+  EXPECT_EQ(g, 0);
+  EXPECT_EQ(Decide({}, {Cand({kRed})}, &g), AmbiguityState::kIMA);
+  EXPECT_EQ(g, -1);
+}
+
+TEST(DecideStateTest, OneCandidateWithAskedAttributes) {
+  EXPECT_EQ(Decide({kRed}, {Cand({kRed, kPlastic})}), AmbiguityState::kNQ);
+  EXPECT_EQ(Decide({kRed}, {Cand({kBlue})}), AmbiguityState::kAM);
+  EXPECT_EQ(Decide({kRed}, {Cand({kPlastic})}), AmbiguityState::kANF);  // Colour unknown.
+  EXPECT_EQ(Decide({kRed}, {Cand({})}), AmbiguityState::kANF);
+  EXPECT_EQ(Decide({kPlastic}, {Cand({kCeramic, kRed})}), AmbiguityState::kAM);
+  EXPECT_EQ(Decide({kRed}, {Cand({{"red and white", AttributeKind::kColour}})}), AmbiguityState::kNQ);
+  EXPECT_EQ(Decide({{"white", AttributeKind::kColour}}, {Cand({{"red and white", AttributeKind::kColour}})}),
+            AmbiguityState::kNQ);
+}
+
+TEST(DecideStateTest, SeveralCandidatesWithoutAskedAttributes) {
+  EXPECT_EQ(Decide({}, {Cand({kRed}), Cand({kBlue})}), AmbiguityState::kAA);
+  EXPECT_EQ(Decide({}, {Cand({}), Cand({})}), AmbiguityState::kAOA);
+  EXPECT_EQ(Decide({}, {Cand({kRed}), Cand({kRed})}), AmbiguityState::kAOA);
+  EXPECT_EQ(Decide({}, {Cand({kRed}), Cand({})}), AmbiguityState::kAA);
+}
+
+TEST(DecideStateTest, SeveralCandidatesWithAskedAttributes) {
+  int g = -2;
+  EXPECT_EQ(Decide({kRed}, {Cand({kBlue}), Cand({kRed})}, &g), AmbiguityState::kNQ);
+  EXPECT_EQ(g, 1);
+  // Several match: told apart by their other attributes -> AA, else AOA.
+  EXPECT_EQ(Decide({kRed}, {Cand({kRed, kPlastic}), Cand({kRed, kCeramic})}), AmbiguityState::kAA);
+  EXPECT_EQ(Decide({kRed}, {Cand({kRed}), Cand({kRed})}), AmbiguityState::kAOA);
+  // None matches: the test on all candidates.
+  EXPECT_EQ(Decide({kGreen}, {Cand({kRed}), Cand({kBlue})}), AmbiguityState::kAA);
+  EXPECT_EQ(Decide({kGreen}, {Cand({kBlue}), Cand({kBlue})}), AmbiguityState::kAOA);
+  EXPECT_EQ(Decide({kGreen}, {Cand({}), Cand({})}), AmbiguityState::kAOA);
+}
+
+// --- The pipeline. ---
+
+TEST_F(GrounderTest, ZeroRegionsIsNotFound) {
+  const GroundResult r = Run("the red cup", "xao", {});
+  EXPECT_EQ(r.state, AmbiguityState::kNF);
+  EXPECT_TRUE(r.candidates.empty());
+  EXPECT_EQ(r.grounded_index, -1);
+}
+
+TEST_F(GrounderTest, MergesDisjointAttributesOfOverlappingProposals) {
+  const std::vector<Region> regions = {MakeRegion(10, 10, 100, 100, "a red cup", "xao"),
+                                       MakeRegion(12, 8, 100, 104, "a plastic mug", "xao")};
+  const GroundResult r = Run("the cup", "xo", regions);
+  ASSERT_EQ(r.candidates.size(), 1u);
+  const Candidate& c = r.candidates[0];
+  EXPECT_EQ(c.region_indices.size(), 2u);
+  EXPECT_EQ(AttributeSetKey(c.attributes), "plastic,red");
+  // Union of [10,10,100,100] and [12,8,100,104].
+  EXPECT_FLOAT_EQ(c.box.x, 10);
+  EXPECT_FLOAT_EQ(c.box.y, 8);
+  EXPECT_FLOAT_EQ(c.box.w, 102);
+  EXPECT_FLOAT_EQ(c.box.h, 104);
+  EXPECT_EQ(r.state, AmbiguityState::kIMA);
+  bool traced = false;
+  for (const TraceEntry& t : r.trace) {
+    if (t.action == "merged") {
+      traced = true;
+      EXPECT_EQ(t.into_candidate, 0);
+      EXPECT_GT(t.iou, 0.5f);
+      EXPECT_GT(t.pair_similarity, 0.3f);
+    }
+  }
+  EXPECT_TRUE(traced);
+  // Without suppression the same scene looks like two cups told apart.
+  EXPECT_EQ(Run("the cup", "xo", regions, Variant::kSwi).state, AmbiguityState::kAA);
+}
+
+TEST_F(GrounderTest, KeepsDistantInstancesApart) {
+  const std::vector<Region> regions = {MakeRegion(10, 10, 50, 50, "a red cup", "xao"),
+                                       MakeRegion(300, 10, 50, 50, "a blue cup", "xao")};
+  const GroundResult r = Run("the cup", "xo", regions);
+  EXPECT_EQ(r.candidates.size(), 2u);
+  EXPECT_EQ(r.state, AmbiguityState::kAA);
+  const GroundResult red = Run("the red cup", "xao", regions);
+  EXPECT_EQ(red.state, AmbiguityState::kNQ);
+  ASSERT_GE(red.grounded_index, 0);
+  EXPECT_EQ(red.candidates[red.grounded_index].attributes[0].text, "red");
+}
+
+TEST_F(GrounderTest, IouCutoffIsStrict) {
+  // IoU([0,0,10,10], [0,0,10,8]) = 80 / 100 = 0.8.
+  const std::vector<Region> regions = {MakeRegion(0, 0, 10, 10, "a red cup", "xao"),
+                                       MakeRegion(0, 0, 10, 8, "a red cup", "xao")};
+  ASSERT_FLOAT_EQ(IoU(regions[0].box, regions[1].box), 0.8f);
+  auto at = Params(0.3f, 0.8f)[0];
+  auto below = Params(0.3f, 0.79f)[0];
+  auto r1 = grounder_.Ground(Phrase("the cup", "xo"), regions, Variant::kTtr, &at);
+  auto r2 = grounder_.Ground(Phrase("the cup", "xo"), regions, Variant::kTtr, &below);
+  ASSERT_TRUE(r1.ok() && r2.ok());
+  EXPECT_EQ(r1->candidates.size(), 2u);
+  EXPECT_EQ(r1->state, AmbiguityState::kAOA);
+  EXPECT_EQ(r2->candidates.size(), 1u);
+  EXPECT_EQ(r2->state, AmbiguityState::kIMA);
+}
+
+TEST_F(GrounderTest, AlphaCutoffIsStrict) {
+  const auto arg = Phrase("the cup", "xo");
+  const std::vector<Region> regions = {MakeRegion(0, 0, 10, 10, "a red cup", "xao")};
+  std::vector<float> a = SwiVector(arg, Params(0, 0)[0].weights);
+  std::vector<float> c = SwiVector(regions[0].caption, Params(0, 0)[0].weights);
+  Normalise(&a);
+  Normalise(&c);
+  const float f = Dot(a, c);
+  auto at = Params(f, 0.5f)[0];
+  auto below = Params(std::nextafter(f, 0.0f), 0.5f)[0];
+  auto pruned = grounder_.Ground(arg, regions, Variant::kTtr, &at);
+  auto kept = grounder_.Ground(arg, regions, Variant::kTtr, &below);
+  ASSERT_TRUE(pruned.ok() && kept.ok());
+  EXPECT_EQ(pruned->state, AmbiguityState::kNF);
+  EXPECT_EQ(pruned->trace[0].action, "pruned");
+  EXPECT_THAT(pruned->trace[0].note, HasSubstr("alpha"));
+  EXPECT_EQ(kept->state, AmbiguityState::kIMA);
+}
+
+TEST_F(GrounderTest, OverlappingOtherObjectIsSuppressedNotMerged) {
+  // Same box, similar wording, different object: removed without merging its attributes.
+  const std::vector<Region> regions = {MakeRegion(0, 0, 100, 100, "a red cup", "xao"),
+                                       MakeRegion(0, 0, 100, 100, "a red bottle", "xao")};
+  auto params = Params(0.1f, 0.5f)[0];
+  auto r = grounder_.Ground(Phrase("the red cup", "xao"), regions, Variant::kTtr, &params);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r->candidates.size(), 1u);
+  EXPECT_EQ(r->candidates[0].region_indices.size(), 1u);
+  bool suppressed = false;
+  for (const auto& t : r->trace) suppressed |= t.action == "suppressed";
+  EXPECT_TRUE(suppressed);
+}
+
+TEST_F(GrounderTest, LandmarkAttributesStayWithTheLandmark) {
+  const GroundResult r = Run("the cup", "xo", {MakeRegion(0, 0, 50, 50, "a cup on a wooden table", "xoxxal")});
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_TRUE(r.candidates[0].attributes.empty());
+  EXPECT_EQ(r.state, AmbiguityState::kNQ);
+}
+
+TEST_F(GrounderTest, SynonymCaptionsNameTheArgument) {
+  const GroundResult r = Run("the red cup", "xao", {MakeRegion(0, 0, 50, 50, "a blue mug", "xao")});
+  EXPECT_EQ(r.state, AmbiguityState::kAM);
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_TRUE(r.candidates[0].matches_argument);
+}
+
+TEST_F(GrounderTest, MeteorRunsWithoutVectors) {
+  Region region;
+  region.box = {0, 0, 10, 10};
+  region.caption = Phrase("a red cup", "xao", /*with_vectors=*/false);
+  auto r = grounder_.Ground(Phrase("the red cup", "xao", false), {region}, Variant::kMeteor);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->state, AmbiguityState::kNQ);
+  auto swi = grounder_.Ground(Phrase("the red cup", "xao", false), {region}, Variant::kSwi);
+  EXPECT_EQ(swi.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(swi.status().message(), HasSubstr("class_vectors"));
+}
+
+// --- Robustness. ---
+
+TEST_F(GrounderTest, RejectsDegenerateAndNegativeBoxes) {
+  for (const Box& b : {Box{0, 0, 0, 10}, Box{0, 0, 10, 0}, Box{0, 0, -5, 10}, Box{0, 0, 10, -1}}) {
+    Region r = MakeRegion(0, 0, 10, 10, "a cup", "xo");
+    r.box = b;
+    auto result = grounder_.Ground(Phrase("the cup", "xo"), {MakeRegion(0, 0, 5, 5, "a cup", "xo"), r},
+                                   Variant::kTtr);
+    EXPECT_EQ(result.status().code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_THAT(result.status().message(), HasSubstr("regions[1].region.box"));
+  }
+  Region r = MakeRegion(0, 0, 10, 10, "a cup", "xo");
+  r.box.x = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(grounder_.Ground(Phrase("the cup", "xo"), {r}, Variant::kTtr).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  // A box partly outside the image (negative x) is still a box.
+  EXPECT_TRUE(grounder_.Ground(Phrase("the cup", "xo"), {MakeRegion(-5, -5, 20, 20, "a cup", "xo")},
+                               Variant::kTtr).ok());
+}
+
+TEST_F(GrounderTest, RejectsNanAndInfiniteScores) {
+  for (float s : {std::nanf(""), std::numeric_limits<float>::infinity(),
+                  -std::numeric_limits<float>::infinity()}) {
+    Region r = MakeRegion(0, 0, 10, 10, "a cup", "xo", s);
+    auto result = grounder_.Ground(Phrase("the cup", "xo"), {r}, Variant::kTtr);
+    EXPECT_EQ(result.status().code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_THAT(result.status().message(), HasSubstr("regions[0].region.score"));
+  }
+  // Unbounded but finite logits are fine.
+  EXPECT_TRUE(grounder_.Ground(Phrase("the cup", "xo"), {MakeRegion(0, 0, 10, 10, "a cup", "xo", -1e30f)},
+                               Variant::kTtr).ok());
+}
+
+TEST_F(GrounderTest, AcceptsTenThousandRegionsAndRejectsMore) {
+  std::vector<Region> regions;
+  const Region proto = MakeRegion(0, 0, 10, 10, "a white plate", "xao");
+  for (int i = 0; i < 10000; ++i) {
+    Region r = proto;
+    r.box.x = static_cast<float>((i % 100) * 12);
+    r.box.y = static_cast<float>((i / 100) * 12);
+    regions.push_back(r);
+  }
+  regions[5000] = MakeRegion(600, 600, 10, 10, "a red cup", "xao");
+  auto ok = grounder_.Ground(Phrase("the red cup", "xao"), regions, Variant::kTtr);
+  ASSERT_TRUE(ok.ok()) << ok.status();
+  EXPECT_EQ(ok->state, AmbiguityState::kNQ);
+  regions.push_back(proto);
+  auto too_many = grounder_.Ground(Phrase("the red cup", "xao"), regions, Variant::kTtr);
+  EXPECT_EQ(too_many.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(too_many.status().message(), HasSubstr("10000"));
+}
+
+TEST_F(GrounderTest, SkipsEmptyCaptionsAndToleratesNonAsciiOnes) {
+  Region empty;
+  empty.box = {0, 0, 10, 10};
+  std::vector<Region> regions = {empty, MakeRegion(0, 0, 10, 10, "une tasse rouge café", "xoax"),
+                                 MakeRegion(50, 50, 10, 10, "a red cup", "xao")};
+  const GroundResult r = Run("the red cup", "xao", regions);
+  EXPECT_EQ(r.state, AmbiguityState::kNQ);
+  bool skipped = false;
+  for (const auto& t : r.trace) skipped |= t.region_index == 0 && t.note == "empty caption";
+  EXPECT_TRUE(skipped);
+}
+
+TEST_F(GrounderTest, RejectsAnArgumentWithNoObjectWord) {
+  auto r = grounder_.Ground(Phrase("the red one", "xax"), {MakeRegion(0, 0, 10, 10, "a red cup", "xao")},
+                            Variant::kTtr);
+  EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(r.status().message(), HasSubstr("argument"));
+  // An unlabelled noun is still an object word.
+  common::AnnotatedPhrase noun = Phrase("the cup", "xx");
+  noun.tokens[1].pos = "n";
+  EXPECT_TRUE(grounder_.Ground(noun, {MakeRegion(0, 0, 10, 10, "a cup", "xo")}, Variant::kTtr).ok());
+}
+
+TEST_F(GrounderTest, RejectsMismatchedOrNonFiniteVectors) {
+  Region r = MakeRegion(0, 0, 10, 10, "a cup", "xo");
+  r.caption.class_vectors[0].push_back(1.0f);
+  auto bad_dim = grounder_.Ground(Phrase("the cup", "xo"), {r}, Variant::kTtr);
+  EXPECT_EQ(bad_dim.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(bad_dim.status().message(), HasSubstr("regions[0].caption.class_vectors"));
+  Region nan = MakeRegion(0, 0, 10, 10, "a cup", "xo");
+  nan.caption.class_vectors[0][3] = std::nanf("");
+  EXPECT_EQ(grounder_.Ground(Phrase("the cup", "xo"), {nan}, Variant::kTtr).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+TEST_F(GrounderTest, CandidatesAreSortedByScore) {
+  const std::vector<Region> regions = {MakeRegion(0, 0, 10, 10, "a cup on the table", "xoxxl"),
+                                       MakeRegion(100, 0, 10, 10, "a red cup", "xao"),
+                                       MakeRegion(200, 0, 10, 10, "the red cup", "xao")};
+  const GroundResult r = Run("the red cup", "xao", regions, Variant::kSwi);
+  for (size_t i = 1; i < r.candidates.size(); ++i) {
+    EXPECT_GE(r.candidates[i - 1].score, r.candidates[i].score);
+  }
+}
+
+}  // namespace
+}  // namespace grounding

@@ -1,0 +1,84 @@
+// ttr-eval ambiguity --data F [--no_hints] [--split S] [--variant V] [--json]
+//   [--grounding_params P]: ambiguity-state identification (the paper's Table 6).
+// Every variant (meteor, avg, swi, ttr) runs the same pipeline with its own tuned
+// parameters from P; the table shows per-state P/R/F1 side by side plus macro F1
+// and accuracy, then the confusion matrix of --variant. With --no_hints the
+// instruction is parsed by the language library (task type, argument, role).
+// An item whose argument cannot be found or grounded counts as predicted "ERR".
+#include <iostream>
+
+#include "absl/flags/flag.h"
+#include "services/grounding/params.h"
+#include "services/grounding/wordnet_lexicon.h"
+#include "tools/eval/eval_flags.h"
+#include "tools/eval/eval_tasks.h"
+#include "tools/eval/metrics.h"
+#include "tools/grounding/ambiguity_data.h"
+
+ABSL_FLAG(std::string, variant, "ttr", "ambiguity: variant whose confusion matrix is printed");
+ABSL_FLAG(std::string, split, "", "ambiguity: keep only items with this \"split\" (\"\" = all)");
+ABSL_FLAG(std::string, eval_grounding_params, "data/params/grounding.json",
+          "ambiguity: tuned grounding parameters");
+
+namespace eval {
+namespace {
+
+int RunAmbiguity() {
+  const std::string data = absl::GetFlag(FLAGS_data);
+  if (data.empty()) {
+    std::cerr << "ttr-eval ambiguity: --data is required\n";
+    return 2;
+  }
+  grounding::Variant shown;
+  if (!grounding::ParseVariant(absl::GetFlag(FLAGS_variant), &shown)) {
+    std::cerr << "ttr-eval ambiguity: --variant must be meteor, avg, swi or ttr\n";
+    return 2;
+  }
+  auto params = grounding::LoadParams(absl::GetFlag(FLAGS_eval_grounding_params));
+  if (!params.ok()) {
+    std::cerr << "ttr-eval ambiguity: " << params.status() << "\n";
+    return 1;
+  }
+  language::AnalyzerOptions aopt;
+  aopt.models_dir = absl::GetFlag(FLAGS_models);
+  auto analyzer = language::Analyzer::Load(aopt);
+  if (!analyzer.ok()) {
+    std::cerr << "ttr-eval ambiguity: " << analyzer.status() << "\n";
+    return 1;
+  }
+  grounding_tools::LoadOptions lopt;
+  lopt.no_hints = absl::GetFlag(FLAGS_no_hints);
+  lopt.split = absl::GetFlag(FLAGS_split);
+  auto items = grounding_tools::LoadAmbiguityItems(data, **analyzer, lopt);
+  if (!items.ok()) {
+    std::cerr << "ttr-eval ambiguity: " << items.status() << "\n";
+    return 1;
+  }
+  grounding::WordNetLexicon lexicon(&(*analyzer)->wordnet());
+  grounding::Grounder grounder(&lexicon, *params);
+  std::vector<SystemReport> reports;
+  std::vector<ConfusionCounter> counters;
+  for (grounding::Variant v : grounding::kAllVariants) {
+    ConfusionCounter counter(grounding_tools::StateNames());
+    for (const auto& item : *items) counter.Add(item.gold, grounding_tools::Predict(grounder, item, v));
+    reports.push_back(ReportFrom(grounding::VariantName(v), counter));
+    counters.push_back(std::move(counter));
+  }
+  const int n = static_cast<int>(items->size());
+  const std::string label = lopt.split.empty() ? data : data + " (split " + lopt.split + ")";
+  if (absl::GetFlag(FLAGS_json)) {
+    std::cout << ToJson("ambiguity", label, n, reports).dump(2) << "\n";
+    return 0;
+  }
+  PrintTable(std::cout, lopt.no_hints ? "ambiguity (no hints)" : "ambiguity (hints)", label, n, reports);
+  std::cout << "\n";
+  counters[static_cast<int>(shown)].PrintConfusion(
+      std::cout, std::string("confusion matrix, ") + grounding::VariantName(shown) +
+                     " (rows gold, columns predicted)");
+  return 0;
+}
+
+const bool kRegistered = RegisterTask("ambiguity", &RunAmbiguity);
+
+}  // namespace
+}  // namespace eval
