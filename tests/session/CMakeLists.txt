@@ -4,3 +4,5 @@ ttr_cc_test(NAME session_planner_test SRCS planner_test.cc DEPS session_lib LABE
 ttr_cc_test(NAME session_store_test SRCS session_store_test.cc DEPS session_lib LABELS unit)
 ttr_cc_test(NAME session_conversation_test SRCS conversation_test.cc
   DEPS session_service ttr_common_server LABELS unit)
+ttr_cc_test(NAME session_redis_test SRCS redis_session_test.cc
+  DEPS session_service ttr_common_server ttr_test_util LABELS unit)
