@@ -695,8 +695,8 @@ def beneficiary(rng):
 
 BRING_V_BEN = ["bring", "bring", "bring", "get", "get", "fetch", "hand", "give",
                "pass", "grab", "take"]  # "take me X"? rare; kept via take-to below
-BRING_V = ["bring", "bring", "bring", "carry", "take", "fetch", "get", "deliver",
-           "move", "bring back", "take back", "carry back"]
+BRING_V = ["bring", "bring", "bring", "carry", "fetch", "get", "deliver",
+           "move", "bring back", "carry back"]
 # "take X to Y": a destination makes take/carry/move a bringing.
 TAKE_TO_V = ["take", "take", "take", "carry", "carry", "move", "bring back", "take back",
              "bring", "carry back", "move back", "transport", "bring over", "take over"]
@@ -732,15 +732,18 @@ def gen_bringing(rng):
             if rng.random() < 0.15:
                 ins.add(source_phrase(rng), "source")
             x = rng.random()
-            if x < 0.5:
+            # With "take", only a directional preposition makes a destination
+            # ("take the cup in the sink" reads as taking the cup that is there).
+            directional = ["to", "to", "to", "into", "over to", "back to", "onto"]
+            if x < 0.5 or (v.startswith("take") and x < 0.85):
                 ins.add(goal_phrase(rng, prep_override=rng.choice(
-                    ["to", "to", "to", "into", "in", "inside", "over to", "back to"]),
+                    directional if v.startswith("take") else directional + ["in", "inside"]),
                     room_p=0.55), "goal")
             elif x < 0.85:
                 ins.add(place_phrase(rng), "goal")
             else:
                 ins.add(rng.choice(["upstairs", "downstairs", "outside", "here", "there",
-                                    "over there", "back"]), "goal")
+                                    "over there", "in here"]), "goal")
         elif r < 0.8:  # bring X (to|on|in) GOAL
             v = rng.choice(BRING_V)
             ins.add(V(v))
@@ -859,8 +862,10 @@ def gen_placing(rng):
                 ins.add(goal_phrase(rng, prep_override=rng.choice(["in", "into", "inside"])), "goal")
             else:
                 ins.add(place_phrase(rng), "goal")
-        else:
-            ins.add(rng.choice(["there", "here", "back", "away", "down"]))
+        elif rng.random() < 0.5:  # deictic destination
+            ins.add(rng.choice(["there", "here", "over there", "in there"]), "goal")
+        else:  # particle only
+            ins.add(rng.choice(["back", "away", "down"]))
 
     if rng.random() < 0.06:
         ins.add(rng.choice(["on the table", "in the box", "on the shelf", "in the sink",
@@ -1159,16 +1164,23 @@ def gen_compound(rng):
     # b's pieces as O.
     joined = Instr(a.task)
     joined.pieces = [p for p in a.pieces if p[0] not in POLITE_POST]
-    joined.add(rng.choice(["and", "and", "and then", ", then", "then", ", and", "and after that",
-                           ". then", "and also"]))
+    joined.add(rng.choice(["and", "and", "and", "and then", ", then", "then", ", and",
+                           "and after that", ". then", "and also", ",", ", and then"]))
     for i, (text, _role) in enumerate(b.pieces):
         if i == 0 and text in POLITE_PRE:
             continue
         joined.add(text, None)
-    if rng.random() < 0.3:
-        it_obj = [i for i, p in enumerate(joined.pieces) if p[1] == "object"]
-        if it_obj and b.task in ("bringing", "placing") and False:
-            pass
+    if rng.random() < 0.15:  # a third command: "go to X , take Y and bring it to me"
+        _NO_GERUND[0] = True
+        _FORCE_PRONOUN[0] = True
+        c = rng.choice([gen_bringing, gen_placing])(rng)
+        _NO_GERUND[0] = False
+        _FORCE_PRONOUN[0] = False
+        joined.add(rng.choice(["and", "and then", ", then"]))
+        for i, (text, _role) in enumerate(c.pieces):
+            if i == 0 and text in POLITE_PRE:
+                continue
+            joined.add(text, None)
     return joined
 
 
