@@ -256,7 +256,28 @@ def gen_phrase(rng):
         else:
             p.add(noun, O).add(rng.choice(["next to the", "on the", "near the"]), OT)
             p.add(rng.choice(L.NEAR), LM)
-    elif r < 0.22:  # NP
+    elif r < 0.14:  # argument span with its preposition ("to the red chair",
+        # "for the keys"): the first NP is the referent, so its noun is `object`
+        prep = rng.choice(["for", "for", "to", "to", "near", "next to", "in front of",
+                           "behind", "towards", "close to", "to the left of", "beside",
+                           "into", "on", "in"])
+        p.add(prep, OT)
+        if prep in ("on", "in", "into"):
+            cands = L.REL_CLASS.get(prep, L.NEAR)
+            noun = rng.choice(cands)
+            kind = "furniture"
+        elif prep == "for":
+            noun, kind = rng.choice(SMALL_ALL)
+        else:
+            noun, kind = rng.choice(SMALL_ALL[:60] + [(f, "furniture") for f in L.NEAR])
+        attrs = attrs_for(rng, kind, rng.choice([0, 0, 1, 1, 2]))
+        p.add(rng.choice(["the", "the", "the", "a", "my", ""]), OT)
+        for a_ in attrs:
+            p.add(a_, A)
+        p.add(noun, O)
+        if rng.random() < 0.3:
+            ph_relation(rng, p)
+    elif r < 0.24:  # NP
         ph_np(rng, p)
     elif r < 0.50:  # NP + relation
         ph_np(rng, p)
