@@ -440,8 +440,12 @@ class Reader {
 
   void FindReferences() {
     // Attributes named by the language service count too.
+    std::set<std::string> annotated_attribute_words;
     if (in_.annotated.has_value()) {
-      for (const Attribute& a : in_.annotated->attributes) attributes_.push_back(a.text);
+      for (const Attribute& a : in_.annotated->attributes) {
+        attributes_.push_back(a.text);
+        for (const std::string& w : AttributeWords(a.text)) annotated_attribute_words.insert(w);
+      }
     }
     bool after_preposition = false;
     for (size_t i = 0; i < tokens_.size(); ++i) {
@@ -502,6 +506,7 @@ class Reader {
         positional_.push_back(cue);
         continue;
       }
+      if (annotated_attribute_words.count(t)) continue;  // Counted above.
       AttributeKind kind = AttributeKindOf(t);
       if (SizeOf(t, &p)) {
         bool on_candidate = false;
@@ -523,6 +528,11 @@ class Reader {
       if (OneWords().count(t) || IgnoredWords().count(t) || IsDeterminer(t)) continue;
       if (std::isdigit(static_cast<unsigned char>(t[0]))) continue;
       std::string s = Singular(t);
+      // "the mauve one": an unknown word right before "one" modifies it.
+      if (!after_preposition && OneWords().count(next) && !IsObjectWord(t)) {
+        attributes_.push_back(t);
+        continue;
+      }
       if (after_preposition) {
         landmarks_.push_back(s);
         continue;

@@ -380,6 +380,13 @@ Description ReadDescription(absl::string_view text) {
     if (std::isdigit(static_cast<unsigned char>(t[0]))) continue;
     d.object_head = Singular(t);
   }
+  // "a glass", "some paper": a material word with no noun after it is the head.
+  if (d.object_head.empty() && !d.attributes.empty() &&
+      d.attributes.back().kind == AttributeKind::kMaterial &&
+      d.attributes.back().text.find(' ') == std::string::npos) {
+    d.object_head = d.attributes.back().text;
+    d.attributes.pop_back();
+  }
   for (size_t i = prep + 1; i < d.tokens.size(); ++i) {
     const std::string& t = d.tokens[i];
     if (IsFunctionWord(t) || IsSpatialPreposition(t) || t == "to" ||
