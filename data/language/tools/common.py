@@ -14,7 +14,7 @@ TASK_ROLES = {
 }
 
 _PUNCT = ",.!?;:"
-_SPECIAL = {"can't": ["ca", "n't"], "won't": ["wo", "n't"], "cannot": ["can", "not"]}
+_SPECIAL = {"can't": ["ca", "n't"], "won't": ["wo", "n't"]}
 
 
 def tokenize(text):

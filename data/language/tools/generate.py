@@ -256,7 +256,7 @@ def gen_phrase(rng):
         else:
             p.add(noun, O).add(rng.choice(["next to the", "on the", "near the"]), OT)
             p.add(rng.choice(L.NEAR), LM)
-    elif r < 0.14:  # argument span with its preposition ("to the red chair",
+    elif r < 0.11:  # argument span with its preposition ("to the red chair",
         # "for the keys"): the first NP is the referent, so its noun is `object`
         prep = rng.choice(["for", "for", "to", "to", "near", "next to", "in front of",
                            "behind", "towards", "close to", "to the left of", "beside",
@@ -1240,7 +1240,7 @@ def dedupe(items, key):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=ROOT)
-    ap.add_argument("--phrases", type=int, default=620, help="generated phrases")
+    ap.add_argument("--phrases", type=int, default=800, help="generated phrases")
     ap.add_argument("--instructions", type=int, default=880,
                     help="generated instructions")
     args = ap.parse_args()

@@ -59,7 +59,7 @@ SMALL = {
     "decor": [
         "potted plant", "vase", "candle", "clock", "lamp", "plant", "flower pot", "picture frame",
         "photo", "painting", "poster", "mirror", "statue", "figurine", "ornament",
-        "candle holder", "bowl of fruit", "desk lamp", "table lamp", "houseplant",
+        "candle holder", "desk lamp", "table lamp", "houseplant",
         "cactus", "flowers", "wreath", "globe",
     ],
     "toy": [
