@@ -479,6 +479,10 @@ def gen_answer(rng):
 # Instruction templates
 # ----------------------------------------------------------------------------
 
+PARTICLES = {"up", "down", "out", "away", "on", "off", "back", "over"}
+PRONOUNS = {"it", "them", "this", "that", "these", "those"}
+
+
 class Instr:
     def __init__(self, task):
         self.task = task
@@ -489,7 +493,23 @@ class Instr:
             self.pieces.append((text, role))
         return self
 
+    def fix_particles(self):
+        """ "pick up it" -> "pick it up": a pronoun object goes between the verb
+        and its particle."""
+        out = list(self.pieces)
+        for i in range(len(out) - 1):
+            text, role = out[i]
+            nxt, nrole = out[i + 1]
+            words = text.split()
+            if (role is None and len(words) >= 2 and words[-1] in PARTICLES
+                    and nrole is not None and nxt in PRONOUNS):
+                out[i] = (" ".join(words[:-1]), None)
+                out.insert(i + 2, (words[-1], None))
+                break
+        self.pieces = out
+
     def item(self, rng, typo_p=0.05, drop_article_p=0.06):
+        self.fix_particles()
         tokens, tags = [], []
         for text, role in self.pieces:
             toks = tokenize(text)
@@ -1187,6 +1207,7 @@ def gen_compound(rng):
     joined.pieces = [p for p in a.pieces if p[0] not in POLITE_POST]
     joined.add(rng.choice(["and", "and", "and", "and then", ", then", "then", ", and",
                            "and after that", ". then", "and also", ",", ", and then"]))
+    b.fix_particles()
     for i, (text, _role) in enumerate(b.pieces):
         if i == 0 and text in POLITE_PRE:
             continue
@@ -1198,6 +1219,7 @@ def gen_compound(rng):
         _NO_GERUND[0] = False
         _FORCE_PRONOUN[0] = False
         joined.add(rng.choice(["and", "and then", ", then"]))
+        c.fix_particles()
         for i, (text, _role) in enumerate(c.pieces):
             if i == 0 and text in POLITE_PRE:
                 continue
@@ -1217,6 +1239,7 @@ def gen_go_and(rng):
     b = rng.choice([gen_bringing, gen_taking, gen_searching, gen_placing,
                     gen_change_state, gen_check_state])(rng)
     _NO_GERUND[0] = False
+    b.fix_particles()
     for i, (text, _role) in enumerate(b.pieces):
         if i == 0 and text in POLITE_PRE + ["would you mind", "do you mind"]:
             continue

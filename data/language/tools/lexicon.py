@@ -159,7 +159,7 @@ MATERIALS = {
 
 SIZES = ["small", "big", "large", "tiny", "huge", "tall", "short", "long",
          "little", "wide", "thin", "thick", "medium", "narrow", "giant", "mini",
-         "oversized", "low", "high"]
+         "oversized"]
 PATTERNS = ["striped", "checkered", "plaid", "floral", "polka dot", "spotted",
             "dotted", "patterned", "flowered", "printed", "plain", "tartan",
             "checked", "zigzag", "camouflage", "paisley"]
@@ -186,7 +186,7 @@ STATES = {
               "turned off", "hanging", "tilted"],
     "toy": ["broken", "old", "new", "deflated", "dirty"],
     "tool": ["broken", "old", "rusty", "new", "folded", "closed", "open"],
-    "animate": ["sitting", "standing", "sleeping", "lying", "smiling", "young", "old"],
+    "animate": ["sleeping", "young", "old", "smiling", "sitting", "standing"],
     "furniture": ["open", "closed", "empty", "messy", "clean", "dirty", "unmade",
                   "made", "cluttered", "tidy", "broken", "old", "half open",
                   "switched on", "switched off"],
