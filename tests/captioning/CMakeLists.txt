@@ -11,3 +11,4 @@ ttr_cc_test(NAME captioning_captioner_test SRCS captioner_test.cc
   DEPS captioning_lib LABELS unit)
 ttr_cc_test(NAME captioning_service_test SRCS captioning_service_test.cc
   DEPS captioning_service ttr_common_server LABELS unit)
+ttr_cc_benchmark(NAME captioning_benchmark SRCS caption_benchmark.cc DEPS captioning_lib)
