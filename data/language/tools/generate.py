@@ -1162,7 +1162,7 @@ def gen_check_state(rng):
         elif r < 0.9:  # check the X
             v = rng.choice(["check", "inspect", "check on", "examine", "look at",
                             "have a look at", "take a look at", "control", "monitor",
-                            "inspect", "control", "verify", "check out", "look over",
+                            "verify", "check out", "look over",
                             "make sure to check"])
             ins.add(V(v))
             ins.add(check_obj(rng), "object")
