@@ -84,11 +84,26 @@ std::vector<ObjectDescription> DescribeObjects(const cv::Mat& bgr,
     o.detection = d;
     o.name = cls.name;
     if (cls.describe_colour) o.colour = DescribeColour(bgr, d.box, options.colour).text;
-    const float ratio = image_area > 0 ? d.box.area() / image_area /
-                                             UsualAreaFraction(cls.usual_size)
-                                       : 1.0f;
-    if (ratio < options.small_ratio) o.size = "small";
-    if (ratio > options.large_ratio) o.size = "large";
+    // Size: against the other objects of the class when there are several, else
+    // against the class's usual share of the image.
+    float smallest = d.box.area(), largest = d.box.area();
+    int same_class = 0;
+    for (const Detection& other : detections) {
+      if (other.class_id != d.class_id) continue;
+      ++same_class;
+      smallest = std::min(smallest, other.box.area());
+      largest = std::max(largest, other.box.area());
+    }
+    if (same_class > 1) {
+      if (largest >= options.relative_size_factor * smallest) {
+        if (d.box.area() == largest) o.size = "large";
+        if (d.box.area() == smallest) o.size = "small";
+      }
+    } else if (image_area > 0) {
+      const float ratio = d.box.area() / image_area / UsualAreaFraction(cls.usual_size);
+      if (ratio < options.small_ratio) o.size = "small";
+      if (ratio > options.large_ratio) o.size = "large";
+    }
     // Relation: the support it rests on, else the closest neighbour side by side.
     float best_support = 0, best_gap = 1e30f;
     std::string support, neighbour;

@@ -28,8 +28,12 @@ struct CaptionerOptions {
   int max_regions_limit = 10000;  // Largest max_regions a request may ask for.
   int captions_per_object = 4;    // Captions (with jittered boxes) per detected object.
   float box_jitter = 0.04f;       // Relative box change between an object's captions.
-  float small_ratio = 0.25f;      // Area / usual area below this -> "small".
-  float large_ratio = 3.0f;       // Area / usual area above this -> "large".
+  // Size words. A lone object of its class: area / the class's usual area below
+  // small_ratio -> "small", above large_ratio -> "large". Several of a class: the
+  // largest is "large" and the smallest "small" when they differ by relative_size_factor.
+  float small_ratio = 0.1f;
+  float large_ratio = 4.0f;
+  float relative_size_factor = 2.0f;
   ImageLimits limits;             // Encoded/decoded image limits.
   ColourOptions colour;           // Colour measurement.
 };

@@ -101,16 +101,30 @@ TEST(DescribeObjectsTest, PeopleRideHorsesButCupsDoNot) {
   EXPECT_NE(o[2].relation, "on the horse");
 }
 
-TEST(DescribeObjectsTest, SizeWordsFollowTheClassUsualSize) {
+TEST(DescribeObjectsTest, LoneObjectSizeFollowsTheClassUsualSize) {
   cv::Mat image(400, 400, CV_8UC3, cv::Scalar(128, 128, 128));
-  // Cup usual area 2% of the image (3200 px here): 3x = 9600 px is the "large" edge.
-  const std::vector<Detection> d = {Det(kCup, 0, 0, 100, 97, 0.9f),    // 9700 > 9600
-                                    Det(kCup, 200, 0, 100, 95, 0.9f),  // 9500 < 9600
-                                    Det(kBicycle, 0, 200, 20, 20, 0.9f)};
-  const std::vector<ObjectDescription> o = DescribeObjects(image, d, CaptionerOptions());
-  EXPECT_EQ(o[0].size, "large");
-  EXPECT_EQ(o[1].size, "");
-  EXPECT_EQ(o[2].size, "small");
+  CaptionerOptions options;
+  // Cup usual area 2% of the image (3200 px here): 4x = 12800 px is the "large" edge.
+  EXPECT_EQ(DescribeObjects(image, {Det(kCup, 0, 0, 100, 129, 0.9f)}, options)[0].size, "large");
+  EXPECT_EQ(DescribeObjects(image, {Det(kCup, 0, 0, 100, 127, 0.9f)}, options)[0].size, "");
+  // Bicycle usual area 8% (12800 px): 0.1x = 1280 px is the "small" edge.
+  EXPECT_EQ(DescribeObjects(image, {Det(kBicycle, 0, 0, 20, 63, 0.9f)}, options)[0].size, "small");
+  EXPECT_EQ(DescribeObjects(image, {Det(kBicycle, 0, 0, 20, 65, 0.9f)}, options)[0].size, "");
+}
+
+TEST(DescribeObjectsTest, SeveralOfAClassAreSizedAgainstEachOther) {
+  cv::Mat image(400, 400, CV_8UC3, cv::Scalar(128, 128, 128));
+  CaptionerOptions options;
+  const std::vector<ObjectDescription> apart = DescribeObjects(
+      image, {Det(kCup, 0, 0, 10, 10, 0.9f), Det(kCup, 200, 0, 10, 20, 0.9f),
+              Det(kCup, 100, 0, 10, 15, 0.9f)}, options);
+  EXPECT_EQ(apart[0].size, "small");  // 100 px vs 200 px: exactly 2x
+  EXPECT_EQ(apart[1].size, "large");
+  EXPECT_EQ(apart[2].size, "");
+  const std::vector<ObjectDescription> close = DescribeObjects(
+      image, {Det(kCup, 0, 0, 10, 10, 0.9f), Det(kCup, 200, 0, 10, 19, 0.9f)}, options);
+  EXPECT_EQ(close[0].size, "");
+  EXPECT_EQ(close[1].size, "");
 }
 
 std::string RedCupPng() {

@@ -8,7 +8,9 @@
 
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
+#include "opencv2/imgcodecs.hpp"
 #include "tests/captioning/render.h"
+#include "tests/captioning/test_paths.h"
 
 namespace captioning {
 namespace {
@@ -110,6 +112,45 @@ TEST(ColourCropsTest, DominantColourRightOnAtLeast80PercentOfLabelledCrops) {
   std::cout << "colour crops (test split): " << items << " items, accuracy " << accuracy << "\n";
   EXPECT_GE(items, 30);
   EXPECT_GE(accuracy, 0.8);
+}
+
+// Crops of Debian's darknet photos, labelled by hand (data/captioning/photo_colour_crops.jsonl).
+double PhotoCropAccuracy(int* items) {
+  std::ifstream in("data/captioning/photo_colour_crops.jsonl");
+  EXPECT_TRUE(in.good()) << "run from the repository root";
+  std::string line;
+  int right = 0, total = 0;
+  while (std::getline(in, line)) {
+    const nlohmann::json item = nlohmann::json::parse(line);
+    const cv::Mat image = cv::imread(captioning_test::PhotoPath(item["image"]));
+    EXPECT_FALSE(image.empty()) << item["image"] << "; " << captioning_test::kSetupHint;
+    if (image.empty()) continue;
+    const auto& b = item["box"];
+    const ColourDescription d = DescribeColour(image, cv::Rect2f(b[0], b[1], b[2], b[3]));
+    const std::string dominant = d.shares.empty() ? "" : ColourTermName(d.shares[0].term);
+    ++total;
+    if (dominant == item["label"]) {
+      ++right;
+    } else {
+      std::cout << "  " << item["id"] << ": labelled " << item["label"] << ", named "
+                << dominant << " (" << d.text << ")\n";
+    }
+  }
+  *items = total;
+  return total > 0 ? static_cast<double>(right) / total : 0.0;
+}
+
+TEST(ColourCropsTest, AllLabelledCropsRenderedAndPhotoTogetherAtLeast80Percent) {
+  int rendered = 0, photo = 0;
+  const double rendered_accuracy = CropAccuracy("test", &rendered);
+  const double photo_accuracy = PhotoCropAccuracy(&photo);
+  std::cout << "colour crops: rendered " << rendered << " items, accuracy " << rendered_accuracy
+            << "; photo " << photo << " items, accuracy " << photo_accuracy << "; all "
+            << (rendered_accuracy * rendered + photo_accuracy * photo) / (rendered + photo)
+            << "\n";
+  EXPECT_GE(photo, 10);
+  EXPECT_GE((rendered_accuracy * rendered + photo_accuracy * photo) / (rendered + photo), 0.8);
+  EXPECT_GE(photo_accuracy, 0.5);  // real photos are harder: shade, thin objects
 }
 
 TEST(ColourCropsTest, ValidationSplitIsReported) {
