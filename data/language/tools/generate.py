@@ -516,6 +516,12 @@ class Instr:
             for i, t in enumerate(toks):
                 tokens.append(t)
                 tags.append("O" if role is None else ("B-" if i == 0 else "I-") + role)
+        # Spoken-style hesitation at the start or after the first word.
+        if rng.random() < 0.03 and tokens:
+            i = rng.choice([0, 1]) if len(tokens) > 1 else 0
+            if i == 0 or tags[i] == "O":
+                tokens.insert(i, rng.choice(["um", "uh", "er", "hmm", "well"]))
+                tags.insert(i, "O")
         # Missing articles (a realistic mistake): drop one "the"/"a" not at a
         # span start, so the spans stay well-formed.
         if rng.random() < drop_article_p:
