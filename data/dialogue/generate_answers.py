@@ -4,7 +4,9 @@
 Writes data/dialogue/answers.jsonl: the generated items followed by the
 hand-written ones from data/dialogue/answers_handwritten.jsonl. Every item gets
 a "split" field, "dev" or "test", from a hash of its id (about half each), so
-the split never changes when items are added.
+the split never changes when items are added; hand-written items that were
+written as probes while developing the interpreter (h-101 on) are pinned to
+"dev" so the test split holds only replies the interpreter was not tuned on.
 
     python3 data/dialogue/generate_answers.py            # writes answers.jsonl
     python3 data/dialogue/generate_answers.py --check    # fails if the file is stale
@@ -377,7 +379,9 @@ def main():
                 items.append(json.loads(line))
     lines = []
     for it in items:
-        it["split"] = split_of(it["id"])
+        # Hand-written items used while developing the interpreter carry
+        # "split": "dev" and keep it; every other item is split by its id.
+        it["split"] = it.get("split") or split_of(it["id"])
         lines.append(json.dumps(it, ensure_ascii=False))
     text = "\n".join(lines) + "\n"
     if "--check" in sys.argv:

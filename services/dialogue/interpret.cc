@@ -42,14 +42,16 @@ const std::vector<CuePhrase>& CuePhrases() {
          {"no", "longer"}, {"enough"}, {"abandon"}, {"terminate"}, {"myself"},
          {"let", "it", "be"}, {"no", "need"}, {"do", "n't", "need"}, {"not", "needed"},
          {"cancelled"}, {"end", "it"}, {"that", "'s", "all"}, {"do", "n't", "worry"},
-         {"no", "worries"}});
+         {"no", "worries"}, {"nvm"}});
     add(Cue::kAny,
         {{"any"}, {"anyone"}, {"anything"}, {"either"}, {"whichever"}, {"whatever"},
          {"does", "n't", "matter"}, {"do", "n't", "matter"}, {"does", "not", "matter"},
          {"not", "matter"}, {"no", "matter"}, {"matter"}, {"do", "n't", "care"},
          {"does", "n't", "make", "a", "difference"}, {"no", "difference"},
          {"no", "preference"}, {"you", "choose"}, {"you", "pick"}, {"you", "decide"},
-         {"up", "to", "you"}, {"your", "choice"}, {"your", "call"}, {"both"}, {"random"},
+         {"up", "to", "you"}, {"you", "can", "choose"}, {"you", "can", "pick"},
+         {"you", "can", "decide"}, {"you", "could", "choose"}, {"you", "could", "pick"},
+         {"your", "pick"}, {"pick", "one"}, {"pick", "any"}, {"choose", "one"}, {"your", "choice"}, {"your", "call"}, {"both"}, {"random"},
          {"all", "the", "same"}, {"do", "n't", "mind"}, {"surprise", "me"},
          {"not", "important"}, {"no", "difference"}, {"all", "good"}, {"randomly"}});
     add(Cue::kNo,
@@ -70,10 +72,11 @@ const std::vector<CuePhrase>& CuePhrases() {
          {"that", "'ll", "do"}, {"will", "do"}, {"bring", "it"}, {"take", "it"},
          {"grab", "it"}, {"get", "it"}, {"use", "it"}, {"pick", "it"}, {"good", "enough"},
          {"close", "enough"}, {"it", "is"}, {"it", "'s", "that", "one"}, {"right"},
-         {"cool"}, {"yass"}, {"aye"}, {"totally"}, {"acceptable"}, {"agreed"}, {"yes", "please"}});
+         {"cool"}, {"yass"}, {"guess", "so"}, {"yeh"}, {"ye"},
+         {"think", "so"}, {"i", "think", "so"}, {"suppose", "so"}, {"aye"}, {"totally"}, {"acceptable"}, {"agreed"}, {"yes", "please"}});
     add(Cue::kUnsure,
         {{"not", "sure"}, {"dunno"}, {"no", "idea"}, {"do", "n't", "know"}, {"what"},
-         {"huh"}, {"pardon"}, {"repeat"}, {"unsure"}, {"not", "certain"}});
+         {"huh"}, {"pardon"}, {"repeat"}, {"unsure"}, {"not", "certain"}, {"idk"}});
     return p;
   }();
   return *phrases;
@@ -89,6 +92,21 @@ int CuePriority(Cue c) {
     case Cue::kNone: return 0;
   }
   return 0;
+}
+
+// Position, ordinal, size and attribute words the interpreter knows (typo targets).
+const std::vector<std::string>& LexiconWords() {
+  static const auto* w = new std::vector<std::string>{
+      "left", "right", "middle", "center", "centre", "closest", "nearest", "closer", "nearer",
+      "front", "back", "rear", "farthest", "furthest", "farther", "further", "top", "upper",
+      "bottom", "lower", "first", "second", "third", "fourth", "fifth", "last", "former",
+      "latter", "final", "bigger", "biggest", "smaller", "smallest", "large", "larger",
+      "largest", "small", "little", "tiny", "big", "tall", "taller", "leftmost", "rightmost",
+      "other", "one", "ones", "red", "blue", "green", "yellow", "orange", "purple", "pink",
+      "brown", "black", "white", "gray", "grey", "silver", "gold", "beige", "plastic", "metal",
+      "wooden", "glass", "ceramic", "paper", "leather", "striped", "round", "square", "empty",
+      "full", "open", "closed", "transparent", "steel", "dark", "light", "number", "option"};
+  return *w;
 }
 
 const std::set<std::string>& OneWords() {
@@ -108,7 +126,7 @@ const std::set<std::string>& IgnoredWords() {
       "could", "can", "will", "have", "has", "do", "does", "did", "let", "think", "guess",
       "suppose", "instead", "rather", "then", "also", "actually", "really", "sorry", "oh",
       "um", "umm", "uh", "uhm", "hmm", "hm", "er", "erm", "well", "so", "maybe", "perhaps",
-      "probably", "pls", "plz", "thanks", "thank", "robot", "buddy", "mate", "hey", "hi",
+      "probably", "pls", "plz", "thanks", "thank", "thx", "ty", "robot", "buddy", "mate", "hey", "hi",
       "now", "again", "for", "to", "about", "kind", "sort", "need", "said", "say", "please",
       "ah", "ehm", "eh", "mm", "hmmm", "lol", "haha", "ya", "who", "which", "am", "being",
       "if", "with", "need", "like", "please", "yours", "ones", "one", "wait", "alright", "but",
@@ -144,7 +162,8 @@ const std::set<std::string>& KnownWords() {
       "about", "like", "make", "need", "said", "some", "time", "very", "much", "many",
       "more", "most", "over", "only", "also", "back", "even", "here", "next", "near",
       "side", "hand", "less", "it's", "other", "another", "else", "picked", "looks",
-      "look", "seems", "same", "would", "could", "should", "mine", "yours", "please"};
+      "look", "seems", "same", "would", "could", "should", "mine", "yours", "please",
+      "later", "soon", "today", "tomorrow", "tonight", "first", "once", "still", "yet"};
   return *w;
 }
 
@@ -272,63 +291,40 @@ class Reader {
       raw.clear();
       for (const common::Token& t : in_.annotated->tokens) raw.push_back(t.text);
     }
-    std::set<std::string> targets;
-    for (const CuePhrase& p : CuePhrases()) {
-      for (const std::string& w : p.words) {
-        if (w.size() >= 3) targets.insert(w);
-      }
-    }
-    for (const char* w : {"left", "right", "middle", "center", "closest", "nearest", "front",
-                          "back", "farthest", "furthest", "first", "second", "third", "fourth",
-                          "last", "bigger", "biggest", "smaller", "smallest", "large",
-                          "small", "little", "leftmost", "rightmost", "other", "one", "ones"}) {
-      targets.insert(w);
-    }
-    for (const char* w :
-         {"red", "blue", "green", "yellow", "orange", "purple", "pink", "brown", "black",
-          "white", "gray", "grey", "silver", "gold", "plastic", "metal", "wooden", "glass",
-          "ceramic", "paper", "striped", "round", "square", "empty", "full", "open",
-          "closed", "transparent", "leather", "steel"}) {
-      targets.insert(w);
-    }
+    // Correction targets by preference: words of this scene (captions and
+    // argument), then the interpreter's own lexicon, then ordinary words (so
+    // "gess" becomes "guess", not "yess").
+    std::map<std::string, int> targets;  // word -> rank (0 preferred)
+    auto add = [&](const std::string& w, int rank) {
+      auto it = targets.find(w);
+      if (it == targets.end() || it->second > rank) targets[w] = rank;
+    };
     for (const Candidate& c : candidates_) {
       for (const std::string& t : Tokenize(c.caption)) {
-        if (t.size() >= 3) targets.insert(t);
+        if (t.size() >= 3 && !IsFunctionWord(t)) add(t, 0);
       }
     }
-    // Ordinary words are targets too, so "gess" becomes "guess", not "yess".
-    for (const std::string& w : KnownWords()) targets.insert(w);
-    for (const std::string& w : IgnoredWords()) {
-      if (w.size() >= 3) targets.insert(w);
-    }
     for (const std::string& t : Tokenize(argument_.text)) {
-      if (t.size() >= 3) targets.insert(t);
+      if (t.size() >= 3 && !IsFunctionWord(t)) add(t, 0);
+    }
+    for (const CuePhrase& p : CuePhrases()) {
+      for (const std::string& w : p.words) {
+        if (w.size() >= 2 && std::isalpha(static_cast<unsigned char>(w[0]))) add(w, 1);
+      }
+    }
+    for (const std::string& w : LexiconWords()) add(w, 1);
+    for (const std::string& w : KnownWords()) add(w, 2);
+    for (const std::string& w : IgnoredWords()) {
+      if (w.size() >= 3) add(w, 2);
     }
     for (std::string t : raw) {
       t = CollapseRuns(t);
-      if (options_.correct_typos && !IsPunct(t) && !targets.count(t) && !KnownWords().count(t) &&
-          !IgnoredWords().count(t) && !targets.count(Singular(t)) &&
-          !std::isdigit(static_cast<unsigned char>(t[0]))) {
-        std::string best;
-        int best_d = 99;
-        for (const std::string& cand : targets) {
-          int allowed = AllowedEdits(t.size());
-          // Three-letter slips such as "blu", "rd": one missing letter only.
-          if (t.size() == 3 && cand.size() == 4 && cand[0] == t[0]) allowed = 1;
-          if (allowed == 0) continue;
-          if (std::abs(static_cast<int>(cand.size()) - static_cast<int>(t.size())) > allowed) {
-            continue;
-          }
-          int d = EditDistance(t, cand);
-          if (d <= allowed && (d < best_d || (d == best_d && cand[0] == t[0] &&
-                                               best[0] != t[0]))) {
-            best = cand;
-            best_d = d;
-          }
-        }
+      const bool skip = IsPunct(t) || targets.count(t) || targets.count(Singular(t)) ||
+                        IgnoredWords().count(t) || std::isdigit(static_cast<unsigned char>(t[0]));
+      if (options_.correct_typos && !skip) {
+        std::string best = Correct(t, targets);
         if (!best.empty()) {
           ++corrections_;
-          // A corrected contraction may split ("dont" handled by Tokenize already).
           for (const std::string& piece : Tokenize(best)) tokens_.push_back(piece);
           continue;
         }
@@ -338,9 +334,62 @@ class Reader {
     cue_.assign(tokens_.size(), Cue::kNone);
   }
 
+  // The closest target within AllowedEdits(t); for 2-3 letter words a
+  // same-initial target of at most two more letters that contains it in order
+  // ("ys" -> "yes", "wht" -> "white"), from the scene or the lexicon only.
+  // Ties go to the preferred rank, then to a same first letter. "" when none.
+  static std::string Correct(const std::string& t, const std::map<std::string, int>& targets) {
+    std::string best;
+    int best_key = 1 << 30;
+    for (const auto& [cand, rank] : targets) {
+      const int len_diff = std::abs(static_cast<int>(cand.size()) - static_cast<int>(t.size()));
+      int d = -1;
+      if (t.size() <= 3) {
+        // Only vowel-less slips ("ys", "wht", "rd"); real short words stay.
+        static const auto* keep = new std::set<std::string>{
+            "my", "by", "hmm", "hm", "shh", "mm", "mhm", "thx", "ty", "sry", "pls", "plz",
+            "k", "kk", "ok", "ty", "brb", "lol", "idk", "nvm", "pfft", "psst", "tv"};
+        if (keep->count(t)) continue;
+        // A three-letter word with a vowel may only have lost one letter
+        // ("blu" -> "blue", "sue" -> "sure").
+        if (t.find_first_of("aeiou") != std::string::npos &&
+            (t.size() != 3 || cand.size() != 4)) {
+          continue;
+        }
+        if (rank > 1 || cand[0] != t[0] || cand.size() <= t.size() || len_diff > 2) continue;
+        size_t k = 0;
+        for (char ch : cand) k += k < t.size() && ch == t[k];
+        if (k != t.size()) continue;
+        d = len_diff;
+        const int key = rank * 100 + d * 10;  // Scene words first for short slips.
+        if (key < best_key) {
+          best_key = key;
+          best = cand;
+        }
+        continue;
+      } else {
+        const int allowed = AllowedEdits(t.size());
+        if (len_diff > allowed) continue;
+        d = EditDistance(t, cand);
+        if (d > allowed) continue;
+      }
+      const int key = d * 100 + rank * 10 + (cand[0] == t[0] ? 0 : 1);
+      if (key < best_key) {
+        best_key = key;
+        best = cand;
+      }
+    }
+    return best;
+  }
+
   bool PositionalRight(size_t i) const {
     const std::string& prev = i > 0 ? tokens_[i - 1] : "";
     const std::string& next = i + 1 < tokens_.size() ? tokens_[i + 1] : "";
+    // Answering "which one?", a bare "right" is a side unless it is "that's right".
+    if (in_.question.expected_answer == AnswerKind::kChoice && prev != "'s" && prev != "all" &&
+        prev != "is" && prev != "that" && next != "," && next != "!") {
+      return true;
+    }
     return prev == "the" || prev == "far" || prev == "on" || prev == "to" || prev == "at" ||
            next == "one" || next == "ones" || next == "side" || next == "hand" ||
            next == "corner" || next == "of" || OneWords().count(next) ||
@@ -387,6 +436,13 @@ class Reader {
       for (size_t k = 0; k < best->words.size(); ++k) cue_[i + k] = best->cue;
       cues_.push_back({i, best->cue});
       i += best->words.size();
+    }
+    // "don't bring anything", "not anything": nothing is wanted, so stop.
+    for (auto& [pos, cue] : cues_) {
+      if (cue != Cue::kAny || tokens_[pos] != "anything") continue;
+      for (size_t k = pos >= 3 ? pos - 3 : 0; k < pos; ++k) {
+        if (tokens_[k] == "n't" || tokens_[k] == "not") cue = Cue::kAbort;
+      }
     }
     // A yes right after "not"/"n't" ("isn't fine", "not good") is a no.
     for (size_t k = 1; k < cues_.size(); ++k) {
@@ -495,6 +551,10 @@ class Reader {
         after_preposition = true;
         continue;
       }
+      if (t == "far" && (next == "left" || next == "right" || next == "leftmost" ||
+                         next == "rightmost")) {
+        continue;  // "far right" is the rightmost.
+      }
       const bool position_word = (t == "right" && PositionalRight(i)) || PositionOf(t, &p);
       if (!position_word && (relation_word || IsSpatialPreposition(t) || t == "to" || t == "of")) {
         continue;  // "on the left", "in the middle", "at the back".
@@ -525,6 +585,7 @@ class Reader {
         attributes_.push_back(t);
         continue;
       }
+      if (OneWords().count(t) && RelativeClauseAfter(i)) clause_ = true;
       if (OneWords().count(t) || IgnoredWords().count(t) || IsDeterminer(t)) continue;
       if (std::isdigit(static_cast<unsigned char>(t[0]))) continue;
       std::string s = Singular(t);
@@ -562,6 +623,15 @@ class Reader {
     if (in_.annotated.has_value() && !in_.annotated->landmark.empty() && landmarks_.empty()) {
       landmarks_.push_back(in_.annotated->landmark);
     }
+  }
+
+  // "the one i use for coffee", "the one that has a lid": a clause after "one"
+  // describes the object in words the interpreter cannot match to a candidate.
+  bool RelativeClauseAfter(size_t i) const {
+    if (i + 2 >= tokens_.size()) return false;
+    static const auto* openers = new std::set<std::string>{
+        "i", "you", "we", "that", "which", "who", "my", "he", "she", "they"};
+    return openers->count(tokens_[i + 1]) > 0 && !IsPunct(tokens_[i + 2]);
   }
 
   // True when tokens_[i] starts a relation to a landmark (a noun follows after
@@ -696,6 +766,22 @@ class Reader {
     return false;
   }
 
+  // True when the answer names an attribute of the argument that the offered
+  // candidate contradicts with another attribute of the same kind (AM).
+  bool InsistsOnArgument() const {
+    if (considered_.size() != 1) return false;
+    const Candidate& c = candidates_[considered_[0]];
+    for (const std::string& a : attributes_) {
+      for (const Attribute& w : argument_.attributes) {
+        if (!AttributeMatches(a, w.text) || CandidateMatchesAttribute(considered_[0], a)) continue;
+        for (const Attribute& seen : c.attributes) {
+          if (seen.kind == w.kind && seen.kind != AttributeKind::kUnspecified) return true;
+        }
+      }
+    }
+    return false;
+  }
+
   // A question back ("are you sure it's brown?", "which one is the tv one?"):
   // ends with "?" and opens, after fillers, with an auxiliary or a wh-word.
   bool CounterQuestion() const {
@@ -780,7 +866,8 @@ class Reader {
     const bool novel = !novel_objects_.empty() || NovelAttribute() || LandmarkUnmatched();
     const bool relation = !landmarks_.empty();
     const AnswerKind expected = in_.question.expected_answer;
-    const bool any_reference = applied || novel || relation;
+    const bool any_reference = applied || novel || relation || !objects_.empty() ||
+                               !attributes_.empty() || !positional_.empty();
 
     if (HasCue(Cue::kAbort)) {
       r.act = Act::kAbort;
@@ -792,8 +879,7 @@ class Reader {
       r.confidence = 0.5f;
       return r;
     }
-    if (novel || relation || (expected == AnswerKind::kDescription && any_reference &&
-                              !negated_reference_)) {
+    if (novel || relation || (clause_ && !unique)) {
       r.act = Act::kRephrase;
       r.new_description = Description();
       if (unique && !novel) r.choice = s[0];
@@ -805,7 +891,23 @@ class Reader {
       r.confidence = base;
       return r;
     }
+    // Answering "what should I do?", naming an object or an attribute describes
+    // what to ground next ("the mug instead").
+    if (expected == AnswerKind::kDescription && any_reference && !negated_reference_) {
+      r.act = Act::kRephrase;
+      r.new_description = Description();
+      if (unique) r.choice = s[0];
+      r.confidence = base * 0.9f;
+      return r;
+    }
     const Cue yes_no = LastYesNo();
+    // Answering "it's blue, should I continue?" with the requested attribute
+    // ("i really wanted red") insists on the request: a no.
+    if (expected == AnswerKind::kYesNo && yes_no != Cue::kYes && InsistsOnArgument()) {
+      r.act = Act::kDeny;
+      r.confidence = base * 0.8f;
+      return r;
+    }
     if (negated_reference_ && applied) {
       if (expected == AnswerKind::kChoice && complement.size() == 1) {
         r.act = Act::kSelect;
@@ -838,9 +940,31 @@ class Reader {
       r.confidence = base * (applied ? 0.7f : 1.0f);
       return r;
     }
+    if (BareHedge()) {
+      r.act = Act::kAffirm;  // "i guess", "probably": a reluctant yes.
+      r.confidence = 0.5f;
+      return r;
+    }
     r.act = Act::kUnclear;
     r.confidence = 0.3f;
     return r;
+  }
+
+  // True when the whole answer is a hedge that leans to yes: "i guess",
+  // "probably", "i suppose". Answering a yes/no question only.
+  bool BareHedge() const {
+    if (in_.question.expected_answer != AnswerKind::kYesNo) return false;
+    static const auto* hedge = new std::set<std::string>{"guess", "suppose", "probably",
+                                                         "presumably", "likely"};
+    static const auto* glue = new std::set<std::string>{"i", "um", "umm", "uh", "hmm", "well",
+                                                        "oh", "er", "erm", "so", "then"};
+    bool leaning = false;
+    for (const std::string& t : tokens_) {
+      if (IsPunct(t) || glue->count(t)) continue;
+      if (!hedge->count(t)) return false;
+      leaning = true;
+    }
+    return leaning;
   }
 
   const InterpretInput& in_;
@@ -853,6 +977,7 @@ class Reader {
   std::vector<Cue> cue_;
   std::vector<std::pair<size_t, Cue>> cues_;
   bool negated_reference_ = false;
+  bool clause_ = false;  // A relative clause after "one" (RelativeClauseAfter).
   int corrections_ = 0;
   std::vector<std::string> attributes_, objects_, novel_objects_, landmarks_, unknown_words_;
   std::vector<PositionalCue> positional_;

@@ -3,3 +3,8 @@ ttr_cc_test(NAME dialogue_question_test SRCS question_test.cc DEPS dialogue_lib 
 ttr_cc_test(NAME dialogue_interpret_test SRCS interpret_test.cc DEPS dialogue_lib LABELS unit)
 ttr_cc_test(NAME dialogue_service_test SRCS dialogue_service_test.cc
   DEPS dialogue_service ttr_common_server LABELS unit)
+# The committed answers set is what its generator writes (deterministic).
+add_test(NAME dialogue_answers_data_fresh
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/data/dialogue/generate_answers.py --check
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(dialogue_answers_data_fresh PROPERTIES LABELS unit TIMEOUT 60)
