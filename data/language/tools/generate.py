@@ -51,11 +51,12 @@ def plural(noun):
 
 
 def is_plural(noun):
+    """Plural-only and plural lexicon entries ("keys", "scissors")."""
     return noun in ("keys", "glasses", "sunglasses", "scissors", "headphones",
                     "earphones", "jeans", "trousers", "shorts", "pajamas",
                     "tissues", "grapes", "chopsticks", "pliers", "flowers",
                     "matches", "building blocks", "cotton swabs", "lights",
-                    "curtains", "blinds", "shutters", "dice") or noun.endswith("s") and noun in ()
+                    "curtains", "blinds", "shutters", "dice", "stairs")
 
 
 def article(word):
@@ -212,7 +213,7 @@ def ph_np(rng, p, n_attr=None, allow_two_colour=True, plural_form=False,
         attrs = [a for a in attrs if a not in L.COLOURS] + [two_colour(rng)]
     surface_noun = plural(noun) if plural_form else noun
     first = (attrs[0] if attrs else surface_noun)
-    d = det(rng, plural_form, first)
+    d = det(rng, plural_form or is_plural(noun), first)
     if d:
         p.add(d, OT)
     for a in attrs:
@@ -238,7 +239,8 @@ def gen_phrase(rng):
         size = rng.choice(["small", "large", ""])
         x = rng.random()
         if x < 0.3:
-            p.add("the", OT).add(noun, O).add("is", OT).add(rng.choice([col, size or "small"]), A)
+            p.add("the", OT).add(noun, O).add("are" if is_plural(noun) else "is", OT)
+            p.add(rng.choice([col, size or "small"]), A)
         elif x < 0.55:
             p.add("the", OT).add(noun, O)
             prep, pos = position_pp(rng)
@@ -288,7 +290,7 @@ def gen_phrase(rng):
         p.add(rng.choice(["the", "the", "this", "that", ""]) if not pl else
               rng.choice(["the", "these", "those", ""]), OT)
         p.add(plural(noun) if pl else noun, O)
-        p.add("are" if pl else "is", OT)
+        p.add("are" if pl or is_plural(noun) else "is", OT)
         if rng.random() < 0.15:
             p.add(rng.choice(["very", "quite", "really"]), OT)
         a1 = attrs_for(rng, kind, 1)[0]
@@ -302,7 +304,7 @@ def gen_phrase(rng):
         noun, kind = rng.choice(SMALL_ALL)
         p.add(rng.choice(["the", "a", ""]) or "the", OT)
         p.add(noun, O)
-        p.add("is", OT)
+        p.add("are" if is_plural(noun) else "is", OT)
         ph_relation(rng, p)
     elif r < 0.68:  # parts
         part, wholes = rng.choice(L.PARTS)
@@ -582,6 +584,8 @@ def obj_np(rng, rel_p=0.12, allow_plural=True, allow_pronoun=False, kinds=None,
         first = attrs[0] if attrs else noun
         d = rng.choice(["the"] * 10 + [article(first)] * 4 + ["my"] * 2 +
                        ["that", "this", "your", "our", "his", "her", "one", ""])
+        if is_plural(noun) and d in ("a", "an", "one", "this", "that"):
+            d = rng.choice(["the", "my", "some", "these", "those"])
         words = ([d] if d else []) + attrs + [noun]
     if rng.random() < rel_p:
         words += [rel_clause(rng, bare_pp)]
