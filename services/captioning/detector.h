@@ -38,6 +38,7 @@ struct DetectorOptions {
   std::string dnn_backend = "cpu";     // OpenCV DNN target: cpu | opencl | cuda.
   int input_size = 416;                // Network input side (NanoDet-g: 416).
   bool letterbox = true;               // Keep aspect, centred, zero fill (upstream); false = stretch.
+  bool tight_input = true;             // With letterbox: input sides rounded up to 32, not square.
   float score_threshold = 0.35f;       // Minimum class score kept.
   float nms_iou = 0.6f;                // Class-wise NMS IoU.
   int max_detections = 50;             // After NMS.

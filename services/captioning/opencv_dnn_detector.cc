@@ -13,6 +13,7 @@ namespace captioning {
 namespace {
 
 constexpr int kStrides[3] = {8, 16, 32};
+constexpr int kMaxStride = 32;
 constexpr int kRegBins = 11;  // reg_max 10 -> bins 0..10
 const char* const kScoreOutputs[3] = {"Identity", "Identity_1", "Identity_2"};
 const char* const kBoxOutputs[3] = {"Identity_3", "Identity_4", "Identity_5"};
@@ -58,13 +59,13 @@ std::vector<Detection> NonMaxSuppression(std::vector<Detection> detections, floa
 }
 
 std::vector<Detection> OpenCvDnnDetector::DecodeHead(const std::vector<cv::Mat>& outputs,
-                                                     int input_size, float score_threshold) {
+                                                     int input_width, float score_threshold) {
   std::vector<Detection> out;
   for (int level = 0; level < 3; ++level) {
     const cv::Mat& scores = outputs[level];
     const cv::Mat& boxes = outputs[3 + level];
     const int stride = kStrides[level];
-    const int w = (input_size + stride - 1) / stride;
+    const int w = (input_width + stride - 1) / stride;
     const int n = static_cast<int>(scores.total() / kNumCocoClasses);
     const float* s = scores.ptr<float>();
     const float* b = boxes.ptr<float>();
@@ -138,13 +139,18 @@ absl::StatusOr<std::vector<Detection>> OpenCvDnnDetector::Detect(const cv::Mat& 
   const int size = options_.input_size;
   float sx = static_cast<float>(size) / bgr.cols, sy = static_cast<float>(size) / bgr.rows;
   float ox = 0, oy = 0;
-  cv::Mat input(size, size, CV_8UC3, cv::Scalar::all(0));
+  cv::Mat input;
   if (options_.letterbox) {
     const float s = std::min(sx, sy);
     const int w = std::max(1, static_cast<int>(std::round(bgr.cols * s)));
     const int h = std::max(1, static_cast<int>(std::round(bgr.rows * s)));
-    ox = static_cast<float>((size - w) / 2);
-    oy = static_cast<float>((size - h) / 2);
+    // The network is fully convolutional: a tight input (sides rounded up to the
+    // largest stride) costs fewer pixels than the full square and sees the same content.
+    const int in_w = options_.tight_input ? (w + kMaxStride - 1) / kMaxStride * kMaxStride : size;
+    const int in_h = options_.tight_input ? (h + kMaxStride - 1) / kMaxStride * kMaxStride : size;
+    input = cv::Mat(in_h, in_w, CV_8UC3, cv::Scalar::all(0));
+    ox = static_cast<float>((in_w - w) / 2);
+    oy = static_cast<float>((in_h - h) / 2);
     cv::resize(bgr, input(cv::Rect(static_cast<int>(ox), static_cast<int>(oy), w, h)),
                cv::Size(w, h), 0, 0, cv::INTER_LINEAR);
     sx = sy = s;
@@ -168,7 +174,7 @@ absl::StatusOr<std::vector<Detection>> OpenCvDnnDetector::Detect(const cv::Mat& 
     return absl::InternalError(absl::StrCat("detector forward pass failed: ", e.what()));
   }
   if (outputs.size() != 6) return absl::InternalError("detector returned an unexpected output set");
-  std::vector<Detection> raw = DecodeHead(outputs, size, options_.score_threshold);
+  std::vector<Detection> raw = DecodeHead(outputs, input.cols, options_.score_threshold);
   const cv::Rect2f image(0, 0, static_cast<float>(bgr.cols), static_cast<float>(bgr.rows));
   for (Detection& d : raw) {
     cv::Rect2f b((d.box.x - ox) / sx, (d.box.y - oy) / sy, d.box.width / sx, d.box.height / sy);

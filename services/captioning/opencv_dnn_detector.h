@@ -1,6 +1,7 @@
 // NanoDet (GFL head, strides 8/16/32, reg_max 10) run with OpenCV DNN from the ONNX
-// file that ttr-convert-detector writes. Pre-processing: resize (stretch or letterbox)
-// to a square input, BGR, (px - mean) / std. Post-processing: per-point max class
+// file that ttr-convert-detector writes. Pre-processing: letterbox (keep aspect, zero
+// fill) into input_size, by default into the smallest multiple-of-32 rectangle that
+// holds the image (or stretch to the square), BGR, (px - mean) / std. Post-processing: per-point max class
 // score, distribution-to-distance box decoding, class-wise NMS. Thread-safe: the
 // network runs under a mutex (cv::dnn::Net is not re-entrant).
 #ifndef TTR_SERVICES_CAPTIONING_OPENCV_DNN_DETECTOR_H_
@@ -25,9 +26,10 @@ class OpenCvDnnDetector final : public Detector {
   absl::StatusOr<std::vector<Detection>> Detect(const cv::Mat& bgr) const override;
   std::string Name() const override { return "nanodet"; }
 
-  // Decodes raw head outputs (scores [1,N,80] and box logits [1,N,44] per stride) into
-  // detections in network-input pixels, before NMS. Exposed for tests.
-  static std::vector<Detection> DecodeHead(const std::vector<cv::Mat>& outputs, int input_size,
+  // Decodes raw head outputs (scores [1,N,80] and box logits [1,N,44] per stride, rows
+  // y * ceil(input_width / stride) + x) into detections in network-input pixels, before
+  // NMS. Exposed for tests.
+  static std::vector<Detection> DecodeHead(const std::vector<cv::Mat>& outputs, int input_width,
                                            float score_threshold);
 
  private:

@@ -82,6 +82,19 @@ TEST(DecodeHeadTest, UniformLogitsGiveTheMeanBin) {
   EXPECT_NEAR(d[0].box.width, 10 * 8, 1e-3);
 }
 
+TEST(DecodeHeadTest, RowsFollowTheInputWidthForNonSquareInputs) {
+  // 64 wide x 32 high: stride 8 -> 8 x 4 points, stride 16 -> 4 x 2, stride 32 -> 2 x 1.
+  std::vector<cv::Mat> outs;
+  for (int n : {32, 8, 2}) outs.push_back(cv::Mat::zeros(n, 80, CV_32F));
+  for (int n : {32, 8, 2}) outs.push_back(cv::Mat::zeros(n, 44, CV_32F));
+  outs[0].at<float>(13, 2) = 0.7f;  // row 13 = y 1, x 5 -> centre (44, 12)
+  std::vector<Detection> d = OpenCvDnnDetector::DecodeHead(outs, 64, 0.35f);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].class_id, 2);
+  EXPECT_NEAR(d[0].box.x + d[0].box.width / 2, 44, 1e-3);
+  EXPECT_NEAR(d[0].box.y + d[0].box.height / 2, 12, 1e-3);
+}
+
 TEST(NewDetectorTest, MissingModelIsNotFoundNamingThePath) {
   DetectorOptions options;
   options.model_path = "/nonexistent/nanodet.onnx";

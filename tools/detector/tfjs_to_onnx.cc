@@ -522,10 +522,13 @@ class Converter {
       out.onnx = out_name;
       out.conv_node = -1;
       out.shape = {x.shape[0], x.shape[1], hw.at(0), hw.at(1)};
+      // Scales rather than fixed sizes, so the graph runs at other input sizes too.
       std::string roi = AddFloatInit(out_name + "/roi", {0}, {});
-      std::string scales = AddFloatInit(out_name + "/scales", {0}, {});
-      std::string sizes = AddInt64Init(out_name + "/sizes", out.shape);
-      NodeProto* node = AddNode("Resize", {x.onnx, roi, scales, sizes}, out_name, out.shape);
+      std::string scales = AddFloatInit(
+          out_name + "/scales", {4},
+          {1.0f, 1.0f, static_cast<float>(hw.at(0)) / static_cast<float>(x.shape[2]),
+           static_cast<float>(hw.at(1)) / static_cast<float>(x.shape[3])});
+      NodeProto* node = AddNode("Resize", {x.onnx, roi, scales}, out_name, out.shape);
       AddString(node, "mode", "linear");
       const bool half = n.BoolAttr("half_pixel_centers", false);
       const bool corners = n.BoolAttr("align_corners", false);
@@ -591,7 +594,13 @@ class Converter {
       for (int64_t d : x.shape) total *= d;
       for (int64_t d : shape) if (d > 0) known *= d;
       for (int64_t& d : shape) if (d < 0) d = total / known;
-      std::string shape_name = AddInt64Init(out_name + "/shape", shape);
+      // Flattening NCHW's spatial axes: write [N, C, -1] so other input sizes work.
+      std::vector<int64_t> written = shape;
+      if (x.shape.size() == 4 && shape.size() == 3 && shape[0] == x.shape[0] &&
+          shape[1] == x.shape[1] && shape[2] == x.shape[2] * x.shape[3]) {
+        written[2] = -1;
+      }
+      std::string shape_name = AddInt64Init(out_name + "/shape", written);
       AddNode("Reshape", {x.onnx, shape_name}, out_name, shape);
       out.onnx = out_name;
       out.shape = shape;

@@ -3,7 +3,10 @@
 // Every 4-D tensor's layout is tracked so the Transposes disappear (all 4-D tensors are
 // NCHW), shape subgraphs (SparseToDense on empty constants) are constant-folded, zero
 // Pads fold into Conv pads, PadV2(-inf)+MaxPool into MaxPool pads, bias Adds into Conv,
-// SplitV becomes Split, ResizeBilinear becomes Resize (opset 11). Pure; thread-safe.
+// SplitV becomes Split, ResizeBilinear becomes Resize (opset 11, by scale factors).
+// Resize scales and spatial flattening ([N, C, -1]) keep the graph usable at input
+// sizes other than the one it was exported with (multiples of the largest stride).
+// Pure; thread-safe.
 //
 //   absl::StatusOr<detector::TfjsGraph> graph = detector::ReadTfjsGraph("nanodet.json");
 //   absl::StatusOr<detector::ConvertedModel> onnx = detector::ConvertToOnnx(*graph, {});
