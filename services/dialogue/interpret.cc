@@ -82,6 +82,24 @@ const std::vector<CuePhrase>& CuePhrases() {
   return *phrases;
 }
 
+// Cue phrases by their first word, and every word that occurs in a cue.
+struct CueIndex {
+  std::map<std::string, std::vector<const CuePhrase*>> by_first;
+  std::set<std::string> words;
+};
+
+const CueIndex& GetCueIndex() {
+  static const CueIndex* index = [] {
+    auto* idx = new CueIndex();
+    for (const CuePhrase& p : CuePhrases()) {
+      idx->by_first[p.words[0]].push_back(&p);
+      idx->words.insert(p.words.begin(), p.words.end());
+    }
+    return idx;
+  }();
+  return *index;
+}
+
 int CuePriority(Cue c) {
   switch (c) {
     case Cue::kAbort: return 5;
@@ -107,6 +125,43 @@ const std::vector<std::string>& LexiconWords() {
       "wooden", "glass", "ceramic", "paper", "leather", "striped", "round", "square", "empty",
       "full", "open", "closed", "transparent", "steel", "dark", "light", "number", "option"};
   return *w;
+}
+
+// The fixed correction targets (lexicon rank 1, ordinary words rank 2), built once.
+struct BaseTargets {
+  std::vector<std::pair<std::string, int>> list;
+  std::set<std::string> words;
+};
+
+const std::set<std::string>& KnownWords();
+const std::set<std::string>& IgnoredWords();
+const std::vector<CuePhrase>& CuePhrases();
+
+const BaseTargets& GetBaseTargets() {
+  static const BaseTargets* base = [] {
+    auto* b = new BaseTargets();
+    std::map<std::string, int> rank;
+    auto add = [&](const std::string& w, int r) {
+      auto it = rank.find(w);
+      if (it == rank.end() || it->second > r) rank[w] = r;
+    };
+    for (const CuePhrase& p : CuePhrases()) {
+      for (const std::string& w : p.words) {
+        if (w.size() >= 2 && std::isalpha(static_cast<unsigned char>(w[0]))) add(w, 1);
+      }
+    }
+    for (const std::string& w : LexiconWords()) add(w, 1);
+    for (const std::string& w : KnownWords()) add(w, 2);
+    for (const std::string& w : IgnoredWords()) {
+      if (w.size() >= 3) add(w, 2);
+    }
+    for (const auto& [w, r] : rank) {
+      b->list.push_back({w, r});
+      b->words.insert(w);
+    }
+    return b;
+  }();
+  return *base;
 }
 
 const std::set<std::string>& OneWords() {
@@ -292,37 +347,26 @@ class Reader {
       for (const common::Token& t : in_.annotated->tokens) raw.push_back(t.text);
     }
     // Correction targets by preference: words of this scene (captions and
-    // argument), then the interpreter's own lexicon, then ordinary words (so
-    // "gess" becomes "guess", not "yess").
-    std::map<std::string, int> targets;  // word -> rank (0 preferred)
-    auto add = [&](const std::string& w, int rank) {
-      auto it = targets.find(w);
-      if (it == targets.end() || it->second > rank) targets[w] = rank;
-    };
+    // argument, rank 0), then the interpreter's own lexicon (1), then ordinary
+    // words (2), so "gess" becomes "guess", not "yess".
+    std::vector<std::pair<std::string, int>> targets;
+    std::set<std::string> scene;
     for (const Candidate& c : candidates_) {
       for (const std::string& t : Tokenize(c.caption)) {
-        if (t.size() >= 3 && !IsFunctionWord(t)) add(t, 0);
+        if (t.size() >= 3 && !IsFunctionWord(t) && scene.insert(t).second) targets.push_back({t, 0});
       }
     }
     for (const std::string& t : Tokenize(argument_.text)) {
-      if (t.size() >= 3 && !IsFunctionWord(t)) add(t, 0);
+      if (t.size() >= 3 && !IsFunctionWord(t) && scene.insert(t).second) targets.push_back({t, 0});
     }
-    for (const CuePhrase& p : CuePhrases()) {
-      for (const std::string& w : p.words) {
-        if (w.size() >= 2 && std::isalpha(static_cast<unsigned char>(w[0]))) add(w, 1);
-      }
-    }
-    for (const std::string& w : LexiconWords()) add(w, 1);
-    for (const std::string& w : KnownWords()) add(w, 2);
-    for (const std::string& w : IgnoredWords()) {
-      if (w.size() >= 3) add(w, 2);
-    }
+    const BaseTargets& base = GetBaseTargets();
+    auto known = [&](const std::string& w) { return scene.count(w) || base.words.count(w); };
     for (std::string t : raw) {
       t = CollapseRuns(t);
-      const bool skip = IsPunct(t) || targets.count(t) || targets.count(Singular(t)) ||
+      const bool skip = IsPunct(t) || known(t) || known(Singular(t)) ||
                         IgnoredWords().count(t) || std::isdigit(static_cast<unsigned char>(t[0]));
       if (options_.correct_typos && !skip) {
-        std::string best = Correct(t, targets);
+        std::string best = Correct(t, targets, base.list);
         if (!best.empty()) {
           ++corrections_;
           for (const std::string& piece : Tokenize(best)) tokens_.push_back(piece);
@@ -338,10 +382,13 @@ class Reader {
   // same-initial target of at most two more letters that contains it in order
   // ("ys" -> "yes", "wht" -> "white"), from the scene or the lexicon only.
   // Ties go to the preferred rank, then to a same first letter. "" when none.
-  static std::string Correct(const std::string& t, const std::map<std::string, int>& targets) {
+  static std::string Correct(const std::string& t,
+                             const std::vector<std::pair<std::string, int>>& scene,
+                             const std::vector<std::pair<std::string, int>>& base) {
     std::string best;
     int best_key = 1 << 30;
-    for (const auto& [cand, rank] : targets) {
+    for (const auto* list : {&scene, &base}) {
+    for (const auto& [cand, rank] : *list) {
       const int len_diff = std::abs(static_cast<int>(cand.size()) - static_cast<int>(t.size()));
       int d = -1;
       if (t.size() <= 3) {
@@ -379,6 +426,7 @@ class Reader {
         best = cand;
       }
     }
+    }
     return best;
   }
 
@@ -410,7 +458,13 @@ class Reader {
   void FindCues() {
     for (size_t i = 0; i < tokens_.size();) {
       const CuePhrase* best = nullptr;
-      for (const CuePhrase& p : CuePhrases()) {
+      auto first = GetCueIndex().by_first.find(tokens_[i]);
+      if (first == GetCueIndex().by_first.end()) {
+        ++i;
+        continue;
+      }
+      for (const CuePhrase* phrase : first->second) {
+        const CuePhrase& p = *phrase;
         if (i + p.words.size() > tokens_.size()) continue;
         bool match = true;
         for (size_t k = 0; k < p.words.size() && match; ++k) {
@@ -496,11 +550,18 @@ class Reader {
 
   void FindReferences() {
     // Attributes named by the language service count too.
+    // The annotation supplements the built-in lexicon: only attribute words the
+    // lexicon does not know are taken from it, so "big", "left" or "last" keep
+    // their geometric reading whatever the CRF labelled them.
     std::set<std::string> annotated_attribute_words;
     if (in_.annotated.has_value()) {
       for (const Attribute& a : in_.annotated->attributes) {
+        std::vector<std::string> words = AttributeWords(a.text);
+        bool unknown = !words.empty();
+        for (const std::string& w : words) unknown &= !KnownToLexicon(w);
+        if (!unknown) continue;
         attributes_.push_back(a.text);
-        for (const std::string& w : AttributeWords(a.text)) annotated_attribute_words.insert(w);
+        for (const std::string& w : words) annotated_attribute_words.insert(w);
       }
     }
     bool after_preposition = false;
@@ -620,9 +681,18 @@ class Reader {
         unknown_words_.push_back(t);
       }
     }
-    if (in_.annotated.has_value() && !in_.annotated->landmark.empty() && landmarks_.empty()) {
-      landmarks_.push_back(in_.annotated->landmark);
+  }
+
+  // True for words the built-in tables give a meaning: attributes, positions,
+  // sizes, ordinals, "one" words, cue words and ignored words.
+  static bool KnownToLexicon(const std::string& w) {
+    Position p;
+    if (AttributeKindOf(w) != AttributeKind::kUnspecified || PositionOf(w, &p) || SizeOf(w, &p) ||
+        OrdinalOf(w) != -1 || OneWords().count(w) || IgnoredWords().count(w) || w == "left" ||
+        w == "right") {
+      return true;
     }
+    return GetCueIndex().words.count(w) > 0;
   }
 
   // "the one i use for coffee", "the one that has a lid": a clause after "one"

@@ -300,20 +300,35 @@ bool SameObject(const std::string& a, const std::string& b) {
 }
 
 int EditDistance(absl::string_view a, absl::string_view b) {
+  // Three rolling rows (the transposition looks two rows back), no allocation
+  // for words up to 63 letters.
   const size_t n = a.size(), m = b.size();
-  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1));
-  for (size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
-  for (size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
+  constexpr size_t kMax = 64;
+  int stack_rows[3][kMax];
+  std::vector<int> heap;
+  int* rows[3];
+  if (m + 1 <= kMax) {
+    for (int r = 0; r < 3; ++r) rows[r] = stack_rows[r];
+  } else {
+    heap.resize(3 * (m + 1));
+    for (int r = 0; r < 3; ++r) rows[r] = heap.data() + r * (m + 1);
+  }
+  // Row i lives in rows[i % 3].
+  for (size_t j = 0; j <= m; ++j) rows[0][j] = static_cast<int>(j);
   for (size_t i = 1; i <= n; ++i) {
+    int* cur = rows[i % 3];
+    const int* prev = rows[(i + 2) % 3];
+    const int* prev2 = rows[(i + 1) % 3];
+    cur[0] = static_cast<int>(i);
     for (size_t j = 1; j <= m; ++j) {
       int cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        cur[j] = std::min(cur[j], prev2[j - 2] + 1);
       }
     }
   }
-  return d[n][m];
+  return rows[n % 3][m];
 }
 
 int AllowedEdits(size_t length) {

@@ -8,3 +8,4 @@ add_test(NAME dialogue_answers_data_fresh
   COMMAND python3 ${PROJECT_SOURCE_DIR}/data/dialogue/generate_answers.py --check
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(dialogue_answers_data_fresh PROPERTIES LABELS unit TIMEOUT 60)
+ttr_cc_benchmark(NAME dialogue_benchmark SRCS dialogue_benchmark.cc DEPS dialogue_lib)

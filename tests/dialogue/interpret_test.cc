@@ -235,6 +235,24 @@ TEST(InterpretTest, UsesTheLanguageServicesAnnotation) {
   EXPECT_EQ(r.choice, 0);
 }
 
+TEST(InterpretTest, AnnotationDoesNotOverrideGeometricWords) {
+  // A CRF may label "big" an attribute; no caption has it, so it is a size.
+  InterpretInput in;
+  in.answer = "the big one";
+  in.candidates = {Cand("a book", 50, 300, 60, 80), Cand("a book", 250, 280, 90, 110)};
+  in.question.expected_answer = AnswerKind::kChoice;
+  in.question.options = {{0, "the one on the left"}, {1, "the one on the right"}};
+  common::AnnotatedPhrase annotated;
+  annotated.text = in.answer;
+  for (const char* t : {"the", "big", "one"}) annotated.tokens.push_back({t, t, "x"});
+  annotated.attributes = {{"big", common::AttributeKind::kSize}};
+  annotated.object_head = "one";
+  in.annotated = annotated;
+  Interpretation r = Interpret(in, InterpretOptions());
+  EXPECT_EQ(r.act, Act::kSelect);
+  EXPECT_EQ(r.choice, 1);
+}
+
 TEST(InterpretTest, UnknownWordBeforeOneIsAnAttributeMatchedAgainstCaptions) {
   std::vector<Candidate> c = {Cand("a mauve cup", 80), Cand("a white cup", 300)};
   Interpretation r = Read(State::kAA, "the cup", c, "the mauve one");
