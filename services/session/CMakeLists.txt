@@ -3,7 +3,7 @@ ttr_cc_library(NAME session_lib
   SRCS planner.cc plan_proto.cc deployment_map.cc session_store.cc in_memory_session_store.cc
        redis_session_store.cc resolver.cc worker_pool.cc backends.cc
   DEPS ttr_session_proto ttr_captioning_proto ttr_language_proto ttr_grounding_proto
-       ttr_dialogue_proto ttr_common_status ttr_common_validation nlohmann_json::nlohmann_json
+       ttr_dialogue_proto ttr_common_status ttr_common_validation ttr_common_metrics nlohmann_json::nlohmann_json
        PkgConfig::HIREDIS absl::strings absl::statusor absl::synchronization absl::time Threads::Threads)
 # gRPC adapter and the flags that build it (shared by ttr-session and ttr-stack).
 ttr_cc_library(NAME session_service SRCS session_service.cc service_factory.cc

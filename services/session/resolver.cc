@@ -9,6 +9,7 @@
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "common/grpc_status.h"
+#include "common/metrics.h"
 #include "common/status_macros.h"
 #include "services/session/plan_proto.h"
 
@@ -130,13 +131,38 @@ std::string Resolver::NewSessionId(const std::string& robot_id) {
   return absl::StrCat(robot_id, "-", hex);
 }
 
+namespace {
+
+// Passes a store result through, counting a failure in ttr_store_errors_total{op}.
+template <typename T>
+T CountStoreFailure(T result, const char* op) {
+  if (!result.ok()) common::CountStoreError(op);
+  return result;
+}
+
+// Metrics of one applied turn: questions asked and finished conversations.
+void CountAppliedTurn(const ttr::v1::ResolveRequest& request,
+                      const ttr::v1::ResolveResponse& response) {
+  const std::string state =
+      ttr::v1::AmbiguityState_Name(response.state()).substr(sizeof("AMBIGUITY_STATE_") - 1);
+  if (response.has_question()) common::CountQuestionAsked(state);
+  if (response.session_state() == ttr::v1::SESSION_STATE_GROUNDED && response.has_plan()) {
+    common::CountConversationEnded("grounded");
+  } else if (response.session_state() == ttr::v1::SESSION_STATE_ABORTED) {
+    common::CountConversationEnded(request.has_cancel() ? "cancelled" : "aborted");
+  }
+}
+
+}  // namespace
+
 absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::ResolveRequest& request,
                                                            absl::Time deadline) {
   const std::string& robot = request.robot_id();
   absl::MutexLock lock(&RobotMutex(robot));
   const std::string request_bytes = request.SerializeAsString();
   for (int attempt = 0; attempt <= options_.max_store_retries; ++attempt) {
-    TTR_ASSIGN_OR_RETURN(std::optional<StoredSession> stored, store_->Get(robot));
+    TTR_ASSIGN_OR_RETURN(std::optional<StoredSession> stored,
+                         CountStoreFailure(store_->Get(robot), "get"));
     if (stored && stored->last_request() == request_bytes) return stored->last_response();
     const int64_t current = stored ? stored->turn() : 0;
     const bool may_start = !stored || request.turn() == current ||
@@ -196,8 +222,12 @@ absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::Resolv
     *response.mutable_task() = s.task();
     s.set_last_request(request_bytes);
     *s.mutable_last_response() = response;
-    TTR_ASSIGN_OR_RETURN(bool written, store_->CompareAndSet(robot, current, s));
-    if (written) return response;
+    TTR_ASSIGN_OR_RETURN(bool written,
+                         CountStoreFailure(store_->CompareAndSet(robot, current, s), "put"));
+    if (written) {
+      CountAppliedTurn(request, response);
+      return response;
+    }
     // Another server applied a turn meanwhile: re-read and decide again.
   }
   return absl::AbortedError(absl::StrCat("robot ", robot,
@@ -348,6 +378,8 @@ absl::Status Resolver::GroundDescription(Turn& t) {
   s.mutable_annotated_argument()->Swap(ground.mutable_argument());
   s.mutable_annotated_argument()->clear_class_vectors();
   s.set_state(grounded.state());
+  common::CountStateDecided(
+      ttr::v1::AmbiguityState_Name(grounded.state()).substr(sizeof("AMBIGUITY_STATE_") - 1));
   s.mutable_candidates()->Swap(grounded.mutable_candidates());
   s.clear_grounded_object();
   if (grounded.state() == ttr::v1::AMBIGUITY_STATE_NQ) {
