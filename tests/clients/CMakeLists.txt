@@ -15,3 +15,6 @@ set_target_properties(ttr-fake-session PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 ttr_cc_test(NAME ttr_client_test SRCS ttr_client_test.cc
   DEPS ttr_grpc_tools ttr_test_util opencv_imgcodecs LABELS e2e)
 add_dependencies(ttr_client_test ttr-fake-session ttr-client)
+ttr_cc_test(NAME stack_client_test SRCS stack_client_test.cc
+  DEPS ttr_grpc_tools ttr_test_util nlohmann_json::nlohmann_json opencv_imgcodecs LABELS e2e)
+add_dependencies(stack_client_test ttr-stack ttr-client)

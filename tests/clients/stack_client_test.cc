@@ -1,0 +1,86 @@
+// The clients against the real ttr-stack: the README's grpcurl-style calls (one
+// per RPC, tests/clients/testdata/reflection_calls.jsonl) through a reflection
+// client, and an interactive ttr-client conversation with --annotate.
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "clients/grpc_tools.h"
+#include "tests/clients/pipe_process.h"
+#include "tests/common/subprocess.h"
+
+namespace {
+
+using ::testing::HasSubstr;
+
+std::vector<std::string> StackEnvironment() {
+  const char* build = std::getenv("TTR_BUILD_DIR");
+  const std::string models = std::string(build ? build : "build") + "/models";
+  return {"TTR_CAPTIONING_MODELS_DIR=" + models, "TTR_LANGUAGE_MODELS_DIR=" + models,
+          "TTR_GROUNDING_MODELS_DIR=" + models};
+}
+
+class StackClientTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto stack = testing_util::StartServer("ttr-stack", {}, StackEnvironment());
+    ASSERT_TRUE(stack.ok()) << stack.status();
+    stack_ = std::move(*stack);
+    channel_ = grpc::CreateChannel(stack_.address(), grpc::InsecureChannelCredentials());
+    ASSERT_TRUE(clients::WaitUntilServing(*channel_, {""}, absl::Seconds(60)).ok());
+  }
+  testing_util::StartedServer stack_;
+  std::shared_ptr<grpc::Channel> channel_;
+};
+
+TEST_F(StackClientTest, EveryReadmeCallWorksThroughReflection) {
+  std::ifstream in("tests/clients/testdata/reflection_calls.jsonl");
+  ASSERT_TRUE(in.good());
+  std::string line;
+  int calls = 0;
+  while (std::getline(in, line)) {
+    const nlohmann::json call = nlohmann::json::parse(line);
+    const std::string method = call["method"];
+    auto response = clients::CallByReflection(*channel_, method, call["request"].dump());
+    ASSERT_TRUE(response.ok()) << method << ": " << response.status();
+    EXPECT_THAT(*response, HasSubstr(call["expect"].get<std::string>())) << method;
+    ++calls;
+  }
+  EXPECT_EQ(calls, 11);
+}
+
+TEST_F(StackClientTest, InteractiveConversationGroundsAndAnnotates) {
+  const std::string png = ::testing::TempDir() + "/stack-interactive.png";
+  std::remove(png.c_str());
+  testing_util::PipeProcess p({testing_util::BinaryPath("ttr-client"), "interactive",
+                               "--address=" + stack_.address(), "--robot_id=stack-cli",
+                               "--scene=tests/clients/testdata/two_cups.json",
+                               "--annotate=" + png});
+  ASSERT_TRUE(p.ReadUntil("instruction> ", 0, absl::Seconds(30))) << p.output();
+  size_t mark = p.output().size();
+  p.Type("bring me the red cup");
+  // Two red cups: the robot asks which one.
+  ASSERT_TRUE(p.ReadUntil("answer> ", mark, absl::Seconds(30))) << p.output();
+  EXPECT_THAT(p.output().substr(mark), HasSubstr("AWAITING_ANSWER"));
+  for (const char* answer : {"the left one", "yes", "the first one"}) {
+    mark = p.output().size();
+    p.Type(answer);
+    // Either another question or back at the instruction prompt with a plan.
+    ASSERT_TRUE(p.ReadUntil("> ", mark, absl::Seconds(30))) << p.output();
+    if (p.output().find("instruction> ", mark) != std::string::npos) break;
+  }
+  EXPECT_THAT(p.output(), HasSubstr("plan ("));
+  EXPECT_THAT(p.output(), HasSubstr("GROUNDED"));
+  p.Type(":quit");
+  EXPECT_EQ(p.Wait(absl::Seconds(20)), 0) << p.output();
+  cv::Mat image = cv::imread(png);
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(image.rows, 528);
+  // The chosen cup is the left one, [80, 220, 50, 60]: its left edge is green.
+  EXPECT_EQ(image.at<cv::Vec3b>(220 + 48 + 30, 80), cv::Vec3b(0, 170, 0));
+}
+
+}  // namespace
