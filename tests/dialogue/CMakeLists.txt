@@ -1,4 +1,5 @@
 # Tests for services/dialogue. Targets use ttr_cc_test(...).
+ttr_cc_test(NAME dialogue_text_test SRCS text_test.cc DEPS dialogue_lib LABELS unit)
 ttr_cc_test(NAME dialogue_question_test SRCS question_test.cc DEPS dialogue_lib LABELS unit)
 ttr_cc_test(NAME dialogue_interpret_test SRCS interpret_test.cc DEPS dialogue_lib LABELS unit)
 ttr_cc_test(NAME dialogue_service_test SRCS dialogue_service_test.cc
