@@ -95,7 +95,7 @@ OBJECTS = {
                  big=True),
     "clock": dict(say=["clock"], cap=["clock", "wall clock", "clock"], size="s",
                   colour=["white", "black", "silver", "gold"], shape=["round", "square"]),
-    "picture": dict(say=["picture", "painting"], cap=["picture", "painting", "framed picture"], size="m",
+    "picture": dict(say=["picture", "painting"], cap=["picture", "painting", "picture"], size="m",
                     colour=["black", "white", "blue", "red"]),
     "towel": dict(say=["towel"], cap=["towel", "towel", "bath towel"], size="m",
                   colour=["white", "blue", "pink", "green", "yellow", "red"], pattern=["striped"],
@@ -296,7 +296,7 @@ def gold_state(instances, arg_attrs):
         matched = conflict = False
         for kind, value in arg_attrs:
             if kind in inst:
-                if value in inst[kind].split(" and "):
+                if set(value.split(" and ")) & set(inst[kind].split(" and ")):
                     matched = True
                 else:
                     conflict = True
@@ -455,10 +455,14 @@ def object_regions(rng, name, inst, box, landmark, landmark_attr):
         if not any(k in m for m in mentions):
             rng.choice(mentions)[k] = inst[k]
     regions = []
+    colour_mentions = sum("colour" in m for m in mentions)
     for m in mentions:
         m = dict(m)
-        if "colour" in m and rng.random() < 0.03 and m["colour"] in WRONG_COLOUR:
-            m["colour"] = WRONG_COLOUR[m["colour"]]  # The captioner is wrong now and then.
+        # The captioner is wrong now and then, while another caption keeps the truth.
+        if ("colour" in m and colour_mentions > 1 and rng.random() < 0.04 and
+                m["colour"] in WRONG_COLOUR):
+            colour_mentions -= 1
+            m["colour"] = WRONG_COLOUR[m["colour"]]
         b = jitter(rng, box, rng.uniform(0.04, 0.15))
         regions.append({"box": b, "caption": caption_for(rng, name, m, landmark, landmark_attr),
                         "score": round(rng.gauss(4.0, 2.5), 3)})

@@ -168,6 +168,88 @@ std::vector<Attribute> ObjectAttributes(const AnnotatedPhrase& phrase) {
   return out;
 }
 
+ObjectDescription DescribeObject(const AnnotatedPhrase& phrase, const Lexicon& lexicon) {
+  ObjectDescription d;
+  d.object = ObjectOf(phrase);
+  std::string folded;
+  if (!d.object.empty()) {
+    for (size_t i = 1; i < phrase.tokens.size(); ++i) {
+      const auto& t = phrase.tokens[i];
+      if (t.semantic_class != SemanticClass::kObject ||
+          NormaliseCompound(t.lemma.empty() ? t.text : t.lemma) != d.object.head) {
+        continue;
+      }
+      const auto& m = phrase.tokens[i - 1];
+      const std::string mod = NormaliseCompound(m.lemma.empty() ? m.text : m.lemma);
+      // A modifier of a known attribute kind stays an attribute ("plastic bag",
+      // "straw hat" are WordNet compounds, but plastic and straw are materials).
+      if (m.semantic_class == SemanticClass::kAttribute && d.object.modifier.empty() &&
+          KindOf({m.text, common::AttributeKind::kUnspecified}) == common::AttributeKind::kUnspecified &&
+          lexicon.KnowsCompound(mod + "_" + d.object.head)) {
+        d.object.modifier = mod;
+        folded = m.text;
+      }
+      break;
+    }
+  }
+  std::vector<Attribute> attributes = ObjectAttributes(phrase);
+  // Attribute words the labeller took for part of the object's name ("wicker basket").
+  for (const auto& t : phrase.tokens) {
+    if (t.semantic_class != SemanticClass::kObject) continue;
+    Attribute a{t.text, common::AttributeKind::kUnspecified};
+    if (KindOf(a) != common::AttributeKind::kUnspecified) attributes.push_back(a);
+  }
+  for (Attribute& a : attributes) {
+    if (!folded.empty() && a.text == folded) continue;
+    a.kind = KindOf(a);
+    if (a.kind == common::AttributeKind::kUnspecified) continue;
+    bool seen = false;
+    for (const Attribute& b : d.attributes) seen |= AttributeSetKey({b}) == AttributeSetKey({a});
+    if (!seen) d.attributes.push_back(std::move(a));
+  }
+  return d;
+}
+
+AnnotatedPhrase ArgumentForGrounding(const AnnotatedPhrase& argument) {
+  bool has_object = false, has_landmark = false;
+  for (const auto& t : argument.tokens) {
+    has_object |= t.semantic_class == SemanticClass::kObject;
+    has_landmark |= t.semantic_class == SemanticClass::kSpatialLandmark;
+  }
+  if (has_object || !has_landmark) return argument;
+  AnnotatedPhrase p = argument;
+  // The first landmark run is the object; its known attribute words are attributes.
+  p.object_head.clear();
+  bool in_run = false, run_done = false;
+  for (auto& t : p.tokens) {
+    if (t.semantic_class != SemanticClass::kSpatialLandmark) {
+      run_done |= in_run;
+      continue;
+    }
+    if (run_done) continue;
+    in_run = true;
+    Attribute a{t.text, common::AttributeKind::kUnspecified};
+    if (KindOf(a) != common::AttributeKind::kUnspecified) {
+      t.semantic_class = SemanticClass::kAttribute;
+      bool seen = false;
+      for (const Attribute& b : p.attributes) seen |= AttributeSetKey({b}) == AttributeSetKey({a});
+      if (!seen) p.attributes.push_back({t.text, KindOf(a)});
+    } else {
+      t.semantic_class = SemanticClass::kObject;
+      p.object_head = t.lemma.empty() ? t.text : t.lemma;
+    }
+  }
+  p.landmark.clear();
+  auto& obj = p.class_vectors[static_cast<int>(SemanticClass::kObject)];
+  auto& lm = p.class_vectors[static_cast<int>(SemanticClass::kSpatialLandmark)];
+  if (obj.empty()) obj.assign(lm.size(), 0.0f);
+  if (obj.size() == lm.size()) {
+    for (size_t i = 0; i < lm.size(); ++i) obj[i] += lm[i];
+    lm.clear();
+  }
+  return p;
+}
+
 AmbiguityState DecideState(const std::vector<Attribute>& argument_attributes,
                            const std::vector<Candidate>& candidates,
                            const std::vector<int>& matching, int* grounded_index,
@@ -234,16 +316,19 @@ AmbiguityState DecideState(const std::vector<Attribute>& argument_attributes,
 Grounder::Grounder(const Lexicon* lexicon, const ParamsByVariant& params, GrounderOptions options)
     : lexicon_(lexicon), params_(params), options_(options) {}
 
-absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& argument,
+absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& given_argument,
                                               absl::Span<const Region> regions, Variant variant,
                                               const GroundingParams* override_params) const {
+  const AnnotatedPhrase argument = ArgumentForGrounding(given_argument);
   const GroundingParams& p = override_params ? *override_params : params(variant);
   if (regions.size() > options_.max_regions) {
     return absl::InvalidArgumentError(absl::StrCat("regions: ", regions.size(),
                                                    " regions exceeds the limit of ",
                                                    options_.max_regions));
   }
-  const ObjectTerm arg_object = ArgumentObject(argument);
+  ObjectDescription arg_description = DescribeObject(argument, *lexicon_);
+  if (arg_description.object.empty()) arg_description.object = ArgumentObject(argument);
+  const ObjectTerm& arg_object = arg_description.object;
   if (arg_object.empty()) {
     return absl::InvalidArgumentError(absl::StrCat("argument: '", argument.text,
                                                    "' names no object (no object or noun token)"));
@@ -308,8 +393,8 @@ absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& argument,
     }
   }
 
-  std::vector<ObjectTerm> objects(n);
-  for (int i : relevant) objects[i] = ObjectOf(regions[i].caption);
+  std::vector<ObjectDescription> described(n);
+  for (int i : relevant) described[i] = DescribeObject(regions[i].caption, *lexicon_);
   std::vector<bool> removed(n, false);
   const bool suppress = variant == Variant::kTtr;
   for (size_t r = 0; r < relevant.size(); ++r) {
@@ -317,8 +402,8 @@ absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& argument,
     if (removed[c1]) continue;
     Candidate cand;
     cand.box = regions[c1].box;
-    cand.object_head = objects[c1].head;
-    cand.attributes = ObjectAttributes(regions[c1].caption);
+    cand.object_head = described[c1].object.head;
+    cand.attributes = described[c1].attributes;
     cand.score = sim[c1];
     cand.region_indices.push_back(c1);
     const int index = static_cast<int>(result.candidates.size());
@@ -334,8 +419,8 @@ absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& argument,
         const float pair = Dot(vecs[ci], vecs[c1]);
         if (!(pair > p.alpha)) continue;
         removed[ci] = true;
-        if (NamesObject(objects[c1], objects[ci], *lexicon_)) {
-          AddAttributes(ObjectAttributes(regions[ci].caption), &cand.attributes);
+        if (NamesObject(described[c1].object, described[ci].object, *lexicon_)) {
+          AddAttributes(described[ci].attributes, &cand.attributes);
           cand.box = UnionBox(cand.box, regions[ci].box);
           cand.region_indices.push_back(ci);
           merged_any = true;
@@ -349,8 +434,9 @@ absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& argument,
         }
       }
     }
-    cand.caption = merged_any ? CandidateCaption(cand, objects[c1]) : regions[c1].caption.text;
-    cand.matches_argument = NamesObject(arg_object, objects[c1], *lexicon_);
+    cand.caption =
+        merged_any ? CandidateCaption(cand, described[c1].object) : regions[c1].caption.text;
+    cand.matches_argument = NamesObject(arg_object, described[c1].object, *lexicon_);
     result.candidates.push_back(std::move(cand));
   }
 
@@ -359,7 +445,7 @@ absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& argument,
     if (result.candidates[i].matches_argument) matching.push_back(static_cast<int>(i));
   }
   std::string reason;
-  result.state = DecideState(ObjectAttributes(argument), result.candidates, matching,
+  result.state = DecideState(arg_description.attributes, result.candidates, matching,
                              &result.grounded_index, &reason);
   result.trace.push_back({-1, "state", result.grounded_index, 0, 0, 0,
                           absl::StrCat(StateName(result.state), ": ", reason, " (object '",

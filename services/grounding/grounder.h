@@ -19,6 +19,7 @@
 #include "absl/status/statusor.h"
 #include "absl/types/span.h"
 #include "services/grounding/lexicon.h"
+#include "services/grounding/matching.h"
 #include "services/grounding/types.h"
 
 namespace grounding {
@@ -41,6 +42,21 @@ AmbiguityState DecideState(const std::vector<common::Attribute>& argument_attrib
 // The attributes of a caption that describe its object, not its landmark:
 // "a cup on a wooden table" -> {} (wooden belongs to the table).
 std::vector<common::Attribute> ObjectAttributes(const common::AnnotatedPhrase& phrase);
+
+// What a phrase says about its object: the object term, with an attribute-labelled
+// modifier folded into it when the lexicon knows the compound ("mobile phone"),
+// and its attributes of a known kind (colour, material, size, pattern, shape,
+// state); modifiers of no known kind ("potted", "framed") are left out.
+struct ObjectDescription {
+  ObjectTerm object;
+  std::vector<common::Attribute> attributes;
+};
+ObjectDescription DescribeObject(const common::AnnotatedPhrase& phrase, const Lexicon& lexicon);
+
+// The argument as the grounding reads it: when no token is labelled object (a
+// goal or area span such as "to the red chair" is often labelled as a landmark),
+// its landmark tokens and their class vector become the object's.
+common::AnnotatedPhrase ArgumentForGrounding(const common::AnnotatedPhrase& argument);
 
 class Grounder {
  public:

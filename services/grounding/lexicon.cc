@@ -42,7 +42,6 @@ const std::vector<std::vector<const char*>>& Groups() {
       {"bookcase", "bookshelf"},
       {"wardrobe", "closet"},
       {"nightstand", "bedside_table", "night_table"},
-      {"lamp", "light"},
       {"box", "carton"},
       {"bucket", "pail"},
       {"scissors", "shears"},
@@ -116,6 +115,10 @@ bool BuiltinLexicon::SameObject(const std::string& a, const std::string& b) cons
   if (sa == sb) return true;
   const int ga = GroupOf(sa);
   return ga >= 0 && ga == GroupOf(sb);
+}
+
+bool BuiltinLexicon::KnowsCompound(const std::string& compound) const {
+  return compound.find('_') != std::string::npos && GroupOf(compound) >= 0;
 }
 
 bool BuiltinLexicon::Synonyms(const std::string& a, const std::string& b) const {

@@ -22,6 +22,9 @@ class Lexicon {
   virtual bool Synonyms(const std::string& a, const std::string& b) const = 0;
   // Base form of a word (METEOR's stem stage): "cups" -> "cup".
   virtual std::string Stem(const std::string& word) const = 0;
+  // True when `compound` ('_'-joined, e.g. "mobile_phone") is a known noun, so a
+  // modifier labelled attribute belongs to the object's name.
+  virtual bool KnowsCompound(const std::string& compound) const = 0;
 };
 
 // Hand-written synonym groups and suffix stripping; no external data. Thread-safe.
@@ -31,6 +34,7 @@ class BuiltinLexicon : public Lexicon {
   bool SameObject(const std::string& a, const std::string& b) const override;
   bool Synonyms(const std::string& a, const std::string& b) const override;
   std::string Stem(const std::string& word) const override;
+  bool KnowsCompound(const std::string& compound) const override;
   // Group id of a (stemmed, '_'-joined) word in the hand-written table; -1 when absent.
   int GroupOf(const std::string& word) const;
 

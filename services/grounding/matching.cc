@@ -32,6 +32,8 @@ ObjectTerm ObjectOf(const common::AnnotatedPhrase& phrase) {
     for (int i = head_index - 1; i >= 0; --i) {
       const auto& m = phrase.tokens[i];
       if (m.semantic_class != SemanticClass::kObject) break;
+      // "wicker basket" labelled object object: wicker is a material, not part of the name.
+      if (KindOf({m.text, AttributeKind::kUnspecified}) != AttributeKind::kUnspecified) break;
       mods.insert(mods.begin(), m.lemma.empty() ? m.text : m.lemma);
     }
     term.modifier = absl::StrJoin(mods, "_");

@@ -23,7 +23,8 @@ struct ObjectTerm {
 };
 
 // Head: phrase.object_head, or the lemma of the last object-class token when the
-// annotation left object_head empty. Modifier: object-class tokens right before the head.
+// annotation left object_head empty. Modifier: object-class tokens right before the head
+// that are not attribute words of a known kind (KindOf).
 ObjectTerm ObjectOf(const common::AnnotatedPhrase& phrase);
 
 // True when `caption` names the argument's object. Heads (or whole compounds)

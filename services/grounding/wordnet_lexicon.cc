@@ -29,6 +29,11 @@ std::string WordNetLexicon::Stem(const std::string& word) const {
   return lemma.empty() ? builtin_.Stem(word) : NormaliseCompound(lemma);
 }
 
+bool WordNetLexicon::KnowsCompound(const std::string& compound) const {
+  if (builtin_.KnowsCompound(compound)) return true;
+  return compound.find('_') != std::string::npos && !wordnet_->Lemma(Spaced(compound), 'n').empty();
+}
+
 bool WordNetLexicon::Uncached(const std::string& a, const std::string& b, bool nouns_only) const {
   const std::string la = Spaced(a), lb = Spaced(b);
   for (char pos : {'n', 'v', 'a'}) {

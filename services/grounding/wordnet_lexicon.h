@@ -25,6 +25,7 @@ class WordNetLexicon : public Lexicon {
   bool SameObject(const std::string& a, const std::string& b) const override;
   bool Synonyms(const std::string& a, const std::string& b) const override;
   std::string Stem(const std::string& word) const override;
+  bool KnowsCompound(const std::string& compound) const override;
 
  private:
   bool Uncached(const std::string& a, const std::string& b, bool nouns_only) const;

@@ -17,6 +17,8 @@
 
 ABSL_FLAG(std::string, variant, "ttr", "ambiguity: variant whose confusion matrix is printed");
 ABSL_FLAG(std::string, split, "", "ambiguity: keep only items with this \"split\" (\"\" = all)");
+ABSL_FLAG(bool, ambiguity_errors, false,
+          "ambiguity: print each item --variant gets wrong (argument, prediction, state reason) to stderr");
 ABSL_FLAG(std::string, eval_grounding_params, "data/params/grounding.json",
           "ambiguity: tuned grounding parameters");
 
@@ -64,6 +66,29 @@ int RunAmbiguity() {
     reports.push_back(ReportFrom(grounding::VariantName(v), counter));
     counters.push_back(std::move(counter));
   }
+  if (absl::GetFlag(FLAGS_ambiguity_errors)) {
+    for (const auto& item : *items) {
+      const std::string predicted = grounding_tools::Predict(grounder, item, shown);
+      if (predicted == item.gold) continue;
+      std::string reason;
+      if (item.has_argument) {
+        auto r = grounder.Ground(item.annotated_argument, item.regions, shown);
+        reason = r.ok() ? r->trace.back().note : std::string(r.status().message());
+      }
+      std::cerr << item.id << ": gold " << item.gold << " predicted " << predicted << " task '"
+                << item.task << "' argument '" << item.argument << "' object '"
+                << item.annotated_argument.object_head << "': " << reason << "\n";
+      if (!item.has_argument) continue;
+      auto r = grounder.Ground(item.annotated_argument, item.regions, shown);
+      if (!r.ok()) continue;
+      for (const auto& c : r->candidates) {
+        if (!c.matches_argument) continue;
+        std::cerr << "    candidate '" << c.caption << "' score " << c.score << " regions";
+        for (int i : c.region_indices) std::cerr << " " << i << ":'" << item.regions[i].caption.text << "'";
+        std::cerr << "\n";
+      }
+    }
+  }
   const int n = static_cast<int>(items->size());
   const std::string label = lopt.split.empty() ? data : data + " (split " + lopt.split + ")";
   if (absl::GetFlag(FLAGS_json)) {
@@ -73,8 +98,7 @@ int RunAmbiguity() {
   PrintTable(std::cout, lopt.no_hints ? "ambiguity (no hints)" : "ambiguity (hints)", label, n, reports);
   std::cout << "\n";
   counters[static_cast<int>(shown)].PrintConfusion(
-      std::cout, std::string("confusion matrix, ") + grounding::VariantName(shown) +
-                     " (rows gold, columns predicted)");
+      std::cout, std::string("confusion matrix, ") + grounding::VariantName(shown));
   return 0;
 }
 
