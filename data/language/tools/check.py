@@ -154,6 +154,12 @@ def check_pairs(path):
             if not a or not b or a != a.strip() or b != b.strip() or a != a.lower() \
                     or b != b.lower():
                 err(path, n, "words must be lowercase, trimmed, non-empty")
+            key = tuple(sorted((a, b)))
+            if key in seen:
+                err(path, n, "duplicate pair %s / %s" % key)
+            if a == b:
+                err(path, n, "identical words")
+            seen.add(key)
             try:
                 v = float(s)
             except ValueError:
@@ -161,12 +167,7 @@ def check_pairs(path):
                 continue
             if math.isnan(v) or not 0 <= v <= 10:
                 err(path, n, "score %r outside [0, 10]" % s)
-            key = tuple(sorted((a, b)))
-            if key in seen:
-                err(path, n, "duplicate pair %s / %s" % key)
-            if a == b:
-                err(path, n, "identical words")
-            seen.add(key)
+                continue
             scores.append(v)
             words.update((a, b))
     multi = sum(1 for w in words if " " in w)

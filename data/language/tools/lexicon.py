@@ -253,7 +253,12 @@ QUANTITY = [("pair of", ["shoes", "socks", "gloves", "scissors", "glasses", "jea
                          "shoes", "magazines", "blankets", "dishes"]),
             ("bunch of", ["bananas", "flowers", "keys", "grapes", "pens", "cables"]),
             ("set of", ["keys", "knives", "pens", "tools", "glasses", "spoons"]),
-            ("row of", ["books", "bottles", "chairs", "cups", "jars", "shoes"])]
+            ("row of", ["books", "bottles", "chairs", "cups", "jars", "shoes"]),
+            ("piece of", ["paper", "cake", "cloth", "bread", "tape", "furniture",
+                          "pizza", "wood"]),
+            ("part of", ["table", "wall", "chair", "sofa", "bed", "window", "floor",
+                         "cabinet", "desk", "door", "rug", "counter"]),
+            ("slice of", ["pizza", "bread", "cake", "lemon", "cheese", "apple"])]
 
 NUMBERS = ["two", "three", "four", "five", "six", "several", "many", "2", "3", "4",
            "some", "a few", "a couple of"]
