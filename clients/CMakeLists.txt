@@ -9,6 +9,6 @@ ttr_cc_library(NAME ttr_client_scene SRCS scene_io.cc annotate.cc
   DEPS ttr_session_proto nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs
        absl::statusor absl::strings absl::str_format)
 ttr_cc_binary(NAME ttr-client SRCS ttr_client_main.cc commands.cc client_flags.cc
-  cmd_resolve.cc cmd_interactive.cc cmd_caption.cc
+  cmd_resolve.cc cmd_interactive.cc cmd_caption.cc cmd_converse.cc
   DEPS ttr_grpc_tools ttr_robot_client ttr_client_scene ttr_protos ttr_common_flags)
 add_subdirectory(load)

@@ -26,4 +26,4 @@ cmake --build build -j "${TTR_JOBS:-2}"
 if [ -x scripts/build_models.sh ]; then scripts/build_models.sh; fi
 
 echo "setup: binaries are in build/bin/"
-if [ "${1:-}" = "--start" ]; then exec scripts/stack.sh start; fi
+if [ "${1:-}" = "--start" ]; then exec scripts/demo.sh; fi

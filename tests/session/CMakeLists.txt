@@ -6,3 +6,8 @@ ttr_cc_test(NAME session_conversation_test SRCS conversation_test.cc
   DEPS session_service ttr_common_server LABELS unit)
 ttr_cc_test(NAME session_redis_test SRCS redis_session_test.cc
   DEPS session_service ttr_common_server ttr_test_util LABELS unit)
+ttr_cc_benchmark(NAME session_benchmark SRCS session_benchmark.cc
+  DEPS session_service ttr_common_server)
+ttr_cc_test(NAME session_converse_test SRCS converse_test.cc
+  DEPS session_service ttr_common_server ttr_test_util LABELS unit)
+add_dependencies(session_converse_test ttr-client)
