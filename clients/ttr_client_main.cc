@@ -68,9 +68,14 @@ int Services(grpc::Channel& channel) {
 
 int main(int argc, char** argv) {
   std::vector<char*> args = common::ParseFlagsWithEnvironment(
-      argc, argv, "ttr-client <health|services|wait> --address=HOST:PORT");
+      argc, argv,
+      "ttr-client <health|services|wait|resolve|parse|ground|call|interactive|...> "
+      "--address=HOST:PORT [--tls --tls_ca=F --token_file=F]");
   if (args.size() < 2) {
-    std::fprintf(stderr, "usage: ttr-client <health|services|wait> --address=HOST:PORT\n");
+    std::string names = "health, services, wait";
+    for (const auto& [name, fn] : clients::Commands()) names += ", " + name;
+    std::fprintf(stderr, "usage: ttr-client <command> --address=HOST:PORT (commands: %s)\n",
+                 names.c_str());
     return 2;
   }
   const std::string command = args[1];
