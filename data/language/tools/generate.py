@@ -774,7 +774,13 @@ def gen_bringing(rng):
             if rng.random() < 0.2:
                 ins.add(source_phrase(rng), "source")
             prep = "to" if v in ("give", "hand", "pass", "deliver", "take") else rng.choice(["to", "for"])
-            ins.add(prep + " " + beneficiary(rng), "beneficiary")
+            if rng.random() < 0.12 and ins.pieces[-1][1] == "object":
+                # "bring to me the cup" (non-native order)
+                obj = ins.pieces.pop()
+                ins.add(prep + " " + beneficiary(rng), "beneficiary")
+                ins.pieces.append(obj)
+            else:
+                ins.add(prep + " " + beneficiary(rng), "beneficiary")
         elif r < 0.6:  # take / carry / move X to GOAL
             v = rng.choice(TAKE_TO_V)
             ins.add(V(v))
