@@ -18,3 +18,4 @@ add_dependencies(ttr_client_test ttr-fake-session ttr-client)
 ttr_cc_test(NAME stack_client_test SRCS stack_client_test.cc
   DEPS ttr_grpc_tools ttr_test_util nlohmann_json::nlohmann_json opencv_imgcodecs LABELS e2e)
 add_dependencies(stack_client_test ttr-stack ttr-client)
+ttr_cc_benchmark(NAME metrics_benchmark SRCS metrics_benchmark.cc DEPS ttr_common_metrics)
