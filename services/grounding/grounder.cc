@@ -172,14 +172,18 @@ ObjectDescription DescribeObject(const AnnotatedPhrase& phrase, const Lexicon& l
   ObjectDescription d;
   d.object = ObjectOf(phrase);
   std::string folded;
-  if (!d.object.empty()) {
-    for (size_t i = 1; i < phrase.tokens.size(); ++i) {
-      const auto& t = phrase.tokens[i];
-      if (t.semantic_class != SemanticClass::kObject ||
-          NormaliseCompound(t.lemma.empty() ? t.text : t.lemma) != d.object.head) {
-        continue;
-      }
-      const auto& m = phrase.tokens[i - 1];
+  int head = -1;
+  for (size_t i = 0; i < phrase.tokens.size() && !d.object.empty(); ++i) {
+    const auto& t = phrase.tokens[i];
+    if (t.semantic_class == SemanticClass::kObject &&
+        NormaliseCompound(t.lemma.empty() ? t.text : t.lemma) == d.object.head) {
+      head = static_cast<int>(i);
+      break;
+    }
+  }
+  if (head > 0) {
+    {
+      const auto& m = phrase.tokens[head - 1];
       const std::string mod = NormaliseCompound(m.lemma.empty() ? m.text : m.lemma);
       // A modifier of a known attribute kind stays an attribute ("plastic bag",
       // "straw hat" are WordNet compounds, but plastic and straw are materials).
@@ -189,12 +193,12 @@ ObjectDescription DescribeObject(const AnnotatedPhrase& phrase, const Lexicon& l
         d.object.modifier = mod;
         folded = m.text;
       }
-      break;
     }
   }
   std::vector<Attribute> attributes = ObjectAttributes(phrase);
   // Attribute words the labeller took for part of the object's name ("wicker basket").
-  for (const auto& t : phrase.tokens) {
+  for (int i = 0; i < head; ++i) {
+    const auto& t = phrase.tokens[i];
     if (t.semantic_class != SemanticClass::kObject) continue;
     Attribute a{t.text, common::AttributeKind::kUnspecified};
     if (KindOf(a) != common::AttributeKind::kUnspecified) attributes.push_back(a);

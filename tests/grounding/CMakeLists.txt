@@ -5,3 +5,6 @@ ttr_cc_test(NAME grounding_grounder_test SRCS grounder_test.cc DEPS grounding_li
 ttr_cc_test(NAME grounding_params_test SRCS params_test.cc DEPS grounding_lib LABELS unit)
 ttr_cc_test(NAME grounding_service_test SRCS grounding_service_test.cc
   DEPS grounding_service ttr_common_server LABELS unit)
+ttr_cc_benchmark(NAME grounding_benchmark SRCS ground_benchmark.cc
+  DEPS grounding_lib grounding_wordnet language_lib nlohmann_json::nlohmann_json)
+ttr_cc_test(NAME grounding_wordnet_lexicon_test SRCS wordnet_lexicon_test.cc DEPS grounding_wordnet LABELS unit)

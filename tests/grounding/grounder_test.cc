@@ -337,3 +337,51 @@ TEST_F(GrounderTest, CandidatesAreSortedByScore) {
 
 }  // namespace
 }  // namespace grounding
+
+namespace grounding {
+namespace {
+
+TEST(DescribeObjectTest, FoldsKnownCompoundsButKeepsMaterials) {
+  const BuiltinLexicon lexicon;
+  // "toilet" labelled attribute: the compound toilet_paper is known, so it is the name.
+  ObjectDescription d = DescribeObject(grounding_test::Phrase("a toilet paper", "xao"), lexicon);
+  EXPECT_EQ(d.object.head, "paper");
+  EXPECT_EQ(d.object.modifier, "toilet");
+  EXPECT_TRUE(d.attributes.empty());
+  // A material stays an attribute even when labelled object.
+  d = DescribeObject(grounding_test::Phrase("a wicker basket", "xoo"), lexicon);
+  EXPECT_EQ(d.object.head, "basket");
+  EXPECT_EQ(d.object.modifier, "");
+  ASSERT_EQ(d.attributes.size(), 1u);
+  EXPECT_EQ(d.attributes[0].kind, common::AttributeKind::kMaterial);
+}
+
+TEST(DescribeObjectTest, DropsModifiersOfNoKnownKind) {
+  const BuiltinLexicon lexicon;
+  const ObjectDescription d = DescribeObject(grounding_test::Phrase("a potted green plant", "xaao"), lexicon);
+  ASSERT_EQ(d.attributes.size(), 1u);
+  EXPECT_EQ(d.attributes[0].text, "green");
+}
+
+TEST(ArgumentForGroundingTest, LandmarkLabelledGoalBecomesTheObject) {
+  const common::AnnotatedPhrase goal = grounding_test::Phrase("to the blue chair", "xxll");
+  const common::AnnotatedPhrase p = ArgumentForGrounding(goal);
+  EXPECT_EQ(p.object_head, "chair");
+  ASSERT_EQ(p.attributes.size(), 1u);
+  EXPECT_EQ(p.attributes[0].text, "blue");
+  EXPECT_TRUE(p.class_vectors[static_cast<int>(common::SemanticClass::kSpatialLandmark)].empty());
+  // A phrase with an object is left alone.
+  const common::AnnotatedPhrase cup = grounding_test::Phrase("the cup on the table", "xoxxl");
+  EXPECT_EQ(ArgumentForGrounding(cup).object_head, "cup");
+  EXPECT_EQ(ArgumentForGrounding(cup).landmark, "table");
+}
+
+TEST_F(GrounderTest, GroundsAGoalSpanLabelledAsLandmark) {
+  const GroundResult r = Run("to the blue chair", "xxll",
+                             {MakeRegion(0, 0, 100, 100, "a blue chair", "xao"),
+                              MakeRegion(300, 0, 100, 100, "a red chair", "xao")});
+  EXPECT_EQ(r.state, AmbiguityState::kNQ);
+}
+
+}  // namespace
+}  // namespace grounding

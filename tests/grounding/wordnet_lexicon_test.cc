@@ -1,0 +1,48 @@
+// WordNet-backed object matching (needs the Debian WordNet database).
+#include "services/grounding/wordnet_lexicon.h"
+
+#include "gtest/gtest.h"
+
+namespace grounding {
+namespace {
+
+class WordNetLexiconTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    auto wn = language::WordNet::Open();
+    ASSERT_TRUE(wn.ok()) << wn.status();
+    lexicon_ = new WordNetLexicon(*std::move(wn));
+  }
+  static WordNetLexicon* lexicon_;
+};
+WordNetLexicon* WordNetLexiconTest::lexicon_ = nullptr;
+
+TEST_F(WordNetLexiconTest, SynonymsNameTheSameObject) {
+  EXPECT_TRUE(lexicon_->SameObject("couch", "sofa"));
+  EXPECT_TRUE(lexicon_->SameObject("tv", "television"));
+  EXPECT_TRUE(lexicon_->SameObject("refrigerator", "fridge"));
+  EXPECT_TRUE(lexicon_->SameObject("washer", "washing_machine"));
+}
+
+TEST_F(WordNetLexiconTest, CloseHypernymsNameTheSameObject) {
+  EXPECT_TRUE(lexicon_->SameObject("chair", "armchair"));
+  EXPECT_TRUE(lexicon_->SameObject("shoe", "sneakers"));  // Plural through the lemma.
+}
+
+TEST_F(WordNetLexiconTest, DifferentObjectsDoNotMatch) {
+  EXPECT_FALSE(lexicon_->SameObject("cup", "bottle"));
+  EXPECT_FALSE(lexicon_->SameObject("lamp", "table"));
+  EXPECT_FALSE(lexicon_->SameObject("chair", "sofa"));
+  EXPECT_FALSE(lexicon_->SameObject("", "sofa"));
+}
+
+TEST_F(WordNetLexiconTest, KnowsCompoundsAndStems) {
+  EXPECT_TRUE(lexicon_->KnowsCompound("coffee_table"));
+  EXPECT_TRUE(lexicon_->KnowsCompound("mobile_phone"));
+  EXPECT_FALSE(lexicon_->KnowsCompound("red_cup"));
+  EXPECT_EQ(lexicon_->Stem("cups"), "cup");
+  EXPECT_TRUE(lexicon_->Synonyms("big", "large"));
+}
+
+}  // namespace
+}  // namespace grounding
