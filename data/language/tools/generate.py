@@ -436,7 +436,9 @@ def gen_answer(rng):
     if rng.random() < 0.3:
         lead = rng.choice(["no ,", "no", "yes ,", "yes", "oh ,", "sorry ,", "um",
                            "i meant", "i mean", "i said", "actually ,", "no , i meant",
-                           "well ,", "ok ,", "hmm"])
+                           "well ,", "ok ,", "hmm", "i want", "give me", "bring me",
+                           "i need", "get me", "i 'd prefer", "i would like",
+                           "no , bring me", "take", "pick", "i asked for"])
     if lead:
         p.add(lead, OT)
     if r < 0.3:  # the ATTR one
