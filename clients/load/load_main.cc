@@ -26,6 +26,8 @@ ABSL_FLAG(absl::Duration, duration, absl::Seconds(30), "Measured period, at most
 ABSL_FLAG(int64_t, max_conversations, 0, "Stop after this many conversations; 0 = no bound");
 ABSL_FLAG(absl::Duration, floor_duration, absl::Seconds(5), "Health-check floor phase; 0 = skip");
 ABSL_FLAG(absl::Duration, deadline, absl::Seconds(10), "Deadline of each RPC");
+ABSL_FLAG(absl::Duration, think_time, absl::ZeroDuration(),
+          "Pause before each later turn and between conversations (not measured)");
 ABSL_FLAG(int, max_turns, 8, "Turns after which a conversation is cancelled");
 ABSL_FLAG(std::string, mode, "warm", "warm (scenes repeat) or cold (captions never seen before)");
 ABSL_FLAG(std::string, report, "", "Also write the JSON report to this file");
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
   options.floor_duration = absl::GetFlag(FLAGS_floor_duration);
   options.deadline = absl::GetFlag(FLAGS_deadline);
   options.max_turns = absl::GetFlag(FLAGS_max_turns);
+  options.think_time = absl::GetFlag(FLAGS_think_time);
   const std::string mode = absl::GetFlag(FLAGS_mode);
   if (mode != "warm" && mode != "cold") {
     std::fprintf(stderr, "--mode: 'warm' or 'cold', not '%s'\n", mode.c_str());

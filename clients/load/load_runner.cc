@@ -40,6 +40,7 @@ struct ThreadStats {
   int64_t turns = 0;
   int64_t measured_conversations = 0;
   int64_t slots_missed = 0;
+  absl::Duration think;  // Think time inside the current conversation (not latency).
 };
 
 double Ms(absl::Duration d) { return absl::ToDoubleMilliseconds(d); }
@@ -57,7 +58,12 @@ std::string RunConversation(clients::RobotClient& robot, const Scenario& scenari
                             const LoadOptions& options, bool measured, ThreadStats& stats) {
   int turns = 0;
   size_t next_answer = 0;
+  absl::Duration thinking = absl::ZeroDuration();
   auto call = [&](const std::string& kind, auto&& fn) {
+    if (turns > 0 && options.think_time > absl::ZeroDuration()) {
+      absl::SleepFor(options.think_time);
+      thinking += options.think_time;
+    }
     const absl::Time start = absl::Now();
     absl::StatusOr<ttr::v1::ResolveResponse> r = fn();
     if (measured) stats.rpc_ms[kind].push_back(Ms(absl::Now() - start));
@@ -100,6 +106,7 @@ std::string RunConversation(clients::RobotClient& robot, const Scenario& scenari
     robot.Reset();
   }
   stats.turns += measured ? turns : 0;
+  stats.think += thinking;
   return outcome;
 }
 
@@ -243,6 +250,9 @@ absl::StatusOr<LoadReport> RunLoad(const std::string& address,
   if (!(options.rate >= 0.0) || options.rate > 100000.0) {
     return absl::InvalidArgumentError("--rate: must be in [0, 100000] (0 = closed loop)");
   }
+  if (options.think_time < absl::ZeroDuration() || options.think_time > absl::Seconds(60)) {
+    return absl::InvalidArgumentError("--think_time: must be in [0, 60s]");
+  }
   if (options.max_turns < 1 || options.max_turns > 100) {
     return absl::InvalidArgumentError("--max_turns: must be in [1, 100]");
   }
@@ -318,6 +328,7 @@ absl::StatusOr<LoadReport> RunLoad(const std::string& address,
         const Scenario& base = scenarios[static_cast<size_t>(n) % scenarios.size()];
         const bool measured = begin >= measure_from;
         std::string outcome;
+        mine.think = absl::ZeroDuration();
         if (options.cold) {
           const Scenario fresh = PerturbForColdStart(base, static_cast<uint64_t>(n) * 7919 + 17);
           outcome = RunConversation(**robot, fresh, options, measured, mine);
@@ -325,9 +336,12 @@ absl::StatusOr<LoadReport> RunLoad(const std::string& address,
           outcome = RunConversation(**robot, base, options, measured, mine);
         }
         if (measured) {
-          mine.conversation_ms.push_back(Ms(absl::Now() - begin));
+          mine.conversation_ms.push_back(Ms(absl::Now() - begin - mine.think));
           ++mine.outcomes[outcome];
           ++mine.measured_conversations;
+        }
+        if (options.think_time > absl::ZeroDuration() && options.rate <= 0) {
+          absl::SleepFor(options.think_time);  // Before this robot's next task.
         }
       }
       (void)(*robot)->EndSession();
@@ -392,6 +406,7 @@ nlohmann::json ReportToJson(const LoadReport& r) {
                   {"duration_s", absl::ToDoubleSeconds(r.options.duration)},
                   {"floor_duration_s", absl::ToDoubleSeconds(r.options.floor_duration)},
                   {"max_conversations", r.options.max_conversations},
+                  {"think_time_s", absl::ToDoubleSeconds(r.options.think_time)},
                   {"mode", r.options.cold ? "cold" : "warm"}};
   j["measured_seconds"] = r.measured_seconds;
   j["floor"] = SummaryJson(r.floor, nullptr, absl::ToDoubleSeconds(r.options.floor_duration));
@@ -413,7 +428,10 @@ std::string ReportToTable(const LoadReport& r) {
   std::string out = absl::StrFormat(
       "ttr-load: %d robots, %d connections, %s, %s mode, measured %.1f s after %.0f s warm-up\n",
       r.options.robots, r.options.connections,
-      r.options.rate > 0 ? absl::StrFormat("%.1f conversations/s", r.options.rate) : "closed loop",
+      r.options.rate > 0 ? absl::StrFormat("%.1f conversations/s", r.options.rate)
+      : r.options.think_time > absl::ZeroDuration()
+          ? absl::StrFormat("closed loop, %s think time", absl::FormatDuration(r.options.think_time))
+          : "closed loop",
       r.options.cold ? "cold" : "warm", r.measured_seconds, absl::ToDoubleSeconds(r.options.warmup));
   absl::StrAppend(&out, absl::StrFormat("%-14s %8s %9s %8s %8s %8s %9s %8s | %8s %8s %8s %8s\n",
                                         "call", "count", "per s", "p50 ms", "p90 ms", "p99 ms",

@@ -61,6 +61,9 @@ struct LoadOptions {
   absl::Duration floor_duration = absl::Seconds(5);
   // Deadline of each RPC. Default 10 s.
   absl::Duration deadline = absl::Seconds(10);
+  // Pause before each turn after the first and between a robot's conversations
+  // (a person answering, the robot driving); not part of any latency. Default 0.
+  absl::Duration think_time = absl::ZeroDuration();
   // Turns after which a conversation is cancelled. Default 8.
   int max_turns = 8;
   // true = cold (captions never seen before, PerturbForColdStart per conversation).

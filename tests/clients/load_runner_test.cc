@@ -153,6 +153,19 @@ TEST_F(RunLoadTest, CountsErrorsByStatusCode) {
   EXPECT_EQ(report->outcomes.at("error"), 4);
 }
 
+TEST_F(RunLoadTest, ThinkTimeIsNotCountedAsLatency) {
+  options_.think_time = absl::Milliseconds(200);
+  options_.max_conversations = 4;
+  options_.floor_duration = absl::ZeroDuration();
+  const absl::Time start = absl::Now();
+  auto report = load::RunLoad(address(), {TwoCups()}, options_);
+  ASSERT_TRUE(report.ok());
+  EXPECT_EQ(report->outcomes.at("plan"), 4);
+  // Each conversation thinks 200 ms before its answer, yet its latency is the two turns.
+  EXPECT_GE(absl::Now() - start, absl::Milliseconds(200));
+  EXPECT_LT(report->conversation.p50_ms, 200.0);
+}
+
 TEST_F(RunLoadTest, RejectsOptionsOutsideTheBounds) {
   load::LoadOptions bad = options_;
   bad.robots = 0;
@@ -168,6 +181,10 @@ TEST_F(RunLoadTest, RejectsOptionsOutsideTheBounds) {
             absl::StatusCode::kInvalidArgument);
   bad = options_;
   bad.rate = -1;
+  EXPECT_EQ(load::RunLoad(address(), {TwoCups()}, bad).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  bad = options_;
+  bad.think_time = absl::Seconds(61);
   EXPECT_EQ(load::RunLoad(address(), {TwoCups()}, bad).status().code(),
             absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(load::RunLoad(address(), {}, options_).status().code(),
