@@ -77,13 +77,14 @@ std::vector<ObjectDescription> DescribeObjects(const cv::Mat& bgr,
                                                const CaptionerOptions& options) {
   std::vector<ObjectDescription> out;
   const float image_area = static_cast<float>(bgr.cols) * static_cast<float>(bgr.rows);
+  const float gain = detections.empty() ? 1.0f : ImageGain(bgr, options.colour);
   for (size_t i = 0; i < detections.size(); ++i) {
     const Detection& d = detections[i];
     const CocoClass& cls = CocoClassAt(d.class_id);
     ObjectDescription o;
     o.detection = d;
     o.name = cls.name;
-    if (cls.describe_colour) o.colour = DescribeColour(bgr, d.box, options.colour).text;
+    if (cls.describe_colour) o.colour = DescribeColour(bgr, d.box, options.colour, gain).text;
     // Size: against the other objects of the class when there are several, else
     // against the class's usual share of the image.
     float smallest = d.box.area(), largest = d.box.area();

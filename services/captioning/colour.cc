@@ -116,8 +116,33 @@ ColourTerm NameBgrPixel(unsigned char b, unsigned char g, unsigned char r) {
   return static_cast<ColourTerm>(TermTable()[((b >> 3) * 32 + (g >> 3)) * 32 + (r >> 3)]);
 }
 
+float ImageGain(const cv::Mat& bgr, const ColourOptions& options) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) return 1.0f;
+  cv::Mat small;
+  const double scale = std::min(1.0, 96.0 / std::max(bgr.cols, bgr.rows));
+  cv::resize(bgr, small, cv::Size(), scale, scale, cv::INTER_AREA);
+  std::array<int, 256> histogram{};
+  for (int y = 0; y < small.rows; ++y) {
+    const cv::Vec3b* row = small.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < small.cols; ++x) {
+      ++histogram[std::max({row[x][0], row[x][1], row[x][2]})];
+    }
+  }
+  const double target = options.white_percentile * small.total();
+  double seen = 0;
+  int level = 255;
+  for (int v = 0; v < 256; ++v) {
+    seen += histogram[v];
+    if (seen >= target) {
+      level = v;
+      break;
+    }
+  }
+  return std::clamp(options.white_level / std::max(1, level), 1.0f, options.max_gain);
+}
+
 ColourDescription DescribeColour(const cv::Mat& bgr, const cv::Rect2f& box,
-                                 const ColourOptions& options) {
+                                 const ColourOptions& options, float gain) {
   ColourDescription out;
   const cv::Rect image(0, 0, bgr.cols, bgr.rows);
   const cv::Rect inner = cv::Rect(cv::Point(static_cast<int>(std::floor(box.x)),
@@ -136,6 +161,7 @@ ColourDescription DescribeColour(const cv::Mat& bgr, const cv::Rect2f& box,
   cv::Mat small;
   cv::resize(bgr(outer), small, cv::Size(), scale, scale, cv::INTER_AREA);
   if (small.empty()) return out;
+  if (gain != 1.0f) small.convertTo(small, CV_8UC3, gain);
   const double sx = static_cast<double>(small.cols) / outer.width;
   const double sy = static_cast<double>(small.rows) / outer.height;
   const double ix0 = (inner.x - outer.x) * sx, iy0 = (inner.y - outer.y) * sy;

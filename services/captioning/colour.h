@@ -33,6 +33,9 @@ struct ColourOptions {
   float second_min_ratio = 0.45f;    // ...and at least this fraction of the first's.
   float min_share = 0.3f;            // Below this the dominant colour is not named.
   int sample_side = 48;              // Region resampled to about this many pixels a side.
+  float white_percentile = 0.99f;    // ImageGain: which bright pixel counts as white...
+  float white_level = 245.0f;        // ...the level it is brought to...
+  float max_gain = 1.5f;             // ...and the largest gain applied.
 };
 
 struct ColourShare {
@@ -45,10 +48,17 @@ struct ColourDescription {
   std::string text;                 // "red", "red and white", or "" when unsure.
 };
 
-// Describes the colour of the object in `box` of `bgr` (8-bit, 3 channels). An empty
-// intersection of box and image gives an empty description.
+// Describes the colour of the object in `box` of `bgr` (8-bit, 3 channels), its pixels
+// first multiplied by `gain` (see ImageGain). An empty intersection of box and image
+// gives an empty description.
 ColourDescription DescribeColour(const cv::Mat& bgr, const cv::Rect2f& box,
-                                 const ColourOptions& options = ColourOptions());
+                                 const ColourOptions& options = ColourOptions(),
+                                 float gain = 1.0f);
+
+// White-patch exposure correction for a whole image: the gain that brings its bright
+// end (options.white_percentile of max(R, G, B)) to options.white_level, clamped to
+// [1, options.max_gain] (only brightens; 1 for an empty image). Compute once per image.
+float ImageGain(const cv::Mat& bgr, const ColourOptions& options = ColourOptions());
 
 }  // namespace captioning
 

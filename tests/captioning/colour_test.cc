@@ -115,18 +115,20 @@ TEST(ColourCropsTest, DominantColourRightOnAtLeast80PercentOfLabelledCrops) {
 }
 
 // Crops of Debian's darknet photos, labelled by hand (data/captioning/photo_colour_crops.jsonl).
-double PhotoCropAccuracy(int* items) {
+double PhotoCropAccuracy(const std::string& split, int* items) {
   std::ifstream in("data/captioning/photo_colour_crops.jsonl");
   EXPECT_TRUE(in.good()) << "run from the repository root";
   std::string line;
   int right = 0, total = 0;
   while (std::getline(in, line)) {
     const nlohmann::json item = nlohmann::json::parse(line);
+    if (item["split"] != split) continue;
     const cv::Mat image = cv::imread(captioning_test::PhotoPath(item["image"]));
     EXPECT_FALSE(image.empty()) << item["image"] << "; " << captioning_test::kSetupHint;
     if (image.empty()) continue;
     const auto& b = item["box"];
-    const ColourDescription d = DescribeColour(image, cv::Rect2f(b[0], b[1], b[2], b[3]));
+    const ColourDescription d = DescribeColour(image, cv::Rect2f(b[0], b[1], b[2], b[3]),
+                                               ColourOptions(), ImageGain(image));
     const std::string dominant = d.shares.empty() ? "" : ColourTermName(d.shares[0].term);
     ++total;
     if (dominant == item["label"]) {
@@ -143,7 +145,7 @@ double PhotoCropAccuracy(int* items) {
 TEST(ColourCropsTest, AllLabelledCropsRenderedAndPhotoTogetherAtLeast80Percent) {
   int rendered = 0, photo = 0;
   const double rendered_accuracy = CropAccuracy("test", &rendered);
-  const double photo_accuracy = PhotoCropAccuracy(&photo);
+  const double photo_accuracy = PhotoCropAccuracy("test", &photo);
   std::cout << "colour crops: rendered " << rendered << " items, accuracy " << rendered_accuracy
             << "; photo " << photo << " items, accuracy " << photo_accuracy << "; all "
             << (rendered_accuracy * rendered + photo_accuracy * photo) / (rendered + photo)
@@ -153,12 +155,16 @@ TEST(ColourCropsTest, AllLabelledCropsRenderedAndPhotoTogetherAtLeast80Percent) 
   EXPECT_GE(photo_accuracy, 0.5);  // real photos are harder: shade, thin objects
 }
 
-TEST(ColourCropsTest, ValidationSplitIsReported) {
-  int items = 0;
-  const double accuracy = CropAccuracy("val", &items);
-  std::cout << "colour crops (val split): " << items << " items, accuracy " << accuracy << "\n";
-  EXPECT_GE(items, 10);
-  EXPECT_GE(accuracy, 0.7);
+TEST(ColourCropsTest, ValidationSplitsAreReported) {
+  int rendered = 0, photo = 0;
+  const double rendered_accuracy = CropAccuracy("val", &rendered);
+  const double photo_accuracy = PhotoCropAccuracy("val", &photo);
+  std::cout << "colour crops (val): rendered " << rendered << " items, accuracy "
+            << rendered_accuracy << "; photo " << photo << " items, accuracy " << photo_accuracy
+            << "\n";
+  EXPECT_GE(rendered, 10);
+  EXPECT_GE(photo, 8);
+  EXPECT_GE(rendered_accuracy, 0.7);
 }
 
 }  // namespace
