@@ -87,6 +87,52 @@ absl::Status Call(const char* name, Stub* stub,
 
 }  // namespace
 
+// A Caption call started asynchronously so it can overlap other work. The
+// destructor cancels and waits for a call nobody waited for, so the context and
+// messages never outlive the call.
+class Resolver::PendingCaption {
+ public:
+  PendingCaption(ttr::v1::CaptioningService::Stub* stub, const ttr::v1::Scene& scene,
+                 int max_regions, absl::Time deadline) {
+    if (stub == nullptr) {
+      status_ = absl::FailedPreconditionError("captioning.Caption: not connected");
+      done_ = true;
+      return;
+    }
+    *request_.mutable_scene() = scene;
+    request_.set_max_regions(max_regions);
+    context_.set_deadline(absl::ToChronoTime(deadline));
+    stub->async()->Caption(&context_, &request_, &response_, [this](grpc::Status status) {
+      absl::MutexLock lock(&mu_);
+      if (!status.ok()) {
+        absl::Status s = common::FromGrpcStatus(status);
+        status_ = absl::Status(s.code(), absl::StrCat("captioning.Caption: ", s.message()));
+      }
+      done_ = true;
+    });
+  }
+  ~PendingCaption() {
+    absl::MutexLock lock(&mu_);
+    if (!done_) context_.TryCancel();
+    mu_.Await(absl::Condition(&done_));
+  }
+  // Waits for the call; the response is valid when OK.
+  absl::Status Wait() {
+    absl::MutexLock lock(&mu_);
+    mu_.Await(absl::Condition(&done_));
+    return status_;
+  }
+  ttr::v1::CaptionResponse& response() { return response_; }
+
+ private:
+  grpc::ClientContext context_;
+  ttr::v1::CaptionRequest request_;
+  ttr::v1::CaptionResponse response_;
+  absl::Mutex mu_;
+  bool done_ ABSL_GUARDED_BY(mu_) = false;
+  absl::Status status_ ABSL_GUARDED_BY(mu_);
+};
+
 uint64_t TurnSeed(const std::string& session_id, int64_t turn) {
   uint64_t h = 1469598103934665603ull;  // FNV-1a, 64 bit.
   auto mix = [&h](unsigned char c) {
@@ -266,6 +312,12 @@ absl::Status Resolver::Instruct(const ttr::v1::Instruct& instruct, Turn& t) {
   s.set_instruction(instruct.instruction());
   s.set_visual_argument(-1);
   s.set_session_state(ttr::v1::SESSION_STATE_IDLE);
+  // Caption the scene while the instruction is parsed: the two are independent.
+  std::unique_ptr<PendingCaption> caption;
+  if (instruct.has_scene()) {
+    caption = std::make_unique<PendingCaption>(backends_->captioning.get(), instruct.scene(),
+                                               options_.max_regions, t.deadline);
+  }
   ttr::v1::ParseInstructionRequest parse_request;
   parse_request.set_text(instruct.instruction());
   ttr::v1::ParseInstructionResponse parsed;
@@ -310,7 +362,7 @@ absl::Status Resolver::Instruct(const ttr::v1::Instruct& instruct, Turn& t) {
     return absl::OkStatus();
   }
   s.set_session_state(ttr::v1::SESSION_STATE_AWAITING_SCENE);
-  if (instruct.has_scene()) return Observe(instruct.scene(), t);
+  if (instruct.has_scene()) return Observe(instruct.scene(), t, caption.get());
   std::string where;
   for (const auto& a : task.arguments()) {
     if (a.role() != ttr::v1::ROLE_SOURCE && a.role() != ttr::v1::ROLE_AREA) continue;
@@ -321,21 +373,22 @@ absl::Status Resolver::Instruct(const ttr::v1::Instruct& instruct, Turn& t) {
   return absl::OkStatus();
 }
 
-absl::Status Resolver::Observe(const ttr::v1::Scene& scene, Turn& t) {
-  TTR_RETURN_IF_ERROR(CaptionScene(scene, t));
+absl::Status Resolver::Observe(const ttr::v1::Scene& scene, Turn& t, PendingCaption* started) {
+  if (started != nullptr) {
+    TTR_RETURN_IF_ERROR(CaptionScene(scene, *started, t));
+  } else {
+    PendingCaption caption(backends_->captioning.get(), scene, options_.max_regions, t.deadline);
+    TTR_RETURN_IF_ERROR(CaptionScene(scene, caption, t));
+  }
   t.s.set_unclear_answers(0);
   t.s.set_pending_is_description_request(false);
   return GroundDescription(t);
 }
 
-absl::Status Resolver::CaptionScene(const ttr::v1::Scene& scene, Turn& t) {
-  ttr::v1::CaptionRequest request;
-  *request.mutable_scene() = scene;
-  request.set_max_regions(options_.max_regions);
-  ttr::v1::CaptionResponse response;
-  TTR_RETURN_IF_ERROR(Call("captioning.Caption", backends_->captioning.get(),
-                           &ttr::v1::CaptioningService::Stub::Caption, request, &response,
-                           t.deadline));
+absl::Status Resolver::CaptionScene(const ttr::v1::Scene& scene, PendingCaption& caption,
+                                    Turn& t) {
+  TTR_RETURN_IF_ERROR(caption.Wait());
+  ttr::v1::CaptionResponse& response = caption.response();
   t.s.mutable_scene_regions()->mutable_regions()->Swap(response.mutable_regions());
   if (response.has_image_size()) {
     *t.s.mutable_image_size() = response.image_size();

@@ -526,6 +526,25 @@ TEST_F(ConversationTest, ADownstreamFailureStoresNothingSoTheTurnCanBeRetried) {
   EXPECT_EQ(ok.session_state(), SESSION_STATE_GROUNDED);
 }
 
+TEST_F(ConversationTest, CaptioningRunsAlongsideParsingAndItsErrorsFailTheTurn) {
+  h_.captioning.failure = grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "image: not a PNG or JPEG");
+  ResolveResponse r;
+  grpc::Status s = h_.Resolve(InstructRequest(0, true), &r);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_THAT(s.error_message(), HasSubstr("captioning.Caption: image: not a PNG or JPEG"));
+  // Nothing was stored: the robot has no session.
+  GetSessionRequest get;
+  get.set_robot_id("r1");
+  SessionInfo info;
+  grpc::ClientContext c;
+  EXPECT_EQ(h_.stub->GetSession(&c, get, &info).error_code(), grpc::StatusCode::NOT_FOUND);
+  // An unparseable instruction with a scene aborts without waiting on the caption.
+  h_.captioning.failure = grpc::Status::OK;
+  ResolveRequest req = InstructRequest(0, true);
+  req.mutable_instruct()->set_instruction("lorem ipsum");
+  EXPECT_EQ(Ok(req).session_state(), SESSION_STATE_ABORTED);
+}
+
 TEST_F(ConversationTest, BadRequestsGetInvalidArgumentNamingTheField) {
   struct Case {
     ResolveRequest request;

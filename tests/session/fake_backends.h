@@ -62,6 +62,7 @@ class FakeCaptioning final : public ttr::v1::CaptioningService::CallbackService 
                                     ttr::v1::CaptionResponse* response) override {
     absl::MutexLock lock(&mu);
     ++calls;
+    if (!failure.ok()) return common::FinishUnary(context, failure);
     if (request->scene().has_regions()) {
       *response->mutable_regions() = request->scene().regions().regions();
     } else {
@@ -72,6 +73,7 @@ class FakeCaptioning final : public ttr::v1::CaptioningService::CallbackService 
   }
   absl::Mutex mu;
   int calls = 0;
+  grpc::Status failure = grpc::Status::OK;  // Returned instead when not OK.
   google::protobuf::RepeatedPtrField<ttr::v1::Region> image_regions;
 };
 

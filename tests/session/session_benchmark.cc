@@ -71,8 +71,9 @@ void BM_InstructTurnWith60Regions(benchmark::State& state) {
   }
   std::sort(micros.begin(), micros.end());
   if (!micros.empty()) {
-    state.counters["p50_us"] = micros[micros.size() / 2];
-    state.counters["p99_us"] = micros[std::min(micros.size() - 1, micros.size() * 99 / 100)];
+    state.counters["p50_us"] = benchmark::Counter(micros[micros.size() / 2], benchmark::Counter::kAvgThreads);
+    state.counters["p99_us"] = benchmark::Counter(
+        micros[std::min(micros.size() - 1, micros.size() * 99 / 100)], benchmark::Counter::kAvgThreads);
   }
   state.counters["turns_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
