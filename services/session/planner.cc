@@ -62,7 +62,7 @@ absl::StatusOr<Domain> BuildDomain(PlanningProblem p) {
   auto require = [&](RoleKind r, const char* task) -> absl::Status {
     if (!Has(p.roles, r)) {
       return absl::InvalidArgumentError(
-          absl::StrCat("plan: a ", task, " task needs a ", Sym(r), " argument"));
+          absl::StrCat("plan: a ", task, " task needs the ", Sym(r), " argument"));
     }
     return absl::OkStatus();
   };

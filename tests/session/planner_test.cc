@@ -98,7 +98,7 @@ TEST(PlannerTest, MotionToAThingLocalizesItFirst) {
 TEST(PlannerTest, MissingRolesAreInvalidArguments) {
   auto placing = MakePlan(Problem(TaskKind::kPlacing, {R::kObject}, {R::kObject}));
   EXPECT_EQ(placing.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(placing.status().message(), HasSubstr("placing task needs a goal"));
+  EXPECT_THAT(placing.status().message(), HasSubstr("placing task needs the goal argument"));
   EXPECT_EQ(MakePlan(Problem(TaskKind::kChangeState, {R::kState}, {})).status().code(),
             absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(MakePlan(Problem(TaskKind::kBringing, {R::kSource}, {})).status().code(),
