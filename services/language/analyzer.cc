@@ -173,6 +173,11 @@ absl::StatusOr<common::AnnotatedPhrase> Analyzer::Annotate(absl::string_view tex
   if (words.empty()) {
     return absl::InvalidArgumentError("text: has no words (only spaces or punctuation)");
   }
+  if (words.size() > options_.max_tokens) {
+    return absl::InvalidArgumentError(absl::StrCat("text: ", words.size(),
+                                                   " tokens exceeds the limit of ",
+                                                   options_.max_tokens, " tokens"));
+  }
   // Cached entries always carry vectors so one entry serves both kinds of call.
   common::AnnotatedPhrase phrase = AnnotateUncached(words, text, true);
   if (options_.cache_entries > 0) {
@@ -201,6 +206,11 @@ absl::StatusOr<ParsedInstruction> Analyzer::ParseInstruction(absl::string_view t
   const std::vector<std::string> words = Tokenize(text);
   if (words.empty()) {
     return absl::InvalidArgumentError("text: has no words (only spaces or punctuation)");
+  }
+  if (words.size() > options_.max_tokens) {
+    return absl::InvalidArgumentError(absl::StrCat("text: ", words.size(),
+                                                   " tokens exceeds the limit of ",
+                                                   options_.max_tokens, " tokens"));
   }
   return ParseWords(words);
 }

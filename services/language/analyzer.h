@@ -42,6 +42,8 @@ struct AnalyzerOptions {
   bool use_link_grammar = false;
   // Entries of the Annotate cache (text -> annotation); 0 disables it.
   size_t cache_entries = 4096;
+  // Longer texts get kInvalidArgument (the RPC byte limit allows ~1000 tokens).
+  size_t max_tokens = 512;
 };
 
 // One argument of an instruction: tokens [begin, end).

@@ -185,7 +185,9 @@ std::vector<TokenInfo> FeatureExtractor::Analyze(const std::vector<std::string>&
     if (!closed && t.wn_mask != 0) {
       const std::string& prev = i > 0 ? words[i - 1] : std::string();
       const bool verb_slot = i == 0 || prev == "please" || prev == "you" || prev == "and" ||
-                             prev == "then" || prev == "to" || prev == "'ll";
+                             prev == "then" || prev == "to" || prev == "'ll" || prev == "i" ||
+                             prev == "we" || prev == "now" || prev == "just" || prev == "also" ||
+                             prev == "," || prev == "first" || prev == "kindly";
       if ((t.wn_mask & kWnVerb) && verb_slot) {
         pos = 'v';
       } else if ((t.wn_mask & kWnAdj) &&
@@ -310,6 +312,23 @@ FeatureSequence FeatureExtractor::SentenceFeatures(const std::vector<TokenInfo>&
     if (!t.lexfile.empty()) f.push_back("lex=" + t.lexfile);
   }
   if (!tokens.empty()) f.push_back("first=" + tokens[0].lemma);
+  // Prepositions and particles after the first verb, alone and with the verb
+  // ("take ... to" is bringing, "take ... from" taking).
+  std::string v0;
+  for (const TokenInfo& t : tokens) {
+    if (t.pos == "v") {
+      v0 = t.lemma;
+      break;
+    }
+  }
+  static const absl::flat_hash_set<std::string>* kPreps = new absl::flat_hash_set<std::string>{
+      "to", "into", "onto", "from", "on", "in", "for", "off", "out", "up", "back", "near",
+      "under", "inside", "towards", "toward", "me", "us", "if", "whether", "it", "them"};
+  for (const TokenInfo& t : tokens) {
+    if (!kPreps->contains(t.word)) continue;
+    f.push_back("prep=" + t.word);
+    if (!v0.empty()) f.push_back("v0|prep=" + v0 + "|" + t.word);
+  }
   return FeatureSequence{std::move(f)};
 }
 

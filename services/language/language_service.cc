@@ -1,8 +1,12 @@
 #include "services/language/language_service.h"
 
+#include <cmath>
+
 #include "absl/strings/str_cat.h"
 #include "common/grpc_status.h"
+#include "common/phrase_proto.h"
 #include "common/validation.h"
+#include "services/language/proto_convert.h"
 
 namespace language {
 namespace {
@@ -22,37 +26,90 @@ absl::Status ValidatePhrases(const google::protobuf::RepeatedPtrField<std::strin
   return absl::OkStatus();
 }
 
+// Analyzer errors name "text"; the RPC names the request field.
+absl::Status Renamed(const absl::Status& s, const std::string& field) {
+  std::string message(s.message());
+  if (message.rfind("text", 0) == 0) message = field + message.substr(4);
+  return absl::Status(s.code(), message);
+}
+
+absl::Status MergeWeights(const ttr::v1::EncodeRequest& request, ClassWeights* w) {
+  if (!request.has_weights()) return absl::OkStatus();
+  const ttr::v1::ClassWeights& o = request.weights();
+  const std::pair<bool, float> given[] = {{o.has_object(), o.object()},
+                                          {o.has_attribute(), o.attribute()},
+                                          {o.has_spatial_landmark(), o.spatial_landmark()},
+                                          {o.has_other(), o.other()}};
+  for (int c = 0; c < common::kNumSemanticClasses; ++c) {
+    if (!given[c].first) continue;
+    if (!std::isfinite(given[c].second) || given[c].second < 0) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "weights.", common::SemanticClassName(static_cast<common::SemanticClass>(c)),
+          ": must be a finite number >= 0"));
+    }
+    (*w)[c] = given[c].second;
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
+
+LanguageServiceImpl::LanguageServiceImpl(std::unique_ptr<Analyzer> analyzer, ClassWeights weights)
+    : analyzer_(std::move(analyzer)), weights_(weights) {}
 
 grpc::ServerUnaryReactor* LanguageServiceImpl::ParseInstruction(
     grpc::CallbackServerContext* context, const ttr::v1::ParseInstructionRequest* request,
-    ttr::v1::ParseInstructionResponse*) {
+    ttr::v1::ParseInstructionResponse* response) {
   absl::Status s =
       common::ValidateText("text", request->text(), common::DefaultLimits().max_text_bytes);
   if (!s.ok()) return common::FinishUnary(context, s);
-  return common::FinishUnary(
-      context, absl::UnimplementedError(
-                   "ParseInstruction: the task and argument CRFs are not built yet"));
+  absl::StatusOr<ParsedInstruction> parsed = analyzer_->ParseInstruction(request->text());
+  if (!parsed.ok()) return common::FinishUnary(context, parsed.status());
+  ToProto(*parsed, response->mutable_task());
+  return common::FinishUnary(context, absl::OkStatus());
 }
 
 grpc::ServerUnaryReactor* LanguageServiceImpl::Annotate(grpc::CallbackServerContext* context,
                                                         const ttr::v1::AnnotateRequest* request,
-                                                        ttr::v1::AnnotateResponse*) {
+                                                        ttr::v1::AnnotateResponse* response) {
   if (absl::Status s = ValidatePhrases(request->phrases()); !s.ok()) {
     return common::FinishUnary(context, s);
   }
-  return common::FinishUnary(
-      context, absl::UnimplementedError("Annotate: the semantic-class CRF is not built yet"));
+  for (int i = 0; i < request->phrases_size(); ++i) {
+    absl::StatusOr<common::AnnotatedPhrase> p =
+        analyzer_->Annotate(request->phrases(i), request->with_vectors());
+    if (!p.ok()) {
+      return common::FinishUnary(context, Renamed(p.status(), absl::StrCat("phrases[", i, "]")));
+    }
+    common::ToProto(*p, response->add_phrases());
+  }
+  return common::FinishUnary(context, absl::OkStatus());
 }
 
 grpc::ServerUnaryReactor* LanguageServiceImpl::Encode(grpc::CallbackServerContext* context,
                                                       const ttr::v1::EncodeRequest* request,
-                                                      ttr::v1::EncodeResponse*) {
+                                                      ttr::v1::EncodeResponse* response) {
   if (absl::Status s = ValidatePhrases(request->phrases()); !s.ok()) {
     return common::FinishUnary(context, s);
   }
-  return common::FinishUnary(
-      context, absl::UnimplementedError("Encode: word embeddings and SWI are not built yet"));
+  ClassWeights weights = weights_;
+  if (absl::Status s = MergeWeights(*request, &weights); !s.ok()) {
+    return common::FinishUnary(context, s);
+  }
+  if (!analyzer_->has_embeddings()) {
+    return common::FinishUnary(context,
+                               absl::FailedPreconditionError("Encode: no word vectors loaded"));
+  }
+  response->set_dimension(analyzer_->dimension());
+  for (int i = 0; i < request->phrases_size(); ++i) {
+    absl::StatusOr<common::AnnotatedPhrase> p = analyzer_->Annotate(request->phrases(i), true);
+    if (!p.ok()) {
+      return common::FinishUnary(context, Renamed(p.status(), absl::StrCat("phrases[", i, "]")));
+    }
+    const std::vector<float> v = Swi(*p, weights);
+    response->add_vectors()->mutable_values()->Assign(v.begin(), v.end());
+  }
+  return common::FinishUnary(context, absl::OkStatus());
 }
 
 }  // namespace language

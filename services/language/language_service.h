@@ -1,14 +1,21 @@
-// gRPC adapter for ttr.v1.LanguageService. Validates requests; the language
-// models are not built yet, so valid requests get UNIMPLEMENTED. Thread-safe.
+// gRPC adapter for ttr.v1.LanguageService over language::Analyzer: validates
+// each request (INVALID_ARGUMENT naming the field and the limit), converts,
+// calls the analyzer and converts back. Thread-safe (the analyzer is).
 #ifndef TTR_SERVICES_LANGUAGE_LANGUAGE_SERVICE_H_
 #define TTR_SERVICES_LANGUAGE_LANGUAGE_SERVICE_H_
 
+#include <memory>
+
+#include "services/language/analyzer.h"
 #include "ttr/v1/language.grpc.pb.h"
 
 namespace language {
 
 class LanguageServiceImpl final : public ttr::v1::LanguageService::CallbackService {
  public:
+  // `weights`: the served SWI class weights (Encode requests may override them).
+  LanguageServiceImpl(std::unique_ptr<Analyzer> analyzer, ClassWeights weights);
+
   grpc::ServerUnaryReactor* ParseInstruction(grpc::CallbackServerContext* context,
                                              const ttr::v1::ParseInstructionRequest* request,
                                              ttr::v1::ParseInstructionResponse* response) override;
@@ -18,6 +25,12 @@ class LanguageServiceImpl final : public ttr::v1::LanguageService::CallbackServi
   grpc::ServerUnaryReactor* Encode(grpc::CallbackServerContext* context,
                                    const ttr::v1::EncodeRequest* request,
                                    ttr::v1::EncodeResponse* response) override;
+
+  const Analyzer& analyzer() const { return *analyzer_; }
+
+ private:
+  std::unique_ptr<Analyzer> analyzer_;
+  ClassWeights weights_;
 };
 
 }  // namespace language

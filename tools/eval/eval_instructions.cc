@@ -178,6 +178,7 @@ int RunInstructions() {
     std::cout << j.dump() << "\n";
   } else {
     PrintTable(std::cout, "instructions", title, static_cast<int>(items.size()), systems);
+    crf.task_counter.PrintConfusion(std::cout, "task type, crf (rows gold, columns predicted)");
   }
   return 0;
 }
