@@ -1281,7 +1281,7 @@ def dedupe(items, key):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=ROOT)
-    ap.add_argument("--phrases", type=int, default=800, help="generated phrases")
+    ap.add_argument("--phrases", type=int, default=950, help="generated phrases")
     ap.add_argument("--instructions", type=int, default=880,
                     help="generated instructions")
     args = ap.parse_args()
