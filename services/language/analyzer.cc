@@ -31,6 +31,14 @@ std::string HeadOfFirstRun(const std::vector<common::Token>& tokens, SemanticCla
   return "";
 }
 
+// False when every token is a punctuation mark (or there are none).
+bool HasWord(const std::vector<std::string>& words) {
+  for (const std::string& w : words) {
+    if (w.size() != 1 || std::string(",.!?;:").find(w[0]) == std::string::npos) return true;
+  }
+  return false;
+}
+
 std::string ModelPath(const AnalyzerOptions& o, const char* name) {
   return absl::StrCat(o.models_dir, "/", name, o.use_link_grammar ? "-lg" : "", ".crf");
 }
@@ -170,7 +178,7 @@ absl::StatusOr<common::AnnotatedPhrase> Analyzer::Annotate(absl::string_view tex
     }
   }
   const std::vector<std::string> words = Tokenize(text);
-  if (words.empty()) {
+  if (!HasWord(words)) {
     return absl::InvalidArgumentError("text: has no words (only spaces or punctuation)");
   }
   if (words.size() > options_.max_tokens) {
@@ -204,7 +212,7 @@ common::AnnotatedPhrase Analyzer::AnnotateWords(const std::vector<std::string>& 
 
 absl::StatusOr<ParsedInstruction> Analyzer::ParseInstruction(absl::string_view text) const {
   const std::vector<std::string> words = Tokenize(text);
-  if (words.empty()) {
+  if (!HasWord(words)) {
     return absl::InvalidArgumentError("text: has no words (only spaces or punctuation)");
   }
   if (words.size() > options_.max_tokens) {
