@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <map>
 #include <set>
 
@@ -42,7 +43,7 @@ const std::vector<CuePhrase>& CuePhrases() {
          {"no", "longer"}, {"enough"}, {"abandon"}, {"terminate"}, {"myself"},
          {"let", "it", "be"}, {"no", "need"}, {"do", "n't", "need"}, {"not", "needed"},
          {"cancelled"}, {"end", "it"}, {"that", "'s", "all"}, {"do", "n't", "worry"},
-         {"no", "worries"}, {"nvm"}});
+         {"no", "worries"}, {"nvm"}, {"come", "back"}, {"go", "back"}, {"go", "home"}});
     add(Cue::kAny,
         {{"any"}, {"anyone"}, {"anything"}, {"either"}, {"whichever"}, {"whatever"},
          {"does", "n't", "matter"}, {"do", "n't", "matter"}, {"does", "not", "matter"},
@@ -218,7 +219,11 @@ const std::set<std::string>& KnownWords() {
       "more", "most", "over", "only", "also", "back", "even", "here", "next", "near",
       "side", "hand", "less", "it's", "other", "another", "else", "picked", "looks",
       "look", "seems", "same", "would", "could", "should", "mine", "yours", "please",
-      "later", "soon", "today", "tomorrow", "tonight", "first", "once", "still", "yet"};
+      "later", "soon", "today", "tomorrow", "tonight", "first", "once", "still", "yet",
+      "come", "leave", "stay", "search", "turn", "switch", "help", "keep", "show", "tell",
+      "know", "see", "hold", "carry", "hand", "move", "walk", "drive", "stand", "sit", "drink",
+      "eat", "wash", "clean", "dry", "fill", "pour", "open", "close", "read", "write", "play",
+      "work", "home", "room", "living", "dining", "hall", "garage", "garden", "office"};
   return *w;
 }
 
@@ -328,6 +333,9 @@ class Reader {
     for (const Candidate& c : candidates_) {
       caption_words_.push_back({});
       for (const std::string& t : Tokenize(c.caption)) caption_words_.back().insert(Singular(t));
+      for (const Attribute& a : c.attributes) {
+        for (const std::string& w : AttributeWords(a.text)) caption_words_.back().insert(w);
+      }
     }
   }
 
@@ -363,6 +371,20 @@ class Reader {
     auto known = [&](const std::string& w) { return scene.count(w) || base.words.count(w); };
     for (std::string t : raw) {
       t = CollapseRuns(t);
+      // "whiteone", "leftone": a known word glued to "one".
+      for (const char* one : {"ones", "one"}) {
+        const size_t n = std::strlen(one);
+        if (t.size() >= n + 3 && t.compare(t.size() - n, n, one) == 0) {
+          const std::string head = t.substr(0, t.size() - n);
+          Position p;
+          if (scene.count(head) || AttributeKindOf(head) != AttributeKind::kUnspecified ||
+              PositionOf(head, &p) || OrdinalOf(head) != -1 || head == "right") {
+            tokens_.push_back(head);
+            t = one;
+            break;
+          }
+        }
+      }
       const bool skip = IsPunct(t) || known(t) || known(Singular(t)) ||
                         IgnoredWords().count(t) || std::isdigit(static_cast<unsigned char>(t[0]));
       if (options_.correct_typos && !skip) {
@@ -661,6 +683,14 @@ class Reader {
       }
       if (IsObjectWord(t)) {
         objects_.push_back(s);
+        continue;
+      }
+      // A word the captions use besides head and attributes ("water" in "a
+      // metal water bottle") refers to the candidates that have it.
+      bool in_caption = false;
+      for (int c : considered_) in_caption |= CandidateHasWord(c, s);
+      if (in_caption) {
+        attributes_.push_back(s);
         continue;
       }
       // An unknown word reads as a new object when something marks it as a noun:

@@ -250,14 +250,17 @@ TEST_F(DialogueServiceTest, InterpretRejectsInvalidUtf8InTheAnnotation) {
 
 TEST_F(DialogueServiceTest, InterpretUsesTheAnnotatedAnswer) {
   ttr::v1::InterpretRequest req = AnswerTo("mauve");
-  req.mutable_candidates(0)->set_caption("a mauve cup");
+  ttr::v1::InterpretResponse without;
+  ASSERT_TRUE(Interpret(req, &without).ok());
+  EXPECT_EQ(without.act(), ttr::v1::ANSWER_ACT_UNCLEAR);
+  req.mutable_annotated_answer()->set_text("mauve");
   ttr::v1::Attribute* a = req.mutable_annotated_answer()->add_attributes();
   a->set_text("mauve");
   a->set_kind(ttr::v1::ATTRIBUTE_KIND_COLOUR);
   ttr::v1::InterpretResponse resp;
   ASSERT_TRUE(Interpret(req, &resp).ok());
-  EXPECT_EQ(resp.act(), ttr::v1::ANSWER_ACT_SELECT);
-  EXPECT_EQ(resp.choice(), 0);
+  EXPECT_EQ(resp.act(), ttr::v1::ANSWER_ACT_REPHRASE);
+  EXPECT_EQ(resp.new_description(), "the mauve cup");
 }
 
 }  // namespace

@@ -217,13 +217,29 @@ TEST(InterpretTest, YesWithTheOfferedCandidateIsAffirm) {
   EXPECT_EQ(r.choice, 0);
 }
 
-TEST(InterpretTest, UsesTheLanguageServicesAnnotation) {
-  // "mauve" is not in the built-in lexicon; the annotation says it is a colour.
+TEST(InterpretTest, MatchesWordsOfTheCandidatesAttributes) {
+  // Grounding gave the first candidate the attribute; its caption lacks it.
   InterpretInput in;
   in.answer = "mauve";
-  in.candidates = {Cand("a mauve cup", 80), Cand("a white cup", 300)};
+  in.candidates = {Cand("a cup", 80), Cand("a white cup", 300)};
+  in.candidates[0].attributes = {{"mauve", common::AttributeKind::kColour}};
   in.question.expected_answer = AnswerKind::kChoice;
   in.question.options = {{0, "mauve cup"}, {1, "white cup"}};
+  Interpretation r = Interpret(in, InterpretOptions());
+  EXPECT_EQ(r.act, Act::kSelect);
+  EXPECT_EQ(r.choice, 0);
+}
+
+TEST(InterpretTest, UsesTheLanguageServicesAnnotation) {
+  // "mauve" is not in the built-in lexicon and no candidate has it: alone it
+  // is unreadable, but the annotation says it is a colour, so it is a new
+  // description of the argument.
+  InterpretInput in;
+  in.answer = "mauve";
+  in.candidates = {Cand("a red cup", 80), Cand("a white cup", 300)};
+  in.question.expected_answer = AnswerKind::kChoice;
+  in.question.options = {{0, "red cup"}, {1, "white cup"}};
+  in.argument.text = "the cup";
   EXPECT_EQ(Interpret(in, InterpretOptions()).act, Act::kUnclear);
   common::AnnotatedPhrase annotated;
   annotated.text = in.answer;
@@ -231,8 +247,9 @@ TEST(InterpretTest, UsesTheLanguageServicesAnnotation) {
   annotated.attributes = {{"mauve", common::AttributeKind::kColour}};
   in.annotated = annotated;
   Interpretation r = Interpret(in, InterpretOptions());
-  EXPECT_EQ(r.act, Act::kSelect);
-  EXPECT_EQ(r.choice, 0);
+  EXPECT_EQ(r.act, Act::kRephrase);
+  EXPECT_EQ(r.choice, -1);
+  EXPECT_EQ(r.new_description, "the mauve cup");
 }
 
 TEST(InterpretTest, AnnotationDoesNotOverrideGeometricWords) {
