@@ -1,4 +1,5 @@
-// ttr-eval answers --data F [--answers_split test|dev|all] [--answers_errors] [--json]
+// ttr-eval answers --data F [--answers_split test|dev|all] [--answers_id_prefix P]
+//   [--answers_errors] [--json]
 // Answer interpretation on the DESIGN.md answers format. For every item the
 // dialogue library renders the question for the item's state (so the options
 // and their order are what a person would have heard), then reads the answer.
@@ -24,6 +25,8 @@
 
 ABSL_FLAG(std::string, answers_split, "test",
           "answers: keep only items whose \"split\" is this (\"all\" = every item)");
+ABSL_FLAG(std::string, answers_id_prefix, "",
+          "answers: keep only items whose id starts with this (\"h-\" = the hand-written ones)");
 ABSL_FLAG(bool, answers_errors, false,
           "answers: print each item the ttr system gets wrong (gold, predicted, answer)");
 
@@ -99,9 +102,13 @@ int RunAnswers() {
     return 2;
   }
   const std::string split = absl::GetFlag(FLAGS_answers_split);
+  const std::string prefix = absl::GetFlag(FLAGS_answers_id_prefix);
   std::vector<AnswerItem> items;
   auto stats = ReadJsonLines(data, [&](int, const nlohmann::json& j) -> absl::Status {
     if (split != "all" && j.is_object() && j.value("split", "") != split) return absl::OkStatus();
+    if (!prefix.empty() && j.is_object() && j.value("id", "").rfind(prefix, 0) != 0) {
+      return absl::OkStatus();
+    }
     AnswerItem item;
     absl::Status s = ParseItem(j, &item);
     if (s.ok()) items.push_back(std::move(item));
@@ -160,7 +167,8 @@ int RunAnswers() {
     report.extra["choice_items"] = choice_items;
     reports.push_back(report);
   }
-  const std::string label = data + " (split " + split + ")";
+  const std::string label =
+      data + " (split " + split + (prefix.empty() ? "" : ", ids " + prefix + "*") + ")";
   const int n = static_cast<int>(items.size());
   if (absl::GetFlag(FLAGS_json)) {
     std::cout << ToJson("answers", label, n, reports).dump(2) << "\n";
