@@ -1,5 +1,6 @@
 #include "services/captioning/captioning_service.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "common/grpc_status.h"

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -127,6 +128,47 @@ TEST(OpenCvDnnDetectorTest, RejectsEmptyImage) {
   auto d = NewDetector(options);
   ASSERT_TRUE(d.ok()) << d.status() << "; " << captioning_test::kSetupHint;
   EXPECT_EQ((*d)->Detect(cv::Mat()).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+TEST(OpenCvDnnDetectorTest, OddImageShapesRunWithoutFailing) {
+  DetectorOptions options;
+  options.model_path = captioning_test::ModelPath();
+  auto detector = NewDetector(options);
+  ASSERT_TRUE(detector.ok()) << detector.status() << "; " << captioning_test::kSetupHint;
+  for (const cv::Size size : {cv::Size(1, 1), cv::Size(3, 1000), cv::Size(1000, 3),
+                              cv::Size(33, 65), cv::Size(2000, 1500)}) {
+    cv::Mat image(size, CV_8UC3, cv::Scalar(30, 160, 220));
+    auto d = (*detector)->Detect(image);
+    ASSERT_TRUE(d.ok()) << size << ": " << d.status();
+    for (const Detection& x : *d) {
+      EXPECT_GE(x.box.x, 0);
+      EXPECT_LE(x.box.x + x.box.width, size.width + 1e-3);
+    }
+  }
+}
+
+TEST(OpenCvDnnDetectorTest, ConcurrentCallsGiveTheSameDetections) {
+  DetectorOptions options;
+  options.model_path = captioning_test::ModelPath();
+  auto detector = NewDetector(options);
+  ASSERT_TRUE(detector.ok()) << detector.status() << "; " << captioning_test::kSetupHint;
+  cv::Mat image = cv::imread(captioning_test::PhotoPath("person.jpg"));
+  ASSERT_FALSE(image.empty()) << captioning_test::kSetupHint;
+  auto reference = (*detector)->Detect(image);
+  ASSERT_TRUE(reference.ok());
+  std::vector<std::vector<Detection>> results(3);
+  std::vector<std::thread> threads;
+  for (auto& r : results) {
+    threads.emplace_back([&detector, &image, &r] { r = *(*detector)->Detect(image); });
+  }
+  for (auto& t : threads) t.join();
+  for (const auto& r : results) {
+    ASSERT_EQ(r.size(), reference->size());
+    for (size_t i = 0; i < r.size(); ++i) {
+      EXPECT_EQ(r[i].class_id, (*reference)[i].class_id);
+      EXPECT_FLOAT_EQ(r[i].score, (*reference)[i].score);
+    }
+  }
 }
 
 // Classes the detector may confuse with the truth and still count ("near classes").
