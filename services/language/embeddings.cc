@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <algorithm>
+#include <charconv>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_replace.h"
@@ -11,63 +13,72 @@
 namespace language {
 
 absl::StatusOr<std::unique_ptr<Embeddings>> Embeddings::Load(const std::string& path) {
-  FILE* f = std::fopen(path.c_str(), "r");
+  FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) return absl::NotFoundError(absl::StrCat("vectors: cannot open ", path));
-  std::unique_ptr<Embeddings> e(new Embeddings());
-  char* line = nullptr;
-  size_t cap = 0;
-  ssize_t len;
-  int line_number = 0;
-  absl::Status status;
-  while ((len = getline(&line, &cap, f)) > 0) {
-    ++line_number;
-    char* p = line;
-    char* end = line + len;
-    while (end > p && (end[-1] == '\n' || end[-1] == '\r')) *--end = '\0';
-    if (end == p) continue;
-    char* space = std::strchr(p, ' ');
-    if (space == nullptr) {
-      status = absl::InvalidArgumentError(
-          absl::StrCat(path, ":", line_number, ": a word with no values"));
-      break;
+  // Read the whole file, then parse in place with std::from_chars (no locale,
+  // no per-line allocation): ~10 M values load well under a second.
+  std::string text;
+  if (std::fseek(f, 0, SEEK_END) == 0) {
+    const long size = std::ftell(f);
+    if (size > 0) text.resize(static_cast<size_t>(size));
+    std::fseek(f, 0, SEEK_SET);
+    if (!text.empty() && std::fread(text.data(), 1, text.size(), f) != text.size()) {
+      std::fclose(f);
+      return absl::DataLossError(absl::StrCat("vectors: error reading ", path));
     }
+  }
+  std::fclose(f);
+  std::unique_ptr<Embeddings> e(new Embeddings());
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  int line_number = 0;
+  auto bad = [&](const std::string& what) {
+    return absl::InvalidArgumentError(absl::StrCat(path, ":", line_number, ": ", what));
+  };
+  while (p < end) {
+    ++line_number;
+    const char* eol = static_cast<const char*>(std::memchr(p, '\n', end - p));
+    if (eol == nullptr) eol = end;
+    const char* line_end = eol;
+    if (line_end > p && line_end[-1] == '\r') --line_end;
+    const char* space = static_cast<const char*>(std::memchr(p, ' ', line_end - p));
+    if (line_end == p) {
+      p = eol + 1;
+      continue;
+    }
+    if (space == nullptr) return bad("a word with no values");
     std::string word(p, space);
-    p = space + 1;
     const size_t first_value = e->data_.size();
     int count = 0;
-    bool bad = false;
-    while (*p != '\0') {
-      char* next = nullptr;
-      float v = std::strtof(p, &next);
-      if (next == p) {
-        bad = *p != ' ';
-        if (bad) break;
-        ++p;
-        continue;
-      }
-      if (!std::isfinite(v)) {
-        bad = true;
-        break;
+    const char* q = space;
+    while (q < line_end) {
+      while (q < line_end && *q == ' ') ++q;
+      if (q == line_end) break;
+      float v = 0;
+      auto [next, ec] = std::from_chars(q, line_end, v);
+      if (ec != std::errc() || !std::isfinite(v) || (next < line_end && *next != ' ')) {
+        return bad("malformed or non-finite value");
       }
       e->data_.push_back(v);
       ++count;
-      p = next;
+      q = next;
     }
-    if (line_number == 1 && count == 1 && !bad) {
-      // word2vec header "<count> <dimension>".
+    p = eol + 1;
+    if (line_number == 1 && count == 1) {  // word2vec header "<count> <dimension>".
+      const float dim = e->data_.back();
       e->data_.resize(first_value);
+      if (dim >= 1 && dim < 100000) e->data_.reserve(static_cast<size_t>(dim) * 100000);
       continue;
     }
-    if (bad || count == 0) {
-      status = absl::InvalidArgumentError(
-          absl::StrCat(path, ":", line_number, ": malformed or non-finite value"));
-      break;
+    if (count == 0) return bad("a word with no values");
+    if (e->dimension_ == 0) {
+      e->dimension_ = count;
+      // Rough row count from the file size, to avoid regrowing.
+      const size_t line_bytes = static_cast<size_t>(eol - text.data()) + 1;
+      e->data_.reserve(text.size() / std::max<size_t>(line_bytes, 1) * count + count);
     }
-    if (e->dimension_ == 0) e->dimension_ = count;
     if (count != e->dimension_) {
-      status = absl::InvalidArgumentError(absl::StrCat(path, ":", line_number, ": ", count,
-                                                       " values, expected ", e->dimension_));
-      break;
+      return bad(absl::StrCat(count, " values, expected ", e->dimension_));
     }
     if (e->index_.contains(word)) {  // First occurrence wins.
       e->data_.resize(first_value);
@@ -76,9 +87,6 @@ absl::StatusOr<std::unique_ptr<Embeddings>> Embeddings::Load(const std::string& 
     e->index_.emplace(word, static_cast<int>(e->words_.size()));
     e->words_.push_back(std::move(word));
   }
-  std::free(line);
-  std::fclose(f);
-  if (!status.ok()) return status;
   if (e->words_.empty()) return absl::InvalidArgumentError(absl::StrCat(path, ": no vectors"));
   e->data_.shrink_to_fit();
   return e;

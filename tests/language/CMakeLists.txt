@@ -9,3 +9,4 @@ ttr_cc_test(NAME language_corpus_test SRCS corpus_test.cc DEPS language_lib LABE
 ttr_cc_test(NAME language_analyzer_test SRCS analyzer_test.cc DEPS language_lib LABELS unit)
 ttr_cc_test(NAME language_service_test SRCS language_service_test.cc
   DEPS language_service ttr_common_server LABELS unit)
+ttr_cc_benchmark(NAME language_benchmark SRCS language_benchmark.cc DEPS language_lib)
