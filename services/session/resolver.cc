@@ -460,7 +460,18 @@ absl::Status Resolver::GroundTo(int candidate, Turn& t) {
   s.set_session_state(ttr::v1::SESSION_STATE_GROUNDED);
   ttr::v1::AskRequest ask;
   ask.set_state(ttr::v1::AMBIGUITY_STATE_NQ);
-  *ask.mutable_argument() = s.annotated_argument();
+  if (s.state() == ttr::v1::AMBIGUITY_STATE_NQ) {
+    *ask.mutable_argument() = s.annotated_argument();
+  } else {
+    // Grounded by an answer: the acknowledgement names what was chosen ("OK, I'll
+    // bring the white cup"), not the words of the instruction ("the cup").
+    const ttr::v1::Candidate& chosen = s.grounded_object();
+    ttr::v1::AnnotatedPhrase* described = ask.mutable_argument();
+    described->set_text(absl::StrCat("the ", chosen.caption()));
+    described->set_object_head(chosen.object_head());
+    *described->mutable_attributes() = chosen.attributes();
+    described->set_landmark(s.annotated_argument().landmark());
+  }
   *ask.add_candidates() = s.grounded_object();
   ask.set_task(s.task().type());
   ask.set_seed(TurnSeed(s.session_id(), t.new_turn));

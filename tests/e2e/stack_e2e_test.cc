@@ -171,7 +171,10 @@ TEST_P(StackTest, OneCallPerServiceAnswersOrSaysWhatIsMissing) {
     req.set_robot_id("robot-1");
     req.mutable_instruct()->set_instruction("bring me the red cup");
     ttr::v1::ResolveResponse resp;
-    ExpectAnswerOrUnimplemented(stub->Resolve(Context().get(), req, &resp), "Resolve");
+    grpc::Status s = stub->Resolve(Context().get(), req, &resp);
+    EXPECT_TRUE(s.ok()) << "Resolve: " << s.error_message();
+    EXPECT_EQ(resp.turn(), 1);
+    EXPECT_FALSE(resp.say().empty());
   }
 }
 

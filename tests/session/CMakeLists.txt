@@ -11,3 +11,7 @@ ttr_cc_benchmark(NAME session_benchmark SRCS session_benchmark.cc
 ttr_cc_test(NAME session_converse_test SRCS converse_test.cc
   DEPS session_service ttr_common_server ttr_test_util LABELS unit)
 add_dependencies(session_converse_test ttr-client)
+ttr_cc_test(NAME session_stack_conversation_test SRCS stack_conversation_test.cc
+  DEPS ttr_test_util ttr_grpc_tools ttr_protos LABELS e2e)
+add_dependencies(session_stack_conversation_test ttr-stack ttr-captioning ttr-language
+  ttr-grounding ttr-dialogue ttr-session)
