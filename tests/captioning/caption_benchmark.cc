@@ -49,8 +49,14 @@ void BM_CaptionJpeg640x480(benchmark::State& state) {
   }
   state.counters["regions"] = static_cast<double>(regions);
 }
+// Wall-clock per call (the target), with CPU time summed over all threads of the
+// process (OpenCV DNN runs on its own pool) alongside.
 BENCHMARK(BM_CaptionJpeg640x480)
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(30)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(30)
     ->ReportAggregatesOnly(true);
 
 void BM_ModelLoad(benchmark::State& state) {
