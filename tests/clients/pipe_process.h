@@ -57,18 +57,25 @@ class PipeProcess {
   // Reads until the output after `from` contains `text` (returns true) or the
   // child closes its stdout or `timeout` passes (returns false).
   bool ReadUntil(const std::string& text, size_t from, absl::Duration timeout) {
+    return ReadUntilAny({text}, from, timeout) == 0;
+  }
+  // Reads until the output after `from` contains one of `texts`; returns its index,
+  // or -1 when the child closes its stdout or `timeout` passes first.
+  int ReadUntilAny(const std::vector<std::string>& texts, size_t from, absl::Duration timeout) {
     const absl::Time deadline = absl::Now() + timeout;
-    while (output_.find(text, from) == std::string::npos) {
+    while (true) {
+      for (size_t i = 0; i < texts.size(); ++i) {
+        if (output_.find(texts[i], from) != std::string::npos) return static_cast<int>(i);
+      }
       const int ms = static_cast<int>(absl::ToInt64Milliseconds(deadline - absl::Now()));
-      if (ms <= 0) return false;
+      if (ms <= 0) return -1;
       pollfd p{from_child_, POLLIN, 0};
-      if (poll(&p, 1, ms) <= 0) return false;
+      if (poll(&p, 1, ms) <= 0) return -1;
       char buffer[4096];
       const ssize_t n = read(from_child_, buffer, sizeof(buffer));
-      if (n <= 0) return false;
+      if (n <= 0) return -1;
       output_.append(buffer, static_cast<size_t>(n));
     }
-    return true;
   }
   void Type(const std::string& line) {
     const std::string with_newline = line + "\n";

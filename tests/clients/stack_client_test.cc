@@ -69,8 +69,9 @@ TEST_F(StackClientTest, InteractiveConversationGroundsAndAnnotates) {
     mark = p.output().size();
     p.Type(answer);
     // Either another question or back at the instruction prompt with a plan.
-    ASSERT_TRUE(p.ReadUntil("> ", mark, absl::Seconds(30))) << p.output();
-    if (p.output().find("instruction> ", mark) != std::string::npos) break;
+    const int prompt = p.ReadUntilAny({"instruction> ", "answer> "}, mark, absl::Seconds(30));
+    ASSERT_GE(prompt, 0) << p.output();
+    if (prompt == 0) break;
   }
   EXPECT_THAT(p.output(), HasSubstr("plan ("));
   EXPECT_THAT(p.output(), HasSubstr("GROUNDED"));
