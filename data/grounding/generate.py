@@ -495,7 +495,16 @@ def make_scene(rng, scene_type, index):
             taken.append(box)
             landmark = rng.choice(spec["landmarks"])
             lattr = rng.choice(LANDMARK_ATTR.get(landmark, [""])) if rng.random() < 0.3 else ""
-            regions += object_regions(rng, name, inst, box, landmark, lattr)
+            for r in object_regions(rng, name, inst, box, landmark, lattr):
+                r["type"] = name  # Removed before writing.
+                regions.append(r)
+    # Objects first; if their proposals alone pass the 90-region budget (minus room
+    # for background and hallucinations), drop whole object types, never single
+    # captions (each ground-truth attribute must stay visible in some caption).
+    while len(regions) > 76:
+        name = present.pop()
+        del truth[name]
+        regions = [r for r in regions if r["type"] != name]
     for text in rng.sample(spec["background"], min(len(spec["background"]), rng.randint(6, 10))):
         w, h = rng.uniform(100, width * 0.9), rng.uniform(80, height * 0.7)
         regions.append({"box": [round(rng.uniform(0, width - w), 1), round(rng.uniform(0, height - h), 1),
@@ -518,8 +527,9 @@ def make_scene(rng, scene_type, index):
         regions.append({"box": [round(rng.uniform(0, width - w), 1), round(rng.uniform(0, height - h), 1),
                                 round(w, 1), round(h, 1)], "caption": text, "score": round(rng.gauss(1.0, 2.0), 3)})
     rng.shuffle(regions)
-    if len(regions) > 90:
-        regions = regions[:90]  # Never happens with these sizes; kept as a guard.
+    regions = regions[:90]  # Only background padding can be cut here.
+    for r in regions:
+        r.pop("type", None)
     not_here = [o for o in absent if not any(related(o, h) for h in hallucinated)]
     return dict(id=f"{scene_type.replace(' ', '-')}-{index:02d}", type=scene_type, width=width,
                 height=height, truth=truth, regions=regions, absent=not_here)

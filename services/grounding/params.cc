@@ -50,12 +50,14 @@ absl::StatusOr<GroundingParams> ParseOne(const json& j, const std::string& where
   return p;
 }
 
+double Rounded(float v) { return std::round(static_cast<double>(v) * 1e4) / 1e4; }
+
 json ToJsonOne(const GroundingParams& p) {
   json w = json::object();
   for (int c = 0; c < common::kNumSemanticClasses; ++c) {
-    w[common::SemanticClassName(static_cast<common::SemanticClass>(c))] = p.weights[c];
+    w[common::SemanticClassName(static_cast<common::SemanticClass>(c))] = Rounded(p.weights[c]);
   }
-  return json{{"alpha", p.alpha}, {"beta", p.beta}, {"weights", w}};
+  return json{{"alpha", Rounded(p.alpha)}, {"beta", Rounded(p.beta)}, {"weights", w}};
 }
 
 }  // namespace

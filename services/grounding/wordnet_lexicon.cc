@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_replace.h"
+#include "wn.h"
 
 namespace grounding {
 
@@ -18,11 +19,74 @@ bool Contains(const std::vector<std::string>& v, const std::string& w) {
 
 }  // namespace
 
-WordNetLexicon::WordNetLexicon(const language::WordNet* wordnet, int hypernym_depth)
-    : wordnet_(wordnet), hypernym_depth_(hypernym_depth) {}
+WordNetLexicon::WordNetLexicon(const language::WordNet* wordnet, int hypernym_depth, int max_senses)
+    : wordnet_(wordnet), hypernym_depth_(hypernym_depth), max_senses_(max_senses) {}
 
-WordNetLexicon::WordNetLexicon(std::unique_ptr<language::WordNet> wordnet, int hypernym_depth)
-    : owned_(std::move(wordnet)), wordnet_(owned_.get()), hypernym_depth_(hypernym_depth) {}
+WordNetLexicon::WordNetLexicon(std::unique_ptr<language::WordNet> wordnet, int hypernym_depth,
+                               int max_senses)
+    : owned_(std::move(wordnet)),
+      wordnet_(owned_.get()),
+      hypernym_depth_(hypernym_depth),
+      max_senses_(max_senses) {}
+
+namespace {
+
+// Lowercased '_'-joined words of a synset. Requires the library mutex.
+void AddWords(SynsetPtr ss, std::vector<std::string>* out) {
+  for (int i = 0; i < ss->wcount; ++i) {
+    std::string w = ss->words[i];
+    for (char& c : w) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (std::find(out->begin(), out->end(), w) == out->end()) out->push_back(w);
+  }
+}
+
+}  // namespace
+
+const WordNetLexicon::NounSenses& WordNetLexicon::SensesOf(const std::string& noun) const {
+  {
+    absl::MutexLock lock(&mu_);
+    auto it = senses_.find(noun);
+    if (it != senses_.end()) return *it->second;
+  }
+  auto senses = std::make_unique<NounSenses>();
+  {
+    absl::MutexLock lock(&language::WordNetLibraryMutex());
+    std::vector<char> buf(noun.begin(), noun.end());
+    buf.push_back('\0');
+    if (IndexPtr idx = index_lookup(buf.data(), NOUN); idx != nullptr) {
+      for (int k = 0; k < idx->off_cnt && k < max_senses_; ++k) {
+        SynsetPtr ss = read_synset(NOUN, static_cast<long>(idx->offset[k]), buf.data());
+        if (ss == nullptr) continue;
+        AddWords(ss, &senses->synonyms);
+        // Breadth-first up the hypernym pointers.
+        std::vector<long> frontier;
+        for (int p = 0; p < ss->ptrcount; ++p) {
+          if (ss->ptrtyp[p] == HYPERPTR && ss->ppos[p] == NOUN) frontier.push_back(ss->ptroff[p]);
+        }
+        free_synset(ss);
+        for (int depth = 0; depth < hypernym_depth_ && !frontier.empty(); ++depth) {
+          std::vector<long> next;
+          for (long off : frontier) {
+            SynsetPtr h = read_synset(NOUN, off, const_cast<char*>(""));
+            if (h == nullptr) continue;
+            AddWords(h, &senses->hypernyms);
+            for (int p = 0; p < h->ptrcount; ++p) {
+              if (h->ptrtyp[p] == HYPERPTR && h->ppos[p] == NOUN) next.push_back(h->ptroff[p]);
+            }
+            free_synset(h);
+          }
+          frontier = std::move(next);
+        }
+      }
+      free_index(idx);
+    }
+  }
+  absl::MutexLock lock(&mu_);
+  if (senses_.size() > 100000) senses_.clear();
+  auto& slot = senses_[noun];
+  if (!slot) slot = std::move(senses);
+  return *slot;
+}
 
 std::string WordNetLexicon::Stem(const std::string& word) const {
   const std::string lemma = wordnet_->AnyLemma(Spaced(NormaliseCompound(word)));
@@ -35,17 +99,30 @@ bool WordNetLexicon::KnowsCompound(const std::string& compound) const {
 }
 
 bool WordNetLexicon::Uncached(const std::string& a, const std::string& b, bool nouns_only) const {
+  if (nouns_only) {
+    std::string la = wordnet_->Lemma(Spaced(a), 'n'), lb = wordnet_->Lemma(Spaced(b), 'n');
+    if (la.empty() || lb.empty()) return false;
+    la = NormaliseCompound(la);
+    lb = NormaliseCompound(lb);
+    if (la == lb) return true;
+    const NounSenses& sa = SensesOf(la);
+    const NounSenses& sb = SensesOf(lb);
+    if (Contains(sa.synonyms, lb) || Contains(sb.synonyms, la)) return true;
+    // Hypernymy only where the name says so: "armchair" ends with "chair".
+    auto head_of = [](const std::string& hypo, const std::string& hyper) {
+      return hypo.size() > hyper.size() &&
+             hypo.compare(hypo.size() - hyper.size(), hyper.size(), hyper) == 0;
+    };
+    if (head_of(la, lb) && Contains(sa.hypernyms, lb)) return true;
+    if (head_of(lb, la) && Contains(sb.hypernyms, la)) return true;
+    return false;
+  }
   const std::string la = Spaced(a), lb = Spaced(b);
   for (char pos : {'n', 'v', 'a'}) {
-    if (nouns_only && pos != 'n') break;
     std::string ba = wordnet_->Lemma(la, pos), bb = wordnet_->Lemma(lb, pos);
     if (ba.empty() || bb.empty()) continue;
     if (ba == bb) return true;
     if (Contains(wordnet_->Synonyms(ba, pos), bb)) return true;
-    if (pos == 'n' && nouns_only) {
-      if (Contains(wordnet_->Hypernyms(ba, pos, hypernym_depth_), bb)) return true;
-      if (Contains(wordnet_->Hypernyms(bb, pos, hypernym_depth_), ba)) return true;
-    }
   }
   return false;
 }

@@ -26,6 +26,8 @@ TEST_F(WordNetLexiconTest, SynonymsNameTheSameObject) {
 
 TEST_F(WordNetLexiconTest, CloseHypernymsNameTheSameObject) {
   EXPECT_TRUE(lexicon_->SameObject("chair", "armchair"));
+  EXPECT_TRUE(lexicon_->SameObject("teacup", "cup"));
+  EXPECT_TRUE(lexicon_->SameObject("bookshelf", "shelf"));
   EXPECT_TRUE(lexicon_->SameObject("shoe", "sneakers"));  // Plural through the lemma.
 }
 
@@ -34,6 +36,10 @@ TEST_F(WordNetLexiconTest, DifferentObjectsDoNotMatch) {
   EXPECT_FALSE(lexicon_->SameObject("lamp", "table"));
   EXPECT_FALSE(lexicon_->SameObject("chair", "sofa"));
   EXPECT_FALSE(lexicon_->SameObject("", "sofa"));
+  // WordNet hypernymy and rare senses that no person would accept.
+  EXPECT_FALSE(lexicon_->SameObject("lamp", "candle"));   // candle IS-A lamp in WordNet.
+  EXPECT_FALSE(lexicon_->SameObject("jacket", "cap"));    // Through a dental sense of both.
+  EXPECT_FALSE(lexicon_->SameObject("table", "desk"));
 }
 
 TEST_F(WordNetLexiconTest, KnowsCompoundsAndStems) {
