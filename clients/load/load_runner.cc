@@ -79,6 +79,10 @@ std::string RunConversation(clients::RobotClient& robot, const Scenario& scenari
   while (outcome.empty()) {
     if (!response.ok()) {
       outcome = "error";
+    } else if (response->session_state() == ttr::v1::SESSION_STATE_AWAITING_SCENE &&
+               turns < options.max_turns) {
+      // The plan so far is incomplete: the robot "drives there" and looks.
+      response = call("Observe", [&] { return robot.Observe(scenario.scene); });
     } else if (response->has_plan()) {
       outcome = "plan";
     } else if (response->has_abort_reason()) {
@@ -94,8 +98,6 @@ std::string RunConversation(clients::RobotClient& robot, const Scenario& scenari
         response = call("Cancel", [&] { return robot.Cancel("ttr-load: no more answers"); });
         outcome = response.ok() ? "cancelled" : "error";
       }
-    } else if (response->session_state() == ttr::v1::SESSION_STATE_AWAITING_SCENE) {
-      response = call("Observe", [&] { return robot.Observe(scenario.scene); });
     } else {
       outcome = "unexpected_response";
     }

@@ -1,6 +1,7 @@
 // Test double of ttr.v1.SessionService with a fixed script, for the client tests:
 //   Instruct with a scene of >= 2 regions -> AA question offering regions 0 and 1;
-//   Instruct with 1 region -> plan grounded on it; without a scene -> AWAITING_SCENE;
+//   Instruct with 1 region -> plan grounded on it; without a scene -> AWAITING_SCENE
+//   with an incomplete plan;
 //   Observe -> as Instruct with that scene; Answer containing "left"/"first" ->
 //   plan on candidate 0, any other answer -> plan on candidate 1; Cancel -> ABORTED.
 // Turn numbers follow the contract: a request must carry the robot's last turn;
@@ -147,6 +148,11 @@ class FakeSessionService final : public ttr::v1::SessionService::CallbackService
       if (scene == nullptr) {
         response->set_session_state(ttr::v1::SESSION_STATE_AWAITING_SCENE);
         response->set_say("I will go and look.");
+        // Like the real service: the plan so far, its object not yet grounded.
+        ttr::v1::PlanAction* localize = response->mutable_plan()->add_actions();
+        localize->set_type(ttr::v1::ACTION_TYPE_LOCALIZE);
+        localize->add_arguments()->set_text("the cup");
+        response->mutable_plan()->set_complete(false);
       } else {
         robot.scene = *scene;
         Ground(*scene, scene->regions().regions_size() >= 2 ? -1 : 0, response);
