@@ -2,11 +2,12 @@
 # The scripted demo: starts the embedded stack (scripts/stack.sh) unless it is
 # already serving, then plays every conversation in data/demo/*.json through
 # `ttr-client converse`, printed like a chat, and leaves the stack running.
-#   scripts/demo.sh            address 127.0.0.1:50051 (env TTR_ADDRESS)
+#   scripts/demo.sh            address 127.0.0.1:50051 (env TTR_ADDRESS); binaries
+#                              from ${TTR_BUILD_DIR:-build}/bin
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ADDRESS="${TTR_ADDRESS:-127.0.0.1:50051}"
-CLIENT=build/bin/ttr-client
+CLIENT="${TTR_BUILD_DIR:-build}/bin/ttr-client"
 if ! "$CLIENT" health --address="$ADDRESS" --service=ttr.v1.SessionService >/dev/null 2>&1; then
   scripts/stack.sh start "$ADDRESS" >/dev/null
 fi

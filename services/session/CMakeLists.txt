@@ -4,7 +4,7 @@ ttr_cc_library(NAME session_lib
        redis_session_store.cc resolver.cc worker_pool.cc backends.cc
   DEPS ttr_session_proto ttr_captioning_proto ttr_language_proto ttr_grounding_proto
        ttr_dialogue_proto ttr_common_status ttr_common_validation ttr_common_metrics nlohmann_json::nlohmann_json
-       PkgConfig::HIREDIS absl::strings absl::statusor absl::synchronization absl::time Threads::Threads)
+       PkgConfig::HIREDIS spdlog::spdlog absl::strings absl::statusor absl::synchronization absl::time Threads::Threads)
 # gRPC adapter and the flags that build it (shared by ttr-session and ttr-stack).
 ttr_cc_library(NAME session_service SRCS session_service.cc service_factory.cc
   DEPS session_lib spdlog::spdlog absl::flags)

@@ -12,6 +12,7 @@
 #include "common/metrics.h"
 #include "common/status_macros.h"
 #include "services/session/plan_proto.h"
+#include "spdlog/spdlog.h"
 
 namespace session {
 
@@ -79,7 +80,12 @@ absl::Status Call(const char* name, Stub* stub,
   if (stub == nullptr) return absl::FailedPreconditionError(absl::StrCat(name, ": not connected"));
   grpc::ClientContext context;
   context.set_deadline(absl::ToChronoTime(deadline));
+  const absl::Time start = absl::Now();
   grpc::Status status = (stub->*method)(&context, request, response);
+  if (spdlog::should_log(spdlog::level::debug)) {
+    spdlog::debug("session: {} took {} us", name,
+                  absl::ToInt64Microseconds(absl::Now() - start));
+  }
   if (status.ok()) return absl::OkStatus();
   absl::Status s = common::FromGrpcStatus(status);
   return absl::Status(s.code(), absl::StrCat(name, ": ", s.message()));
