@@ -7,7 +7,7 @@ WORKDIR /src
 COPY scripts/packages.txt scripts/packages.txt
 RUN apt-get update -q && \
     DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
-      $(grep -v '^#' scripts/packages.txt) && rm -rf /var/lib/apt/lists/*
+      $(grep -v '^#' scripts/packages.txt) npm && rm -rf /var/lib/apt/lists/*
 COPY . .
 RUN scripts/setup.sh
 
