@@ -1,6 +1,11 @@
 // The clients against the real ttr-stack: the README's grpcurl-style calls (one
 // per RPC, tests/clients/testdata/reflection_calls.jsonl) through a reflection
 // client, and an interactive ttr-client conversation with --annotate.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <fstream>
 
 #include <gmock/gmock.h>
@@ -26,15 +31,40 @@ std::vector<std::string> StackEnvironment() {
 class StackClientTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto stack = testing_util::StartServer("ttr-stack", {}, StackEnvironment());
+    auto stack = testing_util::StartServer("ttr-stack", {"--metrics_address=127.0.0.1:0"},
+                                           StackEnvironment());
     ASSERT_TRUE(stack.ok()) << stack.status();
     stack_ = std::move(*stack);
+    auto metrics_port = stack_.process->WaitForOutput("metrics on http://127.0.0.1:([0-9]+)/metrics",
+                                                      absl::Seconds(5));
+    ASSERT_TRUE(metrics_port.ok()) << metrics_port.status();
+    metrics_port_ = std::stoi(*metrics_port);
     channel_ = grpc::CreateChannel(stack_.address(), grpc::InsecureChannelCredentials());
     ASSERT_TRUE(clients::WaitUntilServing(*channel_, {""}, absl::Seconds(60)).ok());
   }
   testing_util::StartedServer stack_;
   std::shared_ptr<grpc::Channel> channel_;
+  int metrics_port_ = 0;
 };
+
+// GET /metrics on 127.0.0.1:port; the whole HTTP response.
+std::string Scrape(int port) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<uint16_t>(port));
+  inet_pton(AF_INET, "127.0.0.1", &addr.sin_addr);
+  std::string response;
+  if (connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0) {
+    const std::string request = "GET /metrics HTTP/1.0\r\n\r\n";
+    (void)!write(fd, request.data(), request.size());
+    char buffer[4096];
+    ssize_t n;
+    while ((n = read(fd, buffer, sizeof(buffer))) > 0) response.append(buffer, static_cast<size_t>(n));
+  }
+  close(fd);
+  return response;
+}
 
 TEST_F(StackClientTest, EveryReadmeCallWorksThroughReflection) {
   std::ifstream in("tests/clients/testdata/reflection_calls.jsonl");
@@ -50,6 +80,14 @@ TEST_F(StackClientTest, EveryReadmeCallWorksThroughReflection) {
     ++calls;
   }
   EXPECT_EQ(calls, 11);
+  // The stack's metrics saw the calls and the conversation: Resolve asked about the
+  // two red cups (AA), after grounding decided that state.
+  const std::string metrics = Scrape(metrics_port_);
+  EXPECT_THAT(metrics, HasSubstr("ttr_rpc_requests_total{code=\"OK\",method=\"/ttr.v1.SessionService/Resolve\"} 1\n"));
+  EXPECT_THAT(metrics, HasSubstr("ttr_rpc_requests_total{code=\"OK\",method=\"/ttr.v1.LanguageService/ParseInstruction\"} 2\n"));
+  EXPECT_THAT(metrics, HasSubstr("ttr_states_decided_total{state=\"AA\"} 1\n"));
+  EXPECT_THAT(metrics, HasSubstr("ttr_questions_asked_total{state=\"AA\"} 1\n"));
+  EXPECT_THAT(metrics, HasSubstr("ttr_rpc_latency_seconds_count{code=\"OK\",method=\"/ttr.v1.SessionService/Resolve\"} 1\n"));
 }
 
 TEST_F(StackClientTest, InteractiveConversationGroundsAndAnnotates) {
