@@ -152,10 +152,26 @@ TEST_P(StackTest, OneCallPerServiceAnswersOrSaysWhatIsMissing) {
   }
   {
     auto stub = ttr::v1::GroundingService::NewStub(clients::InsecureChannel(topology_.grounding));
+    // An annotated argument ("cup" as the object) on an empty scene: nothing is there.
     ttr::v1::GroundRequest req;
-    req.mutable_argument()->set_text("the red cup");
+    ttr::v1::AnnotatedPhrase* arg = req.mutable_argument();
+    arg->set_text("the cup");
+    arg->set_object_head("cup");
+    ttr::v1::Token* the = arg->add_tokens();
+    the->set_text("the");
+    the->set_lemma("the");
+    the->set_semantic_class(ttr::v1::SEMANTIC_CLASS_OTHER);
+    ttr::v1::Token* cup = arg->add_tokens();
+    cup->set_text("cup");
+    cup->set_lemma("cup");
+    cup->set_pos("n");
+    cup->set_semantic_class(ttr::v1::SEMANTIC_CLASS_OBJECT);
     ttr::v1::GroundResponse resp;
-    ExpectAnswerOrUnimplemented(stub->Ground(Context().get(), req, &resp), "Ground");
+    grpc::Status s = stub->Ground(Context().get(), req, &resp);
+    ExpectAnswerOrUnimplemented(s, "Ground");
+    if (s.ok()) {
+      EXPECT_EQ(resp.state(), ttr::v1::AMBIGUITY_STATE_NF);
+    }
   }
   {
     auto stub = ttr::v1::DialogueService::NewStub(clients::InsecureChannel(topology_.dialogue));
