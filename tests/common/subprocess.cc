@@ -119,7 +119,15 @@ absl::StatusOr<StartedServer> StartServer(const std::string& binary,
                                           const std::vector<std::string>& env) {
   std::vector<std::string> argv = {BinaryPath(binary), "--address=127.0.0.1:0"};
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());
-  auto process = Subprocess::Spawn(argv, env);
+  // Models built at setup live in <build>/models; point the servers there (through
+  // the environment, which servers without those flags ignore) unless told otherwise.
+  std::vector<std::string> full_env;
+  if (const char* build = std::getenv("TTR_BUILD_DIR"); build != nullptr) {
+    full_env.push_back(absl::StrCat("TTR_LANGUAGE_MODELS_DIR=", build, "/models"));
+    full_env.push_back(absl::StrCat("TTR_CAPTIONING_MODELS_DIR=", build, "/models"));
+  }
+  full_env.insert(full_env.end(), env.begin(), env.end());
+  auto process = Subprocess::Spawn(argv, full_env);
   if (!process.ok()) return process.status();
   auto port = (*process)->WaitForOutput(R"(listening on 127\.0\.0\.1:(\d+))", absl::Seconds(60));
   if (!port.ok()) return port.status();
