@@ -26,6 +26,10 @@ const std::map<std::string, TaskFn>& Tasks() { return MutableTasks(); }
 }  // namespace eval
 
 int main(int argc, char** argv) {
+  // DESIGN.md spells the flag --no-hints; absl flags use underscores.
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--no-hints") argv[i] = const_cast<char*>("--no_hints");
+  }
   std::vector<char*> args = common::ParseFlagsWithEnvironment(
       argc, argv, "ttr-eval <labels|instructions|ambiguity|answers|words> --data F [--json]");
   std::string names;
