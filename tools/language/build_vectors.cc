@@ -5,7 +5,7 @@
 // of its id (splitmix64 over FNV-1a; no std:: distributions, so the output is
 // the same everywhere). A word's vector is the weighted sum, over its senses,
 // of R(synset) plus its hypernyms (and, for adjectives, the similar-to head)
-// at decaying weights, plus a small lexicographer-file term, normalised to unit
+// at weights decaying by --hypernym_decay per level, plus a small lexicographer-file term, normalised to unit
 // length. Words sharing a synset (sofa/couch, grey/gray) get near-identical
 // vectors, words sharing close hypernyms (cup/mug: container) are close, and
 // unrelated words are near-orthogonal. Senses are weighted by rank and by a
@@ -32,6 +32,8 @@ ABSL_FLAG(std::string, wordnet_dir, "/usr/share/wordnet", "WordNet 3.0 dict dire
 ABSL_FLAG(std::string, out, "build/models/vectors.txt", "Output file (GloVe text format).");
 ABSL_FLAG(int, dim, 100, "Vector dimension.");
 ABSL_FLAG(int, hypernym_depth, 3, "Hypernym levels above each sense.");
+ABSL_FLAG(double, hypernym_decay, 0.6, "Weight ratio from one hypernym level to the next.");
+ABSL_FLAG(double, lexfile_weight, 0.25, "Weight of the lexicographer-file direction.");
 ABSL_FLAG(bool, multiword, true, "Also write multi-word lemmas with tagged senses (trash_can).");
 
 namespace {
@@ -189,7 +191,8 @@ int main(int argc, char** argv) {
     std::cerr << "ttr-build-vectors: cannot write " << absl::GetFlag(FLAGS_out) << "\n";
     return 1;
   }
-  const double kLevel[] = {1.0, 0.5, 0.3, 0.18, 0.1, 0.06};
+  const double decay = absl::GetFlag(FLAGS_hypernym_decay);
+  const double lexfile_weight = absl::GetFlag(FLAGS_lexfile_weight);
   int written = 0;
   std::vector<double> v(dim);
   char buf[32];
@@ -207,11 +210,12 @@ int main(int argc, char** argv) {
         auto it = synsets.find(e.senses[rank]);
         if (it == synsets.end()) continue;
         const double w = pos_weight * LexPrior(it->second.lexfile) / (1.0 + rank);
-        AddDirection("L" + std::to_string(it->second.lexfile), 0.25 * w, &v);
+        AddDirection("L" + std::to_string(it->second.lexfile), lexfile_weight * w, &v);
         // Breadth-first up the hierarchy; each level's weight is shared by its synsets.
         std::vector<std::string> level = {e.senses[rank]};
-        for (int l = 0; l <= depth && !level.empty() && l < 6; ++l) {
-          const double share = w * kLevel[l] / std::sqrt(static_cast<double>(level.size()));
+        double level_weight = 1.0;
+        for (int l = 0; l <= depth && !level.empty(); ++l, level_weight *= decay) {
+          const double share = w * level_weight / std::sqrt(static_cast<double>(level.size()));
           std::vector<std::string> next;
           for (const std::string& key : level) {
             AddDirection(key, share, &v);
