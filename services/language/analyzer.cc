@@ -45,6 +45,39 @@ std::string ModelPath(const AnalyzerOptions& o, const char* name) {
 
 }  // namespace
 
+// Every noun phrase has a head. When the CRF labelled no token `object` but the
+// first attribute run ends the phrase (or is followed by a word of class `other`
+// other than "one"/"ones", e.g. a preposition) and the run's last word is a noun
+// whose attribute kind is a material or unknown, that word is the head: "bring
+// me the glass", "the glass on the shelf". Colour, size and other kinds stay
+// attributes ("the blue", "the big one" are elliptical answers).
+void EnsureObjectHead(std::vector<common::Token>* tokens, const WordNet& wordnet) {
+  for (const common::Token& t : *tokens) {
+    if (t.semantic_class == SemanticClass::kObject) return;
+  }
+  for (size_t i = 0; i < tokens->size(); ++i) {
+    if ((*tokens)[i].semantic_class != SemanticClass::kAttribute) continue;
+    size_t j = i;
+    while (j + 1 < tokens->size() && (*tokens)[j + 1].semantic_class == SemanticClass::kAttribute) {
+      ++j;
+    }
+    if (j + 1 < tokens->size()) {
+      const common::Token& next = (*tokens)[j + 1];
+      if (next.semantic_class != SemanticClass::kOther || next.text == "one" ||
+          next.text == "ones") {
+        return;
+      }
+    }
+    common::Token& last = (*tokens)[j];
+    const common::AttributeKind kind = AttributeKindOf(last.lemma);
+    if ((kind == common::AttributeKind::kMaterial || kind == common::AttributeKind::kUnspecified) &&
+        (wordnet.PosMask(last.text) & kWnNoun) != 0) {
+      last.semantic_class = SemanticClass::kObject;
+    }
+    return;
+  }
+}
+
 std::vector<float> Swi(const common::AnnotatedPhrase& phrase, const ClassWeights& weights) {
   std::vector<float> out;
   for (int c = 0; c < common::kNumSemanticClasses; ++c) {
@@ -146,6 +179,7 @@ common::AnnotatedPhrase Analyzer::AnnotateUncached(const std::vector<std::string
     t.semantic_class = c;
     t.confidence = dec.confidence[i];
   }
+  EnsureObjectHead(&phrase.tokens, *wordnet_);
   phrase.object_head = HeadOfFirstRun(phrase.tokens, SemanticClass::kObject);
   phrase.landmark = HeadOfFirstRun(phrase.tokens, SemanticClass::kSpatialLandmark);
   phrase.attributes = ExtractAttributes(phrase.tokens);

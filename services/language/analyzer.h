@@ -74,6 +74,12 @@ std::vector<float> Swi(const common::AnnotatedPhrase& phrase, const ClassWeights
 // ("red and white"), each with its kind. Exposed for the baseline and tests.
 std::vector<common::Attribute> ExtractAttributes(const std::vector<common::Token>& tokens);
 
+// Gives a phrase the CRF left without an object its head: the last word of the
+// first attribute run, when that run ends the noun phrase, the word is a WordNet
+// noun and its attribute kind is a material or unknown ("the glass"). Colour,
+// size, pattern, shape and state words stay attributes ("the blue", "the big one").
+void EnsureObjectHead(std::vector<common::Token>* tokens, const WordNet& wordnet);
+
 class Analyzer {
  public:
   // Fails with kNotFound naming the file when a model or the vectors are missing.

@@ -121,6 +121,34 @@ TEST_F(AnalyzerTest, ConcurrentCallsAgree) {
   EXPECT_EQ(mismatches.load(), 0);
 }
 
+TEST(EnsureObjectHeadTest, MaterialNounEndingThePhraseIsTheHead) {
+  auto wordnet = WordNet::Open();
+  ASSERT_TRUE(wordnet.ok()) << wordnet.status();
+  auto tok = [](const char* text, SemanticClass c) {
+    common::Token t;
+    t.text = text;
+    t.lemma = text;
+    t.semantic_class = c;
+    return t;
+  };
+  const SemanticClass A = SemanticClass::kAttribute, O = SemanticClass::kOther,
+                      B = SemanticClass::kObject;
+  std::vector<common::Token> glass = {tok("the", O), tok("glass", A), tok("on", O), tok("the", O),
+                                      tok("shelf", SemanticClass::kSpatialLandmark)};
+  EnsureObjectHead(&glass, **wordnet);
+  EXPECT_EQ(glass[1].semantic_class, B);
+  // An object already present, a colour, and "one" after the run: unchanged.
+  std::vector<common::Token> bottle = {tok("a", O), tok("glass", A), tok("bottle", B)};
+  EnsureObjectHead(&bottle, **wordnet);
+  EXPECT_EQ(bottle[1].semantic_class, A);
+  std::vector<common::Token> blue = {tok("the", O), tok("blue", A)};
+  EnsureObjectHead(&blue, **wordnet);
+  EXPECT_EQ(blue[1].semantic_class, A);
+  std::vector<common::Token> plastic_one = {tok("the", O), tok("plastic", A), tok("one", O)};
+  EnsureObjectHead(&plastic_one, **wordnet);
+  EXPECT_EQ(plastic_one[1].semantic_class, A);
+}
+
 TEST(ExtractAttributesTest, MergesTwoColoursAndColourModifiers) {
   auto tok = [](const char* text, SemanticClass c) {
     common::Token t;
