@@ -21,6 +21,28 @@ namespace {
 
 bool Finite(float v) { return std::isfinite(v); }
 
+// SWI vector of a caption. A caption that names the argument's object under another
+// word of the same object (a "mug" for the argument's "cup", "couch" for "sofa")
+// is encoded with the argument's object vector, so the captioner's vocabulary
+// neither prunes it by alpha nor keeps its proposals from merging with each other.
+std::vector<float> CaptionVector(const AnnotatedPhrase& caption, const AnnotatedPhrase& argument,
+                                 const ObjectTerm& arg_object,
+                                 const std::array<float, common::kNumSemanticClasses>& weights,
+                                 const Lexicon& lexicon) {
+  constexpr int kObject = static_cast<int>(common::SemanticClass::kObject);
+  const std::vector<float>& arg_vector = argument.class_vectors[kObject];
+  const ObjectTerm cap_object = ObjectOf(caption);
+  if (cap_object.empty() || cap_object.head == arg_object.head || arg_vector.empty() ||
+      caption.class_vectors[kObject].size() != arg_vector.size() ||
+      !NamesObject(arg_object, cap_object, lexicon)) {
+    return SwiVector(caption, weights);
+  }
+  AnnotatedPhrase same_word;
+  same_word.class_vectors = caption.class_vectors;
+  same_word.class_vectors[kObject] = arg_vector;
+  return SwiVector(same_word, weights);
+}
+
 absl::Status ValidateRegion(size_t i, const Region& r) {
   const Box& b = r.box;
   if (!Finite(b.x) || !Finite(b.y) || !Finite(b.w) || !Finite(b.h)) {
@@ -374,7 +396,7 @@ absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& given_argum
       continue;
     }
     if (vector_variant) {
-      vecs[i] = SwiVector(cap, weights);
+      vecs[i] = CaptionVector(cap, argument, arg_object, weights, *lexicon_);
       Normalise(&vecs[i]);
       sim[i] = Dot(arg_vec, vecs[i]);
     } else {

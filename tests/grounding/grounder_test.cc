@@ -226,6 +226,20 @@ TEST_F(GrounderTest, SynonymCaptionsNameTheArgument) {
   EXPECT_TRUE(r.candidates[0].matches_argument);
 }
 
+// "tv" and "television" have unrelated toy vectors: without the argument's object
+// vector standing in for the caption's, the caption would fall below alpha.
+TEST_F(GrounderTest, SynonymCaptionIsNotPrunedByItsOwnWordVector) {
+  const std::vector<Region> regions = {MakeRegion(0, 0, 50, 50, "a black television", "xao"),
+                                       MakeRegion(2, 2, 48, 48, "the tv", "xo")};
+  ASSERT_LT(Cosine(grounding_test::WordVector("tv"), grounding_test::WordVector("television")),
+            0.3f);
+  const GroundResult r = Run("the tv", "xo", regions);
+  ASSERT_EQ(r.candidates.size(), 1u);  // Both proposals merged into one object.
+  EXPECT_TRUE(r.candidates[0].matches_argument);
+  EXPECT_EQ(r.candidates[0].region_indices.size(), 2u);
+  EXPECT_EQ(r.state, AmbiguityState::kIMA);  // "black" was not asked for.
+}
+
 TEST_F(GrounderTest, MeteorRunsWithoutVectors) {
   Region region;
   region.box = {0, 0, 10, 10};
