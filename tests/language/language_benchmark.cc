@@ -5,7 +5,9 @@
 //   taskset -c 0 build/bench/language_benchmark
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -82,7 +84,14 @@ void BM_Annotate100CachedCaptions(benchmark::State& state) {
 BENCHMARK(BM_Annotate100CachedCaptions)->Unit(benchmark::kMillisecond);
 
 void BM_Annotate100UnseenCaptionsLinkGrammar(benchmark::State& state) {
-  // Needs the *-lg.crf models (ttr-train-language --link_grammar).
+  // Needs the *-lg.crf models (ttr-train-language --link_grammar), which setup does
+  // not build; without them this case is skipped, not the whole run.
+  if (!std::ifstream(ModelsDir() + "/classes-lg.crf").good()) {
+    state.SkipWithError("no classes-lg.crf: run ttr-train-language --link_grammar");
+    for (auto _ : state) {
+    }
+    return;
+  }
   Annotate100(state, Shared(false, true), true);
 }
 BENCHMARK(BM_Annotate100UnseenCaptionsLinkGrammar)->Unit(benchmark::kMillisecond);
