@@ -23,10 +23,14 @@ fi
 
 BUILD_TYPE="${TTR_BUILD_TYPE:-Release}"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" >/dev/null
+t0=$SECONDS
 cmake --build build -j "${TTR_JOBS:-2}"
+echo "setup: build took $((SECONDS - t0)) s"
 
 # Model and data artefacts built from the project's own sources (cached in build/).
+t0=$SECONDS
 if [ -x scripts/build_models.sh ]; then scripts/build_models.sh; fi
+echo "setup: models took $((SECONDS - t0)) s"
 
 echo "setup: binaries are in build/bin/"
 if [ "${1:-}" = "--start" ]; then exec scripts/demo.sh; fi

@@ -13,3 +13,9 @@ set_tests_properties(deploy_test PROPERTIES LABELS e2e TIMEOUT 300
 add_test(NAME k8s_manifests_test COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/deploy/k8s_manifests_test.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(k8s_manifests_test PROPERTIES LABELS unit TIMEOUT 60)
+# The corpora are well-formed (token/label counts, BIO, legal roles) and the data
+# tools behave (python3 comes from scripts/packages.txt).
+add_test(NAME language_data_test
+  COMMAND sh -c "python3 data/language/tools/check.py && python3 data/language/tools/test_tools.py"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(language_data_test PROPERTIES LABELS unit TIMEOUT 120)
