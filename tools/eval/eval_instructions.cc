@@ -13,6 +13,7 @@
 #include "tools/eval/eval_flags.h"
 #include "tools/eval/eval_tasks.h"
 #include "tools/eval/jsonl.h"
+#include "tools/eval/language_eval.h"
 #include "tools/eval/metrics.h"
 #include "tools/language/grammar_baseline.h"
 
@@ -79,46 +80,28 @@ struct SpanCounts {
   }
 };
 
-std::vector<std::string> Lower(std::vector<std::string> words) {
-  for (std::string& w : words) {
-    for (char& c : w) {
-      if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    }
-  }
-  return words;
-}
-
 int RunInstructions() {
   const std::string data = absl::GetFlag(FLAGS_data);
   if (data.empty()) {
     std::cerr << "ttr-eval instructions: --data is required\n";
     return 2;
   }
-  std::vector<language::LabelledInstruction> items;
-  auto stats = ReadJsonLines(data, [&](int, const nlohmann::json& j) -> absl::Status {
-    auto p = language::InstructionFromJson(j);
-    if (!p.ok()) return p.status();
-    items.push_back(*std::move(p));
-    return absl::OkStatus();
-  });
-  if (!stats.ok()) {
-    std::cerr << "ttr-eval instructions: " << stats.status() << "\n";
+  absl::StatusOr<std::vector<language::LabelledInstruction>> read =
+      ReadDataset<language::LabelledInstruction>(data, &language::InstructionFromJson);
+  if (!read.ok()) {
+    std::cerr << "ttr-eval instructions: " << read.status() << "\n";
     return 1;
   }
-  auto wordnet = language::WordNet::Open();
-  if (!wordnet.ok()) {
-    std::cerr << wordnet.status() << "\n";
+  const std::vector<language::LabelledInstruction>& items = *read;
+  absl::StatusOr<Extractors> extractors = OpenExtractors();
+  if (!extractors.ok()) {
+    std::cerr << "ttr-eval instructions: " << extractors.status() << "\n";
     return 1;
   }
-  auto plain = language::FeatureExtractor::Create(wordnet->get(), false);
-  auto parsed = language::FeatureExtractor::Create(wordnet->get(), true);
-  if (!plain.ok() || !parsed.ok()) {
-    std::cerr << "ttr-eval instructions: " << (plain.ok() ? parsed.status() : plain.status())
-              << "\n";
-    return 1;
-  }
+  std::unique_ptr<language::FeatureExtractor>* plain = &extractors->plain;
+  std::unique_ptr<language::FeatureExtractor>* parsed = &extractors->parsed;
   std::vector<std::vector<language::TokenInfo>> info;
-  for (const auto& item : items) info.push_back((*parsed)->Analyze(Lower(item.tokens)));
+  for (const auto& item : items) info.push_back((*parsed)->Analyze(Lowercase(item.tokens)));
   SpanCounts crf, crf_parse, grammar;
   for (size_t i = 0; i < items.size(); ++i) {
     const language::GrammarInstruction g = language::GrammarParse(info[i]);

@@ -11,6 +11,7 @@
 #include "tools/eval/eval_flags.h"
 #include "tools/eval/eval_tasks.h"
 #include "tools/eval/jsonl.h"
+#include "tools/eval/language_eval.h"
 #include "tools/eval/metrics.h"
 #include "tools/language/grammar_baseline.h"
 
@@ -20,16 +21,6 @@ namespace eval {
 namespace {
 
 const std::vector<std::string> kClasses = {"object", "attribute", "spatial_landmark", "other"};
-
-std::vector<language::TokenInfo> Analyze(const language::FeatureExtractor& fx,
-                                         std::vector<std::string> words) {
-  for (std::string& w : words) {
-    for (char& c : w) {
-      if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    }
-  }
-  return fx.Analyze(words);
-}
 
 void Count(ConfusionCounter* counter, const language::CrfModel& model,
            const language::FeatureExtractor& fx, const std::vector<language::TokenInfo>& info,
@@ -46,32 +37,24 @@ int RunLabels() {
     std::cerr << "ttr-eval labels: --data is required\n";
     return 2;
   }
-  std::vector<language::LabelledPhrase> items;
-  auto stats = ReadJsonLines(data, [&](int, const nlohmann::json& j) -> absl::Status {
-    auto p = language::PhraseFromJson(j);
-    if (!p.ok()) return p.status();
-    items.push_back(*std::move(p));
-    return absl::OkStatus();
-  });
-  if (!stats.ok()) {
-    std::cerr << "ttr-eval labels: " << stats.status() << "\n";
+  absl::StatusOr<std::vector<language::LabelledPhrase>> read =
+      ReadDataset<language::LabelledPhrase>(data, &language::PhraseFromJson);
+  if (!read.ok()) {
+    std::cerr << "ttr-eval labels: " << read.status() << "\n";
     return 1;
   }
-  auto wordnet = language::WordNet::Open();
-  if (!wordnet.ok()) {
-    std::cerr << wordnet.status() << "\n";
+  const std::vector<language::LabelledPhrase>& items = *read;
+  absl::StatusOr<Extractors> extractors = OpenExtractors();
+  if (!extractors.ok()) {
+    std::cerr << "ttr-eval labels: " << extractors.status() << "\n";
     return 1;
   }
-  auto plain = language::FeatureExtractor::Create(wordnet->get(), false);
-  auto parsed = language::FeatureExtractor::Create(wordnet->get(), true);
-  if (!plain.ok() || !parsed.ok()) {
-    std::cerr << "ttr-eval labels: " << (plain.ok() ? parsed.status() : plain.status()) << "\n";
-    return 1;
-  }
+  std::unique_ptr<language::FeatureExtractor>* plain = &extractors->plain;
+  std::unique_ptr<language::FeatureExtractor>* parsed = &extractors->parsed;
   ConfusionCounter crf(kClasses), crf_parse(kClasses), grammar(kClasses);
   bool have_parse_model = false;
   std::vector<std::vector<language::TokenInfo>> info;
-  for (const auto& item : items) info.push_back(Analyze(**parsed, item.tokens));
+  for (const auto& item : items) info.push_back((*parsed)->Analyze(Lowercase(item.tokens)));
   for (size_t i = 0; i < items.size(); ++i) {
     const std::vector<std::string> g = language::GrammarClasses(info[i]);
     for (size_t k = 0; k < g.size(); ++k) grammar.Add(items[i].labels[k], g[k]);
