@@ -67,6 +67,19 @@ cv::Vec3b Rgb(const nlohmann::json& j) {
   return cv::Vec3b(j[0].get<int>(), j[1].get<int>(), j[2].get<int>());
 }
 
+// Counts one labelled crop: right when the dominant colour term is the label;
+// a miss is printed with what was named instead.
+void CountCrop(const nlohmann::json& item, const ColourDescription& d, int* right, int* total) {
+  const std::string dominant = d.shares.empty() ? "" : ColourTermName(d.shares[0].term);
+  ++*total;
+  if (dominant == item["label"]) {
+    ++*right;
+  } else {
+    std::cout << "  " << item["id"] << ": labelled " << item["label"] << ", named " << dominant
+              << " (" << d.text << ")\n";
+  }
+}
+
 double CropAccuracy(const std::string& split, int* items) {
   std::ifstream in("data/captioning/colour_crops.jsonl");
   EXPECT_TRUE(in.good()) << "run from the repository root";
@@ -93,14 +106,7 @@ double CropAccuracy(const std::string& split, int* items) {
     const cv::Rect2f box(object.x - mx, object.y - my, object.width + 2 * mx,
                          object.height + 2 * my);
     const ColourDescription d = DescribeColour(image, box);
-    const std::string dominant = d.shares.empty() ? "" : ColourTermName(d.shares[0].term);
-    ++total;
-    if (dominant == item["label"]) {
-      ++right;
-    } else {
-      std::cout << "  " << item["id"] << ": labelled " << item["label"] << ", named "
-                << dominant << " (" << d.text << ")\n";
-    }
+    CountCrop(item, d, &right, &total);
   }
   *items = total;
   return total > 0 ? static_cast<double>(right) / total : 0.0;
@@ -129,14 +135,7 @@ double PhotoCropAccuracy(const std::string& split, int* items) {
     const auto& b = item["box"];
     const ColourDescription d = DescribeColour(image, cv::Rect2f(b[0], b[1], b[2], b[3]),
                                                ColourOptions(), ImageGain(image));
-    const std::string dominant = d.shares.empty() ? "" : ColourTermName(d.shares[0].term);
-    ++total;
-    if (dominant == item["label"]) {
-      ++right;
-    } else {
-      std::cout << "  " << item["id"] << ": labelled " << item["label"] << ", named "
-                << dominant << " (" << d.text << ")\n";
-    }
+    CountCrop(item, d, &right, &total);
   }
   *items = total;
   return total > 0 ? static_cast<double>(right) / total : 0.0;
