@@ -27,6 +27,13 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
 pkg_check_modules(LINKGRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
+# jemalloc replaces glibc malloc in the binaries: a turn allocates and frees
+# thousands of small protobuf objects, and glibc's free/consolidate was a third
+# of the server's CPU (docs/performance.md). -DTTR_JEMALLOC=OFF links glibc's.
+option(TTR_JEMALLOC "Link the binaries against jemalloc" ON)
+if(TTR_JEMALLOC)
+  pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
+endif()
 find_library(WORDNET_LIBRARY NAMES wordnet REQUIRED)
 find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
 add_library(wordnet::wordnet UNKNOWN IMPORTED)

@@ -16,7 +16,7 @@ ARG SERVICE=stack
 RUN apt-get update -q && \
     DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
       libgrpc++1.51 libprotobuf32 libspdlog1.10 libopencv-dnn406 libopencv-imgcodecs406 \
-      libhiredis0.14 liblink-grammar5 link-grammar-dictionaries-en wordnet-base ca-certificates && \
+      libhiredis0.14 libjemalloc2 liblink-grammar5 link-grammar-dictionaries-en wordnet-base ca-certificates && \
     rm -rf /var/lib/apt/lists/* && useradd --system --uid 10001 --home /opt/ttr ttr
 COPY --from=build /src/build/bin/ /opt/ttr/bin/
 COPY --from=build /src/build/models/ /opt/ttr/models/

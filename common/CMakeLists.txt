@@ -4,7 +4,7 @@ ttr_cc_library(NAME ttr_common_validation SRCS validation.cc
   DEPS ttr_common_proto absl::status absl::strings)
 ttr_cc_library(NAME ttr_common_logging SRCS logging.cc DEPS spdlog::spdlog absl::status absl::strings)
 ttr_cc_library(NAME ttr_common_flags SRCS flags.cc
-  DEPS absl::flags absl::flags_parse absl::flags_usage absl::flags_reflection absl::strings)
+  DEPS absl::flags absl::flags_parse absl::flags_usage absl::flags_reflection absl::strings absl::synchronization)
 # Server start-up: links gRPC's reflection library (servers only; see clients/).
 ttr_cc_library(NAME ttr_common_metrics SRCS metrics.cc
   DEPS gRPC::grpc++ absl::statusor absl::strings absl::synchronization absl::time)

@@ -11,7 +11,8 @@ namespace common {
 
 // Applies TTR_* environment variables to the registered flags, then parses the
 // command line. Exits with status 2 and a message on a bad value. Returns the
-// positional arguments (argv[0] first).
+// positional arguments (argv[0] first). In release builds (NDEBUG) it also turns
+// off Abseil's Mutex deadlock detection, which costs CPU on every lock.
 std::vector<char*> ParseFlagsWithEnvironment(int argc, char** argv, const char* usage);
 
 // The environment variable for a flag name: "language_address" -> "TTR_LANGUAGE_ADDRESS".
