@@ -13,7 +13,9 @@ CaptioningServiceImpl::CaptioningServiceImpl(std::unique_ptr<Detector> detector,
                                              CaptionerOptions options,
                                              std::string detector_error)
     : detector_(std::move(detector)),
-      captioner_(detector_.get(), std::move(options), std::move(detector_error)) {}
+      captioner_(detector_.get(), std::move(options), std::move(detector_error)) {
+  SetMessageAllocatorFor_Caption(&caption_allocator_);
+}
 
 grpc::ServerUnaryReactor* CaptioningServiceImpl::Caption(grpc::CallbackServerContext* context,
                                                          const ttr::v1::CaptionRequest* request,

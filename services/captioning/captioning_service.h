@@ -9,6 +9,7 @@
 
 #include "services/captioning/captioner.h"
 #include "services/captioning/detector.h"
+#include "common/arena_allocator.h"
 #include "ttr/v1/captioning.grpc.pb.h"
 
 namespace captioning {
@@ -25,6 +26,8 @@ class CaptioningServiceImpl final : public ttr::v1::CaptioningService::CallbackS
                                     ttr::v1::CaptionResponse* response) override;
 
  private:
+  // Each call's request and response live on one arena (common/arena_allocator.h).
+  common::ArenaMessageAllocator<ttr::v1::CaptionRequest, ttr::v1::CaptionResponse> caption_allocator_;
   std::unique_ptr<Detector> detector_;
   Captioner captioner_;
 };

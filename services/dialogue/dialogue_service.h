@@ -7,6 +7,7 @@
 
 #include "services/dialogue/interpret.h"
 #include "services/dialogue/question.h"
+#include "common/arena_allocator.h"
 #include "ttr/v1/dialogue.grpc.pb.h"
 
 namespace dialogue {
@@ -18,7 +19,10 @@ struct DialogueOptions {
 
 class DialogueServiceImpl final : public ttr::v1::DialogueService::CallbackService {
  public:
-  explicit DialogueServiceImpl(DialogueOptions options = {}) : options_(options) {}
+  explicit DialogueServiceImpl(DialogueOptions options = {}) : options_(options) {
+    SetMessageAllocatorFor_Ask(&ask_allocator_);
+    SetMessageAllocatorFor_Interpret(&interpret_allocator_);
+  }
 
   grpc::ServerUnaryReactor* Ask(grpc::CallbackServerContext* context,
                                 const ttr::v1::AskRequest* request,
@@ -28,6 +32,9 @@ class DialogueServiceImpl final : public ttr::v1::DialogueService::CallbackServi
                                       ttr::v1::InterpretResponse* response) override;
 
  private:
+  // Each call's request and response live on one arena (common/arena_allocator.h).
+  common::ArenaMessageAllocator<ttr::v1::AskRequest, ttr::v1::AskResponse> ask_allocator_;
+  common::ArenaMessageAllocator<ttr::v1::InterpretRequest, ttr::v1::InterpretResponse> interpret_allocator_;
   const DialogueOptions options_;
 };
 

@@ -76,7 +76,9 @@ absl::Status ValidateGroundRequest(const ttr::v1::GroundRequest& request, size_t
 
 GroundingServiceImpl::GroundingServiceImpl(std::unique_ptr<Lexicon> lexicon,
                                            const ParamsByVariant& params, GrounderOptions options)
-    : lexicon_(std::move(lexicon)), options_(options), grounder_(lexicon_.get(), params, options) {}
+    : lexicon_(std::move(lexicon)), options_(options), grounder_(lexicon_.get(), params, options) {
+  SetMessageAllocatorFor_Ground(&ground_allocator_);
+}
 
 grpc::ServerUnaryReactor* GroundingServiceImpl::Ground(grpc::CallbackServerContext* context,
                                                        const ttr::v1::GroundRequest* request,

@@ -9,6 +9,7 @@
 #include "absl/status/status.h"
 #include "services/grounding/grounder.h"
 #include "services/grounding/lexicon.h"
+#include "common/arena_allocator.h"
 #include "ttr/v1/grounding.grpc.pb.h"
 
 namespace grounding {
@@ -27,6 +28,8 @@ class GroundingServiceImpl final : public ttr::v1::GroundingService::CallbackSer
                                    ttr::v1::GroundResponse* response) override;
 
  private:
+  // Each call's request and response live on one arena (common/arena_allocator.h).
+  common::ArenaMessageAllocator<ttr::v1::GroundRequest, ttr::v1::GroundResponse> ground_allocator_;
   std::unique_ptr<Lexicon> lexicon_;
   GrounderOptions options_;
   Grounder grounder_;

@@ -55,7 +55,11 @@ absl::Status MergeWeights(const ttr::v1::EncodeRequest& request, ClassWeights* w
 }  // namespace
 
 LanguageServiceImpl::LanguageServiceImpl(std::unique_ptr<Analyzer> analyzer, ClassWeights weights)
-    : analyzer_(std::move(analyzer)), weights_(weights) {}
+    : analyzer_(std::move(analyzer)), weights_(weights) {
+  SetMessageAllocatorFor_ParseInstruction(&parse_instruction_allocator_);
+  SetMessageAllocatorFor_Annotate(&annotate_allocator_);
+  SetMessageAllocatorFor_Encode(&encode_allocator_);
+}
 
 grpc::ServerUnaryReactor* LanguageServiceImpl::ParseInstruction(
     grpc::CallbackServerContext* context, const ttr::v1::ParseInstructionRequest* request,

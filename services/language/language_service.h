@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "services/language/analyzer.h"
+#include "common/arena_allocator.h"
 #include "ttr/v1/language.grpc.pb.h"
 
 namespace language {
@@ -29,6 +30,10 @@ class LanguageServiceImpl final : public ttr::v1::LanguageService::CallbackServi
   const Analyzer& analyzer() const { return *analyzer_; }
 
  private:
+  // Each call's request and response live on one arena (common/arena_allocator.h).
+  common::ArenaMessageAllocator<ttr::v1::ParseInstructionRequest, ttr::v1::ParseInstructionResponse> parse_instruction_allocator_;
+  common::ArenaMessageAllocator<ttr::v1::AnnotateRequest, ttr::v1::AnnotateResponse> annotate_allocator_;
+  common::ArenaMessageAllocator<ttr::v1::EncodeRequest, ttr::v1::EncodeResponse> encode_allocator_;
   std::unique_ptr<Analyzer> analyzer_;
   ClassWeights weights_;
 };

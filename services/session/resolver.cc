@@ -8,6 +8,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "common/arena_allocator.h"
 #include "common/grpc_status.h"
 #include "common/metrics.h"
 #include "common/status_macros.h"
@@ -26,6 +27,13 @@ struct Resolver::Turn {
   int64_t new_turn = 0;               // The turn number this response gets.
   absl::Time deadline;                // Of the whole turn.
   std::string say;                    // What the robot says.
+  // The turn's downstream requests and responses (a 60-region scene with class
+  // vectors is thousands of small messages): freed at once when the turn ends.
+  google::protobuf::Arena arena{common::TurnArenaOptions()};
+  template <typename T>
+  T* New() {
+    return google::protobuf::Arena::CreateMessage<T>(&arena);
+  }
 };
 
 namespace {
@@ -99,16 +107,18 @@ absl::Status Call(const char* name, Stub* stub,
 class Resolver::PendingCaption {
  public:
   PendingCaption(ttr::v1::CaptioningService::Stub* stub, const ttr::v1::Scene& scene,
-                 int max_regions, absl::Time deadline) {
+                 int max_regions, absl::Time deadline, google::protobuf::Arena* arena)
+      : request_(google::protobuf::Arena::CreateMessage<ttr::v1::CaptionRequest>(arena)),
+        response_(google::protobuf::Arena::CreateMessage<ttr::v1::CaptionResponse>(arena)) {
     if (stub == nullptr) {
       status_ = absl::FailedPreconditionError("captioning.Caption: not connected");
       done_ = true;
       return;
     }
-    *request_.mutable_scene() = scene;
-    request_.set_max_regions(max_regions);
+    *request_->mutable_scene() = scene;
+    request_->set_max_regions(max_regions);
     context_.set_deadline(absl::ToChronoTime(deadline));
-    stub->async()->Caption(&context_, &request_, &response_, [this](grpc::Status status) {
+    stub->async()->Caption(&context_, request_, response_, [this](grpc::Status status) {
       absl::MutexLock lock(&mu_);
       if (!status.ok()) {
         absl::Status s = common::FromGrpcStatus(status);
@@ -128,12 +138,12 @@ class Resolver::PendingCaption {
     mu_.Await(absl::Condition(&done_));
     return status_;
   }
-  ttr::v1::CaptionResponse& response() { return response_; }
+  ttr::v1::CaptionResponse& response() { return *response_; }
 
  private:
   grpc::ClientContext context_;
-  ttr::v1::CaptionRequest request_;
-  ttr::v1::CaptionResponse response_;
+  ttr::v1::CaptionRequest* request_;    // On the turn's arena.
+  ttr::v1::CaptionResponse* response_;  // On the turn's arena.
   absl::Mutex mu_;
   bool done_ ABSL_GUARDED_BY(mu_) = false;
   absl::Status status_ ABSL_GUARDED_BY(mu_);
@@ -322,7 +332,7 @@ absl::Status Resolver::Instruct(const ttr::v1::Instruct& instruct, Turn& t) {
   std::unique_ptr<PendingCaption> caption;
   if (instruct.has_scene()) {
     caption = std::make_unique<PendingCaption>(backends_->captioning.get(), instruct.scene(),
-                                               options_.max_regions, t.deadline);
+                                               options_.max_regions, t.deadline, &t.arena);
   }
   ttr::v1::ParseInstructionRequest parse_request;
   parse_request.set_text(instruct.instruction());
@@ -383,7 +393,8 @@ absl::Status Resolver::Observe(const ttr::v1::Scene& scene, Turn& t, PendingCapt
   if (started != nullptr) {
     TTR_RETURN_IF_ERROR(CaptionScene(scene, *started, t));
   } else {
-    PendingCaption caption(backends_->captioning.get(), scene, options_.max_regions, t.deadline);
+    PendingCaption caption(backends_->captioning.get(), scene, options_.max_regions, t.deadline,
+                           &t.arena);
     TTR_RETURN_IF_ERROR(CaptionScene(scene, caption, t));
   }
   t.s.set_unclear_answers(0);
@@ -410,11 +421,11 @@ absl::Status Resolver::GroundDescription(Turn& t) {
   StoredSession& s = t.s;
   const auto& regions = s.scene_regions().regions();
   // One batch: the description and every caption, with the class vectors for SWI.
-  ttr::v1::AnnotateRequest annotate;
+  auto& annotate = *t.New<ttr::v1::AnnotateRequest>();
   annotate.set_with_vectors(true);
   annotate.add_phrases(s.description());
   for (const ttr::v1::Region& r : regions) annotate.add_phrases(r.caption());
-  ttr::v1::AnnotateResponse annotated;
+  auto& annotated = *t.New<ttr::v1::AnnotateResponse>();
   TTR_RETURN_IF_ERROR(Call("language.Annotate", backends_->language.get(),
                            &ttr::v1::LanguageService::Stub::Annotate, annotate, &annotated,
                            t.deadline));
@@ -422,7 +433,8 @@ absl::Status Resolver::GroundDescription(Turn& t) {
     return absl::InternalError(absl::StrCat("language.Annotate: returned ", annotated.phrases_size(),
                                             " phrases for ", annotate.phrases_size()));
   }
-  ttr::v1::GroundRequest ground;
+  // Same arena: these swaps move pointers, not phrases.
+  auto& ground = *t.New<ttr::v1::GroundRequest>();
   ground.mutable_argument()->Swap(annotated.mutable_phrases(0));
   for (int i = 0; i < regions.size(); ++i) {
     ttr::v1::AnnotatedRegion* r = ground.add_regions();
@@ -430,12 +442,12 @@ absl::Status Resolver::GroundDescription(Turn& t) {
     r->mutable_caption()->Swap(annotated.mutable_phrases(i + 1));
   }
   if (s.has_image_size()) *ground.mutable_image_size() = s.image_size();
-  ttr::v1::GroundResponse grounded;
+  auto& grounded = *t.New<ttr::v1::GroundResponse>();
   TTR_RETURN_IF_ERROR(Call("grounding.Ground", backends_->grounding.get(),
                            &ttr::v1::GroundingService::Stub::Ground, ground, &grounded,
                            t.deadline));
-  s.mutable_annotated_argument()->Swap(ground.mutable_argument());
-  s.mutable_annotated_argument()->clear_class_vectors();
+  ground.mutable_argument()->clear_class_vectors();
+  *s.mutable_annotated_argument() = ground.argument();
   s.set_state(grounded.state());
   common::CountStateDecided(
       ttr::v1::AmbiguityState_Name(grounded.state()).substr(sizeof("AMBIGUITY_STATE_") - 1));
@@ -464,7 +476,7 @@ absl::Status Resolver::GroundTo(int candidate, Turn& t) {
     return absl::OkStatus();
   }
   s.set_session_state(ttr::v1::SESSION_STATE_GROUNDED);
-  ttr::v1::AskRequest ask;
+  auto& ask = *t.New<ttr::v1::AskRequest>();
   ask.set_state(ttr::v1::AMBIGUITY_STATE_NQ);
   if (s.state() == ttr::v1::AMBIGUITY_STATE_NQ) {
     *ask.mutable_argument() = s.annotated_argument();
@@ -484,7 +496,7 @@ absl::Status Resolver::GroundTo(int candidate, Turn& t) {
   ask.set_attempt(0);
   if (s.has_image_size()) *ask.mutable_image_size() = s.image_size();
   ask.set_task_text(s.instruction());
-  ttr::v1::AskResponse asked;
+  auto& asked = *t.New<ttr::v1::AskResponse>();
   TTR_RETURN_IF_ERROR(Call("dialogue.Ask", backends_->dialogue.get(),
                            &ttr::v1::DialogueService::Stub::Ask, ask, &asked, t.deadline));
   t.say = asked.acknowledgement().empty() ? "OK." : asked.acknowledgement();
@@ -501,7 +513,7 @@ absl::Status Resolver::AskQuestion(int attempt, Turn& t) {
     }
     s.set_unclear_answers(0);
   }
-  ttr::v1::AskRequest ask;
+  auto& ask = *t.New<ttr::v1::AskRequest>();
   ask.set_state(s.state());
   *ask.mutable_argument() = s.annotated_argument();
   *ask.mutable_candidates() = s.candidates();
@@ -510,7 +522,7 @@ absl::Status Resolver::AskQuestion(int attempt, Turn& t) {
   ask.set_attempt(attempt);
   if (s.has_image_size()) *ask.mutable_image_size() = s.image_size();
   ask.set_task_text(s.instruction());
-  ttr::v1::AskResponse asked;
+  auto& asked = *t.New<ttr::v1::AskResponse>();
   TTR_RETURN_IF_ERROR(Call("dialogue.Ask", backends_->dialogue.get(),
                            &ttr::v1::DialogueService::Stub::Ask, ask, &asked, t.deadline));
   if (!asked.has_question() || asked.question().text().empty()) {
@@ -551,12 +563,12 @@ absl::Status Resolver::AskForDescription(int attempt, Turn& t) {
 
 absl::Status Resolver::Answer(const std::string& text, Turn& t) {
   StoredSession& s = t.s;
-  ttr::v1::InterpretRequest interpret;
+  auto& interpret = *t.New<ttr::v1::InterpretRequest>();
   interpret.set_answer(text);
   {
-    ttr::v1::AnnotateRequest annotate;
+    auto& annotate = *t.New<ttr::v1::AnnotateRequest>();
     annotate.add_phrases(text);
-    ttr::v1::AnnotateResponse annotated;
+    auto& annotated = *t.New<ttr::v1::AnnotateResponse>();
     TTR_RETURN_IF_ERROR(Call("language.Annotate", backends_->language.get(),
                              &ttr::v1::LanguageService::Stub::Annotate, annotate, &annotated,
                              t.deadline));
@@ -568,7 +580,7 @@ absl::Status Resolver::Answer(const std::string& text, Turn& t) {
   *interpret.mutable_candidates() = s.candidates();
   *interpret.mutable_argument() = s.annotated_argument();
   if (s.has_image_size()) *interpret.mutable_image_size() = s.image_size();
-  ttr::v1::InterpretResponse meaning;
+  auto& meaning = *t.New<ttr::v1::InterpretResponse>();
   TTR_RETURN_IF_ERROR(Call("dialogue.Interpret", backends_->dialogue.get(),
                            &ttr::v1::DialogueService::Stub::Interpret, interpret, &meaning,
                            t.deadline));

@@ -46,7 +46,9 @@ SessionServiceImpl::SessionServiceImpl(const SessionServiceOptions& options,
       store_(std::move(store)),
       map_(std::move(map)),
       clock_(clock),
-      pool_(std::make_unique<WorkerPool>(options.worker_threads, options.max_queued_turns)) {}
+      pool_(std::make_unique<WorkerPool>(options.worker_threads, options.max_queued_turns)) {
+  SetMessageAllocatorFor_Resolve(&resolve_allocator_);
+}
 
 SessionServiceImpl::~SessionServiceImpl() { pool_.reset(); }
 

@@ -15,6 +15,7 @@
 #include "services/session/resolver.h"
 #include "services/session/session_store.h"
 #include "services/session/worker_pool.h"
+#include "common/arena_allocator.h"
 #include "ttr/v1/session.grpc.pb.h"
 
 namespace session {
@@ -54,6 +55,8 @@ class SessionServiceImpl final : public ttr::v1::SessionService::CallbackService
                                          ttr::v1::ListSessionsResponse* response) override;
 
  private:
+  // Each call's request and response live on one arena (common/arena_allocator.h).
+  common::ArenaMessageAllocator<ttr::v1::ResolveRequest, ttr::v1::ResolveResponse> resolve_allocator_;
   // Runs `work` (returns absl::Status) on the pool and finishes the call with it.
   template <typename Work>
   grpc::ServerUnaryReactor* OnPool(grpc::CallbackServerContext* context, Work work);
