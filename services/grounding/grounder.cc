@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <set>
 
+#include "absl/functional/function_ref.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
@@ -60,19 +63,31 @@ absl::Status ValidateRegion(size_t i, const Region& r) {
   return absl::OkStatus();
 }
 
-absl::Status ValidateVectors(const std::string& field, const AnnotatedPhrase& p, size_t* dim) {
+// Any NaN or infinity in `v`? Branch-free over the exponent bits, so the
+// compiler vectorises it (a scene carries 4 x 100 floats per caption).
+bool AnyNonFinite(const std::vector<float>& v) {
+  uint32_t bad = 0;
+  for (float x : v) {
+    uint32_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    bad |= static_cast<uint32_t>((bits & 0x7f800000u) == 0x7f800000u);
+  }
+  return bad != 0;
+}
+
+// `field` names the phrase in an error; it is only built when there is one.
+absl::Status ValidateVectors(absl::FunctionRef<std::string()> field, const AnnotatedPhrase& p,
+                             size_t* dim) {
   for (int c = 0; c < common::kNumSemanticClasses; ++c) {
     const auto& v = p.class_vectors[c];
     if (v.empty()) continue;
     if (*dim == 0) *dim = v.size();
     if (v.size() != *dim) {
-      return absl::InvalidArgumentError(absl::StrCat(field, ".class_vectors: dimension ", v.size(),
+      return absl::InvalidArgumentError(absl::StrCat(field(), ".class_vectors: dimension ", v.size(),
                                                      " differs from ", *dim));
     }
-    for (float x : v) {
-      if (!Finite(x)) {
-        return absl::InvalidArgumentError(absl::StrCat(field, ".class_vectors: non-finite value"));
-      }
+    if (AnyNonFinite(v)) {
+      return absl::InvalidArgumentError(absl::StrCat(field(), ".class_vectors: non-finite value"));
     }
   }
   return absl::OkStatus();
@@ -360,10 +375,13 @@ absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& given_argum
                                                    "' names no object (no object or noun token)"));
   }
   size_t dim = 0;
-  if (absl::Status s = ValidateVectors("argument", argument, &dim); !s.ok()) return s;
+  if (absl::Status s = ValidateVectors([] { return std::string("argument"); }, argument, &dim);
+      !s.ok()) {
+    return s;
+  }
   for (size_t i = 0; i < regions.size(); ++i) {
     if (absl::Status s = ValidateRegion(i, regions[i]); !s.ok()) return s;
-    if (absl::Status s = ValidateVectors(absl::StrCat("regions[", i, "].caption"),
+    if (absl::Status s = ValidateVectors([i] { return absl::StrCat("regions[", i, "].caption"); },
                                          regions[i].caption, &dim);
         !s.ok()) {
       return s;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "absl/functional/function_ref.h"
 #include "absl/strings/str_cat.h"
 #include "common/grpc_status.h"
 #include "common/phrase_proto.h"
@@ -12,28 +13,28 @@ namespace grounding {
 
 namespace {
 
-absl::Status ValidateUtf8(const std::string& field, const std::string& text) {
-  if (common::IsValidUtf8(text)) return absl::OkStatus();
-  return absl::InvalidArgumentError(absl::StrCat(field, ": invalid UTF-8"));
-}
-
 // Every string of an annotated phrase must be valid UTF-8 within the text limit.
-absl::Status ValidatePhrase(const std::string& field, const ttr::v1::AnnotatedPhrase& p,
-                            size_t max_bytes, bool allow_empty) {
-  if (auto s = common::ValidateText(field + ".text", p.text(), max_bytes, allow_empty); !s.ok()) {
-    return s;
+// Field names ("regions[3].caption.tokens[2].lemma") are built only for an
+// error: a 60-region scene has hundreds of token strings to check per call.
+absl::Status ValidatePhrase(absl::FunctionRef<std::string()> field,
+                            const ttr::v1::AnnotatedPhrase& p, size_t max_bytes, bool allow_empty) {
+  if (!common::ValidateText("", p.text(), max_bytes, allow_empty).ok()) {
+    return common::ValidateText(absl::StrCat(field(), ".text"), p.text(), max_bytes, allow_empty);
   }
+  auto invalid = [&](absl::string_view what) {
+    return absl::InvalidArgumentError(absl::StrCat(field(), what, ": invalid UTF-8"));
+  };
   for (int i = 0; i < p.tokens_size(); ++i) {
-    const std::string f = absl::StrCat(field, ".tokens[", i, "]");
-    if (auto s = ValidateUtf8(f + ".text", p.tokens(i).text()); !s.ok()) return s;
-    if (auto s = ValidateUtf8(f + ".lemma", p.tokens(i).lemma()); !s.ok()) return s;
+    if (!common::IsValidUtf8(p.tokens(i).text())) return invalid(absl::StrCat(".tokens[", i, "].text"));
+    if (!common::IsValidUtf8(p.tokens(i).lemma())) {
+      return invalid(absl::StrCat(".tokens[", i, "].lemma"));
+    }
   }
-  if (auto s = ValidateUtf8(field + ".object_head", p.object_head()); !s.ok()) return s;
-  if (auto s = ValidateUtf8(field + ".landmark", p.landmark()); !s.ok()) return s;
+  if (!common::IsValidUtf8(p.object_head())) return invalid(".object_head");
+  if (!common::IsValidUtf8(p.landmark())) return invalid(".landmark");
   for (int i = 0; i < p.attributes_size(); ++i) {
-    if (auto s = ValidateUtf8(absl::StrCat(field, ".attributes[", i, "].text"), p.attributes(i).text());
-        !s.ok()) {
-      return s;
+    if (!common::IsValidUtf8(p.attributes(i).text())) {
+      return invalid(absl::StrCat(".attributes[", i, "].text"));
     }
   }
   return absl::OkStatus();
@@ -43,7 +44,9 @@ absl::Status ValidatePhrase(const std::string& field, const ttr::v1::AnnotatedPh
 
 absl::Status ValidateGroundRequest(const ttr::v1::GroundRequest& request, size_t max_regions) {
   const common::Limits& limits = common::DefaultLimits();
-  if (auto s = ValidatePhrase("argument", request.argument(), limits.max_text_bytes, false); !s.ok()) {
+  if (auto s = ValidatePhrase([] { return std::string("argument"); }, request.argument(),
+                              limits.max_text_bytes, false);
+      !s.ok()) {
     return s;
   }
   if (static_cast<size_t>(request.regions_size()) > max_regions) {
@@ -57,17 +60,20 @@ absl::Status ValidateGroundRequest(const ttr::v1::GroundRequest& request, size_t
   }
   for (int i = 0; i < request.regions_size(); ++i) {
     const auto& r = request.regions(i);
-    const std::string f = absl::StrCat("regions[", i, "]");
-    if (auto s = common::ValidateBox(f + ".region.box", r.region().box()); !s.ok()) return s;
-    if (auto s = common::ValidateText(f + ".region.caption", r.region().caption(),
-                                      limits.max_caption_bytes, /*allow_empty=*/true);
-        !s.ok()) {
-      return s;
+    auto f = [i] { return absl::StrCat("regions[", i, "]"); };
+    if (!common::ValidateBox("", r.region().box()).ok()) {
+      return common::ValidateBox(absl::StrCat(f(), ".region.box"), r.region().box());
+    }
+    if (!common::ValidateText("", r.region().caption(), limits.max_caption_bytes, true).ok()) {
+      return common::ValidateText(absl::StrCat(f(), ".region.caption"), r.region().caption(),
+                                  limits.max_caption_bytes, /*allow_empty=*/true);
     }
     if (!std::isfinite(r.region().score())) {
-      return absl::InvalidArgumentError(absl::StrCat(f, ".region.score: must be finite"));
+      return absl::InvalidArgumentError(absl::StrCat(f(), ".region.score: must be finite"));
     }
-    if (auto s = ValidatePhrase(f + ".caption", r.caption(), limits.max_caption_bytes, true); !s.ok()) {
+    if (auto s = ValidatePhrase([&] { return absl::StrCat(f(), ".caption"); }, r.caption(),
+                                limits.max_caption_bytes, true);
+        !s.ok()) {
       return s;
     }
   }

@@ -3,6 +3,8 @@
 #include <cctype>
 #include <vector>
 
+#include "absl/strings/match.h"
+
 namespace grounding {
 
 namespace {
@@ -52,9 +54,9 @@ const std::vector<std::vector<const char*>>& Groups() {
   return *groups;
 }
 
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
+// string_view, not std::string: Stem tests ~25 literal suffixes per word on the
+// grounding hot path and must not build a string for each.
+bool EndsWith(absl::string_view s, absl::string_view suffix) { return absl::EndsWith(s, suffix); }
 
 }  // namespace
 

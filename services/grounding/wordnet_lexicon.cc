@@ -129,14 +129,14 @@ bool WordNetLexicon::Uncached(const std::string& a, const std::string& b, bool n
 
 bool WordNetLexicon::SameObject(const std::string& a, const std::string& b) const {
   if (a.empty() || b.empty()) return false;
-  if (builtin_.SameObject(a, b)) return true;
+  // The memo answers first: the built-in lexicon's stemming costs more than a lookup.
   const std::string key = absl::StrCat("o:", a < b ? a : b, "|", a < b ? b : a);
   {
     absl::MutexLock lock(&mu_);
     auto it = memo_.find(key);
     if (it != memo_.end()) return it->second;
   }
-  const bool same = Uncached(a, b, /*nouns_only=*/true);
+  const bool same = builtin_.SameObject(a, b) || Uncached(a, b, /*nouns_only=*/true);
   absl::MutexLock lock(&mu_);
   if (memo_.size() > 200000) memo_.clear();
   memo_[key] = same;
@@ -145,14 +145,14 @@ bool WordNetLexicon::SameObject(const std::string& a, const std::string& b) cons
 
 bool WordNetLexicon::Synonyms(const std::string& a, const std::string& b) const {
   if (a.empty() || b.empty()) return false;
-  if (builtin_.Synonyms(a, b)) return true;
+  // The memo answers first: the built-in lexicon's stemming costs more than a lookup.
   const std::string key = absl::StrCat("s:", a < b ? a : b, "|", a < b ? b : a);
   {
     absl::MutexLock lock(&mu_);
     auto it = memo_.find(key);
     if (it != memo_.end()) return it->second;
   }
-  const bool same = Uncached(a, b, /*nouns_only=*/false);
+  const bool same = builtin_.Synonyms(a, b) || Uncached(a, b, /*nouns_only=*/false);
   absl::MutexLock lock(&mu_);
   if (memo_.size() > 200000) memo_.clear();
   memo_[key] = same;

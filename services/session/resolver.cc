@@ -1,8 +1,11 @@
 #include "services/session/resolver.h"
 
+#include <algorithm>
 #include <optional>
 #include <random>
 
+#include "absl/container/flat_hash_map.h"
+#include "absl/container/flat_hash_set.h"
 #include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
@@ -34,6 +37,9 @@ struct Resolver::Turn {
   T* New() {
     return google::protobuf::Arena::CreateMessage<T>(&arena);
   }
+  // Scene calls in flight (declared after the arena: destroyed, and so waited
+  // for, before it).
+  std::unique_ptr<SceneWork> scene;
 };
 
 namespace {
@@ -99,54 +105,98 @@ absl::Status Call(const char* name, Stub* stub,
   return absl::Status(s.code(), absl::StrCat(name, ": ", s.message()));
 }
 
+// Annotations by phrase text; the phrases live on the turn's arena.
+using AnnotationsByText = absl::flat_hash_map<absl::string_view, ttr::v1::AnnotatedPhrase*>;
+
+// Phrases per Annotate call (the language service takes at most 1024).
+constexpr int kMaxPhrasesPerAnnotate = 1000;
+
+// Adds an Annotate call's phrases to `by_text`, keyed by the request's strings.
+absl::Status CollectAnnotations(const ttr::v1::AnnotateRequest& request,
+                                ttr::v1::AnnotateResponse& response, AnnotationsByText* by_text) {
+  if (response.phrases_size() != request.phrases_size()) {
+    return absl::InternalError(absl::StrCat("language.Annotate: returned ", response.phrases_size(),
+                                            " phrases for ", request.phrases_size()));
+  }
+  for (int i = 0; i < request.phrases_size(); ++i) {
+    (*by_text)[request.phrases(i)] = response.mutable_phrases(i);
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
 
-// A Caption call started asynchronously so it can overlap other work. The
-// destructor cancels and waits for a call nobody waited for, so the context and
-// messages never outlive the call.
-class Resolver::PendingCaption {
+// A downstream call started asynchronously so it can overlap other work; the
+// request and response live on the turn's arena. The destructor cancels and
+// waits for a call nobody waited for, so the context and messages never outlive
+// the call.
+template <typename Request, typename Response>
+class PendingCall {
  public:
-  PendingCaption(ttr::v1::CaptioningService::Stub* stub, const ttr::v1::Scene& scene,
-                 int max_regions, absl::Time deadline, google::protobuf::Arena* arena)
-      : request_(google::protobuf::Arena::CreateMessage<ttr::v1::CaptionRequest>(arena)),
-        response_(google::protobuf::Arena::CreateMessage<ttr::v1::CaptionResponse>(arena)) {
+  // `start(context, request, response, on_done)` issues the call, e.g.
+  // stub->async()->Caption(...). `request` is filled by the caller before Start.
+  PendingCall(const char* name, absl::Time deadline, google::protobuf::Arena* arena)
+      : name_(name),
+        request_(google::protobuf::Arena::CreateMessage<Request>(arena)),
+        response_(google::protobuf::Arena::CreateMessage<Response>(arena)) {
+    context_.set_deadline(absl::ToChronoTime(deadline));
+  }
+  PendingCall(const PendingCall&) = delete;
+  PendingCall& operator=(const PendingCall&) = delete;
+  ~PendingCall() {
+    absl::MutexLock lock(&mu_);
+    if (!started_) return;
+    if (!done_) context_.TryCancel();
+    mu_.Await(absl::Condition(&done_));
+  }
+
+  Request& request() { return *request_; }
+
+  template <typename Stub, typename Issue>
+  void Start(Stub* stub, Issue start) {
+    absl::MutexLock lock(&mu_);
+    started_ = true;
     if (stub == nullptr) {
-      status_ = absl::FailedPreconditionError("captioning.Caption: not connected");
+      status_ = absl::FailedPreconditionError(absl::StrCat(name_, ": not connected"));
       done_ = true;
       return;
     }
-    *request_->mutable_scene() = scene;
-    request_->set_max_regions(max_regions);
-    context_.set_deadline(absl::ToChronoTime(deadline));
-    stub->async()->Caption(&context_, request_, response_, [this](grpc::Status status) {
+    start(stub->async(), &context_, request_, response_, [this](grpc::Status status) {
       absl::MutexLock lock(&mu_);
       if (!status.ok()) {
         absl::Status s = common::FromGrpcStatus(status);
-        status_ = absl::Status(s.code(), absl::StrCat("captioning.Caption: ", s.message()));
+        status_ = absl::Status(s.code(), absl::StrCat(name_, ": ", s.message()));
       }
       done_ = true;
     });
   }
-  ~PendingCaption() {
-    absl::MutexLock lock(&mu_);
-    if (!done_) context_.TryCancel();
-    mu_.Await(absl::Condition(&done_));
-  }
+
   // Waits for the call; the response is valid when OK.
   absl::Status Wait() {
     absl::MutexLock lock(&mu_);
+    if (!started_) return absl::InternalError(absl::StrCat(name_, ": never started"));
     mu_.Await(absl::Condition(&done_));
     return status_;
   }
-  ttr::v1::CaptionResponse& response() { return *response_; }
+  Response& response() { return *response_; }
 
  private:
+  const char* const name_;
   grpc::ClientContext context_;
-  ttr::v1::CaptionRequest* request_;    // On the turn's arena.
-  ttr::v1::CaptionResponse* response_;  // On the turn's arena.
+  Request* const request_;
+  Response* const response_;
   absl::Mutex mu_;
+  bool started_ ABSL_GUARDED_BY(mu_) = false;
   bool done_ ABSL_GUARDED_BY(mu_) = false;
   absl::Status status_ ABSL_GUARDED_BY(mu_);
+};
+
+// The scene work a turn starts as soon as it has the scene: Caption, and, when
+// the robot sent regions, the annotation of their captions (Caption returns
+// them as sent), both overlapping whatever the turn does meanwhile.
+struct Resolver::SceneWork {
+  std::unique_ptr<PendingCall<ttr::v1::CaptionRequest, ttr::v1::CaptionResponse>> caption;
+  std::unique_ptr<PendingCall<ttr::v1::AnnotateRequest, ttr::v1::AnnotateResponse>> annotation;
 };
 
 uint64_t TurnSeed(const std::string& session_id, int64_t turn) {
@@ -328,12 +378,9 @@ absl::Status Resolver::Instruct(const ttr::v1::Instruct& instruct, Turn& t) {
   s.set_instruction(instruct.instruction());
   s.set_visual_argument(-1);
   s.set_session_state(ttr::v1::SESSION_STATE_IDLE);
-  // Caption the scene while the instruction is parsed: the two are independent.
-  std::unique_ptr<PendingCaption> caption;
-  if (instruct.has_scene()) {
-    caption = std::make_unique<PendingCaption>(backends_->captioning.get(), instruct.scene(),
-                                               options_.max_regions, t.deadline, &t.arena);
-  }
+  // Caption the scene (and annotate its captions) while the instruction is
+  // parsed: they are independent.
+  if (instruct.has_scene()) StartScene(instruct.scene(), t);
   ttr::v1::ParseInstructionRequest parse_request;
   parse_request.set_text(instruct.instruction());
   ttr::v1::ParseInstructionResponse parsed;
@@ -378,7 +425,7 @@ absl::Status Resolver::Instruct(const ttr::v1::Instruct& instruct, Turn& t) {
     return absl::OkStatus();
   }
   s.set_session_state(ttr::v1::SESSION_STATE_AWAITING_SCENE);
-  if (instruct.has_scene()) return Observe(instruct.scene(), t, caption.get());
+  if (instruct.has_scene()) return Observe(instruct.scene(), t);
   std::string where;
   for (const auto& a : task.arguments()) {
     if (a.role() != ttr::v1::ROLE_SOURCE && a.role() != ttr::v1::ROLE_AREA) continue;
@@ -389,23 +436,45 @@ absl::Status Resolver::Instruct(const ttr::v1::Instruct& instruct, Turn& t) {
   return absl::OkStatus();
 }
 
-absl::Status Resolver::Observe(const ttr::v1::Scene& scene, Turn& t, PendingCaption* started) {
-  if (started != nullptr) {
-    TTR_RETURN_IF_ERROR(CaptionScene(scene, *started, t));
-  } else {
-    PendingCaption caption(backends_->captioning.get(), scene, options_.max_regions, t.deadline,
-                           &t.arena);
-    TTR_RETURN_IF_ERROR(CaptionScene(scene, caption, t));
+void Resolver::StartScene(const ttr::v1::Scene& scene, Turn& t) {
+  t.scene = std::make_unique<SceneWork>();
+  t.scene->caption = std::make_unique<PendingCall<ttr::v1::CaptionRequest, ttr::v1::CaptionResponse>>(
+      "captioning.Caption", t.deadline, &t.arena);
+  ttr::v1::CaptionRequest& caption = t.scene->caption->request();
+  *caption.mutable_scene() = scene;
+  caption.set_max_regions(options_.max_regions);
+  t.scene->caption->Start(backends_->captioning.get(), [](auto* async, auto... args) {
+    async->Caption(args...);
+  });
+  if (!scene.has_regions() || scene.regions().regions_size() == 0) return;
+  // The captions as sent, each distinct one once; GroundDescription annotates
+  // whatever this misses (a caption Caption changed, the description).
+  t.scene->annotation =
+      std::make_unique<PendingCall<ttr::v1::AnnotateRequest, ttr::v1::AnnotateResponse>>(
+          "language.Annotate", t.deadline, &t.arena);
+  ttr::v1::AnnotateRequest& annotate = t.scene->annotation->request();
+  annotate.set_with_vectors(true);
+  absl::flat_hash_set<absl::string_view> seen;
+  for (const ttr::v1::Region& r : scene.regions().regions()) {
+    if (annotate.phrases_size() >= kMaxPhrasesPerAnnotate) break;
+    if (!r.caption().empty() && seen.insert(r.caption()).second) annotate.add_phrases(r.caption());
   }
+  t.scene->annotation->Start(backends_->language.get(), [](auto* async, auto... args) {
+    async->Annotate(args...);
+  });
+}
+
+absl::Status Resolver::Observe(const ttr::v1::Scene& scene, Turn& t) {
+  if (t.scene == nullptr) StartScene(scene, t);
+  TTR_RETURN_IF_ERROR(CaptionScene(scene, t));
   t.s.set_unclear_answers(0);
   t.s.set_pending_is_description_request(false);
   return GroundDescription(t);
 }
 
-absl::Status Resolver::CaptionScene(const ttr::v1::Scene& scene, PendingCaption& caption,
-                                    Turn& t) {
-  TTR_RETURN_IF_ERROR(caption.Wait());
-  ttr::v1::CaptionResponse& response = caption.response();
+absl::Status Resolver::CaptionScene(const ttr::v1::Scene& scene, Turn& t) {
+  TTR_RETURN_IF_ERROR(t.scene->caption->Wait());
+  ttr::v1::CaptionResponse& response = t.scene->caption->response();
   t.s.mutable_scene_regions()->mutable_regions()->Swap(response.mutable_regions());
   if (response.has_image_size()) {
     *t.s.mutable_image_size() = response.image_size();
@@ -420,26 +489,51 @@ absl::Status Resolver::CaptionScene(const ttr::v1::Scene& scene, PendingCaption&
 absl::Status Resolver::GroundDescription(Turn& t) {
   StoredSession& s = t.s;
   const auto& regions = s.scene_regions().regions();
-  // One batch: the description and every caption, with the class vectors for SWI.
-  auto& annotate = *t.New<ttr::v1::AnnotateRequest>();
-  annotate.set_with_vectors(true);
-  annotate.add_phrases(s.description());
-  for (const ttr::v1::Region& r : regions) annotate.add_phrases(r.caption());
-  auto& annotated = *t.New<ttr::v1::AnnotateResponse>();
-  TTR_RETURN_IF_ERROR(Call("language.Annotate", backends_->language.get(),
-                           &ttr::v1::LanguageService::Stub::Annotate, annotate, &annotated,
-                           t.deadline));
-  if (annotated.phrases_size() != annotate.phrases_size()) {
-    return absl::InternalError(absl::StrCat("language.Annotate: returned ", annotated.phrases_size(),
-                                            " phrases for ", annotate.phrases_size()));
+  // Annotations (with the class vectors for SWI) by text: the scene's captions
+  // annotated when the scene arrived, then the description and whatever those
+  // miss, in batches of at most kMaxPhrasesPerAnnotate.
+  AnnotationsByText by_text;
+  if (t.scene != nullptr && t.scene->annotation != nullptr) {
+    auto& early = *t.scene->annotation;
+    TTR_RETURN_IF_ERROR(early.Wait());
+    TTR_RETURN_IF_ERROR(CollectAnnotations(early.request(), early.response(), &by_text));
   }
-  // Same arena: these swaps move pointers, not phrases.
+  std::vector<absl::string_view> missing;
+  auto need = [&](absl::string_view text) {
+    if (by_text.emplace(text, nullptr).second) missing.push_back(text);
+  };
+  need(s.description());
+  for (const ttr::v1::Region& r : regions) need(r.caption());
+  for (size_t from = 0; from < missing.size(); from += kMaxPhrasesPerAnnotate) {
+    auto& annotate = *t.New<ttr::v1::AnnotateRequest>();
+    annotate.set_with_vectors(true);
+    for (size_t i = from; i < std::min(missing.size(), from + kMaxPhrasesPerAnnotate); ++i) {
+      annotate.add_phrases(missing[i].data(), missing[i].size());
+    }
+    auto& annotated = *t.New<ttr::v1::AnnotateResponse>();
+    TTR_RETURN_IF_ERROR(Call("language.Annotate", backends_->language.get(),
+                             &ttr::v1::LanguageService::Stub::Annotate, annotate, &annotated,
+                             t.deadline));
+    TTR_RETURN_IF_ERROR(CollectAnnotations(annotate, annotated, &by_text));
+  }
+  // Each annotation moves (a swap within the arena) into its first use and is
+  // copied from there into any later one (two regions with the same caption).
+  absl::flat_hash_set<absl::string_view> moved;
+  auto take = [&](absl::string_view text, ttr::v1::AnnotatedPhrase* into) {
+    ttr::v1::AnnotatedPhrase*& held = by_text[text];
+    if (moved.insert(text).second) {
+      into->Swap(held);
+    } else {
+      *into = *held;
+    }
+    held = into;
+  };
   auto& ground = *t.New<ttr::v1::GroundRequest>();
-  ground.mutable_argument()->Swap(annotated.mutable_phrases(0));
+  take(s.description(), ground.mutable_argument());
   for (int i = 0; i < regions.size(); ++i) {
     ttr::v1::AnnotatedRegion* r = ground.add_regions();
     *r->mutable_region() = regions[i];
-    r->mutable_caption()->Swap(annotated.mutable_phrases(i + 1));
+    take(regions[i].caption(), r->mutable_caption());
   }
   if (s.has_image_size()) *ground.mutable_image_size() = s.image_size();
   auto& grounded = *t.New<ttr::v1::GroundResponse>();

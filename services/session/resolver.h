@@ -64,17 +64,19 @@ class Resolver {
                                                              const std::string& page_token);
 
  private:
-  struct Turn;            // The working state of one turn (resolver.cc).
-  class PendingCaption;   // A Caption call in flight (resolver.cc).
+  struct Turn;       // The working state of one turn (resolver.cc).
+  struct SceneWork;  // Caption and caption annotation in flight (resolver.cc).
 
   absl::Status Apply(const ttr::v1::ResolveRequest& request, Turn& t);
   absl::Status Instruct(const ttr::v1::Instruct& instruct, Turn& t);
-  // `started`: a Caption of `scene` already in flight (Instruct overlaps it with
-  // ParseInstruction); nullptr to caption here.
-  absl::Status Observe(const ttr::v1::Scene& scene, Turn& t, PendingCaption* started = nullptr);
+  // Starts the scene's Caption call and, for a scene of regions, the annotation
+  // of their captions (Instruct overlaps both with ParseInstruction).
+  void StartScene(const ttr::v1::Scene& scene, Turn& t);
+  // Captions (unless StartScene ran for this turn) and grounds `scene`.
+  absl::Status Observe(const ttr::v1::Scene& scene, Turn& t);
   absl::Status Answer(const std::string& text, Turn& t);
   absl::Status Cancel(const std::string& reason, Turn& t);
-  absl::Status CaptionScene(const ttr::v1::Scene& scene, PendingCaption& caption, Turn& t);
+  absl::Status CaptionScene(const ttr::v1::Scene& scene, Turn& t);
   absl::Status GroundDescription(Turn& t);
   absl::Status GroundTo(int candidate, Turn& t);
   absl::Status AskQuestion(int attempt, Turn& t);

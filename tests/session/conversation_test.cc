@@ -152,11 +152,46 @@ TEST_F(ConversationTest, NqGroundsTheObjectAndReplansFromWhereItWasSeen) {
   EXPECT_EQ(cup.object().caption(), "red cup");
   EXPECT_FLOAT_EQ(cup.object().box().x(), 10);
   EXPECT_TRUE(r.plan().complete());
-  // The description and both captions were annotated in one batch, with vectors.
-  EXPECT_EQ(h_.language.last_annotate.phrases_size(), 3);
-  EXPECT_TRUE(h_.language.last_annotate.with_vectors());
-  EXPECT_EQ(h_.grounding.last_request.regions_size(), 2);
-  EXPECT_EQ(h_.grounding.last_request.image_size().width(), 640);
+  // The captions were annotated when the scene arrived and the description on
+  // its own (both with vectors); Ground got every phrase annotated.
+  ASSERT_EQ(h_.language.annotate_requests.size(), 2u);
+  EXPECT_EQ(h_.language.annotate_requests[0].phrases_size(), 2);
+  EXPECT_TRUE(h_.language.annotate_requests[0].with_vectors());
+  EXPECT_EQ(h_.language.annotate_requests[1].phrases_size(), 1);
+  EXPECT_TRUE(h_.language.annotate_requests[1].with_vectors());
+  const ttr::v1::GroundRequest& ground = h_.grounding.last_request;
+  ASSERT_EQ(ground.regions_size(), 2);
+  EXPECT_EQ(ground.argument().text(), h_.language.annotate_requests[1].phrases(0));
+  EXPECT_EQ(ground.argument().class_vectors_size(), 1);
+  for (const auto& region : ground.regions()) {
+    EXPECT_EQ(region.caption().text(), region.region().caption());
+    EXPECT_EQ(region.caption().class_vectors_size(), 1);
+  }
+  EXPECT_EQ(ground.image_size().width(), 640);
+}
+
+TEST_F(ConversationTest, RepeatedCaptionsAreAnnotatedOnceAndEveryRegionGetsItsAnnotation) {
+  GroundsAs(Grounding(AMBIGUITY_STATE_NQ, {MakeCandidate("red cup", 10)}, 0));
+  ResolveResponse first = Ok(InstructRequest(0, false));
+  ResolveRequest observe = ObserveRequest(first.turn());
+  ttr::v1::RegionList* regions = observe.mutable_observe()->mutable_scene()->mutable_regions();
+  *regions->add_regions() = MakeRegion("a red cup", 300, 10, 40, 50);  // Same text as region 0.
+  *regions->add_regions() = MakeRegion("", 400, 10, 40, 50);           // No caption.
+  Ok(observe);
+  // Early batch: the two distinct non-empty captions; then the description and "".
+  ASSERT_EQ(h_.language.annotate_requests.size(), 2u);
+  EXPECT_THAT(h_.language.annotate_requests[0].phrases(),
+              ::testing::ElementsAre("a red cup", "a blue cup"));
+  EXPECT_EQ(h_.language.annotate_requests[1].phrases_size(), 2);
+  EXPECT_EQ(h_.language.annotate_requests[1].phrases(1), "");
+  const ttr::v1::GroundRequest& ground = h_.grounding.last_request;
+  ASSERT_EQ(ground.regions_size(), 4);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(ground.regions(i).caption().text(), ground.regions(i).region().caption()) << i;
+    EXPECT_EQ(ground.regions(i).caption().class_vectors_size(), 1) << i;
+  }
+  EXPECT_EQ(ground.regions(3).caption().text(), "");
+  EXPECT_FLOAT_EQ(ground.regions(2).region().box().x(), 300);
 }
 
 TEST_F(ConversationTest, AaAsksWhichOneAndSelectGroundsTheChoice) {

@@ -96,6 +96,7 @@ class FakeLanguage final : public ttr::v1::LanguageService::CallbackService {
     absl::MutexLock lock(&mu);
     ++annotate_calls;
     last_annotate = *request;
+    annotate_requests.push_back(*request);
     for (const std::string& phrase : request->phrases()) {
       ttr::v1::AnnotatedPhrase* p = response->add_phrases();
       p->set_text(phrase);
@@ -122,6 +123,7 @@ class FakeLanguage final : public ttr::v1::LanguageService::CallbackService {
   int parse_calls = 0;
   int annotate_calls = 0;
   ttr::v1::AnnotateRequest last_annotate;
+  std::vector<ttr::v1::AnnotateRequest> annotate_requests;  // Every call, in arrival order.
 };
 
 // Ground answers from `scripts` keyed by the argument text; `failure` (when not
