@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <numeric>
 #include <set>
@@ -23,6 +24,14 @@ using common::SemanticClass;
 namespace {
 
 bool Finite(float v) { return std::isfinite(v); }
+
+// "f=0.123 <= alpha=0.420" (snprintf: one note per pruned region, so most of a
+// scene, and absl::StrFormat costs several times more).
+std::string PrunedNote(float f, float alpha) {
+  char buf[64];
+  const int n = std::snprintf(buf, sizeof buf, "f=%.3f <= alpha=%.3f", f, alpha);
+  return std::string(buf, n > 0 ? std::min<size_t>(n, sizeof buf - 1) : 0);
+}
 
 // SWI vector of a caption. A caption that names the argument's object under another
 // word of the same object (a "mug" for the argument's "cup", "couch" for "sofa")
@@ -240,13 +249,15 @@ ObjectDescription DescribeObject(const AnnotatedPhrase& phrase, const Lexicon& l
     Attribute a{t.text, common::AttributeKind::kUnspecified};
     if (KindOf(a) != common::AttributeKind::kUnspecified) attributes.push_back(a);
   }
+  std::vector<std::string> keys;  // AttributeSetKey of each of d.attributes.
   for (Attribute& a : attributes) {
     if (!folded.empty() && a.text == folded) continue;
     a.kind = KindOf(a);
     if (a.kind == common::AttributeKind::kUnspecified) continue;
-    bool seen = false;
-    for (const Attribute& b : d.attributes) seen |= AttributeSetKey({b}) == AttributeSetKey({a});
-    if (!seen) d.attributes.push_back(std::move(a));
+    std::string key = AttributeSetKey({a});
+    if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+    keys.push_back(std::move(key));
+    d.attributes.push_back(std::move(a));
   }
   return d;
 }
@@ -433,7 +444,7 @@ absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& given_argum
       relevant.push_back(i);
     } else {
       result.trace.push_back(
-          {i, "pruned", -1, sim[i], 0, 0, absl::StrFormat("f=%.3f <= alpha=%.3f", sim[i], p.alpha)});
+          {i, "pruned", -1, sim[i], 0, 0, PrunedNote(sim[i], p.alpha)});
     }
   }
 

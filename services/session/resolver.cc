@@ -448,13 +448,18 @@ void Resolver::StartScene(const ttr::v1::Scene& scene, Turn& t) {
   });
   if (!scene.has_regions() || scene.regions().regions_size() == 0) return;
   // The captions as sent, each distinct one once; GroundDescription annotates
-  // whatever this misses (a caption Caption changed, the description).
+  // whatever this misses (a caption Caption changed, an Instruct's description).
   t.scene->annotation =
       std::make_unique<PendingCall<ttr::v1::AnnotateRequest, ttr::v1::AnnotateResponse>>(
           "language.Annotate", t.deadline, &t.arena);
   ttr::v1::AnnotateRequest& annotate = t.scene->annotation->request();
   annotate.set_with_vectors(true);
   absl::flat_hash_set<absl::string_view> seen;
+  // An Observe already knows the description (an Instruct learns it from the parse).
+  if (!t.s.description().empty()) {
+    seen.insert(t.s.description());
+    annotate.add_phrases(t.s.description());
+  }
   for (const ttr::v1::Region& r : scene.regions().regions()) {
     if (annotate.phrases_size() >= kMaxPhrasesPerAnnotate) break;
     if (!r.caption().empty() && seen.insert(r.caption()).second) annotate.add_phrases(r.caption());

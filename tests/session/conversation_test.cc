@@ -152,16 +152,14 @@ TEST_F(ConversationTest, NqGroundsTheObjectAndReplansFromWhereItWasSeen) {
   EXPECT_EQ(cup.object().caption(), "red cup");
   EXPECT_FLOAT_EQ(cup.object().box().x(), 10);
   EXPECT_TRUE(r.plan().complete());
-  // The captions were annotated when the scene arrived and the description on
-  // its own (both with vectors); Ground got every phrase annotated.
-  ASSERT_EQ(h_.language.annotate_requests.size(), 2u);
-  EXPECT_EQ(h_.language.annotate_requests[0].phrases_size(), 2);
-  EXPECT_TRUE(h_.language.annotate_requests[0].with_vectors());
-  EXPECT_EQ(h_.language.annotate_requests[1].phrases_size(), 1);
-  EXPECT_TRUE(h_.language.annotate_requests[1].with_vectors());
+  // The description and both captions were annotated in one batch, with vectors,
+  // as the scene arrived; Ground got every phrase annotated.
   const ttr::v1::GroundRequest& ground = h_.grounding.last_request;
+  ASSERT_EQ(h_.language.annotate_requests.size(), 1u);
+  EXPECT_THAT(h_.language.annotate_requests[0].phrases(),
+              ::testing::ElementsAre(ground.argument().text(), "a red cup", "a blue cup"));
+  EXPECT_TRUE(h_.language.annotate_requests[0].with_vectors());
   ASSERT_EQ(ground.regions_size(), 2);
-  EXPECT_EQ(ground.argument().text(), h_.language.annotate_requests[1].phrases(0));
   EXPECT_EQ(ground.argument().class_vectors_size(), 1);
   for (const auto& region : ground.regions()) {
     EXPECT_EQ(region.caption().text(), region.region().caption());
@@ -178,13 +176,12 @@ TEST_F(ConversationTest, RepeatedCaptionsAreAnnotatedOnceAndEveryRegionGetsItsAn
   *regions->add_regions() = MakeRegion("a red cup", 300, 10, 40, 50);  // Same text as region 0.
   *regions->add_regions() = MakeRegion("", 400, 10, 40, 50);           // No caption.
   Ok(observe);
-  // Early batch: the two distinct non-empty captions; then the description and "".
+  // Early batch: the description and the two distinct non-empty captions; then "".
+  const ttr::v1::GroundRequest& ground = h_.grounding.last_request;
   ASSERT_EQ(h_.language.annotate_requests.size(), 2u);
   EXPECT_THAT(h_.language.annotate_requests[0].phrases(),
-              ::testing::ElementsAre("a red cup", "a blue cup"));
-  EXPECT_EQ(h_.language.annotate_requests[1].phrases_size(), 2);
-  EXPECT_EQ(h_.language.annotate_requests[1].phrases(1), "");
-  const ttr::v1::GroundRequest& ground = h_.grounding.last_request;
+              ::testing::ElementsAre(ground.argument().text(), "a red cup", "a blue cup"));
+  EXPECT_THAT(h_.language.annotate_requests[1].phrases(), ::testing::ElementsAre(""));
   ASSERT_EQ(ground.regions_size(), 4);
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(ground.regions(i).caption().text(), ground.regions(i).region().caption()) << i;
@@ -192,6 +189,23 @@ TEST_F(ConversationTest, RepeatedCaptionsAreAnnotatedOnceAndEveryRegionGetsItsAn
   }
   EXPECT_EQ(ground.regions(3).caption().text(), "");
   EXPECT_FLOAT_EQ(ground.regions(2).region().box().x(), 300);
+}
+
+TEST_F(ConversationTest, InstructWithASceneAnnotatesTheCaptionsWhileParsing) {
+  GroundsAs(Grounding(AMBIGUITY_STATE_NQ, {MakeCandidate("red cup", 10)}, 0));
+  ResolveResponse r = Ok(InstructRequest(0, true));
+  EXPECT_EQ(r.session_state(), SESSION_STATE_GROUNDED);
+  // The captions went out with the scene; the description, known after the
+  // parse, on its own.
+  ASSERT_EQ(h_.language.annotate_requests.size(), 2u);
+  EXPECT_THAT(h_.language.annotate_requests[0].phrases(),
+              ::testing::ElementsAre("a red cup", "a blue cup"));
+  const ttr::v1::GroundRequest& ground = h_.grounding.last_request;
+  EXPECT_THAT(h_.language.annotate_requests[1].phrases(),
+              ::testing::ElementsAre(ground.argument().text()));
+  EXPECT_FALSE(ground.argument().text().empty());
+  ASSERT_EQ(ground.regions_size(), 2);
+  EXPECT_EQ(ground.regions(1).caption().text(), "a blue cup");
 }
 
 TEST_F(ConversationTest, AaAsksWhichOneAndSelectGroundsTheChoice) {
