@@ -110,17 +110,17 @@ absl::Status ValidateRegions(absl::string_view field,
     return Invalid(field, absl::StrCat(regions.size(), " regions exceeds the limit of ",
                                        limits.max_regions));
   }
+  // Field names are built only for an error: scenes have hundreds of regions.
   for (int i = 0; i < regions.size(); ++i) {
     const auto& r = regions[i];
-    const std::string prefix = absl::StrCat(field, "[", i, "]");
-    if (!r.has_box()) return Invalid(prefix, "box is required");
-    if (auto s = ValidateBox(absl::StrCat(prefix, ".box"), r.box()); !s.ok()) return s;
-    if (auto s = ValidateText(absl::StrCat(prefix, ".caption"), r.caption(),
-                              limits.max_caption_bytes, /*allow_empty=*/true);
-        !s.ok()) {
-      return s;
+    auto prefix = [&] { return absl::StrCat(field, "[", i, "]"); };
+    if (!r.has_box()) return Invalid(prefix(), "box is required");
+    if (!ValidateBox("", r.box()).ok()) return ValidateBox(absl::StrCat(prefix(), ".box"), r.box());
+    if (!ValidateText("", r.caption(), limits.max_caption_bytes, /*allow_empty=*/true).ok()) {
+      return ValidateText(absl::StrCat(prefix(), ".caption"), r.caption(), limits.max_caption_bytes,
+                          /*allow_empty=*/true);
     }
-    if (std::isnan(r.score())) return Invalid(absl::StrCat(prefix, ".score"), "is NaN");
+    if (std::isnan(r.score())) return Invalid(absl::StrCat(prefix(), ".score"), "is NaN");
   }
   return absl::OkStatus();
 }

@@ -497,11 +497,14 @@ absl::Status Resolver::GroundDescription(Turn& t) {
   // Annotations (with the class vectors for SWI) by text: the scene's captions
   // annotated when the scene arrived, then the description and whatever those
   // miss, in batches of at most kMaxPhrasesPerAnnotate.
+  // The missing batches go out before the early one is waited for, so the
+  // description (known only after the parse) overlaps the captions' annotation.
+  using PendingAnnotate = PendingCall<ttr::v1::AnnotateRequest, ttr::v1::AnnotateResponse>;
+  PendingAnnotate* early =
+      t.scene != nullptr && t.scene->annotation != nullptr ? t.scene->annotation.get() : nullptr;
   AnnotationsByText by_text;
-  if (t.scene != nullptr && t.scene->annotation != nullptr) {
-    auto& early = *t.scene->annotation;
-    TTR_RETURN_IF_ERROR(early.Wait());
-    TTR_RETURN_IF_ERROR(CollectAnnotations(early.request(), early.response(), &by_text));
+  if (early != nullptr) {
+    for (const std::string& text : early->request().phrases()) by_text.emplace(text, nullptr);
   }
   std::vector<absl::string_view> missing;
   auto need = [&](absl::string_view text) {
@@ -509,17 +512,21 @@ absl::Status Resolver::GroundDescription(Turn& t) {
   };
   need(s.description());
   for (const ttr::v1::Region& r : regions) need(r.caption());
+  std::vector<std::unique_ptr<PendingAnnotate>> batches;
   for (size_t from = 0; from < missing.size(); from += kMaxPhrasesPerAnnotate) {
-    auto& annotate = *t.New<ttr::v1::AnnotateRequest>();
+    batches.push_back(std::make_unique<PendingAnnotate>("language.Annotate", t.deadline, &t.arena));
+    ttr::v1::AnnotateRequest& annotate = batches.back()->request();
     annotate.set_with_vectors(true);
     for (size_t i = from; i < std::min(missing.size(), from + kMaxPhrasesPerAnnotate); ++i) {
       annotate.add_phrases(missing[i].data(), missing[i].size());
     }
-    auto& annotated = *t.New<ttr::v1::AnnotateResponse>();
-    TTR_RETURN_IF_ERROR(Call("language.Annotate", backends_->language.get(),
-                             &ttr::v1::LanguageService::Stub::Annotate, annotate, &annotated,
-                             t.deadline));
-    TTR_RETURN_IF_ERROR(CollectAnnotations(annotate, annotated, &by_text));
+    batches.back()->Start(backends_->language.get(),
+                          [](auto* async, auto... args) { async->Annotate(args...); });
+  }
+  if (early != nullptr) batches.push_back(std::move(t.scene->annotation));
+  for (const auto& batch : batches) {
+    TTR_RETURN_IF_ERROR(batch->Wait());
+    TTR_RETURN_IF_ERROR(CollectAnnotations(batch->request(), batch->response(), &by_text));
   }
   // Each annotation moves (a swap within the arena) into its first use and is
   // copied from there into any later one (two regions with the same caption).

@@ -178,10 +178,12 @@ TEST_F(ConversationTest, RepeatedCaptionsAreAnnotatedOnceAndEveryRegionGetsItsAn
   Ok(observe);
   // Early batch: the description and the two distinct non-empty captions; then "".
   const ttr::v1::GroundRequest& ground = h_.grounding.last_request;
-  ASSERT_EQ(h_.language.annotate_requests.size(), 2u);
-  EXPECT_THAT(h_.language.annotate_requests[0].phrases(),
+  std::vector<ttr::v1::AnnotateRequest> calls = h_.language.annotate_requests;
+  ASSERT_EQ(calls.size(), 2u);
+  if (calls[0].phrases_size() < calls[1].phrases_size()) std::swap(calls[0], calls[1]);
+  EXPECT_THAT(calls[0].phrases(),
               ::testing::ElementsAre(ground.argument().text(), "a red cup", "a blue cup"));
-  EXPECT_THAT(h_.language.annotate_requests[1].phrases(), ::testing::ElementsAre(""));
+  EXPECT_THAT(calls[1].phrases(), ::testing::ElementsAre(""));
   ASSERT_EQ(ground.regions_size(), 4);
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(ground.regions(i).caption().text(), ground.regions(i).region().caption()) << i;
@@ -196,13 +198,13 @@ TEST_F(ConversationTest, InstructWithASceneAnnotatesTheCaptionsWhileParsing) {
   ResolveResponse r = Ok(InstructRequest(0, true));
   EXPECT_EQ(r.session_state(), SESSION_STATE_GROUNDED);
   // The captions went out with the scene; the description, known after the
-  // parse, on its own.
-  ASSERT_EQ(h_.language.annotate_requests.size(), 2u);
-  EXPECT_THAT(h_.language.annotate_requests[0].phrases(),
-              ::testing::ElementsAre("a red cup", "a blue cup"));
+  // parse, on its own (the two calls may reach the server in either order).
+  std::vector<ttr::v1::AnnotateRequest> calls = h_.language.annotate_requests;
+  ASSERT_EQ(calls.size(), 2u);
+  if (calls[0].phrases_size() < calls[1].phrases_size()) std::swap(calls[0], calls[1]);
+  EXPECT_THAT(calls[0].phrases(), ::testing::ElementsAre("a red cup", "a blue cup"));
   const ttr::v1::GroundRequest& ground = h_.grounding.last_request;
-  EXPECT_THAT(h_.language.annotate_requests[1].phrases(),
-              ::testing::ElementsAre(ground.argument().text()));
+  EXPECT_THAT(calls[1].phrases(), ::testing::ElementsAre(ground.argument().text()));
   EXPECT_FALSE(ground.argument().text().empty());
   ASSERT_EQ(ground.regions_size(), 2);
   EXPECT_EQ(ground.regions(1).caption().text(), "a blue cup");
