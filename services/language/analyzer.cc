@@ -1,13 +1,30 @@
 #include "services/language/analyzer.h"
 
+#include <algorithm>
+#include <iterator>
+
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "absl/strings/str_split.h"
 #include "common/status_macros.h"
 #include "services/language/attribute_lexicon.h"
 #include "services/language/corpus.h"
 #include "services/language/tokenizer.h"
 
 namespace language {
+
+std::string ArgumentDescription(absl::string_view span) {
+  static constexpr absl::string_view kPrepositions[] = {
+      "to", "from", "in", "into", "on", "onto", "at", "near", "toward", "towards",
+      "inside", "for", "by"};
+  std::vector<absl::string_view> words = absl::StrSplit(span, ' ', absl::SkipEmpty());
+  if (words.size() > 1 &&
+      std::find(std::begin(kPrepositions), std::end(kPrepositions), words[0]) !=
+          std::end(kPrepositions)) {
+    words.erase(words.begin());
+  }
+  return absl::StrJoin(words, " ");
+}
 namespace {
 
 using common::SemanticClass;

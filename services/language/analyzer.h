@@ -62,6 +62,11 @@ struct ParsedInstruction {
   std::vector<common::Token> tokens;    // Lemma/pos filled; semantic_class = other.
 };
 
+// What an argument span describes, as a phrase to annotate and ground: the span
+// without its leading preposition ("from the kitchen" -> "the kitchen", "to the
+// red chair" -> "the red chair"); a one-word span is kept as it is.
+std::string ArgumentDescription(absl::string_view span);
+
 // SWI class weights indexed by common::SemanticClass.
 using ClassWeights = std::array<float, common::kNumSemanticClasses>;
 

@@ -70,6 +70,17 @@ grpc::ServerUnaryReactor* LanguageServiceImpl::ParseInstruction(
   absl::StatusOr<ParsedInstruction> parsed = analyzer_->ParseInstruction(request->text());
   if (!parsed.ok()) return common::FinishUnary(context, parsed.status());
   ToProto(*parsed, response->mutable_task());
+  if (request->describe_arguments()) {
+    for (int i = 0; i < response->task().arguments_size(); ++i) {
+      absl::StatusOr<common::AnnotatedPhrase> d = analyzer_->Annotate(
+          ArgumentDescription(response->task().arguments(i).text()), /*with_vectors=*/true);
+      if (!d.ok()) {
+        return common::FinishUnary(
+            context, Renamed(d.status(), absl::StrCat("task.arguments[", i, "] description")));
+      }
+      common::ToProto(*d, response->add_argument_descriptions());
+    }
+  }
   return common::FinishUnary(context, absl::OkStatus());
 }
 

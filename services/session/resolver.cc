@@ -37,30 +37,14 @@ struct Resolver::Turn {
   T* New() {
     return google::protobuf::Arena::CreateMessage<T>(&arena);
   }
+  // The description's annotation when ParseInstruction returned it (on the arena).
+  ttr::v1::AnnotatedPhrase* description = nullptr;
   // Scene calls in flight (declared after the arena: destroyed, and so waited
   // for, before it).
   std::unique_ptr<SceneWork> scene;
 };
 
 namespace {
-
-constexpr const char* kLeadingWords[] = {"to",   "from",   "in",     "into", "on",   "onto",
-                                         "at",   "near",   "toward", "towards", "inside",
-                                         "for",  "by"};
-
-// "from the kitchen" -> "the kitchen": the span without its leading preposition.
-std::string WithoutPreposition(const std::string& span) {
-  std::vector<std::string> words = absl::StrSplit(span, ' ', absl::SkipEmpty());
-  if (words.size() > 1) {
-    for (const char* p : kLeadingWords) {
-      if (words[0] == p) {
-        words.erase(words.begin());
-        break;
-      }
-    }
-  }
-  return absl::StrJoin(words, " ");
-}
 
 // A beneficiary that is the person speaking ("me", "us") is grounded already.
 bool NamesTheSpeaker(const std::string& span) {
@@ -381,13 +365,19 @@ absl::Status Resolver::Instruct(const ttr::v1::Instruct& instruct, Turn& t) {
   // Caption the scene (and annotate its captions) while the instruction is
   // parsed: they are independent.
   if (instruct.has_scene()) StartScene(instruct.scene(), t);
-  ttr::v1::ParseInstructionRequest parse_request;
+  auto& parse_request = *t.New<ttr::v1::ParseInstructionRequest>();
   parse_request.set_text(instruct.instruction());
-  ttr::v1::ParseInstructionResponse parsed;
+  parse_request.set_describe_arguments(true);  // The visual one's annotation comes back with it.
+  auto& parsed = *t.New<ttr::v1::ParseInstructionResponse>();
   TTR_RETURN_IF_ERROR(Call("language.ParseInstruction", backends_->language.get(),
                            &ttr::v1::LanguageService::Stub::ParseInstruction, parse_request,
                            &parsed, t.deadline));
-  s.mutable_task()->Swap(parsed.mutable_task());
+  if (parsed.argument_descriptions_size() != parsed.task().arguments_size()) {
+    return absl::InternalError(absl::StrCat(
+        "language.ParseInstruction: returned ", parsed.argument_descriptions_size(),
+        " argument descriptions for ", parsed.task().arguments_size(), " arguments"));
+  }
+  *s.mutable_task() = parsed.task();
   const ttr::v1::Task& task = s.task();
   const std::optional<TaskKind> kind = TaskKindFromProto(task.type());
   if (!kind) {
@@ -405,7 +395,8 @@ absl::Status Resolver::Instruct(const ttr::v1::Instruct& instruct, Turn& t) {
                                         : a.role() == ttr::v1::ROLE_OBJECT;
     if (visual) {
       s.set_visual_argument(i);
-      s.set_description(WithoutPreposition(a.text()));
+      t.description = parsed.mutable_argument_descriptions(i);
+      s.set_description(t.description->text());
     }
   }
   absl::Status planned = Replan(StartLocation::kElsewhere, t);
@@ -503,6 +494,9 @@ absl::Status Resolver::GroundDescription(Turn& t) {
   PendingAnnotate* early =
       t.scene != nullptr && t.scene->annotation != nullptr ? t.scene->annotation.get() : nullptr;
   AnnotationsByText by_text;
+  if (t.description != nullptr && t.description->text() == s.description()) {
+    by_text.emplace(s.description(), t.description);
+  }
   if (early != nullptr) {
     for (const std::string& text : early->request().phrases()) by_text.emplace(text, nullptr);
   }

@@ -80,6 +80,35 @@ TEST_F(LanguageServiceTest, ParseInstructionReturnsTaskAndArguments) {
   EXPECT_EQ(response.task().tokens_size(), 6);
 }
 
+TEST_F(LanguageServiceTest, ParseInstructionDescribesEachArgumentWhenAsked) {
+  ttr::v1::ParseInstructionResponse plain;
+  ASSERT_TRUE(Parse("take the mug from the table", &plain).ok());
+  EXPECT_EQ(plain.argument_descriptions_size(), 0);  // Only on request.
+
+  ttr::v1::ParseInstructionRequest request;
+  request.set_text("take the mug from the table");
+  request.set_describe_arguments(true);
+  ttr::v1::ParseInstructionResponse response;
+  grpc::ClientContext context;
+  ASSERT_TRUE(stub_->ParseInstruction(&context, request, &response).ok());
+  ASSERT_EQ(response.argument_descriptions_size(), response.task().arguments_size());
+  EXPECT_EQ(response.argument_descriptions(0).text(), "the mug");
+  EXPECT_EQ(response.argument_descriptions(1).text(), "the table");  // "from" dropped.
+  // Annotated exactly as Annotate with vectors annotates the same text.
+  ttr::v1::AnnotateResponse annotated;
+  ASSERT_TRUE(Annotate({"the table"}, &annotated, true).ok());
+  EXPECT_EQ(response.argument_descriptions(1).SerializeAsString(),
+            annotated.phrases(0).SerializeAsString());
+}
+
+TEST(ArgumentDescriptionTest, DropsOnlyALeadingPreposition) {
+  EXPECT_EQ(language::ArgumentDescription("to the red chair"), "the red chair");
+  EXPECT_EQ(language::ArgumentDescription("from  the kitchen"), "the kitchen");
+  EXPECT_EQ(language::ArgumentDescription("the cup on the table"), "the cup on the table");
+  EXPECT_EQ(language::ArgumentDescription("in"), "in");  // One word stays.
+  EXPECT_EQ(language::ArgumentDescription(""), "");
+}
+
 TEST_F(LanguageServiceTest, EncodeUsesTheServedOrRequestedWeights) {
   ttr::v1::EncodeRequest request;
   request.add_phrases("a red cup");

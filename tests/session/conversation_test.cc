@@ -197,14 +197,14 @@ TEST_F(ConversationTest, InstructWithASceneAnnotatesTheCaptionsWhileParsing) {
   GroundsAs(Grounding(AMBIGUITY_STATE_NQ, {MakeCandidate("red cup", 10)}, 0));
   ResolveResponse r = Ok(InstructRequest(0, true));
   EXPECT_EQ(r.session_state(), SESSION_STATE_GROUNDED);
-  // The captions went out with the scene; the description, known after the
-  // parse, on its own (the two calls may reach the server in either order).
-  std::vector<ttr::v1::AnnotateRequest> calls = h_.language.annotate_requests;
-  ASSERT_EQ(calls.size(), 2u);
-  if (calls[0].phrases_size() < calls[1].phrases_size()) std::swap(calls[0], calls[1]);
-  EXPECT_THAT(calls[0].phrases(), ::testing::ElementsAre("a red cup", "a blue cup"));
+  // The captions went out with the scene; the description came back annotated
+  // with the parse ("the red cup" from the object span), so one Annotate call.
+  ASSERT_EQ(h_.language.annotate_requests.size(), 1u);
+  EXPECT_THAT(h_.language.annotate_requests[0].phrases(),
+              ::testing::ElementsAre("a red cup", "a blue cup"));
   const ttr::v1::GroundRequest& ground = h_.grounding.last_request;
-  EXPECT_THAT(calls[1].phrases(), ::testing::ElementsAre(ground.argument().text()));
+  EXPECT_EQ(ground.argument().text(), "the red cup");
+  EXPECT_EQ(ground.argument().class_vectors_size(), 1);
   EXPECT_FALSE(ground.argument().text().empty());
   ASSERT_EQ(ground.regions_size(), 2);
   EXPECT_EQ(ground.regions(1).caption().text(), "a blue cup");
@@ -380,6 +380,21 @@ TEST_F(ConversationTest, CancelAbortsWithTheReason) {
   ResolveResponse r = Ok(cancel);
   EXPECT_EQ(r.session_state(), SESSION_STATE_ABORTED);
   EXPECT_EQ(r.abort_reason(), "cancelled: battery low");
+}
+
+TEST_F(ConversationTest, AnUnmappedMotionGoalIsGroundedWithoutItsPreposition) {
+  Task go;
+  go.set_type(TASK_TYPE_MOTION);
+  go.add_arguments()->set_role(ROLE_GOAL);
+  go.mutable_arguments(0)->set_text("to the red chair");
+  h_.language.tasks["go to the red chair"] = go;
+  GroundsAs(Grounding(AMBIGUITY_STATE_NQ, {MakeCandidate("red chair", 10)}, 0));
+  ResolveRequest req;
+  req.set_robot_id("r1");
+  req.mutable_instruct()->set_instruction("go to the red chair");
+  *req.mutable_instruct()->mutable_scene() = TwoCupScene();
+  Ok(req);
+  EXPECT_EQ(h_.grounding.last_request.argument().text(), "the red chair");
 }
 
 TEST_F(ConversationTest, MotionToANamedAreaIsGroundedFromTheMap) {

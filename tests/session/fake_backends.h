@@ -17,6 +17,7 @@
 #include "absl/synchronization/mutex.h"
 #include "common/grpc_status.h"
 #include "common/server.h"
+#include "services/language/analyzer.h"
 #include "services/session/backends.h"
 #include "services/session/session_service.h"
 #include "tests/common/fake_clock.h"
@@ -88,6 +89,12 @@ class FakeLanguage final : public ttr::v1::LanguageService::CallbackService {
     ++parse_calls;
     auto it = tasks.find(request->text());
     if (it != tasks.end()) *response->mutable_task() = it->second;
+    if (request->describe_arguments()) {
+      for (const ttr::v1::Argument& a : response->task().arguments()) {
+        FakeAnnotate(language::ArgumentDescription(a.text()), true,
+                     response->add_argument_descriptions());
+      }
+    }
     return common::FinishUnary(context, grpc::Status::OK);
   }
   grpc::ServerUnaryReactor* Annotate(grpc::CallbackServerContext* context,
@@ -98,25 +105,29 @@ class FakeLanguage final : public ttr::v1::LanguageService::CallbackService {
     last_annotate = *request;
     annotate_requests.push_back(*request);
     for (const std::string& phrase : request->phrases()) {
-      ttr::v1::AnnotatedPhrase* p = response->add_phrases();
-      p->set_text(phrase);
-      std::vector<std::string> words = absl::StrSplit(phrase, ' ', absl::SkipEmpty());
-      for (const std::string& w : words) {
-        p->add_tokens()->set_text(w);
-        if (w == "red" || w == "blue" || w == "white" || w == "green") {
-          ttr::v1::Attribute* a = p->add_attributes();
-          a->set_text(w);
-          a->set_kind(ttr::v1::ATTRIBUTE_KIND_COLOUR);
-        }
-      }
-      if (!words.empty()) p->set_object_head(words.back());
-      if (request->with_vectors()) {
-        ttr::v1::ClassVector* v = p->add_class_vectors();
-        v->set_semantic_class(ttr::v1::SEMANTIC_CLASS_OBJECT);
-        v->add_values(1.0f);
-      }
+      FakeAnnotate(phrase, request->with_vectors(), response->add_phrases());
     }
     return common::FinishUnary(context, grpc::Status::OK);
+  }
+  // Words become tokens, colour words attributes, the last word the object head;
+  // with_vectors adds a one-dimensional object vector.
+  static void FakeAnnotate(const std::string& phrase, bool with_vectors, ttr::v1::AnnotatedPhrase* p) {
+    p->set_text(phrase);
+    std::vector<std::string> words = absl::StrSplit(phrase, ' ', absl::SkipEmpty());
+    for (const std::string& w : words) {
+      p->add_tokens()->set_text(w);
+      if (w == "red" || w == "blue" || w == "white" || w == "green") {
+        ttr::v1::Attribute* a = p->add_attributes();
+        a->set_text(w);
+        a->set_kind(ttr::v1::ATTRIBUTE_KIND_COLOUR);
+      }
+    }
+    if (!words.empty()) p->set_object_head(words.back());
+    if (with_vectors) {
+      ttr::v1::ClassVector* v = p->add_class_vectors();
+      v->set_semantic_class(ttr::v1::SEMANTIC_CLASS_OBJECT);
+      v->add_values(1.0f);
+    }
   }
   absl::Mutex mu;
   std::map<std::string, ttr::v1::Task> tasks;
