@@ -368,6 +368,28 @@ AmbiguityState DecideState(const std::vector<Attribute>& argument_attributes,
 Grounder::Grounder(const Lexicon* lexicon, const ParamsByVariant& params, GrounderOptions options)
     : lexicon_(lexicon), params_(params), options_(options) {}
 
+ObjectDescription Grounder::Describe(const AnnotatedPhrase& phrase) const {
+  constexpr size_t kMaxEntries = 16384;  // ~ a few MB; cleared when full.
+  std::string key = absl::StrCat(phrase.text, "\x1f", phrase.object_head, "\x1f", phrase.landmark);
+  for (const auto& t : phrase.tokens) {
+    absl::StrAppend(&key, "\x1e", t.text, "\x1f", t.lemma, "\x1f",
+                    static_cast<int>(t.semantic_class));
+  }
+  for (const auto& a : phrase.attributes) {
+    absl::StrAppend(&key, "\x1d", a.text, "\x1f", static_cast<int>(a.kind));
+  }
+  {
+    absl::MutexLock lock(&memo_->mu);
+    auto it = memo_->entries.find(key);
+    if (it != memo_->entries.end()) return it->second;
+  }
+  ObjectDescription d = DescribeObject(phrase, *lexicon_);
+  absl::MutexLock lock(&memo_->mu);
+  if (memo_->entries.size() >= kMaxEntries) memo_->entries.clear();
+  memo_->entries.emplace(std::move(key), d);
+  return d;
+}
+
 absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& given_argument,
                                               absl::Span<const Region> regions, Variant variant,
                                               const GroundingParams* override_params) const {
@@ -449,7 +471,7 @@ absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& given_argum
   }
 
   std::vector<ObjectDescription> described(n);
-  for (int i : relevant) described[i] = DescribeObject(regions[i].caption, *lexicon_);
+  for (int i : relevant) described[i] = Describe(regions[i].caption);
   std::vector<bool> removed(n, false);
   const bool suppress = variant == Variant::kTtr;
   for (size_t r = 0; r < relevant.size(); ++r) {

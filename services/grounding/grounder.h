@@ -8,15 +8,19 @@
 //   grounding::Grounder grounder(&lexicon, grounding::ParamsByVariant{});
 //   absl::StatusOr<GroundResult> r = grounder.Ground(argument, regions, Variant::kTtr);
 //
-// Thread-safe: Ground is const and keeps no state; the Lexicon must outlive it.
+// Thread-safe: Ground is const; its only state is a memo of caption descriptions
+// (bounded, shared by copies). The Lexicon must outlive it.
 #ifndef TTR_SERVICES_GROUNDING_GROUNDER_H_
 #define TTR_SERVICES_GROUNDING_GROUNDER_H_
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "absl/container/flat_hash_map.h"
 #include "absl/status/statusor.h"
+#include "absl/synchronization/mutex.h"
 #include "absl/types/span.h"
 #include "services/grounding/lexicon.h"
 #include "services/grounding/matching.h"
@@ -75,9 +79,20 @@ class Grounder {
   const Lexicon& lexicon() const { return *lexicon_; }
 
  private:
+  // DescribeObject through a bounded memo keyed by everything it reads of the
+  // phrase (text, tokens, head, landmark, attributes): robots look at the same
+  // scenes again and again, and describing a caption is string work.
+  ObjectDescription Describe(const common::AnnotatedPhrase& phrase) const;
+
+  struct DescriptionMemo {
+    absl::Mutex mu;
+    absl::flat_hash_map<std::string, ObjectDescription> entries ABSL_GUARDED_BY(mu);
+  };
+
   const Lexicon* lexicon_;
   ParamsByVariant params_;
   GrounderOptions options_;
+  std::shared_ptr<DescriptionMemo> memo_ = std::make_shared<DescriptionMemo>();
 };
 
 }  // namespace grounding
