@@ -284,4 +284,11 @@ void CountStoreError(const std::string& op) {
                     {{"op", op}}).Increment();
 }
 
+CacheCounters::CacheCounters(const std::string& cache, MetricRegistry* registry) {
+  static const char* kHelp = "Cache lookups by cache and result (hit or miss).";
+  hits_ = &registry->Counter("ttr_cache_lookups_total", kHelp, {{"cache", cache}, {"result", "hit"}});
+  misses_ =
+      &registry->Counter("ttr_cache_lookups_total", kHelp, {{"cache", cache}, {"result", "miss"}});
+}
+
 }  // namespace common

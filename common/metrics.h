@@ -126,6 +126,19 @@ void CountConversationEnded(const std::string& outcome);
 // ttr_store_errors_total{op="get"|"put"|...}: a session store operation failed.
 void CountStoreError(const std::string& op);
 
+// ttr_cache_lookups_total{cache, result="hit"|"miss"} of one named cache; keeps
+// its two counters so a lookup costs one atomic add. Construct once per cache:
+//   static common::CacheCounters counters("annotation");  counters.Record(hit);
+class CacheCounters {
+ public:
+  explicit CacheCounters(const std::string& cache, MetricRegistry* registry = &Metrics());
+  void Record(bool hit) { (hit ? hits_ : misses_)->Increment(); }
+
+ private:
+  MetricCounter* hits_;
+  MetricCounter* misses_;
+};
+
 }  // namespace common
 
 #endif  // TTR_COMMON_METRICS_H_

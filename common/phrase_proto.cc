@@ -59,6 +59,8 @@ void ToProto(const AnnotatedPhrase& phrase, ttr::v1::AnnotatedPhrase* out) {
 AnnotatedPhrase FromProto(const ttr::v1::AnnotatedPhrase& proto) {
   AnnotatedPhrase phrase;
   phrase.text = proto.text();
+  phrase.tokens.reserve(proto.tokens_size());
+  phrase.attributes.reserve(proto.attributes_size());
   for (const ttr::v1::Token& p : proto.tokens()) {
     phrase.tokens.push_back(
         {p.text(), p.lemma(), p.pos(), FromProto(p.semantic_class()), p.confidence()});

@@ -5,7 +5,9 @@
 #   deploy/local/stack.sh stop              stop by PID (SIGTERM, then wait)
 #   deploy/local/stack.sh status
 # Env: TTR_BASE_PORT (default 50061; services take BASE..BASE+4, redis BASE+5),
-#      TTR_RUN_DIR (default deploy/local/run: PID files and logs), TTR_BIN_DIR.
+#      TTR_RUN_DIR (default deploy/local/run: PID files and logs), TTR_BIN_DIR,
+#      TTR_METRICS_BASE_PORT (optional: service i serves /metrics on BASE+i,
+#      in the order captioning language grounding dialogue session).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
 BIN="${TTR_BIN_DIR:-$ROOT/build/bin}"
@@ -44,9 +46,14 @@ case "${1:-}" in
       echo $! >"$RUN/redis.pid"
       export TTR_SESSION_STORE="redis" TTR_SESSION_REDIS_ADDRESS="127.0.0.1:$(port_of redis)"
     fi
+    i=0
     for s in "${SERVICES[@]}"; do
-      TTR_ADDRESS="127.0.0.1:$(port_of "$s")" "$BIN/ttr-$s" >"$RUN/$s.log" 2>&1 &
+      metrics=""
+      [ -n "${TTR_METRICS_BASE_PORT:-}" ] && metrics="127.0.0.1:$((TTR_METRICS_BASE_PORT + i))"
+      TTR_ADDRESS="127.0.0.1:$(port_of "$s")" TTR_METRICS_ADDRESS="$metrics" \
+        "$BIN/ttr-$s" >"$RUN/$s.log" 2>&1 &
       echo $! >"$RUN/$s.pid"
+      i=$((i + 1))
     done
     for s in "${SERVICES[@]}"; do
       svc="ttr.v1.$(tr '[:lower:]' '[:upper:]' <<<"${s:0:1}")${s:1}Service"

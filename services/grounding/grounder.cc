@@ -368,7 +368,7 @@ AmbiguityState DecideState(const std::vector<Attribute>& argument_attributes,
 Grounder::Grounder(const Lexicon* lexicon, const ParamsByVariant& params, GrounderOptions options)
     : lexicon_(lexicon), params_(params), options_(options) {}
 
-ObjectDescription Grounder::Describe(const AnnotatedPhrase& phrase) const {
+ObjectDescription Grounder::Describe(const AnnotatedPhrase& phrase, bool* memoized) const {
   constexpr size_t kMaxEntries = 16384;  // ~ a few MB; cleared when full.
   std::string key = absl::StrCat(phrase.text, "\x1f", phrase.object_head, "\x1f", phrase.landmark);
   for (const auto& t : phrase.tokens) {
@@ -381,7 +381,8 @@ ObjectDescription Grounder::Describe(const AnnotatedPhrase& phrase) const {
   {
     absl::MutexLock lock(&memo_->mu);
     auto it = memo_->entries.find(key);
-    if (it != memo_->entries.end()) return it->second;
+    *memoized = it != memo_->entries.end();
+    if (*memoized) return it->second;
   }
   ObjectDescription d = DescribeObject(phrase, *lexicon_);
   absl::MutexLock lock(&memo_->mu);
@@ -471,7 +472,11 @@ absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& given_argum
   }
 
   std::vector<ObjectDescription> described(n);
-  for (int i : relevant) described[i] = Describe(regions[i].caption);
+  for (int i : relevant) {
+    bool memoized = false;
+    described[i] = Describe(regions[i].caption, &memoized);
+    ++(memoized ? result.descriptions_memoized : result.descriptions_computed);
+  }
   std::vector<bool> removed(n, false);
   const bool suppress = variant == Variant::kTtr;
   for (size_t r = 0; r < relevant.size(); ++r) {

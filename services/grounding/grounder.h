@@ -82,7 +82,8 @@ class Grounder {
   // DescribeObject through a bounded memo keyed by everything it reads of the
   // phrase (text, tokens, head, landmark, attributes): robots look at the same
   // scenes again and again, and describing a caption is string work.
-  ObjectDescription Describe(const common::AnnotatedPhrase& phrase) const;
+  // `memoized` says whether the memo had it.
+  ObjectDescription Describe(const common::AnnotatedPhrase& phrase, bool* memoized) const;
 
   struct DescriptionMemo {
     absl::Mutex mu;

@@ -5,6 +5,7 @@
 #include "absl/functional/function_ref.h"
 #include "absl/strings/str_cat.h"
 #include "common/grpc_status.h"
+#include "common/metrics.h"
 #include "common/phrase_proto.h"
 #include "common/validation.h"
 #include "services/grounding/proto_convert.h"
@@ -96,7 +97,12 @@ grpc::ServerUnaryReactor* GroundingServiceImpl::Ground(grpc::CallbackServerConte
   ParseVariant(request->variant(), &variant);  // Checked above.
   const std::vector<Region> regions = RegionsFromProto(*request);
   auto result = grounder_.Ground(common::FromProto(request->argument()), regions, variant);
-  if (result.ok()) ToProto(*result, response);
+  if (result.ok()) {
+    ToProto(*result, response);
+    static auto* memo = new common::CacheCounters("description");
+    for (int i = 0; i < result->descriptions_memoized; ++i) memo->Record(true);
+    for (int i = 0; i < result->descriptions_computed; ++i) memo->Record(false);
+  }
   return common::FinishUnary(context, result.status());
 }
 

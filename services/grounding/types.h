@@ -78,6 +78,9 @@ struct GroundResult {
   int grounded_index = -1;            // Candidate grounded for NQ; -1 otherwise.
   std::vector<TraceEntry> trace;
   Variant variant = Variant::kTtr;
+  // Candidate captions described from the grounder's memo / described afresh.
+  int descriptions_memoized = 0;
+  int descriptions_computed = 0;
 };
 
 // IoU of two boxes in [0, 1]; 0 when either has no area.

@@ -214,13 +214,16 @@ common::AnnotatedPhrase Analyzer::AnnotateUncached(const std::vector<std::string
 }
 
 absl::StatusOr<common::AnnotatedPhrase> Analyzer::Annotate(absl::string_view text,
-                                                           bool with_vectors) const {
+                                                           bool with_vectors,
+                                                           bool* cache_hit) const {
   const std::string key(text);
+  if (cache_hit != nullptr) *cache_hit = false;
   if (options_.cache_entries > 0) {
     absl::MutexLock lock(&cache_mu_);
     auto it = cache_.find(key);
     if (it != cache_.end()) {
       lru_.splice(lru_.begin(), lru_, it->second);
+      if (cache_hit != nullptr) *cache_hit = true;
       common::AnnotatedPhrase copy = it->second->second;
       if (!with_vectors) {
         for (auto& v : copy.class_vectors) v.clear();

@@ -98,8 +98,10 @@ class Analyzer {
   // Tokens with lemma, POS, class and confidence; object head (lemma of the
   // last object token of the first object run), attributes, landmark and (with
   // vectors) class vectors. kInvalidArgument for text with no tokens.
+  // `cache_hit`, when given, says whether the annotation came from the cache.
   absl::StatusOr<common::AnnotatedPhrase> Annotate(absl::string_view text,
-                                                   bool with_vectors = true) const;
+                                                   bool with_vectors = true,
+                                                   bool* cache_hit = nullptr) const;
   // Task type and argument spans. kInvalidArgument for text with no tokens.
   absl::StatusOr<ParsedInstruction> ParseInstruction(absl::string_view text) const;
 

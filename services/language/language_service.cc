@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/grpc_status.h"
+#include "common/metrics.h"
 #include "common/phrase_proto.h"
 #include "common/validation.h"
 #include "services/language/proto_convert.h"
@@ -27,6 +28,12 @@ absl::Status ValidatePhrases(const google::protobuf::RepeatedPtrField<std::strin
 }
 
 // Analyzer errors name "text"; the RPC names the request field.
+// ttr_cache_lookups_total{cache="annotation"}: the analyzer's text -> annotation cache.
+common::CacheCounters& AnnotationCache() {
+  static auto* counters = new common::CacheCounters("annotation");
+  return *counters;
+}
+
 absl::Status Renamed(const absl::Status& s, const std::string& field) {
   std::string message(s.message());
   if (message.rfind("text", 0) == 0) message = field + message.substr(4);
@@ -72,8 +79,10 @@ grpc::ServerUnaryReactor* LanguageServiceImpl::ParseInstruction(
   ToProto(*parsed, response->mutable_task());
   if (request->describe_arguments()) {
     for (int i = 0; i < response->task().arguments_size(); ++i) {
+      bool hit = false;
       absl::StatusOr<common::AnnotatedPhrase> d = analyzer_->Annotate(
-          ArgumentDescription(response->task().arguments(i).text()), /*with_vectors=*/true);
+          ArgumentDescription(response->task().arguments(i).text()), /*with_vectors=*/true, &hit);
+      AnnotationCache().Record(hit);
       if (!d.ok()) {
         return common::FinishUnary(
             context, Renamed(d.status(), absl::StrCat("task.arguments[", i, "] description")));
@@ -91,8 +100,10 @@ grpc::ServerUnaryReactor* LanguageServiceImpl::Annotate(grpc::CallbackServerCont
     return common::FinishUnary(context, s);
   }
   for (int i = 0; i < request->phrases_size(); ++i) {
+    bool hit = false;
     absl::StatusOr<common::AnnotatedPhrase> p =
-        analyzer_->Annotate(request->phrases(i), request->with_vectors());
+        analyzer_->Annotate(request->phrases(i), request->with_vectors(), &hit);
+    AnnotationCache().Record(hit);
     if (!p.ok()) {
       return common::FinishUnary(context, Renamed(p.status(), absl::StrCat("phrases[", i, "]")));
     }

@@ -55,6 +55,17 @@ TEST(MetricHistogramTest, AValueOnABoundCountsInThatBucket) {
   EXPECT_NEAR(histogram.sum(), 2.2000002, 1e-9);
 }
 
+TEST(CacheCountersTest, CountsHitsAndMissesOfOneCache) {
+  common::MetricRegistry registry;
+  common::CacheCounters cache("annotation", &registry);
+  cache.Record(true);
+  cache.Record(true);
+  cache.Record(false);
+  const std::string text = registry.RenderText();
+  EXPECT_THAT(text, HasSubstr("ttr_cache_lookups_total{cache=\"annotation\",result=\"hit\"} 2"));
+  EXPECT_THAT(text, HasSubstr("ttr_cache_lookups_total{cache=\"annotation\",result=\"miss\"} 1"));
+}
+
 TEST(MetricRegistryTest, RendersPrometheusTextFormat) {
   common::MetricRegistry registry;
   registry.Counter("demo_total", "Demo things.", {{"b", "2"}, {"a", "x\"y"}}).Increment(3);
