@@ -175,9 +175,9 @@ class PendingCall {
   absl::Status status_ ABSL_GUARDED_BY(mu_);
 };
 
-// The scene work a turn starts as soon as it has the scene: Caption, and, when
-// the robot sent regions, the annotation of their captions (Caption returns
-// them as sent), both overlapping whatever the turn does meanwhile.
+// The scene work a turn starts as soon as it has the scene, overlapping whatever
+// the turn does meanwhile: Caption for an image; for regions the robot's own
+// captioner made, the annotation of their captions (nothing to caption).
 struct Resolver::SceneWork {
   std::unique_ptr<PendingCall<ttr::v1::CaptionRequest, ttr::v1::CaptionResponse>> caption;
   std::unique_ptr<PendingCall<ttr::v1::AnnotateRequest, ttr::v1::AnnotateResponse>> annotation;
@@ -429,17 +429,22 @@ absl::Status Resolver::Instruct(const ttr::v1::Instruct& instruct, Turn& t) {
 
 void Resolver::StartScene(const ttr::v1::Scene& scene, Turn& t) {
   t.scene = std::make_unique<SceneWork>();
-  t.scene->caption = std::make_unique<PendingCall<ttr::v1::CaptionRequest, ttr::v1::CaptionResponse>>(
-      "captioning.Caption", t.deadline, &t.arena);
-  ttr::v1::CaptionRequest& caption = t.scene->caption->request();
-  *caption.mutable_scene() = scene;
-  caption.set_max_regions(options_.max_regions);
-  t.scene->caption->Start(backends_->captioning.get(), [](auto* async, auto... args) {
-    async->Caption(args...);
-  });
-  if (!scene.has_regions() || scene.regions().regions_size() == 0) return;
+  if (!scene.has_regions()) {  // An image: the captioning service makes the regions.
+    t.scene->caption =
+        std::make_unique<PendingCall<ttr::v1::CaptionRequest, ttr::v1::CaptionResponse>>(
+            "captioning.Caption", t.deadline, &t.arena);
+    ttr::v1::CaptionRequest& caption = t.scene->caption->request();
+    *caption.mutable_scene() = scene;
+    caption.set_max_regions(options_.max_regions);
+    t.scene->caption->Start(backends_->captioning.get(), [](auto* async, auto... args) {
+      async->Caption(args...);
+    });
+    return;
+  }
+  // Regions from the robot's own captioner need no captioning (DESIGN.md 2).
+  if (scene.regions().regions_size() == 0) return;
   // The captions as sent, each distinct one once; GroundDescription annotates
-  // whatever this misses (a caption Caption changed, an Instruct's description).
+  // whatever this misses (captions past the batch limit, a rephrased description).
   t.scene->annotation =
       std::make_unique<PendingCall<ttr::v1::AnnotateRequest, ttr::v1::AnnotateResponse>>(
           "language.Annotate", t.deadline, &t.arena);
@@ -469,6 +474,21 @@ absl::Status Resolver::Observe(const ttr::v1::Scene& scene, Turn& t) {
 }
 
 absl::Status Resolver::CaptionScene(const ttr::v1::Scene& scene, Turn& t) {
+  if (t.scene->caption == nullptr) {  // The robot sent regions (at most max_regions kept).
+    auto* regions = t.s.mutable_scene_regions()->mutable_regions();
+    const auto& given = scene.regions().regions();
+    const int keep = options_.max_regions > 0 ? std::min(options_.max_regions, given.size())
+                                              : given.size();
+    regions->Clear();
+    regions->Reserve(keep);
+    for (int i = 0; i < keep; ++i) *regions->Add() = given[i];
+    if (scene.has_image_size()) {
+      *t.s.mutable_image_size() = scene.image_size();
+    } else {
+      t.s.clear_image_size();
+    }
+    return absl::OkStatus();
+  }
   TTR_RETURN_IF_ERROR(t.scene->caption->Wait());
   ttr::v1::CaptionResponse& response = t.scene->caption->response();
   t.s.mutable_scene_regions()->mutable_regions()->Swap(response.mutable_regions());

@@ -35,7 +35,9 @@ struct ResolverOptions {
   int max_history = 32;
   // Times a turn is recomputed after losing a compare-and-set race. Default 3.
   int max_store_retries = 3;
-  // Passed to Caption as max_regions; 0 = the captioning server's default.
+  // Regions kept of a scene: passed to Caption as max_regions for an image (0 =
+  // the captioning server's default), and the first ones kept of a scene sent
+  // as regions (0 = all, up to the request limit). Default 0.
   int max_regions = 0;
   // The store's TTL, reported as SessionInfo.expires_unix_ms. Default 30 minutes.
   absl::Duration ttl = absl::Minutes(30);
@@ -69,8 +71,8 @@ class Resolver {
 
   absl::Status Apply(const ttr::v1::ResolveRequest& request, Turn& t);
   absl::Status Instruct(const ttr::v1::Instruct& instruct, Turn& t);
-  // Starts the scene's Caption call and, for a scene of regions, the annotation
-  // of their captions (Instruct overlaps both with ParseInstruction).
+  // Starts the scene's Caption call (an image) or the annotation of its captions
+  // (regions); Instruct overlaps it with ParseInstruction.
   void StartScene(const ttr::v1::Scene& scene, Turn& t);
   // Captions (unless StartScene ran for this turn) and grounds `scene`.
   absl::Status Observe(const ttr::v1::Scene& scene, Turn& t);

@@ -592,10 +592,22 @@ TEST_F(ConversationTest, ADownstreamFailureStoresNothingSoTheTurnCanBeRetried) {
   EXPECT_EQ(ok.session_state(), SESSION_STATE_GROUNDED);
 }
 
+TEST_F(ConversationTest, ARegionSceneIsNotCaptionedAgain) {
+  GroundsAs(Grounding(AMBIGUITY_STATE_NQ, {MakeCandidate("red cup", 10)}, 0));
+  h_.captioning.failure = grpc::Status(grpc::StatusCode::INTERNAL, "must not be called");
+  ResolveResponse r = Ok(InstructRequest(0, true));
+  EXPECT_EQ(r.session_state(), SESSION_STATE_GROUNDED);
+  EXPECT_EQ(h_.captioning.calls, 0);
+  EXPECT_EQ(h_.grounding.last_request.regions_size(), 2);  // Both, as sent.
+  EXPECT_EQ(h_.grounding.last_request.image_size().width(), 640);
+}
+
 TEST_F(ConversationTest, CaptioningRunsAlongsideParsingAndItsErrorsFailTheTurn) {
   h_.captioning.failure = grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "image: not a PNG or JPEG");
   ResolveResponse r;
-  grpc::Status s = h_.Resolve(InstructRequest(0, true), &r);
+  ResolveRequest with_image = InstructRequest(0, false);
+  with_image.mutable_instruct()->mutable_scene()->set_image("not an image");
+  grpc::Status s = h_.Resolve(with_image, &r);
   EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   EXPECT_THAT(s.error_message(), HasSubstr("captioning.Caption: image: not a PNG or JPEG"));
   // Nothing was stored: the robot has no session.
@@ -606,7 +618,7 @@ TEST_F(ConversationTest, CaptioningRunsAlongsideParsingAndItsErrorsFailTheTurn) 
   EXPECT_EQ(h_.stub->GetSession(&c, get, &info).error_code(), grpc::StatusCode::NOT_FOUND);
   // An unparseable instruction with a scene aborts without waiting on the caption.
   h_.captioning.failure = grpc::Status::OK;
-  ResolveRequest req = InstructRequest(0, true);
+  ResolveRequest req = with_image;
   req.mutable_instruct()->set_instruction("lorem ipsum");
   EXPECT_EQ(Ok(req).session_state(), SESSION_STATE_ABORTED);
 }
