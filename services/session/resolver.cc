@@ -92,6 +92,12 @@ absl::Status Call(const char* name, Stub* stub,
 // Annotations by phrase text; the phrases live on the turn's arena.
 using AnnotationsByText = absl::flat_hash_map<absl::string_view, ttr::v1::AnnotatedPhrase*>;
 
+// ttr_cache_lookups_total{cache="session_annotation"}.
+common::CacheCounters& SessionAnnotationCache() {
+  static auto* counters = new common::CacheCounters("session_annotation");
+  return *counters;
+}
+
 // Phrases per Annotate call (the language service takes at most 1024).
 constexpr int kMaxPhrasesPerAnnotate = 1000;
 
@@ -181,6 +187,8 @@ class PendingCall {
 struct Resolver::SceneWork {
   std::unique_ptr<PendingCall<ttr::v1::CaptionRequest, ttr::v1::CaptionResponse>> caption;
   std::unique_ptr<PendingCall<ttr::v1::AnnotateRequest, ttr::v1::AnnotateResponse>> annotation;
+  // Captions the session's annotation cache already had (held for the turn).
+  absl::flat_hash_map<std::string, std::shared_ptr<const ttr::v1::AnnotatedPhrase>> cached;
 };
 
 uint64_t TurnSeed(const std::string& session_id, int64_t turn) {
@@ -214,7 +222,12 @@ ttr::v1::SessionInfo ToSessionInfo(const StoredSession& s, bool with_history) {
 
 Resolver::Resolver(const ResolverOptions& options, const Backends* backends, SessionStore* store,
                    const DeploymentMap* map, common::Clock* clock)
-    : options_(options), backends_(backends), store_(store), map_(map), clock_(clock) {}
+    : options_(options),
+      backends_(backends),
+      store_(store),
+      map_(map),
+      clock_(clock),
+      annotations_(options.annotation_cache, clock) {}
 
 absl::Mutex& Resolver::RobotMutex(const std::string& robot_id) {
   return robot_mutexes_[TurnSeed(robot_id, 0) % robot_mutexes_.size()];
@@ -451,14 +464,22 @@ void Resolver::StartScene(const ttr::v1::Scene& scene, Turn& t) {
   ttr::v1::AnnotateRequest& annotate = t.scene->annotation->request();
   annotate.set_with_vectors(true);
   absl::flat_hash_set<absl::string_view> seen;
+  auto want = [&](absl::string_view text) {
+    if (text.empty() || !seen.insert(text).second) return;
+    std::shared_ptr<const ttr::v1::AnnotatedPhrase> hit = annotations_.Get(text);
+    SessionAnnotationCache().Record(hit != nullptr);
+    if (hit != nullptr) {
+      t.scene->cached.emplace(std::string(text), std::move(hit));
+    } else if (annotate.phrases_size() < kMaxPhrasesPerAnnotate) {
+      annotate.add_phrases(text.data(), text.size());
+    }
+  };
   // An Observe already knows the description (an Instruct learns it from the parse).
-  if (!t.s.description().empty()) {
-    seen.insert(t.s.description());
-    annotate.add_phrases(t.s.description());
-  }
-  for (const ttr::v1::Region& r : scene.regions().regions()) {
-    if (annotate.phrases_size() >= kMaxPhrasesPerAnnotate) break;
-    if (!r.caption().empty() && seen.insert(r.caption()).second) annotate.add_phrases(r.caption());
+  want(t.s.description());
+  for (const ttr::v1::Region& r : scene.regions().regions()) want(r.caption());
+  if (annotate.phrases_size() == 0) {  // Everything was cached.
+    t.scene->annotation.reset();
+    return;
   }
   t.scene->annotation->Start(backends_->language.get(), [](auto* async, auto... args) {
     async->Annotate(args...);
@@ -513,16 +534,36 @@ absl::Status Resolver::GroundDescription(Turn& t) {
   using PendingAnnotate = PendingCall<ttr::v1::AnnotateRequest, ttr::v1::AnnotateResponse>;
   PendingAnnotate* early =
       t.scene != nullptr && t.scene->annotation != nullptr ? t.scene->annotation.get() : nullptr;
+  // `by_text` points into the turn's arena (ours to move) or at annotations
+  // the session's cache holds (`shared`: copied, never moved).
   AnnotationsByText by_text;
+  absl::flat_hash_set<absl::string_view> shared;
   if (t.description != nullptr && t.description->text() == s.description()) {
     by_text.emplace(s.description(), t.description);
+  }
+  if (t.scene != nullptr) {
+    for (const auto& [text, phrase] : t.scene->cached) {
+      if (by_text.emplace(text, const_cast<ttr::v1::AnnotatedPhrase*>(phrase.get())).second) {
+        shared.insert(text);
+      }
+    }
   }
   if (early != nullptr) {
     for (const std::string& text : early->request().phrases()) by_text.emplace(text, nullptr);
   }
   std::vector<absl::string_view> missing;
+  std::vector<std::shared_ptr<const ttr::v1::AnnotatedPhrase>> held;  // Cache hits made here.
   auto need = [&](absl::string_view text) {
-    if (by_text.emplace(text, nullptr).second) missing.push_back(text);
+    if (!by_text.emplace(text, nullptr).second) return;
+    std::shared_ptr<const ttr::v1::AnnotatedPhrase> hit = annotations_.Get(text);
+    SessionAnnotationCache().Record(hit != nullptr);
+    if (hit == nullptr) {
+      missing.push_back(text);
+      return;
+    }
+    by_text[text] = const_cast<ttr::v1::AnnotatedPhrase*>(hit.get());
+    shared.insert(text);
+    held.push_back(std::move(hit));
   };
   need(s.description());
   for (const ttr::v1::Region& r : regions) need(r.caption());
@@ -541,18 +582,21 @@ absl::Status Resolver::GroundDescription(Turn& t) {
   for (const auto& batch : batches) {
     TTR_RETURN_IF_ERROR(batch->Wait());
     TTR_RETURN_IF_ERROR(CollectAnnotations(batch->request(), batch->response(), &by_text));
+    for (int i = 0; i < batch->request().phrases_size(); ++i) {
+      annotations_.Put(batch->request().phrases(i), batch->response().phrases(i));
+    }
   }
   // Each annotation moves (a swap within the arena) into its first use and is
   // copied from there into any later one (two regions with the same caption).
   absl::flat_hash_set<absl::string_view> moved;
   auto take = [&](absl::string_view text, ttr::v1::AnnotatedPhrase* into) {
-    ttr::v1::AnnotatedPhrase*& held = by_text[text];
-    if (moved.insert(text).second) {
-      into->Swap(held);
+    ttr::v1::AnnotatedPhrase*& from = by_text[text];
+    if (!shared.contains(text) && moved.insert(text).second) {
+      into->Swap(from);
     } else {
-      *into = *held;
+      *into = *from;
     }
-    held = into;
+    if (!shared.contains(text)) from = into;
   };
   auto& ground = *t.New<ttr::v1::GroundRequest>();
   take(s.description(), ground.mutable_argument());

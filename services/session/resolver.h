@@ -18,6 +18,7 @@
 #include "absl/synchronization/mutex.h"
 #include "absl/time/time.h"
 #include "common/clock.h"
+#include "services/session/annotation_cache.h"
 #include "services/session/backends.h"
 #include "services/session/deployment_map.h"
 #include "services/session/planner.h"
@@ -42,6 +43,8 @@ struct ResolverOptions {
   // The store's TTL, reported as SessionInfo.expires_unix_ms. Default 30 minutes.
   absl::Duration ttl = absl::Minutes(30);
   PlannerOptions planner;
+  // Annotations kept by caption text between turns (annotation_cache.h).
+  AnnotationCacheOptions annotation_cache;
 };
 
 class Resolver {
@@ -97,6 +100,7 @@ class Resolver {
   const DeploymentMap* const map_;
   common::Clock* const clock_;
   std::array<absl::Mutex, 64> robot_mutexes_;
+  AnnotationCache annotations_;
 };
 
 // SessionInfo as clients see it; without history when `with_history` is false.

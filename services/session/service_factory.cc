@@ -27,6 +27,12 @@ ABSL_FLAG(int, session_workers, 8,
           "Threads that run Resolve turns (each blocks on downstream calls). Env: TTR_SESSION_WORKERS");
 ABSL_FLAG(int, session_max_questions, 4,
           "Questions per conversation before it is aborted. Env: TTR_SESSION_MAX_QUESTIONS");
+ABSL_FLAG(int, session_annotation_cache, 8192,
+          "Caption annotations the session keeps between turns (0 = off). "
+          "Env: TTR_SESSION_ANNOTATION_CACHE");
+ABSL_FLAG(absl::Duration, session_annotation_cache_ttl, absl::Minutes(10),
+          "Age after which a kept annotation is fetched again (a redeployed language model "
+          "shows within it). Env: TTR_SESSION_ANNOTATION_CACHE_TTL");
 ABSL_FLAG(absl::Duration, session_backend_timeout, absl::Seconds(5),
           "Deadline of a turn's downstream calls. Env: TTR_SESSION_BACKEND_TIMEOUT");
 
@@ -55,6 +61,16 @@ absl::StatusOr<std::unique_ptr<SessionServiceImpl>> NewServiceFromFlags() {
     return absl::InvalidArgumentError("session_backend_timeout: must be positive");
   }
   options.resolver.ttl = store_options.ttl;
+  const int cache_entries = absl::GetFlag(FLAGS_session_annotation_cache);
+  if (cache_entries < 0 || cache_entries > 1000000) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "session_annotation_cache: must be in [0, 1000000] (got ", cache_entries, ")"));
+  }
+  options.resolver.annotation_cache.capacity = static_cast<size_t>(cache_entries);
+  options.resolver.annotation_cache.ttl = absl::GetFlag(FLAGS_session_annotation_cache_ttl);
+  if (options.resolver.annotation_cache.ttl <= absl::ZeroDuration()) {
+    return absl::InvalidArgumentError("session_annotation_cache_ttl: must be positive");
+  }
 
   DeploymentMap map;
   const std::string map_path = absl::GetFlag(FLAGS_session_map);

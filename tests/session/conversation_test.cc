@@ -210,6 +210,27 @@ TEST_F(ConversationTest, InstructWithASceneAnnotatesTheCaptionsWhileParsing) {
   EXPECT_EQ(ground.regions(1).caption().text(), "a blue cup");
 }
 
+TEST_F(ConversationTest, ASceneSeenAgainIsNotAnnotatedAgainUntilTheCacheTtl) {
+  GroundsAs(Grounding(AMBIGUITY_STATE_NQ, {MakeCandidate("red cup", 10)}, 0));
+  Ok(InstructRequest(0, true));
+  const int after_first = h_.language.annotate_calls;
+  EXPECT_EQ(after_first, 1);  // The two captions (the description came with the parse).
+  // Another robot on the same scene: every caption comes from the cache.
+  ResolveResponse again = Ok(InstructRequest(0, true, "r2"));
+  EXPECT_EQ(again.session_state(), SESSION_STATE_GROUNDED);
+  EXPECT_EQ(h_.language.annotate_calls, after_first);
+  const ttr::v1::GroundRequest& ground = h_.grounding.last_request;
+  ASSERT_EQ(ground.regions_size(), 2);
+  for (const auto& region : ground.regions()) {
+    EXPECT_EQ(region.caption().text(), region.region().caption());
+    EXPECT_EQ(region.caption().class_vectors_size(), 1);
+  }
+  // Past the TTL (10 minutes by default) the captions are annotated afresh.
+  h_.clock.Advance(absl::Minutes(11));
+  Ok(InstructRequest(0, true, "r3"));
+  EXPECT_EQ(h_.language.annotate_calls, after_first + 1);
+}
+
 TEST_F(ConversationTest, AaAsksWhichOneAndSelectGroundsTheChoice) {
   GroundsAs(Grounding(AMBIGUITY_STATE_AA, {MakeCandidate("red cup", 10), MakeCandidate("red mug", 200)}));
   Means("the second one", Meaning(ANSWER_ACT_SELECT, 1));
