@@ -1,7 +1,8 @@
 // Annotations (with class vectors) that the language service returned, kept by
 // text so a robot that sees the same scene again does not ship its captions to
-// the language service and back on every turn. Bounded (emptied when full) and
-// aged out after a TTL, so a redeployed language model is picked up within it.
+// the language service and back on every turn. Bounded (least recently used
+// out first, one at a time, so a full cache never stalls a turn) and aged out
+// after a TTL, so a redeployed language model is picked up within it.
 // Thread-safe.
 //
 //   AnnotationCache cache({.capacity = 8192, .ttl = absl::Minutes(10)}, clock);
@@ -10,8 +11,10 @@
 #ifndef TTR_SERVICES_SESSION_ANNOTATION_CACHE_H_
 #define TTR_SERVICES_SESSION_ANNOTATION_CACHE_H_
 
+#include <list>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "absl/container/flat_hash_map.h"
 #include "absl/strings/string_view.h"
@@ -39,13 +42,16 @@ class AnnotationCache {
 
  private:
   struct Entry {
+    std::string text;
     std::shared_ptr<const ttr::v1::AnnotatedPhrase> phrase;
     absl::Time added;
   };
+  using Lru = std::list<Entry>;  // Most recently used first.
   const AnnotationCacheOptions options_;
   common::Clock* const clock_;
   absl::Mutex mu_;
-  absl::flat_hash_map<std::string, Entry> entries_ ABSL_GUARDED_BY(mu_);
+  Lru lru_ ABSL_GUARDED_BY(mu_);
+  absl::flat_hash_map<absl::string_view, Lru::iterator> index_ ABSL_GUARDED_BY(mu_);  // Into lru_.
 };
 
 }  // namespace session

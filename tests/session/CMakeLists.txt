@@ -2,6 +2,7 @@
 # conversations against in-process fake backends; Redis with a real redis-server.
 ttr_cc_test(NAME session_planner_test SRCS planner_test.cc DEPS session_lib LABELS unit)
 ttr_cc_test(NAME session_store_test SRCS session_store_test.cc DEPS session_lib LABELS unit)
+ttr_cc_test(NAME session_annotation_cache_test SRCS annotation_cache_test.cc DEPS session_lib LABELS unit)
 ttr_cc_test(NAME session_conversation_test SRCS conversation_test.cc
   DEPS session_service ttr_common_server language_lib LABELS unit)
 ttr_cc_test(NAME session_redis_test SRCS redis_session_test.cc
