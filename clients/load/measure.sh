@@ -116,11 +116,12 @@ measure stack "127.0.0.1:$BASE" "127.0.0.1:$((BASE + 1))"
 kill -TERM "$STACK_PID"; wait "$STACK_PID" || true; STACK_PID=""
 
 # 2. The multi-process stack with Redis sessions; the caches live in language
-#    (annotation) and grounding (description).
+#    (annotation), grounding (description) and session (session_annotation).
 export TTR_BASE_PORT=$(free_base) TTR_RUN_DIR="$OUT/run" TTR_BIN_DIR="$BIN" TTR_LOG_LEVEL=warn
 export TTR_METRICS_BASE_PORT=$(free_base)
 deploy/local/stack.sh start --redis
 measure multiprocess "127.0.0.1:$((TTR_BASE_PORT + 4))" \
-  "127.0.0.1:$((TTR_METRICS_BASE_PORT + 1))" "127.0.0.1:$((TTR_METRICS_BASE_PORT + 2))"
+  "127.0.0.1:$((TTR_METRICS_BASE_PORT + 1))" "127.0.0.1:$((TTR_METRICS_BASE_PORT + 2))" \
+  "127.0.0.1:$((TTR_METRICS_BASE_PORT + 4))"
 deploy/local/stack.sh stop
 echo "reports in $OUT"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <optional>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
@@ -166,6 +167,8 @@ absl::StatusOr<std::unique_ptr<Analyzer>> Analyzer::FromModels(
   }
   std::unique_ptr<Analyzer> a(new Analyzer());
   a->options_ = options;
+  a->annotations_ = std::make_unique<common::LruCache<common::AnnotatedPhrase>>(options.cache_entries);
+  a->parses_ = std::make_unique<common::LruCache<ParsedInstruction>>(options.cache_entries);
   TTR_ASSIGN_OR_RETURN(a->extractor_,
                        FeatureExtractor::Create(wordnet.get(), options.use_link_grammar));
   a->wordnet_ = std::move(wordnet);
@@ -216,47 +219,26 @@ common::AnnotatedPhrase Analyzer::AnnotateUncached(const std::vector<std::string
 absl::StatusOr<common::AnnotatedPhrase> Analyzer::Annotate(absl::string_view text,
                                                            bool with_vectors,
                                                            bool* cache_hit) const {
-  const std::string key(text);
-  if (cache_hit != nullptr) *cache_hit = false;
-  if (options_.cache_entries > 0) {
-    absl::MutexLock lock(&cache_mu_);
-    auto it = cache_.find(key);
-    if (it != cache_.end()) {
-      lru_.splice(lru_.begin(), lru_, it->second);
-      if (cache_hit != nullptr) *cache_hit = true;
-      common::AnnotatedPhrase copy = it->second->second;
-      if (!with_vectors) {
-        for (auto& v : copy.class_vectors) v.clear();
-      }
-      return copy;
+  std::optional<common::AnnotatedPhrase> cached = annotations_->Get(text);
+  if (cache_hit != nullptr) *cache_hit = cached.has_value();
+  if (!cached) {
+    const std::vector<std::string> words = Tokenize(text);
+    if (!HasWord(words)) {
+      return absl::InvalidArgumentError("text: has no words (only spaces or punctuation)");
     }
-  }
-  const std::vector<std::string> words = Tokenize(text);
-  if (!HasWord(words)) {
-    return absl::InvalidArgumentError("text: has no words (only spaces or punctuation)");
-  }
-  if (words.size() > options_.max_tokens) {
-    return absl::InvalidArgumentError(absl::StrCat("text: ", words.size(),
-                                                   " tokens exceeds the limit of ",
-                                                   options_.max_tokens, " tokens"));
-  }
-  // Cached entries always carry vectors so one entry serves both kinds of call.
-  common::AnnotatedPhrase phrase = AnnotateUncached(words, text, true);
-  if (options_.cache_entries > 0) {
-    absl::MutexLock lock(&cache_mu_);
-    if (!cache_.contains(key)) {
-      lru_.emplace_front(key, phrase);
-      cache_[key] = lru_.begin();
-      while (lru_.size() > options_.cache_entries) {
-        cache_.erase(lru_.back().first);
-        lru_.pop_back();
-      }
+    if (words.size() > options_.max_tokens) {
+      return absl::InvalidArgumentError(absl::StrCat("text: ", words.size(),
+                                                     " tokens exceeds the limit of ",
+                                                     options_.max_tokens, " tokens"));
     }
+    // Cached entries always carry vectors so one entry serves both kinds of call.
+    cached = AnnotateUncached(words, text, true);
+    annotations_->Put(text, *cached);
   }
   if (!with_vectors) {
-    for (auto& v : phrase.class_vectors) v.clear();
+    for (auto& v : cached->class_vectors) v.clear();
   }
-  return phrase;
+  return *std::move(cached);
 }
 
 common::AnnotatedPhrase Analyzer::AnnotateWords(const std::vector<std::string>& words,
@@ -265,6 +247,7 @@ common::AnnotatedPhrase Analyzer::AnnotateWords(const std::vector<std::string>& 
 }
 
 absl::StatusOr<ParsedInstruction> Analyzer::ParseInstruction(absl::string_view text) const {
+  if (std::optional<ParsedInstruction> cached = parses_->Get(text)) return *std::move(cached);
   const std::vector<std::string> words = Tokenize(text);
   if (!HasWord(words)) {
     return absl::InvalidArgumentError("text: has no words (only spaces or punctuation)");
@@ -274,7 +257,9 @@ absl::StatusOr<ParsedInstruction> Analyzer::ParseInstruction(absl::string_view t
                                                    " tokens exceeds the limit of ",
                                                    options_.max_tokens, " tokens"));
   }
-  return ParseWords(words);
+  ParsedInstruction parsed = ParseWords(words);
+  parses_->Put(text, parsed);
+  return parsed;
 }
 
 ParsedInstruction Analyzer::ParseWords(const std::vector<std::string>& words) const {

@@ -22,6 +22,7 @@
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
 #include "absl/synchronization/mutex.h"
+#include "common/lru_cache.h"
 #include "common/phrase.h"
 #include "services/language/crf.h"
 #include "services/language/embeddings.h"
@@ -128,12 +129,9 @@ class Analyzer {
   CrfModel classes_, task_, args_;
   std::unique_ptr<Embeddings> embeddings_;
 
-  // Bounded LRU cache of annotations (with vectors) keyed by text.
-  mutable absl::Mutex cache_mu_;
-  mutable std::list<std::pair<std::string, common::AnnotatedPhrase>> lru_ ABSL_GUARDED_BY(cache_mu_);
-  mutable absl::flat_hash_map<std::string,
-                              std::list<std::pair<std::string, common::AnnotatedPhrase>>::iterator>
-      cache_ ABSL_GUARDED_BY(cache_mu_);
+  // Bounded LRU caches keyed by text: annotations (with vectors) and parses.
+  std::unique_ptr<common::LruCache<common::AnnotatedPhrase>> annotations_;
+  std::unique_ptr<common::LruCache<ParsedInstruction>> parses_;
 };
 
 }  // namespace language

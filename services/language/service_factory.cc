@@ -11,7 +11,8 @@ ABSL_FLAG(std::string, language_vectors, "",
           "GloVe-format word vectors; \"\" = <language_models_dir>/vectors.txt.");
 ABSL_FLAG(bool, language_use_link_grammar, false,
           "Add link-grammar parse features (needs the *-lg.crf models).");
-ABSL_FLAG(int, language_cache_entries, 4096, "Annotate cache entries (0 = off).");
+ABSL_FLAG(int, language_cache_entries, 4096,
+          "Entries of each of the Annotate and ParseInstruction caches (0 = off).");
 ABSL_FLAG(std::string, language_swi_params, "data/params/grounding.json",
           "JSON params file with the SWI class weights (\"weights\").");
 

@@ -11,16 +11,12 @@
 #ifndef TTR_SERVICES_SESSION_ANNOTATION_CACHE_H_
 #define TTR_SERVICES_SESSION_ANNOTATION_CACHE_H_
 
-#include <list>
 #include <memory>
-#include <string>
-#include <utility>
 
-#include "absl/container/flat_hash_map.h"
 #include "absl/strings/string_view.h"
-#include "absl/synchronization/mutex.h"
 #include "absl/time/time.h"
 #include "common/clock.h"
+#include "common/lru_cache.h"
 #include "ttr/v1/common.pb.h"
 
 namespace session {
@@ -42,16 +38,12 @@ class AnnotationCache {
 
  private:
   struct Entry {
-    std::string text;
     std::shared_ptr<const ttr::v1::AnnotatedPhrase> phrase;
     absl::Time added;
   };
-  using Lru = std::list<Entry>;  // Most recently used first.
   const AnnotationCacheOptions options_;
   common::Clock* const clock_;
-  absl::Mutex mu_;
-  Lru lru_ ABSL_GUARDED_BY(mu_);
-  absl::flat_hash_map<absl::string_view, Lru::iterator> index_ ABSL_GUARDED_BY(mu_);  // Into lru_.
+  common::LruCache<Entry> entries_;
 };
 
 }  // namespace session
