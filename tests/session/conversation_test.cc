@@ -215,10 +215,13 @@ TEST_F(ConversationTest, ASceneSeenAgainIsNotAnnotatedAgainUntilTheCacheTtl) {
   Ok(InstructRequest(0, true));
   const int after_first = h_.language.annotate_calls;
   EXPECT_EQ(after_first, 1);  // The two captions (the description came with the parse).
-  // Another robot on the same scene: every caption comes from the cache.
-  ResolveResponse again = Ok(InstructRequest(0, true, "r2"));
+  // Seen a second time (another robot): annotated again, and now kept.
+  Ok(InstructRequest(0, true, "r2"));
+  EXPECT_EQ(h_.language.annotate_calls, after_first + 1);
+  // A third time: every caption comes from the cache.
+  ResolveResponse again = Ok(InstructRequest(0, true, "r4"));
   EXPECT_EQ(again.session_state(), SESSION_STATE_GROUNDED);
-  EXPECT_EQ(h_.language.annotate_calls, after_first);
+  EXPECT_EQ(h_.language.annotate_calls, after_first + 1);
   const ttr::v1::GroundRequest& ground = h_.grounding.last_request;
   ASSERT_EQ(ground.regions_size(), 2);
   for (const auto& region : ground.regions()) {
@@ -228,7 +231,7 @@ TEST_F(ConversationTest, ASceneSeenAgainIsNotAnnotatedAgainUntilTheCacheTtl) {
   // Past the TTL (10 minutes by default) the captions are annotated afresh.
   h_.clock.Advance(absl::Minutes(11));
   Ok(InstructRequest(0, true, "r3"));
-  EXPECT_EQ(h_.language.annotate_calls, after_first + 1);
+  EXPECT_EQ(h_.language.annotate_calls, after_first + 2);
 }
 
 TEST_F(ConversationTest, AaAsksWhichOneAndSelectGroundsTheChoice) {
