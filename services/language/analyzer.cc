@@ -216,23 +216,29 @@ common::AnnotatedPhrase Analyzer::AnnotateUncached(const std::vector<std::string
   return phrase;
 }
 
+absl::StatusOr<std::vector<std::string>> Analyzer::Words(absl::string_view text) const {
+  std::vector<std::string> words = Tokenize(text);
+  if (!HasWord(words)) {
+    return absl::InvalidArgumentError("text: has no words (only spaces or punctuation)");
+  }
+  if (words.size() > options_.max_tokens) {
+    return absl::InvalidArgumentError(absl::StrCat("text: ", words.size(),
+                                                   " tokens exceeds the limit of ",
+                                                   options_.max_tokens, " tokens"));
+  }
+  return words;
+}
+
 absl::StatusOr<common::AnnotatedPhrase> Analyzer::Annotate(absl::string_view text,
                                                            bool with_vectors,
                                                            bool* cache_hit) const {
   std::optional<common::AnnotatedPhrase> cached = annotations_->Get(text);
   if (cache_hit != nullptr) *cache_hit = cached.has_value();
   if (!cached) {
-    const std::vector<std::string> words = Tokenize(text);
-    if (!HasWord(words)) {
-      return absl::InvalidArgumentError("text: has no words (only spaces or punctuation)");
-    }
-    if (words.size() > options_.max_tokens) {
-      return absl::InvalidArgumentError(absl::StrCat("text: ", words.size(),
-                                                     " tokens exceeds the limit of ",
-                                                     options_.max_tokens, " tokens"));
-    }
+    absl::StatusOr<std::vector<std::string>> words = Words(text);
+    if (!words.ok()) return words.status();
     // Cached entries always carry vectors so one entry serves both kinds of call.
-    cached = AnnotateUncached(words, text, true);
+    cached = AnnotateUncached(*words, text, true);
     annotations_->Put(text, *cached);
   }
   if (!with_vectors) {
@@ -248,16 +254,9 @@ common::AnnotatedPhrase Analyzer::AnnotateWords(const std::vector<std::string>& 
 
 absl::StatusOr<ParsedInstruction> Analyzer::ParseInstruction(absl::string_view text) const {
   if (std::optional<ParsedInstruction> cached = parses_->Get(text)) return *std::move(cached);
-  const std::vector<std::string> words = Tokenize(text);
-  if (!HasWord(words)) {
-    return absl::InvalidArgumentError("text: has no words (only spaces or punctuation)");
-  }
-  if (words.size() > options_.max_tokens) {
-    return absl::InvalidArgumentError(absl::StrCat("text: ", words.size(),
-                                                   " tokens exceeds the limit of ",
-                                                   options_.max_tokens, " tokens"));
-  }
-  ParsedInstruction parsed = ParseWords(words);
+  absl::StatusOr<std::vector<std::string>> words = Words(text);
+  if (!words.ok()) return words.status();
+  ParsedInstruction parsed = ParseWords(*words);
   parses_->Put(text, parsed);
   return parsed;
 }

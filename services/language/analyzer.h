@@ -120,6 +120,8 @@ class Analyzer {
 
  private:
   Analyzer() = default;
+  // `text` tokenised; kInvalidArgument without a word or over options_.max_tokens.
+  absl::StatusOr<std::vector<std::string>> Words(absl::string_view text) const;
   common::AnnotatedPhrase AnnotateUncached(const std::vector<std::string>& words,
                                            absl::string_view text, bool with_vectors) const;
 

@@ -406,12 +406,17 @@ TEST_F(ConversationTest, CancelAbortsWithTheReason) {
   EXPECT_EQ(r.abort_reason(), "cancelled: battery low");
 }
 
-TEST_F(ConversationTest, AnUnmappedMotionGoalIsGroundedWithoutItsPreposition) {
+// A motion task with one goal span ("to the corridor").
+Task MotionTo(const std::string& goal) {
   Task go;
   go.set_type(TASK_TYPE_MOTION);
   go.add_arguments()->set_role(ROLE_GOAL);
-  go.mutable_arguments(0)->set_text("to the red chair");
-  h_.language.tasks["go to the red chair"] = go;
+  go.mutable_arguments(0)->set_text(goal);
+  return go;
+}
+
+TEST_F(ConversationTest, AnUnmappedMotionGoalIsGroundedWithoutItsPreposition) {
+  h_.language.tasks["go to the red chair"] = MotionTo("to the red chair");
   GroundsAs(Grounding(AMBIGUITY_STATE_NQ, {MakeCandidate("red chair", 10)}, 0));
   ResolveRequest req;
   req.set_robot_id("r1");
@@ -422,11 +427,7 @@ TEST_F(ConversationTest, AnUnmappedMotionGoalIsGroundedWithoutItsPreposition) {
 }
 
 TEST_F(ConversationTest, MotionToANamedAreaIsGroundedFromTheMap) {
-  Task go;
-  go.set_type(TASK_TYPE_MOTION);
-  go.add_arguments()->set_role(ROLE_GOAL);
-  go.mutable_arguments(0)->set_text("to the corridor");
-  h_.language.tasks["go to the corridor"] = go;
+  h_.language.tasks["go to the corridor"] = MotionTo("to the corridor");
   ResolveRequest req;
   req.set_robot_id("r1");
   req.mutable_instruct()->set_instruction("go to the corridor");
