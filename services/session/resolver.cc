@@ -534,36 +534,28 @@ absl::Status Resolver::GroundDescription(Turn& t) {
   using PendingAnnotate = PendingCall<ttr::v1::AnnotateRequest, ttr::v1::AnnotateResponse>;
   PendingAnnotate* early =
       t.scene != nullptr && t.scene->annotation != nullptr ? t.scene->annotation.get() : nullptr;
-  // `by_text` points into the turn's arena (ours to move) or at annotations
-  // the session's cache holds (`shared`: copied, never moved).
+  // Annotations on the turn's arena (`by_text`: ours to move) and those the
+  // session's cache holds (`cached`: shared, copied).
   AnnotationsByText by_text;
-  absl::flat_hash_set<absl::string_view> shared;
+  absl::flat_hash_map<absl::string_view, std::shared_ptr<const ttr::v1::AnnotatedPhrase>> cached;
   if (t.description != nullptr && t.description->text() == s.description()) {
     by_text.emplace(s.description(), t.description);
   }
-  if (t.scene != nullptr) {
-    for (const auto& [text, phrase] : t.scene->cached) {
-      if (by_text.emplace(text, const_cast<ttr::v1::AnnotatedPhrase*>(phrase.get())).second) {
-        shared.insert(text);
-      }
-    }
-  }
+  if (t.scene != nullptr) cached.insert(t.scene->cached.begin(), t.scene->cached.end());
   if (early != nullptr) {
     for (const std::string& text : early->request().phrases()) by_text.emplace(text, nullptr);
   }
   std::vector<absl::string_view> missing;
-  std::vector<std::shared_ptr<const ttr::v1::AnnotatedPhrase>> held;  // Cache hits made here.
   auto need = [&](absl::string_view text) {
-    if (!by_text.emplace(text, nullptr).second) return;
+    if (by_text.contains(text) || cached.contains(text)) return;
     std::shared_ptr<const ttr::v1::AnnotatedPhrase> hit = annotations_.Get(text);
     SessionAnnotationCache().Record(hit != nullptr);
-    if (hit == nullptr) {
+    if (hit != nullptr) {
+      cached.emplace(text, std::move(hit));
+    } else {
+      by_text.emplace(text, nullptr);
       missing.push_back(text);
-      return;
     }
-    by_text[text] = const_cast<ttr::v1::AnnotatedPhrase*>(hit.get());
-    shared.insert(text);
-    held.push_back(std::move(hit));
   };
   need(s.description());
   for (const ttr::v1::Region& r : regions) need(r.caption());
@@ -586,17 +578,22 @@ absl::Status Resolver::GroundDescription(Turn& t) {
       annotations_.Put(batch->request().phrases(i), batch->response().phrases(i));
     }
   }
-  // Each annotation moves (a swap within the arena) into its first use and is
-  // copied from there into any later one (two regions with the same caption).
+  // A cached annotation is copied; one of the turn's moves (a swap within the
+  // arena) into its first use and is copied from there into any later one (two
+  // regions with the same caption).
   absl::flat_hash_set<absl::string_view> moved;
   auto take = [&](absl::string_view text, ttr::v1::AnnotatedPhrase* into) {
+    if (auto it = cached.find(text); it != cached.end()) {
+      *into = *it->second;
+      return;
+    }
     ttr::v1::AnnotatedPhrase*& from = by_text[text];
-    if (!shared.contains(text) && moved.insert(text).second) {
+    if (moved.insert(text).second) {
       into->Swap(from);
     } else {
       *into = *from;
     }
-    if (!shared.contains(text)) from = into;
+    from = into;
   };
   auto& ground = *t.New<ttr::v1::GroundRequest>();
   take(s.description(), ground.mutable_argument());
