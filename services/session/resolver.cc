@@ -440,6 +440,12 @@ absl::Status Resolver::Instruct(const ttr::v1::Instruct& instruct, Turn& t) {
   return absl::OkStatus();
 }
 
+std::shared_ptr<const ttr::v1::AnnotatedPhrase> Resolver::CachedAnnotation(absl::string_view text) {
+  std::shared_ptr<const ttr::v1::AnnotatedPhrase> hit = annotations_.Get(text);
+  SessionAnnotationCache().Record(hit != nullptr);
+  return hit;
+}
+
 void Resolver::StartScene(const ttr::v1::Scene& scene, Turn& t) {
   t.scene = std::make_unique<SceneWork>();
   if (!scene.has_regions()) {  // An image: the captioning service makes the regions.
@@ -466,8 +472,7 @@ void Resolver::StartScene(const ttr::v1::Scene& scene, Turn& t) {
   absl::flat_hash_set<absl::string_view> seen;
   auto want = [&](absl::string_view text) {
     if (text.empty() || !seen.insert(text).second) return;
-    std::shared_ptr<const ttr::v1::AnnotatedPhrase> hit = annotations_.Get(text);
-    SessionAnnotationCache().Record(hit != nullptr);
+    std::shared_ptr<const ttr::v1::AnnotatedPhrase> hit = CachedAnnotation(text);
     if (hit != nullptr) {
       t.scene->cached.emplace(std::string(text), std::move(hit));
     } else if (annotate.phrases_size() < kMaxPhrasesPerAnnotate) {
@@ -548,8 +553,7 @@ absl::Status Resolver::GroundDescription(Turn& t) {
   std::vector<absl::string_view> missing;
   auto need = [&](absl::string_view text) {
     if (by_text.contains(text) || cached.contains(text)) return;
-    std::shared_ptr<const ttr::v1::AnnotatedPhrase> hit = annotations_.Get(text);
-    SessionAnnotationCache().Record(hit != nullptr);
+    std::shared_ptr<const ttr::v1::AnnotatedPhrase> hit = CachedAnnotation(text);
     if (hit != nullptr) {
       cached.emplace(text, std::move(hit));
     } else {

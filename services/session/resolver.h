@@ -77,6 +77,9 @@ class Resolver {
   // Starts the scene's Caption call (an image) or the annotation of its captions
   // (regions); Instruct overlaps it with ParseInstruction.
   void StartScene(const ttr::v1::Scene& scene, Turn& t);
+  // The session cache's annotation of `text` (nullptr on a miss), counted in
+  // ttr_cache_lookups_total{cache="session_annotation"}.
+  std::shared_ptr<const ttr::v1::AnnotatedPhrase> CachedAnnotation(absl::string_view text);
   // Captions (unless StartScene ran for this turn) and grounds `scene`.
   absl::Status Observe(const ttr::v1::Scene& scene, Turn& t);
   absl::Status Answer(const std::string& text, Turn& t);
