@@ -6,22 +6,39 @@ Checks phrases.jsonl (tokens/labels same length, labels valid), instructions.jso
 word_pairs.tsv (three tab-separated fields, score in [0, 10], no duplicate pair),
 and that every token list follows the team tokenisation convention (re-tokenising
 the joined tokens gives the same tokens). Prints counts per class / task / role.
+Also vg_phrases.jsonl (real Visual Genome captions: phrases plus an integer
+"scene"; each of them must also be in phrases.jsonl with the same labels), and
+the HuRIC overlap rule: no training sentence (phrases.jsonl, instructions.jsonl,
+vg_phrases.jsonl, handwritten/*.txt) may equal a HuRIC dev sentence once both are
+normalised (lowercase, punctuation dropped, vocatives and politeness words such
+as "robot", "please", "can you" removed); every overlap is an error listed as
+file:line and sentence. The HuRIC file is only read for that comparison; when it
+is absent the check is skipped with a note.
 Exit status 1 when any error is found.
 
-Usage: python3 data/language/tools/check.py [DIR] [--update-guidelines]
-(--update-guidelines also writes the counts into DIR/GUIDELINES.md)
+Usage: python3 data/language/tools/check.py [DIR] [--update-guidelines] [--huric PATH]
+(--update-guidelines also writes the counts into DIR/GUIDELINES.md; --huric
+defaults to ../shared/data/huric/dev.jsonl relative to the repository root,
+"" skips the overlap check)
 """
 
+import argparse
 import collections
+import glob
 import json
 import math
 import os
+import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import CLASSES, TASK_ROLES, tokenize  # noqa: E402
+from common import CLASSES, TASK_ROLES, normalise, sentence_hash, tokenize  # noqa: E402
 
 errors = []
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
+DEFAULT_HURIC = os.path.join(REPO, "..", "shared", "data", "huric", "dev.jsonl")
 
 
 def err(path, n, msg):
@@ -177,10 +194,123 @@ def check_pairs(path):
     print("  scores: " + " ".join("[%d,%d):%d" % (k, k + 2, buckets[k]) for k in sorted(buckets)))
 
 
+def check_vg_phrases(path, phrases_path):
+    """vg_phrases.jsonl: phrase checks, an integer scene per item, and every item
+    also in phrases.jsonl with the same labels (the CRF trains on them there)."""
+    in_main = {}
+    if os.path.exists(phrases_path):
+        for _, o in read_jsonl(phrases_path):
+            if isinstance(o.get("tokens"), list):
+                in_main[tuple(o["tokens"])] = o.get("labels")
+    scenes = collections.Counter()
+    for n, o in read_jsonl(path):
+        sc = o.get("scene")
+        if not isinstance(sc, int) or isinstance(sc, bool):
+            err(path, n, "scene must be an integer image_id, got %r" % (sc,))
+        else:
+            scenes[sc] += 1
+        toks = o.get("tokens")
+        if isinstance(toks, list) and in_main.get(tuple(toks)) != o.get("labels"):
+            err(path, n, "not in phrases.jsonl with the same labels: %s" % " ".join(
+                map(str, toks)))
+    check_phrases(path)
+    print("  scenes: %d (%d-%d phrases a scene)" % (
+        len(scenes), min(scenes.values()) if scenes else 0,
+        max(scenes.values()) if scenes else 0))
+
+
+_MARK_SPAN = re.compile(r"\[([^\]]+)\][a-z_]+")
+_MARK_WORD = re.compile(r"/[oal](?=\s|$)")
+
+
+def handwritten_text(line):
+    """The plain sentence of a hand-written markup line (any of the formats)."""
+    if "|" in line:
+        line = line.split("|", 1)[1]
+    line = _MARK_SPAN.sub(lambda m: m.group(1), line)
+    return _MARK_WORD.sub("", line)
+
+
+def training_sentences(d):
+    """(file, line, tokens) of every training sentence under DIR."""
+    for name in ("phrases.jsonl", "instructions.jsonl", "vg_phrases.jsonl"):
+        path = os.path.join(d, name)
+        if not os.path.exists(path):
+            continue
+        with open(path, encoding="utf-8") as f:
+            for n, line in enumerate(f, 1):
+                try:
+                    toks = json.loads(line).get("tokens")
+                except (json.JSONDecodeError, AttributeError):
+                    continue
+                if isinstance(toks, list):
+                    yield name, n, [str(t) for t in toks]
+    for path in sorted(glob.glob(os.path.join(d, "handwritten", "*.txt"))):
+        with open(path, encoding="utf-8") as f:
+            for n, line in enumerate(f, 1):
+                line = line.strip()
+                if line and not line.startswith("#"):
+                    yield "handwritten/" + os.path.basename(path), n, \
+                        tokenize(handwritten_text(line))
+
+
+def huric_sentences(huric):
+    dev = set()
+    with open(huric, encoding="utf-8") as f:
+        for line in f:
+            try:
+                toks = json.loads(line).get("tokens")
+            except (json.JSONDecodeError, AttributeError):
+                continue
+            if isinstance(toks, list) and normalise(toks):
+                dev.add(normalise(toks))
+    return dev
+
+
+def write_exclusions(d, huric):
+    hashes = sorted({sentence_hash(list(t)) for t in huric_sentences(huric)})
+    with open(os.path.join(d, "huric_exclude.txt"), "w", encoding="utf-8") as f:
+        f.write("# SHA-1 (first 16 hex digits) of each normalised HuRIC dev sentence\n"
+                "# (common.normalise). generate.py never emits a generated item with one\n"
+                "# of these hashes; written by check.py --write-exclusions. No sentence\n"
+                "# text is kept here.\n")
+        for h in hashes:
+            f.write(h + "\n")
+    print("wrote %d hashes to %s" % (len(hashes), os.path.join(d, "huric_exclude.txt")))
+
+
+def check_huric(d, huric):
+    """Fails on any training sentence equal to a normalised HuRIC dev sentence."""
+    if not huric:
+        print("huric overlap: skipped (--huric \"\")")
+        return
+    if not os.path.exists(huric):
+        print("huric overlap: skipped, %s not found" % huric)
+        return
+    dev = huric_sentences(huric)
+    hits = 0
+    for name, n, toks in training_sentences(d):
+        if normalise(toks) in dev:
+            hits += 1
+            errors.append("%s:%d: sentence in HuRIC dev (normalised): %s" % (
+                name, n, " ".join(toks)))
+    print("huric overlap: %d dev sentences, %d training sentences overlap" % (len(dev), hits))
+
+
 def main():
-    args = [a for a in sys.argv[1:] if not a.startswith("--")]
-    update = "--update-guidelines" in sys.argv
-    d = args[0] if args else os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("dir", nargs="?", default=os.path.dirname(HERE))
+    ap.add_argument("--update-guidelines", action="store_true")
+    ap.add_argument("--huric", default=DEFAULT_HURIC,
+                    help="HuRIC dev JSONL (evaluation only) for the overlap check")
+    ap.add_argument("--write-exclusions", action="store_true",
+                    help="write DIR/huric_exclude.txt (hashes of the normalised HuRIC dev "
+                         "sentences, which generate.py never emits) and exit")
+    a = ap.parse_args()
+    if a.write_exclusions:
+        write_exclusions(a.dir, a.huric)
+        return
+    d, update = a.dir, a.update_guidelines
     if update:
         import contextlib
         import io
@@ -198,6 +328,7 @@ def main():
             f.write(text)
     else:
         run(d)
+    check_huric(d, os.path.normpath(a.huric) if a.huric else "")
     if errors:
         print("%d error(s):" % len(errors))
         for e in errors[:200]:
@@ -209,6 +340,8 @@ def main():
 def run(d):
     check_phrases(os.path.join(d, "phrases.jsonl"))
     check_instructions(os.path.join(d, "instructions.jsonl"))
+    if os.path.exists(os.path.join(d, "vg_phrases.jsonl")):
+        check_vg_phrases(os.path.join(d, "vg_phrases.jsonl"), os.path.join(d, "phrases.jsonl"))
     if os.path.exists(os.path.join(d, "word_pairs.tsv")):
         check_pairs(os.path.join(d, "word_pairs.tsv"))
     else:

@@ -1,6 +1,9 @@
 """Shared helpers for the language corpora tools: the team tokeniser and the
 label/role inventories. Pure functions, no state; safe to import anywhere."""
 
+import hashlib
+import re
+
 CLASSES = ("object", "attribute", "spatial_landmark", "other")
 
 TASK_ROLES = {
@@ -49,3 +52,40 @@ def _split_contraction(word):
         if word.endswith(suf) and len(word) > len(suf):
             return [word[: -len(suf)], suf]
     return [word]
+
+
+# Vocatives and politeness words dropped before comparing with HuRIC (longest
+# first; multi-word entries only as a whole).
+POLITE = [("would", "you", "mind"), ("could", "you", "please"), ("can", "you", "please"),
+          ("can", "you"), ("could", "you"), ("would", "you"), ("will", "you"),
+          ("thank", "you"), ("robot",), ("please",), ("kindly",), ("hey",), ("ok",),
+          ("okay",), ("thanks",), ("pls",), ("plz",)]
+_PUNCT_TOKEN = re.compile(r"^[^\w]+$")
+
+
+def normalise(tokens):
+    """Lowercase, punctuation dropped, vocatives/politeness words removed."""
+    toks = []
+    for t in tokens:
+        t = t.lower()
+        if _PUNCT_TOKEN.match(t):
+            continue
+        t = t.strip(",.!?;:\"")
+        if t:
+            toks.append(t)
+    out, i = [], 0
+    while i < len(toks):
+        for p in POLITE:
+            if tuple(toks[i:i + len(p)]) == p:
+                i += len(p)
+                break
+        else:
+            out.append(toks[i])
+            i += 1
+    return tuple(out)
+
+
+def sentence_hash(tokens):
+    """Short SHA-1 of the normalised sentence (the generator's HuRIC exclusion list
+    stores these, never the sentences)."""
+    return hashlib.sha1(" ".join(normalise(tokens)).encode("utf-8")).hexdigest()[:16]

@@ -2,6 +2,11 @@
 """Deterministic generator of the language corpora (data/language/):
 phrases.jsonl (semantic classes) and instructions.jsonl (task + BIO roles).
 
+Also vg_phrases.jsonl: the hand-labelled real Visual Genome captions
+(handwritten/vg_phrases.txt), same format as phrases.jsonl plus "scene" (the
+image_id). They are ALSO part of phrases.jsonl (with their "scene" field, which
+the C++ reader ignores), so the semantic-class CRF trains on them.
+
 Output = hand-written items (handwritten/*.txt, parsed by markup.py) + generated
 items from the lexicons (lexicon.py) and the templates below, deduplicated and
 shuffled with a fixed seed. Running it twice gives byte-identical files.
@@ -19,7 +24,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import lexicon as L  # noqa: E402
 import markup  # noqa: E402
-from common import tokenize  # noqa: E402
+from common import sentence_hash, tokenize  # noqa: E402
 
 SEED = 20261212
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -1267,6 +1272,16 @@ def gen_go_and(rng):
 
 # ----------------------------------------------------------------------------
 
+def read_exclusions():
+    """Hashes of normalised HuRIC dev sentences (huric_exclude.txt): a generated
+    item with one of them is never emitted (HuRIC is evaluation-only)."""
+    path = os.path.join(ROOT, "huric_exclude.txt")
+    if not os.path.exists(path):
+        return frozenset()
+    with open(path, encoding="utf-8") as f:
+        return frozenset(l.strip() for l in f if l.strip() and not l.startswith("#"))
+
+
 def dedupe(items, key):
     seen, out = set(), []
     for it in items:
@@ -1288,16 +1303,23 @@ def main():
     rng = random.Random(SEED)
 
     hand_ph = markup.read_phrases(os.path.join(ROOT, "handwritten", "phrases.txt"))
+    vg_ph = markup.read_vg_phrases(os.path.join(ROOT, "handwritten", "vg_phrases.txt"))
     hand_in = markup.read_instructions(os.path.join(ROOT, "handwritten", "instructions.txt"))
 
+    excluded = read_exclusions()
     gen_ph = []
     while len(gen_ph) < args.phrases:
         item = gen_answer(rng) if rng.random() < 0.16 else gen_phrase(rng)
         if len(item["tokens"]) > 15:  # phrases are 1-15 tokens
             continue
+        if sentence_hash(item["tokens"]) in excluded:
+            continue
         gen_ph.append(item)
         gen_ph = dedupe(gen_ph, lambda x: tuple(x["tokens"]))
-    phrases = dedupe(hand_ph + gen_ph, lambda x: tuple(x["tokens"]))
+    vg_ph = dedupe(vg_ph, lambda x: tuple(x["tokens"]))
+    vg_out = [{"tokens": x["tokens"], "labels": x["labels"], "scene": x["scene"]}
+              for x in vg_ph]  # file order = scene order of vg_phrases.txt
+    phrases = dedupe(hand_ph + vg_out + gen_ph, lambda x: tuple(x["tokens"]))
 
     mix = [(gen_bringing, 0.19), (gen_motion, 0.13), (gen_searching, 0.12),
            (gen_taking, 0.11), (gen_placing, 0.11), (gen_change_state, 0.09),
@@ -1310,19 +1332,25 @@ def main():
             acc += w
             if x < acc:
                 break
-        gen_in.append(fn(rng).item(rng))
+        item = fn(rng).item(rng)
+        if sentence_hash(item["tokens"]) in excluded:
+            continue
+        gen_in.append(item)
         gen_in = dedupe(gen_in, lambda x: tuple(x["tokens"]))
     instructions = dedupe(hand_in + gen_in, lambda x: tuple(x["tokens"]))
 
     rng2 = random.Random(SEED + 1)
     rng2.shuffle(phrases)
     rng2.shuffle(instructions)
-    for name, items in (("phrases.jsonl", phrases), ("instructions.jsonl", instructions)):
+    for name, items in (("phrases.jsonl", phrases), ("instructions.jsonl", instructions),
+                        ("vg_phrases.jsonl", vg_out)):
         with open(os.path.join(args.out, name), "w", encoding="utf-8") as f:
             for it in items:
                 f.write(json.dumps(it, ensure_ascii=False) + "\n")
-    print("phrases: %d (%d hand-written)  instructions: %d (%d hand-written)" % (
-        len(phrases), len(hand_ph), len(instructions), len(hand_in)))
+    print("phrases: %d (%d hand-written, %d real vg captions)  instructions: %d (%d "
+          "hand-written)  vg_phrases: %d" % (len(phrases), len(hand_ph),
+                                            sum(1 for x in phrases if "scene" in x),
+                                            len(instructions), len(hand_in), len(vg_out)))
 
 
 if __name__ == "__main__":

@@ -11,7 +11,11 @@ instructions.txt, one command a line:
   task, a bar, then the text with `[span]role`; roles: obj ben src goal dev
   state area (or the full role name). Unmarked words are O.
 
-Both: lines starting with # and blank lines are ignored. The text inside a
+vg_phrases.txt, one real caption a line, its scene first:
+    16 | man/o wearing sunglasses/a
+  the Visual Genome image_id, a bar, then a phrase in the phrases.txt markup.
+
+All: lines starting with # and blank lines are ignored. The text inside a
 line is tokenised with the team tokeniser (common.tokenize). Pure functions.
 """
 
@@ -105,3 +109,21 @@ def read_phrases(path):
 
 def read_instructions(path):
     return _read(path, parse_instruction)
+
+
+def parse_vg_phrase(line):
+    """`<image_id> | <phrase markup>` -> phrase item plus "scene" (int)."""
+    if "|" not in line:
+        raise MarkupError("missing 'image_id |'")
+    scene, text = (s.strip() for s in line.split("|", 1))
+    if not scene.isdigit():
+        raise MarkupError("image_id %r is not a number" % scene)
+    item = parse_phrase(text)
+    if not item["tokens"]:
+        raise MarkupError("empty phrase")
+    item["scene"] = int(scene)
+    return item
+
+
+def read_vg_phrases(path):
+    return _read(path, parse_vg_phrase)
