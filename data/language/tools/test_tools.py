@@ -4,6 +4,7 @@ determinism. Run: python3 data/language/tools/test_tools.py"""
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -14,7 +15,7 @@ sys.path.insert(0, HERE)
 
 import check  # noqa: E402
 import markup  # noqa: E402
-from common import tokenize  # noqa: E402
+from common import normalise, tokenize  # noqa: E402
 
 
 class TokenizeTest(unittest.TestCase):
@@ -116,6 +117,103 @@ class ValidatorTest(unittest.TestCase):
         self.assertIn("3 tab-separated", errs[1])
         self.assertIn("duplicate pair", errs[2])
         self.assertIn("outside [0, 10]", errs[3])
+
+
+class VgPhrasesTest(unittest.TestCase):
+    def test_vg_markup_keeps_scene(self):
+        item = markup.parse_vg_phrase("16 | man/o wearing sunglasses/a")
+        self.assertEqual(item["scene"], 16)
+        self.assertEqual(item["labels"], ["object", "other", "attribute"])
+        with self.assertRaises(markup.MarkupError):
+            markup.parse_vg_phrase("man/o wearing sunglasses/a")
+
+    def test_vg_item_must_have_scene_and_be_in_phrases(self):
+        check.errors.clear()
+        good = {"tokens": ["a", "cup"], "labels": ["other", "object"]}
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "phrases.jsonl"), "w") as f:
+                f.write(json.dumps(dict(good, scene=1)) + "\n")
+            with open(os.path.join(d, "vg_phrases.jsonl"), "w") as f:
+                f.write(json.dumps(dict(good, scene=1)) + "\n")
+                f.write(json.dumps(dict(good, tokens=["a", "mug"])) + "\n")
+            with open(os.devnull, "w") as null:
+                old, sys.stdout = sys.stdout, null
+                try:
+                    check.check_vg_phrases(os.path.join(d, "vg_phrases.jsonl"),
+                                           os.path.join(d, "phrases.jsonl"))
+                finally:
+                    sys.stdout = old
+        errs = list(check.errors)
+        self.assertEqual(len(errs), 2, errs)
+        self.assertIn("vg_phrases.jsonl:2: scene", errs[0])
+        self.assertIn("not in phrases.jsonl", errs[1])
+
+
+class HuricOverlapTest(unittest.TestCase):
+    """check.py fails when a training sentence equals a (normalised) HuRIC dev one."""
+
+    DEV = ["go to the garage and wait there", "put the hammer in the toolbox"]
+
+    def test_normalise_strips_vocatives_politeness_and_punctuation(self):
+        self.assertEqual(normalise(tokenize("Robot , can you please go to the kitchen ?")),
+                         ("go", "to", "the", "kitchen"))
+        self.assertEqual(normalise(tokenize("hey , could you find the keys , thanks")),
+                         ("find", "the", "keys"))
+        self.assertEqual(normalise(tokenize("will you kindly open it ok")), ("open", "it"))
+        # "you" alone stays: only the listed phrases are dropped.
+        self.assertEqual(normalise(["i", "want", "you", "to", "go"]),
+                         ("i", "want", "you", "to", "go"))
+
+    def run_check(self, d, huric):
+        p = subprocess.run([sys.executable, os.path.join(HERE, "check.py"), d,
+                            "--huric", huric], stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, universal_newlines=True)
+        return p.returncode, p.stdout
+
+    def copy_corpus(self, d):
+        src = os.path.dirname(HERE)
+        for name in ("phrases.jsonl", "instructions.jsonl", "vg_phrases.jsonl",
+                     "word_pairs.tsv"):
+            shutil.copy(os.path.join(src, name), d)
+        shutil.copytree(os.path.join(src, "handwritten"), os.path.join(d, "handwritten"))
+
+    def test_planted_overlap_fails_with_file_and_line(self):
+        with tempfile.TemporaryDirectory() as d:
+            self.copy_corpus(d)
+            huric = os.path.join(d, "dev.jsonl")
+            with open(huric, "w") as f:
+                for s in self.DEV:
+                    f.write(json.dumps({"id": "x", "tokens": s.split(), "task": "motion",
+                                        "tags": ["O"] * len(s.split())}) + "\n")
+            rc, out = self.run_check(d, huric)
+            self.assertEqual(rc, 0, out)
+            self.assertIn("0 training sentences overlap", out)
+            # Plant: a hand-written command and a JSONL item that differ from the
+            # dev sentences only by vocatives, politeness and punctuation.
+            path = os.path.join(d, "handwritten", "instructions.txt")
+            with open(path, encoding="utf-8") as f:
+                n_hand = sum(1 for _ in f) + 1
+            with open(path, "a", encoding="utf-8") as f:
+                f.write("motion | robot , go [to the garage]goal and wait there please\n")
+            path = os.path.join(d, "instructions.jsonl")
+            with open(path, encoding="utf-8") as f:
+                n_json = sum(1 for _ in f) + 1
+            toks = tokenize("can you put the hammer in the toolbox ?")
+            with open(path, "a", encoding="utf-8") as f:
+                f.write(json.dumps({"tokens": toks, "task": "placing",
+                                    "tags": ["O"] * len(toks)}) + "\n")
+            rc, out = self.run_check(d, huric)
+            self.assertEqual(rc, 1, out)
+            self.assertIn("handwritten/instructions.txt:%d:" % n_hand, out)
+            self.assertIn("instructions.jsonl:%d:" % n_json, out)
+            self.assertIn("2 training sentences overlap", out)
+
+    def test_missing_huric_file_is_skipped_with_a_note(self):
+        with tempfile.TemporaryDirectory() as d:
+            self.copy_corpus(d)
+            rc, out = self.run_check(d, os.path.join(d, "absent.jsonl"))
+            self.assertEqual(rc, 0, out)
+            self.assertIn("skipped", out)
 
 
 class GeneratorTest(unittest.TestCase):
