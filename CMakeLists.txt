@@ -45,6 +45,7 @@ enable_testing()
 
 add_subdirectory(proto)
 add_subdirectory(common)
+add_subdirectory(lexicon)
 add_subdirectory(services)
 add_subdirectory(clients)
 add_subdirectory(tools)

@@ -31,6 +31,7 @@ const char* AttributeKindName(AttributeKind k) {
     case AttributeKind::kPattern: return "pattern";
     case AttributeKind::kShape: return "shape";
     case AttributeKind::kState: return "state";
+    case AttributeKind::kType: return "type";
   }
   return "unspecified";
 }

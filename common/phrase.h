@@ -18,7 +18,7 @@ const char* SemanticClassName(SemanticClass c);
 // Parses the dataset spelling; false when unknown.
 bool ParseSemanticClass(const std::string& name, SemanticClass* out);
 
-enum class AttributeKind { kUnspecified, kColour, kMaterial, kSize, kPattern, kShape, kState };
+enum class AttributeKind { kUnspecified, kColour, kMaterial, kSize, kPattern, kShape, kState, kType };
 const char* AttributeKindName(AttributeKind k);  // "colour", "material", ...
 
 struct Token {

@@ -27,7 +27,7 @@ ttr::v1::AttributeKind ToProto(AttributeKind k) {
 
 AttributeKind FromProto(ttr::v1::AttributeKind k) {
   int v = static_cast<int>(k);
-  if (v < 0 || v > static_cast<int>(AttributeKind::kState)) return AttributeKind::kUnspecified;
+  if (v < 0 || v > static_cast<int>(AttributeKind::kType)) return AttributeKind::kUnspecified;
   return static_cast<AttributeKind>(v);
 }
 

@@ -1,9 +1,10 @@
-#include "services/language/tokenizer.h"
+#include "lexicon/tokenizer.h"
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_replace.h"
+#include "lexicon/lexicon.h"
 
-namespace language {
+namespace lexicon {
 namespace {
 
 bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
@@ -22,6 +23,10 @@ void AppendWord(std::string word, std::vector<std::string>* out) {
   while (!word.empty() && word.front() == '\'') word.erase(0, 1);
   while (!word.empty() && word.back() == '\'' && !absl::EndsWith(word, "s'")) word.pop_back();
   if (word.empty()) return;
+  if (const std::vector<std::string>* bare = Lexicon::Get().BareContraction(word)) {
+    out->insert(out->end(), bare->begin(), bare->end());
+    return;
+  }
   if (absl::EndsWith(word, "n't") && word.size() > 3) {
     out->push_back(word.substr(0, word.size() - 3));
     out->push_back("n't");
@@ -77,4 +82,4 @@ std::vector<std::string> Tokenize(absl::string_view input) {
   return tokens;
 }
 
-}  // namespace language
+}  // namespace lexicon

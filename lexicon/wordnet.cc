@@ -1,4 +1,4 @@
-#include "services/language/wordnet.h"
+#include "lexicon/wordnet.h"
 
 #include <wn.h>
 
@@ -7,7 +7,7 @@
 
 #include "absl/strings/str_replace.h"
 
-namespace language {
+namespace lexicon {
 namespace {
 
 constexpr size_t kMaxMemo = 200000;  // Words memoised before the memo is reset.
@@ -213,4 +213,4 @@ int WordNet::SenseCount(absl::string_view lemma, char pos) const {
   return n;
 }
 
-}  // namespace language
+}  // namespace lexicon

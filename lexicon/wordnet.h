@@ -7,8 +7,8 @@
 //   TTR_ASSIGN_OR_RETURN(std::unique_ptr<WordNet> wn, WordNet::Open());
 //   wn->Lemma("cups", 'n');        // "cup"
 //   wn->Synonyms("sofa", 'n');     // {"couch", "lounge"}
-#ifndef TTR_SERVICES_LANGUAGE_WORDNET_H_
-#define TTR_SERVICES_LANGUAGE_WORDNET_H_
+#ifndef TTR_LEXICON_WORDNET_H_
+#define TTR_LEXICON_WORDNET_H_
 
 #include <memory>
 #include <string>
@@ -19,7 +19,7 @@
 #include "absl/strings/string_view.h"
 #include "absl/synchronization/mutex.h"
 
-namespace language {
+namespace lexicon {
 
 // Bits of WordNet::PosMask.
 inline constexpr int kWnNoun = 1;
@@ -71,6 +71,6 @@ class WordNet {
 // vectors builder uses it too). Callers hold it around wn.h calls.
 absl::Mutex& WordNetLibraryMutex();
 
-}  // namespace language
+}  // namespace lexicon
 
-#endif  // TTR_SERVICES_LANGUAGE_WORDNET_H_
+#endif  // TTR_LEXICON_WORDNET_H_

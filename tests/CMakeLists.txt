@@ -1,5 +1,6 @@
 add_subdirectory(common)
 add_subdirectory(e2e)
+add_subdirectory(lexicon)
 add_subdirectory(language)
 add_subdirectory(grounding)
 add_subdirectory(dialogue)

@@ -7,94 +7,15 @@
 
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "lexicon/lexicon.h"
+#include "lexicon/tokenizer.h"
 
 namespace dialogue {
 namespace {
 
+const lexicon::Lexicon& Words() { return lexicon::Lexicon::Get(); }
+
 using common::AttributeKind;
-
-const std::map<std::string, AttributeKind>& AttributeTable() {
-  static const auto* table = [] {
-    auto* t = new std::map<std::string, AttributeKind>();
-    for (const char* w :
-         {"red", "blue", "green", "yellow", "orange", "purple", "pink", "brown", "black",
-          "white", "gray", "grey", "silver", "gold", "golden", "beige", "violet", "navy",
-          "maroon", "turquoise", "cyan", "magenta", "teal", "cream", "tan", "olive",
-          "lime", "crimson", "ivory", "khaki", "lavender", "colorful", "colourful",
-          "transparent", "clear", "dark", "light", "bright", "pale", "greyish", "grayish",
-          "reddish", "bluish", "greenish", "yellowish"}) {
-      (*t)[w] = AttributeKind::kColour;
-    }
-    for (const char* w :
-         {"plastic", "metal", "metallic", "wooden", "wood", "glass", "ceramic", "paper",
-          "cardboard", "leather", "steel", "stainless", "aluminum", "aluminium", "cotton",
-          "wool", "woolen", "rubber", "porcelain", "stone", "marble", "fabric", "silk",
-          "iron", "copper", "brass", "concrete", "velvet", "denim", "wicker", "bamboo",
-          "styrofoam", "foam", "clay", "tin"}) {
-      (*t)[w] = AttributeKind::kMaterial;
-    }
-    for (const char* w :
-         {"big", "small", "large", "little", "tiny", "huge", "tall", "short", "long",
-          "wide", "narrow", "thin", "thick", "giant", "mini", "medium", "bigger", "smaller",
-          "larger", "biggest", "smallest", "largest", "taller", "shorter", "tallest",
-          "shortest"}) {
-      (*t)[w] = AttributeKind::kSize;
-    }
-    for (const char* w : {"striped", "stripy", "checkered", "checked", "plaid", "dotted",
-                          "spotted", "floral", "patterned", "plain", "printed", "polka"}) {
-      (*t)[w] = AttributeKind::kPattern;
-    }
-    for (const char* w : {"round", "square", "rectangular", "circular", "oval", "flat",
-                          "triangular", "cylindrical", "curved", "pointed"}) {
-      (*t)[w] = AttributeKind::kShape;
-    }
-    for (const char* w : {"open", "closed", "empty", "full", "broken", "dirty", "clean",
-                          "folded", "wet", "dry", "new", "old", "used", "filled", "half",
-                          "lit", "unlit", "off", "on"}) {
-      (*t)[w] = AttributeKind::kState;
-    }
-    return t;
-  }();
-  return *table;
-}
-
-const std::vector<std::set<std::string>>& SynonymGroups() {
-  static const auto* groups = new std::vector<std::set<std::string>>{
-      {"cup", "mug"},
-      {"sofa", "couch", "settee"},
-      {"tv", "television"},
-      {"bin", "trashcan", "wastebasket", "dustbin"},
-      {"phone", "cellphone", "smartphone", "mobile"},
-      {"laptop", "notebook", "computer"},
-      {"bottle", "flask"},
-      {"glass", "tumbler"},
-      {"container", "box", "tub"},
-      {"fridge", "refrigerator"},
-      {"bag", "backpack", "rucksack"},
-      {"jumper", "sweater", "pullover"},
-      {"cap", "hat"},
-      {"pillow", "cushion"},
-      {"lamp", "light"},
-      {"remote", "controller"},
-      {"plate", "dish"},
-      {"shirt", "t-shirt", "tshirt"},
-  };
-  return *groups;
-}
-
-const std::map<std::string, std::string>& IrregularPlurals() {
-  static const auto* m = new std::map<std::string, std::string>{
-      {"person", "people"}, {"man", "men"},     {"woman", "women"}, {"child", "children"},
-      {"mouse", "mice"},    {"foot", "feet"},   {"tooth", "teeth"}, {"knife", "knives"},
-      {"leaf", "leaves"},   {"shelf", "shelves"}, {"loaf", "loaves"}, {"wife", "wives"},
-      {"half", "halves"},   {"sheep", "sheep"}, {"fish", "fish"},   {"scissors", "scissors"},
-      {"glasses", "glasses"}, {"jeans", "jeans"}, {"pants", "pants"}, {"shorts", "shorts"},
-      {"series", "series"}, {"species", "species"}, {"cactus", "cacti"}, {"photo", "photos"},
-      {"piano", "pianos"},  {"radio", "radios"}, {"video", "videos"}, {"tomato", "tomatoes"},
-      {"potato", "potatoes"}, {"mango", "mangoes"},
-  };
-  return *m;
-}
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(),
@@ -108,6 +29,7 @@ int KindRank(AttributeKind k) {
     case AttributeKind::kSize: return 0;
     case AttributeKind::kState: return 1;
     case AttributeKind::kShape: return 2;
+    case AttributeKind::kType: return 6;
     case AttributeKind::kColour: return 3;
     case AttributeKind::kPattern: return 4;
     case AttributeKind::kMaterial: return 5;
@@ -118,110 +40,11 @@ int KindRank(AttributeKind k) {
 
 }  // namespace
 
-std::vector<std::string> Tokenize(absl::string_view text) {
-  std::vector<std::string> out;
-  std::string word;
-  auto flush = [&] {
-    if (word.empty()) return;
-    // Apostrophe contractions.
-    static const char* kSuffixes[] = {"n't", "'s", "'m", "'re", "'ve", "'ll", "'d"};
-    for (const char* suffix : kSuffixes) {
-      std::string s(suffix);
-      if (word.size() > s.size() && EndsWith(word, s)) {
-        std::string stem = word.substr(0, word.size() - s.size());
-        if (s == "n't" && stem == "ca") stem = "ca";
-        out.push_back(stem);
-        out.push_back(s);
-        word.clear();
-        return;
-      }
-    }
-    // Contractions typed without the apostrophe.
-    static const std::map<std::string, std::vector<std::string>>* kBare =
-        new std::map<std::string, std::vector<std::string>>{
-            {"dont", {"do", "n't"}},     {"doesnt", {"does", "n't"}},
-            {"didnt", {"did", "n't"}},   {"cant", {"ca", "n't"}},
-            {"wont", {"wo", "n't"}},     {"isnt", {"is", "n't"}},
-            {"wasnt", {"was", "n't"}},   {"arent", {"are", "n't"}},
-            {"thats", {"that", "'s"}},   {"im", {"i", "'m"}},
-            {"ive", {"i", "'ve"}},       {"youre", {"you", "'re"}},
-            {"shouldnt", {"should", "n't"}}, {"couldnt", {"could", "n't"}},
-            {"whats", {"what", "'s"}},   {"wouldnt", {"would", "n't"}},
-        };
-    auto it = kBare->find(word);
-    if (it != kBare->end()) {
-      out.insert(out.end(), it->second.begin(), it->second.end());
-    } else if (word.find_first_not_of("'-") != std::string::npos) {
-      // Strip quote-like apostrophes at the edges ('cup').
-      size_t b = word.find_first_not_of('\'');
-      size_t e = word.find_last_not_of('\'');
-      out.push_back(word.substr(b, e - b + 1));
-    }
-    word.clear();
-  };
-  for (size_t i = 0; i < text.size(); ++i) {
-    unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c >= 0x80) {
-      // Typographic apostrophe U+2019 (E2 80 99) counts as '.
-      if (c == 0xE2 && i + 2 < text.size() && static_cast<unsigned char>(text[i + 1]) == 0x80 &&
-          static_cast<unsigned char>(text[i + 2]) == 0x99) {
-        word += '\'';
-        i += 2;
-      } else {
-        word += static_cast<char>(c);
-      }
-    } else if (std::isalnum(c) || c == '-' || c == '\'') {
-      word += static_cast<char>(std::tolower(c));
-    } else if (c == ',' || c == '.' || c == '!' || c == '?' || c == ';' || c == ':') {
-      // A decimal point inside a number stays in the token.
-      if (c == '.' && !word.empty() && std::isdigit(static_cast<unsigned char>(word.back())) &&
-          i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i + 1]))) {
-        word += '.';
-        continue;
-      }
-      flush();
-      out.push_back(std::string(1, static_cast<char>(c)));
-    } else {
-      flush();
-    }
-  }
-  flush();
-  return out;
-}
+std::vector<std::string> Tokenize(absl::string_view text) { return lexicon::Tokenize(text); }
 
-std::string Plural(const std::string& noun) {
-  if (noun.empty()) return noun;
-  size_t space = noun.rfind(' ');
-  if (space != std::string::npos) {
-    return noun.substr(0, space + 1) + Plural(noun.substr(space + 1));
-  }
-  auto it = IrregularPlurals().find(noun);
-  if (it != IrregularPlurals().end()) return it->second;
-  if (EndsWith(noun, "s") || EndsWith(noun, "x") || EndsWith(noun, "z") ||
-      EndsWith(noun, "ch") || EndsWith(noun, "sh")) {
-    return noun + "es";
-  }
-  if (noun.size() >= 2 && noun.back() == 'y' && !IsVowel(noun[noun.size() - 2])) {
-    return noun.substr(0, noun.size() - 1) + "ies";
-  }
-  return noun + "s";
-}
+std::string Plural(const std::string& noun) { return Words().Plural(noun); }
 
-std::string Singular(const std::string& word) {
-  for (const auto& [singular, plural] : IrregularPlurals()) {
-    if (plural == word) return singular;
-  }
-  if (word.size() <= 3 || word.back() != 's' || EndsWith(word, "ss") || EndsWith(word, "us") ||
-      EndsWith(word, "is")) {
-    return word;
-  }
-  if (EndsWith(word, "ies")) return word.substr(0, word.size() - 3) + "y";
-  if (EndsWith(word, "sses") || EndsWith(word, "xes") || EndsWith(word, "zes") ||
-      EndsWith(word, "ches") || EndsWith(word, "shes")) {
-    return word.substr(0, word.size() - 2);
-  }
-  return word.substr(0, word.size() - 1);
-}
+std::string Singular(const std::string& word) { return Words().Singular(word); }
 
 std::string IndefiniteArticle(const std::string& phrase) {
   if (phrase.empty()) return "a";
@@ -239,64 +62,29 @@ std::string IndefiniteArticle(const std::string& phrase) {
   return IsVowel(w[0]) ? "an" : "a";
 }
 
-std::string NormalizeColour(absl::string_view word) {
-  static const auto* m = new std::map<std::string, std::string>{
-      {"grey", "gray"},     {"greyish", "gray"}, {"grayish", "gray"}, {"golden", "gold"},
-      {"colourful", "colorful"}, {"reddish", "red"}, {"bluish", "blue"}, {"greenish", "green"},
-      {"yellowish", "yellow"}, {"metallic", "metal"}, {"wood", "wooden"},
-      {"aluminium", "aluminum"}, {"woolen", "wool"}, {"stripy", "striped"},
-      {"checked", "checkered"}, {"circular", "round"}};
-  auto it = m->find(std::string(word));
-  return it == m->end() ? std::string(word) : it->second;
-}
+std::string NormalizeColour(absl::string_view word) { return Words().Canonical(word); }
 
 common::AttributeKind AttributeKindOf(absl::string_view attribute) {
-  AttributeKind kind = AttributeKind::kUnspecified;
-  for (absl::string_view part : absl::StrSplit(attribute, absl::ByAnyChar(" -"),
-                                               absl::SkipEmpty())) {
-    if (part == "and") continue;
-    auto it = AttributeTable().find(std::string(part));
-    if (it == AttributeTable().end()) continue;
-    if (kind == AttributeKind::kUnspecified || it->second == AttributeKind::kColour) {
-      kind = it->second;  // Colour wins in "light blue", "dark-green".
-    }
-  }
-  return kind;
+  return Words().KindOf(attribute);
 }
 
 std::vector<std::string> AttributeWords(absl::string_view attribute) {
-  std::vector<std::string> words;
-  for (absl::string_view part : absl::StrSplit(attribute, absl::ByAnyChar(" -"),
-                                               absl::SkipEmpty())) {
-    if (part == "and" || part == "or") continue;
-    words.push_back(NormalizeColour(part));
-  }
-  return words;
+  return Words().AttributeWords(attribute);
 }
 
 bool AttributeMatches(absl::string_view wanted, absl::string_view seen) {
-  std::vector<std::string> w = AttributeWords(wanted), s = AttributeWords(seen);
-  if (w.empty()) return false;
-  for (const std::string& word : w) {
-    if (std::find(s.begin(), s.end(), word) == s.end()) return false;
-  }
-  return true;
+  return Words().AttributeMatches(wanted, seen);
 }
 
 bool SameObject(const std::string& a, const std::string& b) {
   if (a.empty() || b.empty()) return false;
-  if (a == b) return true;
+  if (Words().SameObject(a, b)) return true;
   // A compound head matches its last word ("coffee mug" ~ "mug").
   auto last = [](const std::string& s) {
-    size_t p = s.rfind(' ');
+    size_t p = s.find_last_of(" _");
     return p == std::string::npos ? s : s.substr(p + 1);
   };
-  std::string la = last(a), lb = last(b);
-  if (la == lb) return true;
-  for (const auto& group : SynonymGroups()) {
-    if (group.count(la) && group.count(lb)) return true;
-  }
-  return false;
+  return Words().SameObject(last(a), last(b));
 }
 
 int EditDistance(absl::string_view a, absl::string_view b) {
@@ -337,21 +125,9 @@ int AllowedEdits(size_t length) {
   return 2;
 }
 
-bool IsFunctionWord(const std::string& word) {
-  static const auto* words = new std::set<std::string>{
-      "a", "an", "the", "one", "ones", "this", "that", "these", "those", "it", "its", "of",
-      "and", "or", "with", "some", "my", "your", "me", "i", "you", "is", "are", "'s", "there",
-      "here", "please", "just", ",", ".", "!", "?", ";", ":"};
-  return words->count(word) > 0;
-}
+bool IsFunctionWord(const std::string& word) { return Words().IsFunctionWord(word); }
 
-bool IsSpatialPreposition(const std::string& word) {
-  static const auto* words = new std::set<std::string>{
-      "on", "in", "at", "near", "next", "beside", "by", "behind", "under", "below", "above",
-      "beneath", "inside", "between", "against", "front", "underneath", "atop", "from",
-      "over", "close", "besides", "left", "right"};
-  return words->count(word) > 0;
-}
+bool IsSpatialPreposition(const std::string& word) { return Words().IsSpatialWord(word); }
 
 Description ReadDescription(absl::string_view text) {
   Description d;

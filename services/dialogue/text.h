@@ -1,9 +1,8 @@
-// Text helpers of the dialogue library: the team tokeniser, English noun
-// morphology (plurals, "a"/"an"), the attribute lexicon (colour, material,
-// size, pattern, shape, state), object synonyms, typo-tolerant word lookup and
-// a lexicon-based reader of short descriptions ("a red and white mug on the
-// table"). Built-in tables only, no model files, so the dialogue service stays
-// free of language models. Pure functions over immutable tables; thread-safe.
+// Text helpers of the dialogue library over the shared lexicon (lexicon/: the
+// one tokenizer, noun morphology, attribute kinds and matching, object
+// synonyms): "a"/"an", typo-tolerant word lookup and a lexicon-based reader of
+// short descriptions ("a red and white mug on the table"). No model files, so
+// the dialogue service stays free of language models. Pure; thread-safe.
 #ifndef TTR_SERVICES_DIALOGUE_TEXT_H_
 #define TTR_SERVICES_DIALOGUE_TEXT_H_
 
@@ -15,10 +14,7 @@
 
 namespace dialogue {
 
-// Lowercases and splits `text` by the team convention: , . ! ? ; : are separate
-// tokens, PTB contractions ("don't" -> "do" "n't", "it's" -> "it" "'s"; also the
-// apostrophe-less "dont", "doesnt", "thats"), hyphenated words and numbers stay
-// one token; quotes and brackets are dropped.
+// lexicon::Tokenize (the team convention).
 std::vector<std::string> Tokenize(absl::string_view text);
 
 // Plural of a singular English noun: "cup" -> "cups", "glass" -> "glasses",
@@ -38,20 +34,20 @@ std::string IndefiniteArticle(const std::string& phrase);
 // "red and white"); kUnspecified when not in the lexicon.
 common::AttributeKind AttributeKindOf(absl::string_view attribute);
 
-// Canonical spelling of a colour: "grey" -> "gray", "golden" -> "gold".
+// The lexicon's canonical spelling of an attribute word: "grey" -> "gray".
 std::string NormalizeColour(absl::string_view word);
 
 // The words of an attribute that carry meaning, normalised: "red and white" ->
 // {"red", "white"}, "light blue" -> {"light", "blue"}.
 std::vector<std::string> AttributeWords(absl::string_view attribute);
 
-// True when the attribute `wanted` (from the person) is satisfied by `seen` (on
-// a candidate): every word of `wanted` is a word of `seen` after normalisation,
-// so "red" matches "red and white" and "grey" matches "gray".
+// The lexicon's AttributeMatches: "red" matches "red and white", "grey" matches
+// "gray", "dark blue" does not match "dark red".
 bool AttributeMatches(absl::string_view wanted, absl::string_view seen);
 
-// True when two object lemmas name the same kind of thing: equal, or synonyms
-// ("mug" ~ "cup", "couch" ~ "sofa", "tv" ~ "television").
+// True when two object lemmas name the same kind of thing (the lexicon's
+// SameObject: "mug" ~ "cup", "laptop" ~ "computer"), or a compound and its
+// last word ("coffee mug" ~ "mug").
 bool SameObject(const std::string& a, const std::string& b);
 
 // Levenshtein distance with adjacent transpositions counted as one edit.

@@ -1,14 +1,16 @@
 // Word knowledge the grounding needs: whether two nouns name the same kind of
 // object (synonyms, close hypernyms, plural/singular), synonymy and stems for
-// METEOR. `Lexicon` is the seam; `BuiltinLexicon` is a small hand-written table
-// (household near-synonyms WordNet does not link, e.g. cup ~ mug) plus a plural
-// stripper; `WordNetLexicon` (wordnet_lexicon.h) adds WordNet on top of it.
+// METEOR. `Lexicon` is the seam; `BuiltinLexicon` reads the shared word lists
+// (lexicon/lexicon.h: household near-synonyms WordNet does not link, e.g. cup ~
+// mug, close hypernyms, plurals); `WordNetLexicon` (wordnet_lexicon.h) adds
+// WordNet on top of it.
 // Implementations must be thread-safe for const calls.
 #ifndef TTR_SERVICES_GROUNDING_LEXICON_H_
 #define TTR_SERVICES_GROUNDING_LEXICON_H_
 
 #include <string>
-#include <unordered_map>
+
+#include "lexicon/lexicon.h"
 
 namespace grounding {
 
@@ -27,23 +29,19 @@ class Lexicon {
   virtual bool KnowsCompound(const std::string& compound) const = 0;
 };
 
-// Hand-written synonym groups and suffix stripping; no external data. Thread-safe.
+// The shared lexicon's synonym groups, hypernyms and plurals; no external data.
+// Thread-safe.
 class BuiltinLexicon : public Lexicon {
  public:
-  BuiltinLexicon();
   bool SameObject(const std::string& a, const std::string& b) const override;
   bool Synonyms(const std::string& a, const std::string& b) const override;
   std::string Stem(const std::string& word) const override;
   bool KnowsCompound(const std::string& compound) const override;
-  // Group id of a (stemmed, '_'-joined) word in the hand-written table; -1 when absent.
+  // Synonym group of a word in the shared lexicon; -1 when absent.
   int GroupOf(const std::string& word) const;
-
- private:
-  std::unordered_map<std::string, int> group_;
 };
 
-// Lowercases and joins the words of a compound with '_': "Coffee Table" -> "coffee_table".
-std::string NormaliseCompound(const std::string& text);
+using lexicon::NormaliseCompound;
 
 }  // namespace grounding
 

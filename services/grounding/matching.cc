@@ -1,11 +1,7 @@
 #include "services/grounding/matching.h"
 
-#include <algorithm>
-#include <map>
-#include <set>
-
 #include "absl/strings/str_join.h"
-#include "absl/strings/str_split.h"
+#include "lexicon/lexicon.h"
 
 namespace grounding {
 
@@ -60,94 +56,21 @@ bool NamesObject(const ObjectTerm& argument, const ObjectTerm& caption, const Le
   return true;
 }
 
-namespace {
-
-const std::map<std::string, AttributeKind>& KindTable() {
-  static const auto* table = [] {
-    auto* t = new std::map<std::string, AttributeKind>();
-    for (const char* w : {"red", "blue", "green", "yellow", "orange", "purple", "pink", "brown",
-                          "black", "white", "grey", "silver", "gold", "beige", "cream", "navy",
-                          "maroon", "turquoise", "teal", "violet", "tan", "crimson", "scarlet"}) {
-      (*t)[w] = AttributeKind::kColour;
-    }
-    for (const char* w : {"plastic", "wooden", "wood", "metal", "metallic", "glass", "ceramic",
-                          "leather", "paper", "cardboard", "steel", "fabric", "cotton", "wool",
-                          "woolen", "wicker", "porcelain", "stone", "marble", "rubber", "velvet",
-                          "denim", "silk", "iron", "aluminium", "aluminum", "straw", "bamboo"}) {
-      (*t)[w] = AttributeKind::kMaterial;
-    }
-    for (const char* w : {"big", "large", "small", "little", "tiny", "huge", "tall", "short",
-                          "long", "giant", "mini", "medium"}) {
-      (*t)[w] = AttributeKind::kSize;
-    }
-    for (const char* w : {"striped", "checkered", "checked", "plaid", "dotted", "floral",
-                          "spotted", "polka", "patterned", "plain", "flowery", "printed"}) {
-      (*t)[w] = AttributeKind::kPattern;
-    }
-    for (const char* w : {"round", "square", "rectangular", "oval", "circular", "triangular",
-                          "flat", "curved"}) {
-      (*t)[w] = AttributeKind::kShape;
-    }
-    for (const char* w : {"open", "closed", "empty", "full", "dirty", "clean", "broken", "folded",
-                          "lit", "unlit", "wet", "dry", "used", "new", "old"}) {
-      (*t)[w] = AttributeKind::kState;
-    }
-    return t;
-  }();
-  return *table;
-}
-
-std::string CanonicalWord(const std::string& w) {
-  static const auto* synonyms = new std::map<std::string, std::string>{
-      {"gray", "grey"},      {"golden", "gold"},    {"silvery", "silver"}, {"crimson", "red"},
-      {"scarlet", "red"},    {"navy", "blue"},      {"violet", "purple"},  {"wood", "wooden"},
-      {"metallic", "metal"}, {"steel", "metal"},    {"iron", "metal"},     {"large", "big"},
-      {"huge", "big"},       {"giant", "big"},      {"little", "small"},   {"tiny", "small"},
-      {"mini", "small"},     {"checked", "checkered"}, {"plaid", "checkered"},
-      {"circular", "round"}, {"spotted", "dotted"}, {"flowery", "floral"}, {"woolen", "wool"},
-      {"aluminum", "aluminium"}, {"porcelain", "ceramic"}};
-  auto it = synonyms->find(w);
-  return it == synonyms->end() ? w : it->second;
-}
-
-}  // namespace
-
 std::vector<std::string> AttributeWords(const std::string& text) {
-  std::vector<std::string> out;
-  for (absl::string_view piece : absl::StrSplit(text, absl::ByAnyChar(" /,-"), absl::SkipEmpty())) {
-    std::string w(piece);
-    std::transform(w.begin(), w.end(), w.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (w == "and" || w == "or" || w == "with" || w == "colored" || w == "coloured") continue;
-    w = CanonicalWord(w);
-    if (std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
-  }
-  return out;
+  return lexicon::Lexicon::Get().AttributeWords(text);
 }
 
 common::AttributeKind KindOf(const common::Attribute& attribute) {
   if (attribute.kind != AttributeKind::kUnspecified) return attribute.kind;
-  for (const std::string& w : AttributeWords(attribute.text)) {
-    auto it = KindTable().find(w);
-    if (it != KindTable().end()) return it->second;
-  }
-  return AttributeKind::kUnspecified;
+  return lexicon::Lexicon::Get().KindOf(attribute.text);
 }
 
 bool AttributeMatches(const common::Attribute& argument, const common::Attribute& candidate) {
-  const std::vector<std::string> a = AttributeWords(argument.text);
-  const std::vector<std::string> c = AttributeWords(candidate.text);
-  for (const auto& w : a) {
-    if (std::find(c.begin(), c.end(), w) != c.end()) return true;
-  }
-  return false;
+  return lexicon::Lexicon::Get().AttributeMatches(argument.text, candidate.text);
 }
 
 std::string AttributeSetKey(const std::vector<common::Attribute>& attributes) {
-  std::set<std::string> words;
-  for (const auto& a : attributes) {
-    for (auto& w : AttributeWords(a.text)) words.insert(w);
-  }
-  return absl::StrJoin(words, ",");
+  return lexicon::Lexicon::Get().AttributeSetKey(attributes);
 }
 
 }  // namespace grounding

@@ -32,16 +32,17 @@ ObjectTerm ObjectOf(const common::AnnotatedPhrase& phrase);
 // modifiers must agree too ("coffee table" vs "dining table" differ).
 bool NamesObject(const ObjectTerm& argument, const ObjectTerm& caption, const Lexicon& lexicon);
 
-// The attribute kind: `attribute.kind` when set, else looked up in a small table
-// of colour, material, size, pattern, shape and state words; kUnspecified otherwise.
+// The attribute kind: `attribute.kind` when set, else the shared lexicon's
+// (lexicon/lexicon.h); kUnspecified otherwise.
 common::AttributeKind KindOf(const common::Attribute& attribute);
 
-// Canonical words of an attribute: split on "and", '/', ',' and '-', colour
-// synonyms mapped ("gray" -> "grey", "golden" -> "gold"). "red and white" -> {red, white}.
+// Canonical words of an attribute (the shared lexicon's): "red and white" ->
+// {red, white}, "Grey" -> {gray}.
 std::vector<std::string> AttributeWords(const std::string& text);
 
-// True when the candidate attribute matches the argument attribute: they share a
-// canonical word (so "red and white" matches "red").
+// True when the candidate attribute matches the argument attribute, with the
+// shared lexicon's meaning (DESIGN.md 3): "red" matches "red and white", "dark
+// blue" does not match "dark red".
 bool AttributeMatches(const common::Attribute& argument, const common::Attribute& candidate);
 
 // Canonical key of an attribute set, order-free, for "all the same" tests.

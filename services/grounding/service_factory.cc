@@ -26,7 +26,7 @@ absl::StatusOr<std::unique_ptr<GroundingServiceImpl>> NewServiceFromFlags() {
   }
   std::unique_ptr<Lexicon> lexicon;
   if (absl::GetFlag(FLAGS_grounding_wordnet)) {
-    auto wordnet = language::WordNet::Open();
+    auto wordnet = lexicon::WordNet::Open();
     if (!wordnet.ok()) {
       return absl::Status(wordnet.status().code(),
                           absl::StrCat("--grounding_wordnet: ", wordnet.status().message()));

@@ -19,10 +19,10 @@ bool Contains(const std::vector<std::string>& v, const std::string& w) {
 
 }  // namespace
 
-WordNetLexicon::WordNetLexicon(const language::WordNet* wordnet, int hypernym_depth, int max_senses)
+WordNetLexicon::WordNetLexicon(const lexicon::WordNet* wordnet, int hypernym_depth, int max_senses)
     : wordnet_(wordnet), hypernym_depth_(hypernym_depth), max_senses_(max_senses) {}
 
-WordNetLexicon::WordNetLexicon(std::unique_ptr<language::WordNet> wordnet, int hypernym_depth,
+WordNetLexicon::WordNetLexicon(std::unique_ptr<lexicon::WordNet> wordnet, int hypernym_depth,
                                int max_senses)
     : owned_(std::move(wordnet)),
       wordnet_(owned_.get()),
@@ -50,7 +50,7 @@ const WordNetLexicon::NounSenses& WordNetLexicon::SensesOf(const std::string& no
   }
   auto senses = std::make_unique<NounSenses>();
   {
-    absl::MutexLock lock(&language::WordNetLibraryMutex());
+    absl::MutexLock lock(&lexicon::WordNetLibraryMutex());
     std::vector<char> buf(noun.begin(), noun.end());
     buf.push_back('\0');
     if (IndexPtr idx = index_lookup(buf.data(), NOUN); idx != nullptr) {

@@ -16,17 +16,17 @@
 #include "absl/container/flat_hash_map.h"
 #include "absl/synchronization/mutex.h"
 #include "services/grounding/lexicon.h"
-#include "services/language/wordnet.h"
+#include "lexicon/wordnet.h"
 
 namespace grounding {
 
 class WordNetLexicon : public Lexicon {
  public:
   // `wordnet` must outlive the lexicon.
-  explicit WordNetLexicon(const language::WordNet* wordnet, int hypernym_depth = 2,
+  explicit WordNetLexicon(const lexicon::WordNet* wordnet, int hypernym_depth = 2,
                           int max_senses = 2);
   // Owns `wordnet`.
-  explicit WordNetLexicon(std::unique_ptr<language::WordNet> wordnet, int hypernym_depth = 2,
+  explicit WordNetLexicon(std::unique_ptr<lexicon::WordNet> wordnet, int hypernym_depth = 2,
                           int max_senses = 2);
   bool SameObject(const std::string& a, const std::string& b) const override;
   bool Synonyms(const std::string& a, const std::string& b) const override;
@@ -41,8 +41,8 @@ class WordNetLexicon : public Lexicon {
   bool Uncached(const std::string& a, const std::string& b, bool nouns_only) const;
   const NounSenses& SensesOf(const std::string& noun) const;
 
-  std::unique_ptr<language::WordNet> owned_;
-  const language::WordNet* wordnet_;
+  std::unique_ptr<lexicon::WordNet> owned_;
+  const lexicon::WordNet* wordnet_;
   int hypernym_depth_;
   int max_senses_;
   BuiltinLexicon builtin_;

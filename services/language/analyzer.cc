@@ -8,9 +8,9 @@
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "common/status_macros.h"
-#include "services/language/attribute_lexicon.h"
+#include "lexicon/lexicon.h"
 #include "services/language/corpus.h"
-#include "services/language/tokenizer.h"
+#include "lexicon/tokenizer.h"
 
 namespace language {
 
@@ -30,12 +30,10 @@ namespace {
 
 using common::SemanticClass;
 
-bool IsColourModifier(absl::string_view w) {
-  return w == "light" || w == "dark" || w == "bright" || w == "pale" || w == "deep";
-}
+bool IsColourModifier(absl::string_view w) { return lexicon::Lexicon::Get().IsColourModifier(w); }
 
 bool IsColourWord(const std::string& w) {
-  return AttributeKindOf(w) == common::AttributeKind::kColour;
+  return lexicon::Lexicon::Get().KindOf(w) == common::AttributeKind::kColour;
 }
 
 // Joined text of the last token of the first run of `cls`, as lemma; "" if none.
@@ -87,7 +85,7 @@ void EnsureObjectHead(std::vector<common::Token>* tokens, const WordNet& wordnet
       }
     }
     common::Token& last = (*tokens)[j];
-    const common::AttributeKind kind = AttributeKindOf(last.lemma);
+    const common::AttributeKind kind = lexicon::Lexicon::Get().KindOf(last.lemma);
     if ((kind == common::AttributeKind::kMaterial || kind == common::AttributeKind::kUnspecified) &&
         (wordnet.PosMask(last.text) & kWnNoun) != 0) {
       last.semantic_class = SemanticClass::kObject;
@@ -137,7 +135,7 @@ std::vector<common::Attribute> ExtractAttributes(const std::vector<common::Token
     }
     common::Attribute a;
     a.text = std::move(text);
-    a.kind = AttributeKindOf(a.text);
+    a.kind = lexicon::Lexicon::Get().KindOf(a.text);
     out.push_back(std::move(a));
   }
   return out;
@@ -217,7 +215,7 @@ common::AnnotatedPhrase Analyzer::AnnotateUncached(const std::vector<std::string
 }
 
 absl::StatusOr<std::vector<std::string>> Analyzer::Words(absl::string_view text) const {
-  std::vector<std::string> words = Tokenize(text);
+  std::vector<std::string> words = lexicon::Tokenize(text);
   if (!HasWord(words)) {
     return absl::InvalidArgumentError("text: has no words (only spaces or punctuation)");
   }

@@ -27,9 +27,15 @@
 #include "services/language/crf.h"
 #include "services/language/embeddings.h"
 #include "services/language/features.h"
-#include "services/language/wordnet.h"
+#include "lexicon/wordnet.h"
 
 namespace language {
+
+using lexicon::WordNet;
+using lexicon::kWnAdj;
+using lexicon::kWnAdv;
+using lexicon::kWnNoun;
+using lexicon::kWnVerb;
 
 struct AnalyzerOptions {
   // Directory with the trained CRFs (classes.crf, task.crf, args.crf) and the

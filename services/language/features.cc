@@ -9,7 +9,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/synchronization/mutex.h"
-#include "services/language/attribute_lexicon.h"
+#include "lexicon/lexicon.h"
 
 namespace language {
 namespace {
@@ -191,7 +191,7 @@ std::vector<TokenInfo> FeatureExtractor::Analyze(const std::vector<std::string>&
       if ((t.wn_mask & kWnVerb) && verb_slot) {
         pos = 'v';
       } else if ((t.wn_mask & kWnAdj) &&
-                 AttributeKindOf(t.word) != common::AttributeKind::kUnspecified) {
+                 lexicon::Lexicon::Get().KindOf(t.word) != common::AttributeKind::kUnspecified) {
         pos = 'a';
       } else if (t.wn_mask & kWnNoun) {
         pos = 'n';
@@ -235,7 +235,7 @@ FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& to
     f.push_back("p=" + t.pos);
     f.push_back(absl::StrCat("m=", t.wn_mask));
     if (!t.lexfile.empty()) f.push_back("lex=" + t.lexfile);
-    const common::AttributeKind kind = AttributeKindOf(t.word);
+    const common::AttributeKind kind = lexicon::Lexicon::Get().KindOf(t.word);
     if (kind != common::AttributeKind::kUnspecified) {
       f.push_back(std::string("k=") + common::AttributeKindName(kind));
     }
@@ -255,7 +255,7 @@ FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& to
       f.push_back(tag + "l=" + u.lemma);
       f.push_back(tag + "p=" + u.pos);
       if (!u.lexfile.empty()) f.push_back(tag + "lex=" + u.lexfile);
-      const common::AttributeKind k = AttributeKindOf(u.word);
+      const common::AttributeKind k = lexicon::Lexicon::Get().KindOf(u.word);
       if (k != common::AttributeKind::kUnspecified) {
         f.push_back(tag + "k=" + common::AttributeKindName(k));
       }

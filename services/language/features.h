@@ -14,9 +14,15 @@
 #include "absl/status/statusor.h"
 #include "common/phrase.h"
 #include "services/language/crf.h"
-#include "services/language/wordnet.h"
+#include "lexicon/wordnet.h"
 
 namespace language {
+
+using lexicon::WordNet;
+using lexicon::kWnAdj;
+using lexicon::kWnAdv;
+using lexicon::kWnNoun;
+using lexicon::kWnVerb;
 
 // What the feature templates see of one token.
 struct TokenInfo {

@@ -71,6 +71,7 @@ TEST(TextTest, MatchesAttributes) {
   EXPECT_TRUE(AttributeMatches("grey", "gray"));
   EXPECT_FALSE(AttributeMatches("red and white", "red"));
   EXPECT_FALSE(AttributeMatches("blue", "light red"));
+  EXPECT_FALSE(AttributeMatches("dark blue", "dark red"));
   EXPECT_TRUE(SameObject("mug", "cup"));
   EXPECT_TRUE(SameObject("coffee mug", "mug"));
   EXPECT_FALSE(SameObject("mug", "plate"));

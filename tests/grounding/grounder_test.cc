@@ -219,6 +219,19 @@ TEST_F(GrounderTest, LandmarkAttributesStayWithTheLandmark) {
   EXPECT_EQ(r.state, AmbiguityState::kNQ);
 }
 
+// Issue 13: "dark blue" and "dark red" share a shade, not a colour.
+TEST_F(GrounderTest, DarkBlueIsNotDarkRed) {
+  const GroundResult r =
+      Run("the dark blue mug", "xaao", {MakeRegion(0, 0, 50, 50, "a dark red mug", "xaao")});
+  EXPECT_EQ(r.state, AmbiguityState::kAM);
+  const GroundResult same =
+      Run("the dark blue mug", "xaao", {MakeRegion(0, 0, 50, 50, "a dark blue cup", "xaao")});
+  EXPECT_EQ(same.state, AmbiguityState::kNQ);
+  const GroundResult unsure =
+      Run("the dark blue mug", "xaao", {MakeRegion(0, 0, 50, 50, "a blue mug", "xao")});
+  EXPECT_EQ(unsure.state, AmbiguityState::kNQ);
+}
+
 TEST_F(GrounderTest, SynonymCaptionsNameTheArgument) {
   const GroundResult r = Run("the red cup", "xao", {MakeRegion(0, 0, 50, 50, "a blue mug", "xao")});
   EXPECT_EQ(r.state, AmbiguityState::kAM);

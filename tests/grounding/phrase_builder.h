@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/phrase.h"
+#include "lexicon/lexicon.h"
 #include "services/grounding/lexicon.h"
 #include "services/grounding/matching.h"
 #include "services/grounding/types.h"
@@ -71,6 +72,11 @@ inline common::AnnotatedPhrase Phrase(const std::string& text, const std::string
   for (size_t k = 0; k < p.tokens.size(); ++k) {
     if (p.tokens[k].semantic_class != common::SemanticClass::kAttribute) continue;
     std::string attr = p.tokens[k].text;
+    // "dark blue": a shade joins the colour after it, as the analyzer does.
+    while (k + 1 < p.tokens.size() && lexicon::Lexicon::Get().IsColourModifier(p.tokens[k].text) &&
+           p.tokens[k + 1].semantic_class == common::SemanticClass::kAttribute) {
+      attr += " " + p.tokens[++k].text;
+    }
     while (k + 2 < p.tokens.size() && p.tokens[k + 1].text == "and" &&
            p.tokens[k + 2].semantic_class == common::SemanticClass::kAttribute) {
       attr += " and " + p.tokens[k + 2].text;

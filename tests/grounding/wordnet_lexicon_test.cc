@@ -9,7 +9,7 @@ namespace {
 class WordNetLexiconTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    auto wn = language::WordNet::Open();
+    auto wn = lexicon::WordNet::Open();
     ASSERT_TRUE(wn.ok()) << wn.status();
     lexicon_ = new WordNetLexicon(*std::move(wn));
   }

@@ -1,10 +1,6 @@
 # Tests for services/language.
 ttr_cc_test(NAME language_crf_test SRCS crf_test.cc DEPS language_lib LABELS unit)
-ttr_cc_test(NAME language_tokenizer_test SRCS tokenizer_test.cc DEPS language_lib LABELS unit)
-ttr_cc_test(NAME language_attribute_lexicon_test SRCS attribute_lexicon_test.cc
-  DEPS language_lib LABELS unit)
 ttr_cc_test(NAME language_embeddings_test SRCS embeddings_test.cc DEPS language_lib LABELS unit)
-ttr_cc_test(NAME language_wordnet_test SRCS wordnet_test.cc DEPS language_lib LABELS unit)
 ttr_cc_test(NAME language_corpus_test SRCS corpus_test.cc DEPS language_lib LABELS unit)
 ttr_cc_test(NAME language_analyzer_test SRCS analyzer_test.cc DEPS language_lib LABELS unit)
 ttr_cc_test(NAME language_service_test SRCS language_service_test.cc

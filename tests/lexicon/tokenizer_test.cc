@@ -1,9 +1,9 @@
-#include "services/language/tokenizer.h"
+#include "lexicon/tokenizer.h"
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
-namespace language {
+namespace lexicon {
 namespace {
 
 using ::testing::ElementsAre;
@@ -19,6 +19,11 @@ TEST(TokenizerTest, SplitsContractionsPtbStyle) {
   EXPECT_THAT(Tokenize("I'm sure it's here"), ElementsAre("i", "'m", "sure", "it", "'s", "here"));
   EXPECT_THAT(Tokenize("it\xE2\x80\x99s"), ElementsAre("it", "'s"));
   EXPECT_THAT(Tokenize("we'll"), ElementsAre("we", "'ll"));
+}
+
+TEST(TokenizerTest, SplitsContractionsTypedWithoutTheApostrophe) {
+  EXPECT_THAT(Tokenize("dont thats im"), ElementsAre("do", "n't", "that", "'s", "i", "'m"));
+  EXPECT_THAT(Tokenize("Dont!"), ElementsAre("do", "n't", "!"));
 }
 
 TEST(TokenizerTest, KeepsHyphenatedWordsAndNumbers) {
@@ -40,4 +45,4 @@ TEST(TokenizerTest, KeepsNonAsciiBytesInsideWords) {
 }
 
 }  // namespace
-}  // namespace language
+}  // namespace lexicon

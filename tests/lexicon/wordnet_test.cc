@@ -1,11 +1,11 @@
-#include "services/language/wordnet.h"
+#include "lexicon/wordnet.h"
 
 #include <thread>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
-namespace language {
+namespace lexicon {
 namespace {
 
 using ::testing::Contains;
@@ -62,4 +62,4 @@ TEST_F(WordNetTest, ConcurrentLookupsAreSafe) {
 }
 
 }  // namespace
-}  // namespace language
+}  // namespace lexicon

@@ -15,7 +15,7 @@
 #include "absl/strings/str_split.h"
 #include "nlohmann/json.hpp"
 #include "services/language/embeddings.h"
-#include "services/language/wordnet.h"
+#include "lexicon/wordnet.h"
 #include "tools/eval/eval_flags.h"
 #include "tools/eval/eval_tasks.h"
 
@@ -58,7 +58,7 @@ double Pearson(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 // The vector of an entry, or empty when none of its words has one.
-std::vector<float> VectorOf(const language::Embeddings& e, const language::WordNet& wn,
+std::vector<float> VectorOf(const language::Embeddings& e, const lexicon::WordNet& wn,
                             const std::string& entry) {
   const int d = e.dimension();
   auto single = [&](const std::string& w) -> const float* {
@@ -86,7 +86,7 @@ int RunWords() {
   std::string path = absl::GetFlag(FLAGS_vectors);
   if (path.empty()) path = absl::GetFlag(FLAGS_models) + "/vectors.txt";
   auto embeddings = language::Embeddings::Load(path);
-  auto wordnet = language::WordNet::Open();
+  auto wordnet = lexicon::WordNet::Open();
   if (!embeddings.ok() || !wordnet.ok()) {
     std::cerr << "ttr-eval words: "
               << (embeddings.ok() ? wordnet.status() : embeddings.status()) << "\n";

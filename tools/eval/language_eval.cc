@@ -6,7 +6,7 @@ namespace eval {
 
 absl::StatusOr<Extractors> OpenExtractors() {
   Extractors x;
-  TTR_ASSIGN_OR_RETURN(x.wordnet, language::WordNet::Open());
+  TTR_ASSIGN_OR_RETURN(x.wordnet, lexicon::WordNet::Open());
   TTR_ASSIGN_OR_RETURN(x.plain, language::FeatureExtractor::Create(x.wordnet.get(), false));
   TTR_ASSIGN_OR_RETURN(x.parsed, language::FeatureExtractor::Create(x.wordnet.get(), true));
   return x;

@@ -11,13 +11,13 @@
 #include "absl/status/statusor.h"
 #include "nlohmann/json.hpp"
 #include "services/language/features.h"
-#include "services/language/wordnet.h"
+#include "lexicon/wordnet.h"
 #include "tools/eval/jsonl.h"
 
 namespace eval {
 
 struct Extractors {
-  std::unique_ptr<language::WordNet> wordnet;
+  std::unique_ptr<lexicon::WordNet> wordnet;
   std::unique_ptr<language::FeatureExtractor> plain;   // The shipped features.
   std::unique_ptr<language::FeatureExtractor> parsed;  // Plus link-grammar features.
 };

@@ -9,7 +9,7 @@
 #include "absl/flags/parse.h"
 #include "absl/strings/str_cat.h"
 #include "services/language/corpus.h"
-#include "services/language/wordnet.h"
+#include "lexicon/wordnet.h"
 
 ABSL_FLAG(std::string, phrases, "data/language/phrases.jsonl", "Labelled phrases (JSONL).");
 ABSL_FLAG(std::string, instructions, "data/language/instructions.jsonl",
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   auto instructions = language::ReadInstructions(absl::GetFlag(FLAGS_instructions), &warnings);
   if (!instructions.ok()) return Fail(instructions.status());
   for (const std::string& w : warnings) std::cerr << w << " (skipped)\n";
-  auto wordnet = language::WordNet::Open();
+  auto wordnet = lexicon::WordNet::Open();
   if (!wordnet.ok()) return Fail(wordnet.status());
   const bool lg = absl::GetFlag(FLAGS_link_grammar);
   auto fx = language::FeatureExtractor::Create(wordnet->get(), lg);

@@ -1,0 +1,155 @@
+// The one lexicon every service reads words through: attribute words with their
+// kind (colour, material, size, pattern, shape, state, type), canonical form and
+// broader word; colour modifiers ("dark", "light"); object synonyms and close
+// hypernyms; singular/plural; function and spatial words; apostrophe-less
+// contractions for the tokenizer. The word lists are data files under
+// data/lexicon/, compiled into the binary and parsed once on first use, so every
+// process (servers, tools, tests) reads the same words. Immutable after
+// construction; thread-safe.
+//
+//   const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
+//   lex.KindOf("dark blue");                      // kColour
+//   lex.Canonical("grey");                        // "gray"
+//   lex.AttributeMatches("red", "red and white");  // true
+//   lex.AttributeMatches("dark blue", "dark red"); // false
+//   lex.SameObject("mug", "cup");                 // true
+#ifndef TTR_LEXICON_LEXICON_H_
+#define TTR_LEXICON_LEXICON_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/container/flat_hash_map.h"
+#include "absl/container/flat_hash_set.h"
+#include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
+#include "absl/types/span.h"
+#include "common/phrase.h"
+
+namespace lexicon {
+
+// The text of each word list, in the formats of data/lexicon/ (see the headers
+// of those files). Empty lists are allowed.
+struct LexiconSources {
+  std::string attributes;        // attributes.tsv
+  std::string colour_modifiers;  // colour_modifiers.txt
+  std::string connectors;        // connectors.txt
+  std::string synonyms;          // synonyms.txt
+  std::string hypernyms;         // hypernyms.tsv
+  std::string plurals;           // plurals.tsv
+  std::string contractions;      // contractions.tsv
+  std::string function_words;    // function_words.txt
+  std::string spatial_words;     // spatial_words.txt
+};
+
+// The lists compiled in from data/lexicon/ at build time.
+const LexiconSources& BuiltinSources();
+
+// One attribute word's entry.
+struct AttributeEntry {
+  common::AttributeKind kind = common::AttributeKind::kUnspecified;
+  std::string canonical;  // The spelling compared and shown ("gray").
+  std::string broader;    // Canonical of a more general word it also matches; "" if none.
+};
+
+class Lexicon {
+ public:
+  // The project lexicon (BuiltinSources()), parsed on first use. A parse error
+  // in the compiled-in lists is a build defect and aborts with its line.
+  static const Lexicon& Get();
+  // Parses `sources`; fails with kInvalidArgument naming the list and line.
+  static absl::StatusOr<std::unique_ptr<Lexicon>> Parse(const LexiconSources& sources);
+
+  // --- Attribute words. Multi-word attributes are split on spaces, '-' and '/'
+  // (a word listed with a hyphen, "off-white", is looked up whole first).
+
+  // Entry of one attribute word (any case); nullptr when not in the lexicon.
+  const AttributeEntry* Find(absl::string_view word) const;
+  // Kind of an attribute, one or several words: a colour word makes it a colour
+  // ("dark blue", "red and white"); otherwise the first known word's kind;
+  // kUnspecified when no word is known.
+  common::AttributeKind KindOf(absl::string_view attribute) const;
+  // Canonical form of one word ("grey" -> "gray", "wood" -> "wooden"); the word
+  // itself, lowercased, when unknown.
+  std::string Canonical(absl::string_view word) const;
+  // Canonical form of a whole attribute: its words canonicalised, connectors
+  // dropped, colours joined by "and" ("grey/white" -> "gray and white").
+  std::string CanonicalAttribute(absl::string_view attribute) const;
+  // True for a word that qualifies a following colour ("dark" in "dark blue").
+  bool IsColourModifier(absl::string_view word) const;
+  // True for a word that joins the parts of one attribute ("and", "/").
+  bool IsConnector(absl::string_view word) const;
+  // The meaningful words of an attribute, canonical, connectors dropped, in
+  // order, deduplicated: "Dark-Blue and white" -> {"dark", "blue", "white"}.
+  std::vector<std::string> AttributeWords(absl::string_view attribute) const;
+  // The hues of an attribute, canonical, modifiers dropped: "dark blue and
+  // white" -> {"blue", "white"}; "plastic" -> {}.
+  std::vector<std::string> ColoursOf(absl::string_view attribute) const;
+  // True when a candidate's attribute `seen` satisfies the argument's `wanted`
+  // (DESIGN.md 3): every word of `wanted` agrees with a word of `seen` (equal
+  // canonical forms, or one is the other's broader word: "navy" ~ "blue",
+  // "large" ~ "big"). Colours compare hues and shades apart: "red" matches "red
+  // and white" (not the reverse), "dark blue" matches "blue" and not "dark red"
+  // or "light blue"; a bare shade ("dark") needs the same shade.
+  bool AttributeMatches(absl::string_view wanted, absl::string_view seen) const;
+  // Order-free key of a set of attributes (canonical words joined by ','), for
+  // "all the same" tests.
+  std::string AttributeSetKey(absl::Span<const common::Attribute> attributes) const;
+  // Every attribute word in the lexicon (sorted), for tests and tools.
+  std::vector<std::string> AttributeWordList() const;
+
+  // --- Object nouns. A compound may use ' ', '-' or '_' between its words;
+  // only its last word is inflected.
+
+  // Lowercased singular: "coffee cups" -> "coffee cup", "people" -> "person",
+  // "glasses" -> "glass", "shoes" -> "shoe"; not a plural -> unchanged.
+  std::string Singular(absl::string_view noun) const;
+  // "cup" -> "cups", "glass" -> "glasses", "knife" -> "knives", "battery" ->
+  // "batteries"; keeps the separators of a compound ("coffee cup" -> "coffee cups").
+  std::string Plural(absl::string_view noun) const;
+  // Synonym group of a noun (singularised, '_'-joined); -1 when in none.
+  int SynonymGroup(absl::string_view noun) const;
+  // True when `general` is listed as a close hypernym of `specific`.
+  bool IsHypernym(absl::string_view general, absl::string_view specific) const;
+  // True when two nouns name the same kind of object: equal after
+  // singularising, synonyms, or one a listed hypernym of the other.
+  bool SameObject(absl::string_view a, absl::string_view b) const;
+  // True when a '_'- or space-joined compound is a listed noun ("coffee_mug").
+  bool KnowsCompound(absl::string_view compound) const;
+
+  // --- Closed word classes.
+  bool IsFunctionWord(absl::string_view word) const;
+  bool IsSpatialWord(absl::string_view word) const;
+  // PTB tokens of an apostrophe-less contraction ("dont" -> {"do", "n't"});
+  // nullptr when `word` is not one.
+  const std::vector<std::string>* BareContraction(absl::string_view word) const;
+
+ private:
+  Lexicon() = default;
+  // Attribute split into lowercase words, connectors dropped; a hyphenated
+  // piece stays whole when the lexicon lists it ("off-white").
+  std::vector<std::string> SplitAttribute(absl::string_view attribute) const;
+  // Group id, else -1, of an already normalised singular noun.
+  int GroupOfNormal(const std::string& noun) const;
+
+  absl::flat_hash_map<std::string, AttributeEntry> attributes_;
+  absl::flat_hash_set<std::string> colour_modifiers_;
+  absl::flat_hash_set<std::string> connectors_;
+  absl::flat_hash_map<std::string, int> synonym_group_;
+  std::vector<std::vector<std::string>> groups_;
+  absl::flat_hash_map<std::string, std::vector<std::string>> hypernyms_;  // specific -> general
+  absl::flat_hash_map<std::string, std::string> plural_of_;
+  absl::flat_hash_map<std::string, std::string> singular_of_;
+  absl::flat_hash_map<std::string, std::vector<std::string>> contractions_;
+  absl::flat_hash_set<std::string> function_words_;
+  absl::flat_hash_set<std::string> spatial_words_;
+};
+
+// Lowercases and joins the words of a compound with '_': "Coffee Table" ->
+// "coffee_table"; leading, trailing and repeated separators are dropped.
+std::string NormaliseCompound(absl::string_view text);
+
+}  // namespace lexicon
+
+#endif  // TTR_LEXICON_LEXICON_H_
