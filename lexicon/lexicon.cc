@@ -106,6 +106,7 @@ absl::StatusOr<std::unique_ptr<Lexicon>> Lexicon::Parse(const LexiconSources& s)
   for (const auto& [n, line] : Lines(s.connectors)) lex->connectors_.insert(line);
   for (const auto& [n, line] : Lines(s.function_words)) lex->function_words_.insert(line);
   for (const auto& [n, line] : Lines(s.spatial_words)) lex->spatial_words_.insert(line);
+  for (const auto& [n, line] : Lines(s.group_words)) lex->group_words_.insert(line);
   for (const auto& [n, line] : Lines(s.synonyms)) {
     std::vector<std::string> group;
     for (absl::string_view w : absl::StrSplit(line, ' ', absl::SkipWhitespace())) {
@@ -379,6 +380,17 @@ bool Lexicon::KnowsCompound(absl::string_view compound) const {
 bool Lexicon::IsFunctionWord(absl::string_view word) const { return function_words_.contains(word); }
 
 bool Lexicon::IsSpatialWord(absl::string_view word) const { return spatial_words_.contains(word); }
+
+bool Lexicon::IsGroupWord(absl::string_view word) const {
+  if (group_words_.contains(word)) return true;
+  if (word.empty() || word.size() > 6) return false;
+  int n = 0;
+  for (char c : word) {
+    if (c < '0' || c > '9') return false;
+    n = n * 10 + (c - '0');
+  }
+  return n >= 2;
+}
 
 const std::vector<std::string>* Lexicon::BareContraction(absl::string_view word) const {
   auto it = contractions_.find(word);

@@ -41,6 +41,7 @@ struct LexiconSources {
   std::string contractions;      // contractions.tsv
   std::string function_words;    // function_words.txt
   std::string spatial_words;     // spatial_words.txt
+  std::string group_words;       // group_words.txt
 };
 
 // The lists compiled in from data/lexicon/ at build time.
@@ -121,6 +122,9 @@ class Lexicon {
   // --- Closed word classes.
   bool IsFunctionWord(absl::string_view word) const;
   bool IsSpatialWord(absl::string_view word) const;
+  // A count or collective word that makes a caption about several objects
+  // ("two", "several", "row"); digits from 2 up count too.
+  bool IsGroupWord(absl::string_view word) const;
   // PTB tokens of an apostrophe-less contraction ("dont" -> {"do", "n't"});
   // nullptr when `word` is not one.
   const std::vector<std::string>* BareContraction(absl::string_view word) const;
@@ -144,6 +148,7 @@ class Lexicon {
   absl::flat_hash_map<std::string, std::vector<std::string>> contractions_;
   absl::flat_hash_set<std::string> function_words_;
   absl::flat_hash_set<std::string> spatial_words_;
+  absl::flat_hash_set<std::string> group_words_;
 };
 
 // Lowercases and joins the words of a compound with '_': "Coffee Table" ->

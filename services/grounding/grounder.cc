@@ -12,8 +12,10 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "services/grounding/identity.h"
 #include "services/grounding/matching.h"
 #include "services/grounding/similarity.h"
+#include "services/grounding/state.h"
 
 namespace grounding {
 
@@ -102,268 +104,78 @@ absl::Status ValidateVectors(absl::FunctionRef<std::string()> field, const Annot
   return absl::OkStatus();
 }
 
-// The argument's object, falling back to its last noun when the labeller marked none.
-ObjectTerm ArgumentObject(const AnnotatedPhrase& argument) {
-  ObjectTerm term = ObjectOf(argument);
-  if (!term.empty()) return term;
-  for (auto it = argument.tokens.rbegin(); it != argument.tokens.rend(); ++it) {
-    if (it->pos == "n" && it->semantic_class != SemanticClass::kSpatialLandmark) {
-      term.head = NormaliseCompound(it->lemma.empty() ? it->text : it->lemma);
-      return term;
-    }
-  }
-  return term;
-}
 
-// Whether the candidates in `subset` can be told apart by their attributes,
-// ignoring the canonical words in `ignore`.
-bool ToldApart(const std::vector<Candidate>& candidates, const std::vector<int>& subset,
-               const std::set<std::string>& ignore) {
-  std::set<std::string> keys;
-  bool any_nonempty = false;
-  for (int i : subset) {
-    std::set<std::string> words;
-    for (const Attribute& a : candidates[i].attributes) {
-      for (auto& w : AttributeWords(a.text)) {
-        if (!ignore.count(w)) words.insert(w);
+// The paper's redundancy suppression (ttr-paper; the other variants keep every
+// relevant caption): c1 = best remaining caption; a later caption with IoU > beta
+// and f(c_i, c1) > alpha is redundant with it: merged (attributes and box) when it
+// names c1's object, else suppressed.
+std::vector<Candidate> SuppressRedundancy(absl::Span<const Region> regions,
+                                          const std::vector<int>& relevant,
+                                          const std::vector<ObjectDescription>& described,
+                                          const std::vector<float>& sim,
+                                          const std::vector<std::vector<float>>& vecs,
+                                          const GroundingParams& p, bool suppress,
+                                          const Lexicon& lexicon, std::vector<TraceEntry>* trace) {
+  std::vector<Candidate> out;
+  std::vector<bool> removed(regions.size(), false);
+  for (size_t r = 0; r < relevant.size(); ++r) {
+    const int c1 = relevant[r];
+    if (removed[c1]) continue;
+    Candidate cand;
+    cand.box = regions[c1].box;
+    cand.object_head = described[c1].object.head;
+    cand.attributes = described[c1].attributes;
+    cand.score = sim[c1];
+    cand.region_indices.push_back(c1);
+    const int index = static_cast<int>(out.size());
+    trace->push_back({c1, "kept", index, sim[c1], 0, 0, absl::StrCat("'", regions[c1].caption.text, "'")});
+    bool merged_any = false;
+    for (size_t k = r + 1; suppress && k < relevant.size(); ++k) {
+      const int ci = relevant[k];
+      if (removed[ci]) continue;
+      const float iou = IoU(regions[ci].box, regions[c1].box);
+      if (!(iou > p.beta)) continue;
+      const float pair = Dot(vecs[ci], vecs[c1]);
+      if (!(pair > p.alpha)) continue;
+      removed[ci] = true;
+      const bool same = NamesObject(described[c1].object, described[ci].object, lexicon);
+      if (same) {
+        MergeAttributes(described[ci].attributes, &cand.attributes);
+        cand.box = UnionBox(cand.box, regions[ci].box);
+        cand.region_indices.push_back(ci);
+        merged_any = true;
       }
+      trace->push_back({ci, same ? "merged" : "suppressed", index, sim[ci], iou, pair,
+                        absl::StrCat("'", regions[ci].caption.text,
+                                     same ? "' into '" : "' overlaps '", regions[c1].caption.text,
+                                     same ? "'" : "' but names another object")});
     }
-    any_nonempty |= !words.empty();
-    keys.insert(absl::StrJoin(words, ","));
-  }
-  return any_nonempty && keys.size() > 1;
-}
-
-struct AttributeCheck {
-  bool matched = false;   // Some argument attribute matches.
-  bool conflict = false;  // Some argument attribute meets a different one of its kind.
-};
-
-AttributeCheck CheckAttributes(const std::vector<Attribute>& argument, const Candidate& c) {
-  AttributeCheck check;
-  for (const Attribute& a : argument) {
-    const common::AttributeKind kind = KindOf(a);
-    bool matched = false, same_kind = false;
-    for (const Attribute& b : c.attributes) {
-      if (AttributeMatches(a, b)) matched = true;
-      if (kind != common::AttributeKind::kUnspecified && KindOf(b) == kind) same_kind = true;
-    }
-    check.matched |= matched;
-    check.conflict |= !matched && same_kind;
-  }
-  return check;
-}
-
-std::string CandidateCaption(const Candidate& c, const ObjectTerm& object) {
-  std::vector<std::string> parts;
-  for (const Attribute& a : c.attributes) parts.push_back(a.text);
-  std::string name = object.modifier.empty() ? object.head : object.modifier + "_" + object.head;
-  std::replace(name.begin(), name.end(), '_', ' ');
-  parts.push_back(name);
-  return absl::StrJoin(parts, " ");
-}
-
-void AddAttributes(const std::vector<Attribute>& from, std::vector<Attribute>* into) {
-  for (const Attribute& a : from) {
-    const std::string key = AttributeSetKey({a});
-    bool seen = false;
-    for (const Attribute& b : *into) seen |= AttributeSetKey({b}) == key;
-    if (!seen) into->push_back(a);
-  }
-}
-
-}  // namespace
-
-std::vector<Attribute> ObjectAttributes(const AnnotatedPhrase& phrase) {
-  // Position of the object head and of the landmark tokens.
-  int head = -1;
-  const ObjectTerm term = ObjectOf(phrase);
-  for (size_t i = 0; i < phrase.tokens.size(); ++i) {
-    const auto& t = phrase.tokens[i];
-    if (t.semantic_class == SemanticClass::kObject &&
-        NormaliseCompound(t.lemma.empty() ? t.text : t.lemma) == term.head) {
-      head = static_cast<int>(i);
-      break;
-    }
-  }
-  std::vector<Attribute> out;
-  std::vector<bool> used(phrase.tokens.size(), false);
-  for (const Attribute& a : phrase.attributes) {
-    // Find the attribute's first word among the unused attribute-class tokens.
-    const std::vector<std::string> words = AttributeWords(a.text);
-    int pos = -1;
-    for (size_t i = 0; i < phrase.tokens.size() && pos < 0; ++i) {
-      if (used[i]) continue;
-      const std::vector<std::string> tw = AttributeWords(phrase.tokens[i].text);
-      if (!tw.empty() && !words.empty() && tw[0] == words[0]) pos = static_cast<int>(i);
-    }
-    bool landmark_attribute = false;
-    if (pos >= 0) {
-      used[pos] = true;
-      if (head >= 0 && pos > head) {
-        for (size_t j = pos + 1; j < phrase.tokens.size(); ++j) {
-          if (phrase.tokens[j].semantic_class == SemanticClass::kSpatialLandmark) {
-            landmark_attribute = true;
-            break;
-          }
-        }
-      }
-    }
-    if (!landmark_attribute) out.push_back(a);
+    cand.caption = merged_any ? CandidateCaption(cand.attributes, described[c1].object)
+                              : regions[c1].caption.text;
+    out.push_back(std::move(cand));
   }
   return out;
 }
 
-ObjectDescription DescribeObject(const AnnotatedPhrase& phrase, const Lexicon& lexicon) {
-  ObjectDescription d;
-  d.object = ObjectOf(phrase);
-  std::string folded;
-  int head = -1;
-  for (size_t i = 0; i < phrase.tokens.size() && !d.object.empty(); ++i) {
-    const auto& t = phrase.tokens[i];
-    if (t.semantic_class == SemanticClass::kObject &&
-        NormaliseCompound(t.lemma.empty() ? t.text : t.lemma) == d.object.head) {
-      head = static_cast<int>(i);
-      break;
-    }
+// When no relevant caption's head names the argument's object, the captions
+// that mention it elsewhere ("a man wearing a silver backpack") stand in.
+void AddMentions(absl::Span<const Region> regions, const std::vector<int>& order,
+                 const std::vector<bool>& usable, const ObjectTerm& arg_object,
+                 const Lexicon& lexicon, std::vector<ObjectDescription>* described,
+                 std::vector<int>* relevant) {
+  for (int i : *relevant) {
+    if (NamesObject(arg_object, (*described)[i].object, lexicon)) return;
   }
-  if (head > 0) {
-    {
-      const auto& m = phrase.tokens[head - 1];
-      const std::string mod = NormaliseCompound(m.lemma.empty() ? m.text : m.lemma);
-      // A modifier of a known attribute kind stays an attribute ("plastic bag",
-      // "straw hat" are WordNet compounds, but plastic and straw are materials).
-      if (m.semantic_class == SemanticClass::kAttribute && d.object.modifier.empty() &&
-          KindOf({m.text, common::AttributeKind::kUnspecified}) == common::AttributeKind::kUnspecified &&
-          lexicon.KnowsCompound(mod + "_" + d.object.head)) {
-        d.object.modifier = mod;
-        folded = m.text;
-      }
-    }
+  for (int i : order) {
+    if (!usable[i]) continue;
+    ObjectDescription m = DescribeMention(regions[i].caption, arg_object, lexicon);
+    if (m.object.empty()) continue;
+    (*described)[i] = std::move(m);
+    if (std::find(relevant->begin(), relevant->end(), i) == relevant->end()) relevant->push_back(i);
   }
-  std::vector<Attribute> attributes = ObjectAttributes(phrase);
-  // Attribute words the labeller took for part of the object's name ("wicker basket").
-  for (int i = 0; i < head; ++i) {
-    const auto& t = phrase.tokens[i];
-    if (t.semantic_class != SemanticClass::kObject) continue;
-    Attribute a{t.text, common::AttributeKind::kUnspecified};
-    if (KindOf(a) != common::AttributeKind::kUnspecified) attributes.push_back(a);
-  }
-  std::vector<std::string> keys;  // AttributeSetKey of each of d.attributes.
-  for (Attribute& a : attributes) {
-    if (!folded.empty() && a.text == folded) continue;
-    a.kind = KindOf(a);
-    if (a.kind == common::AttributeKind::kUnspecified) continue;
-    std::string key = AttributeSetKey({a});
-    if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
-    keys.push_back(std::move(key));
-    d.attributes.push_back(std::move(a));
-  }
-  return d;
 }
 
-AnnotatedPhrase ArgumentForGrounding(const AnnotatedPhrase& argument) {
-  bool has_object = false, has_landmark = false;
-  for (const auto& t : argument.tokens) {
-    has_object |= t.semantic_class == SemanticClass::kObject;
-    has_landmark |= t.semantic_class == SemanticClass::kSpatialLandmark;
-  }
-  if (has_object || !has_landmark) return argument;
-  AnnotatedPhrase p = argument;
-  // The first landmark run is the object; its known attribute words are attributes.
-  p.object_head.clear();
-  bool in_run = false, run_done = false;
-  for (auto& t : p.tokens) {
-    if (t.semantic_class != SemanticClass::kSpatialLandmark) {
-      run_done |= in_run;
-      continue;
-    }
-    if (run_done) continue;
-    in_run = true;
-    Attribute a{t.text, common::AttributeKind::kUnspecified};
-    if (KindOf(a) != common::AttributeKind::kUnspecified) {
-      t.semantic_class = SemanticClass::kAttribute;
-      bool seen = false;
-      for (const Attribute& b : p.attributes) seen |= AttributeSetKey({b}) == AttributeSetKey({a});
-      if (!seen) p.attributes.push_back({t.text, KindOf(a)});
-    } else {
-      t.semantic_class = SemanticClass::kObject;
-      p.object_head = t.lemma.empty() ? t.text : t.lemma;
-    }
-  }
-  p.landmark.clear();
-  auto& obj = p.class_vectors[static_cast<int>(SemanticClass::kObject)];
-  auto& lm = p.class_vectors[static_cast<int>(SemanticClass::kSpatialLandmark)];
-  if (obj.empty()) obj.assign(lm.size(), 0.0f);
-  if (obj.size() == lm.size()) {
-    for (size_t i = 0; i < lm.size(); ++i) obj[i] += lm[i];
-    lm.clear();
-  }
-  return p;
-}
-
-AmbiguityState DecideState(const std::vector<Attribute>& argument_attributes,
-                           const std::vector<Candidate>& candidates,
-                           const std::vector<int>& matching, int* grounded_index,
-                           std::string* reason) {
-  *grounded_index = -1;
-  if (matching.empty()) {
-    *reason = "no candidate names the argument's object";
-    return AmbiguityState::kNF;
-  }
-  std::set<std::string> arg_words;
-  for (const Attribute& a : argument_attributes) {
-    for (auto& w : AttributeWords(a.text)) arg_words.insert(w);
-  }
-  if (matching.size() == 1) {
-    const Candidate& c = candidates[matching[0]];
-    if (argument_attributes.empty()) {
-      if (c.attributes.empty()) {
-        *grounded_index = matching[0];
-        *reason = "one candidate, no attributes asked or seen";
-        return AmbiguityState::kNQ;
-      }
-      *reason = absl::StrCat("one candidate with unasked attributes {", AttributeSetKey(c.attributes), "}");
-      return AmbiguityState::kIMA;
-    }
-    const AttributeCheck check = CheckAttributes(argument_attributes, c);
-    if (check.conflict) {
-      *reason = absl::StrCat("one candidate; its attributes {", AttributeSetKey(c.attributes),
-                             "} differ in kind from the argument's {", absl::StrJoin(arg_words, ","), "}");
-      return AmbiguityState::kAM;
-    }
-    if (check.matched) {
-      *grounded_index = matching[0];
-      *reason = "one candidate with a matching attribute";
-      return AmbiguityState::kNQ;
-    }
-    *reason = absl::StrCat("one candidate; no attribute of the asked kind (has {",
-                           AttributeSetKey(c.attributes), "})");
-    return AmbiguityState::kANF;
-  }
-  if (argument_attributes.empty()) {
-    const bool apart = ToldApart(candidates, matching, {});
-    *reason = absl::StrCat(matching.size(), " candidates, ",
-                           apart ? "attributes tell them apart" : "attributes cannot tell them apart");
-    return apart ? AmbiguityState::kAA : AmbiguityState::kAOA;
-  }
-  std::vector<int> agreeing;
-  for (int i : matching) {
-    const AttributeCheck check = CheckAttributes(argument_attributes, candidates[i]);
-    if (check.matched && !check.conflict) agreeing.push_back(i);
-  }
-  if (agreeing.size() == 1) {
-    *grounded_index = agreeing[0];
-    *reason = absl::StrCat(matching.size(), " candidates, exactly one has the asked attribute");
-    return AmbiguityState::kNQ;
-  }
-  const std::vector<int>& pool = agreeing.empty() ? matching : agreeing;
-  const bool apart = ToldApart(candidates, pool, agreeing.empty() ? std::set<std::string>{} : arg_words);
-  *reason = absl::StrCat(matching.size(), " candidates, ", agreeing.size(),
-                         " with the asked attribute; ",
-                         apart ? "other attributes tell them apart" : "attributes cannot tell them apart");
-  return apart ? AmbiguityState::kAA : AmbiguityState::kAOA;
-}
+}  // namespace
 
 Grounder::Grounder(const Lexicon* lexicon, const ParamsByVariant& params, GrounderOptions options)
     : lexicon_(lexicon), params_(params), options_(options) {}
@@ -459,72 +271,49 @@ absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& given_argum
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return sim[a] > sim[b]; });
 
+  std::vector<ObjectDescription> described(n);
   std::vector<int> relevant;
   for (int i : order) {
     if (!usable[i]) {
       result.trace.push_back({i, "pruned", -1, 0, 0, 0, "empty caption"});
-    } else if (sim[i] > p.alpha) {
+      continue;
+    }
+    // ttr keeps every caption that names the argument's object, however low its
+    // f(A, c): an unknown word ("placemat") has no vector to be similar with.
+    bool names = false;
+    if (sim[i] <= p.alpha && variant == Variant::kTtr) {
+      bool memoized = false;
+      described[i] = Describe(regions[i].caption, &memoized);
+      names = NamesObject(arg_object, described[i].object, *lexicon_);
+    }
+    if (sim[i] > p.alpha || names) {
       relevant.push_back(i);
     } else {
-      result.trace.push_back(
-          {i, "pruned", -1, sim[i], 0, 0, PrunedNote(sim[i], p.alpha)});
+      result.trace.push_back({i, "pruned", -1, sim[i], 0, 0, PrunedNote(sim[i], p.alpha)});
     }
   }
-
-  std::vector<ObjectDescription> described(n);
   for (int i : relevant) {
     bool memoized = false;
     described[i] = Describe(regions[i].caption, &memoized);
     ++(memoized ? result.descriptions_memoized : result.descriptions_computed);
   }
-  std::vector<bool> removed(n, false);
-  const bool suppress = variant == Variant::kTtr;
-  for (size_t r = 0; r < relevant.size(); ++r) {
-    const int c1 = relevant[r];
-    if (removed[c1]) continue;
-    Candidate cand;
-    cand.box = regions[c1].box;
-    cand.object_head = described[c1].object.head;
-    cand.attributes = described[c1].attributes;
-    cand.score = sim[c1];
-    cand.region_indices.push_back(c1);
-    const int index = static_cast<int>(result.candidates.size());
-    result.trace.push_back({c1, "kept", index, sim[c1], 0, 0,
-                            absl::StrCat("'", regions[c1].caption.text, "'")});
-    bool merged_any = false;
-    if (suppress) {
-      for (size_t k = r + 1; k < relevant.size(); ++k) {
-        const int ci = relevant[k];
-        if (removed[ci]) continue;
-        const float iou = IoU(regions[ci].box, regions[c1].box);
-        if (!(iou > p.beta)) continue;
-        const float pair = Dot(vecs[ci], vecs[c1]);
-        if (!(pair > p.alpha)) continue;
-        removed[ci] = true;
-        if (NamesObject(described[c1].object, described[ci].object, *lexicon_)) {
-          AddAttributes(described[ci].attributes, &cand.attributes);
-          cand.box = UnionBox(cand.box, regions[ci].box);
-          cand.region_indices.push_back(ci);
-          merged_any = true;
-          result.trace.push_back({ci, "merged", index, sim[ci], iou, pair,
-                                  absl::StrCat("'", regions[ci].caption.text, "' into '",
-                                               regions[c1].caption.text, "'")});
-        } else {
-          result.trace.push_back({ci, "suppressed", index, sim[ci], iou, pair,
-                                  absl::StrCat("'", regions[ci].caption.text,
-                                               "' overlaps but names another object")});
-        }
-      }
-    }
-    cand.caption =
-        merged_any ? CandidateCaption(cand, described[c1].object) : regions[c1].caption.text;
-    cand.matches_argument = NamesObject(arg_object, described[c1].object, *lexicon_);
-    result.candidates.push_back(std::move(cand));
-  }
-
   std::vector<int> matching;
-  for (size_t i = 0; i < result.candidates.size(); ++i) {
-    if (result.candidates[i].matches_argument) matching.push_back(static_cast<int>(i));
+  if (variant == Variant::kTtr) {
+    AddMentions(regions, order, usable, arg_object, *lexicon_, &described, &relevant);
+    ObjectsResult objects = IdentifyObjects(regions, relevant, described, sim, arg_object, p,
+                                            *lexicon_, &result.trace);
+    result.candidates = std::move(objects.candidates);
+    matching = std::move(objects.matching);
+  } else {
+    result.candidates = SuppressRedundancy(regions, relevant, described, sim, vecs, p,
+                                           /*suppress=*/variant == Variant::kTtrPaper,
+                                           *lexicon_, &result.trace);
+    for (Candidate& c : result.candidates) {
+      c.matches_argument = NamesObject(arg_object, described[c.region_indices[0]].object, *lexicon_);
+    }
+    for (size_t i = 0; i < result.candidates.size(); ++i) {
+      if (result.candidates[i].matches_argument) matching.push_back(static_cast<int>(i));
+    }
   }
   std::string reason;
   result.state = DecideState(arg_description.attributes, result.candidates, matching,

@@ -1,8 +1,9 @@
 // The grounding algorithm of DESIGN.md section 3: rank the scene's captions by
-// f(A, c), prune by alpha, suppress object and caption redundancy (IoU > beta
-// and f(c_i, c_1) > alpha; merge attributes and union boxes when c_i names c_1's
-// object), then decide the ambiguity state from the candidates naming the
-// argument's object. Entry point:
+// f(A, c), prune by alpha (ttr keeps every caption naming the argument's
+// object), make one candidate per physical object (ttr: object identity,
+// identity.h; ttr-paper: the paper's suppression, IoU > beta and f(c_i, c_1) >
+// alpha), then decide the ambiguity state (state.h) from the candidates naming
+// the argument's object. Entry point:
 //
 //   grounding::BuiltinLexicon lexicon;
 //   grounding::Grounder grounder(&lexicon, grounding::ParamsByVariant{});
@@ -22,8 +23,10 @@
 #include "absl/status/statusor.h"
 #include "absl/synchronization/mutex.h"
 #include "absl/types/span.h"
+#include "services/grounding/describe.h"
 #include "services/grounding/lexicon.h"
 #include "services/grounding/matching.h"
+#include "services/grounding/state.h"
 #include "services/grounding/types.h"
 
 namespace grounding {
@@ -34,33 +37,6 @@ using ParamsByVariant = std::array<GroundingParams, kAllVariants.size()>;
 struct GrounderOptions {
   size_t max_regions = 10000;  // More regions -> INVALID_ARGUMENT naming "regions".
 };
-
-// Decides the state from the candidates that name the argument's object
-// (`matching` holds indices into `candidates`). Returns the state and, for NQ,
-// the grounded candidate index (else -1); `reason` gets a readable explanation.
-AmbiguityState DecideState(const std::vector<common::Attribute>& argument_attributes,
-                           const std::vector<Candidate>& candidates,
-                           const std::vector<int>& matching, int* grounded_index,
-                           std::string* reason);
-
-// The attributes of a caption that describe its object, not its landmark:
-// "a cup on a wooden table" -> {} (wooden belongs to the table).
-std::vector<common::Attribute> ObjectAttributes(const common::AnnotatedPhrase& phrase);
-
-// What a phrase says about its object: the object term, with an attribute-labelled
-// modifier folded into it when the lexicon knows the compound ("mobile phone"),
-// and its attributes of a known kind (colour, material, size, pattern, shape,
-// state); modifiers of no known kind ("potted", "framed") are left out.
-struct ObjectDescription {
-  ObjectTerm object;
-  std::vector<common::Attribute> attributes;
-};
-ObjectDescription DescribeObject(const common::AnnotatedPhrase& phrase, const Lexicon& lexicon);
-
-// The argument as the grounding reads it: when no token is labelled object (a
-// goal or area span such as "to the red chair" is often labelled as a landmark),
-// its landmark tokens and their class vector become the object's.
-common::AnnotatedPhrase ArgumentForGrounding(const common::AnnotatedPhrase& argument);
 
 class Grounder {
  public:

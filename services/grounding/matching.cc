@@ -48,12 +48,9 @@ bool NamesObject(const ObjectTerm& argument, const ObjectTerm& caption, const Le
   if (lexicon.SameObject(arg_full, cap_full)) return true;
   if (!argument.modifier.empty() && lexicon.SameObject(arg_full, caption.head)) return true;
   if (!caption.modifier.empty() && lexicon.SameObject(argument.head, cap_full)) return true;
-  if (!lexicon.SameObject(argument.head, caption.head)) return false;
-  // Same head: two different compound modifiers name different objects.
-  if (!argument.modifier.empty() && !caption.modifier.empty()) {
-    return lexicon.SameObject(argument.modifier, caption.modifier);
-  }
-  return true;
+  // Same head: "coffee table" and "dining table" are both tables; their
+  // modifiers are attributes of kind type (describe.h) that the state reads.
+  return lexicon.SameObject(argument.head, caption.head);
 }
 
 std::vector<std::string> AttributeWords(const std::string& text) {

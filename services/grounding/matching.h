@@ -27,9 +27,10 @@ struct ObjectTerm {
 // that are not attribute words of a known kind (KindOf).
 ObjectTerm ObjectOf(const common::AnnotatedPhrase& phrase);
 
-// True when `caption` names the argument's object. Heads (or whole compounds)
-// must be the same object for `lexicon`; when both have a compound modifier the
-// modifiers must agree too ("coffee table" vs "dining table" differ).
+// True when `caption` names the argument's object: whole compounds are the same
+// object for `lexicon` ("toilet paper" ~ "toilet roll"), or the heads are ("coffee
+// table" and "dining table" are both tables: their modifiers are type
+// attributes, which the ambiguity state compares).
 bool NamesObject(const ObjectTerm& argument, const ObjectTerm& caption, const Lexicon& lexicon);
 
 // The attribute kind: `attribute.kind` when set, else the shared lexicon's

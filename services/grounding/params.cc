@@ -38,6 +38,20 @@ absl::StatusOr<GroundingParams> ParseOne(const json& j, const std::string& where
   }
   p.alpha = *alpha;
   p.beta = *beta;
+  // Optional (older files lack them): the object-identity parameters of ttr.
+  if (j.contains("containment")) {
+    auto c = Number(j, "containment", where);
+    if (!c.ok()) return c.status();
+    if (*c < 0 || *c > 1) {
+      return absl::InvalidArgumentError(absl::StrCat(where, "containment: ", *c, " outside [0, 1]"));
+    }
+    p.containment = *c;
+  }
+  if (j.contains("min_score")) {
+    auto m = Number(j, "min_score", where);
+    if (!m.ok()) return m.status();
+    p.min_score = *m;
+  }
   if (!j.contains("weights") || !j["weights"].is_object()) {
     return absl::InvalidArgumentError(absl::StrCat(where, "weights: missing or not an object"));
   }
@@ -57,7 +71,11 @@ json ToJsonOne(const GroundingParams& p) {
   for (int c = 0; c < common::kNumSemanticClasses; ++c) {
     w[common::SemanticClassName(static_cast<common::SemanticClass>(c))] = Rounded(p.weights[c]);
   }
-  return json{{"alpha", Rounded(p.alpha)}, {"beta", Rounded(p.beta)}, {"weights", w}};
+  return json{{"alpha", Rounded(p.alpha)},
+              {"beta", Rounded(p.beta)},
+              {"containment", Rounded(p.containment)},
+              {"min_score", Rounded(p.min_score)},
+              {"weights", w}};
 }
 
 }  // namespace

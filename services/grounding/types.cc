@@ -10,6 +10,7 @@ const char* VariantName(Variant v) {
     case Variant::kAvg: return "avg";
     case Variant::kSwi: return "swi";
     case Variant::kTtr: return "ttr";
+    case Variant::kTtrPaper: return "ttr-paper";
   }
   return "ttr";
 }
@@ -55,6 +56,13 @@ bool ParseState(const std::string& name, AmbiguityState* out) {
     }
   }
   return false;
+}
+
+float Containment(const Box& a, const Box& b) {
+  if (!(a.w > 0 && a.h > 0 && b.w > 0 && b.h > 0)) return 0;
+  const float ix = std::max(0.0f, std::min(a.x + a.w, b.x + b.w) - std::max(a.x, b.x));
+  const float iy = std::max(0.0f, std::min(a.y + a.h, b.y + b.h) - std::max(a.y, b.y));
+  return ix * iy / std::min(a.w * a.h, b.w * b.h);
 }
 
 float IoU(const Box& a, const Box& b) {

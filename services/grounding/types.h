@@ -29,18 +29,28 @@ enum class Variant {
   kMeteor,  // METEOR alignment as f(A, c); no suppression.
   kAvg,     // Uniform-weight averaged embeddings; no suppression (DAN-like).
   kSwi,     // Semantic weight interpolation; no suppression.
-  kTtr,     // SWI plus object and caption redundancy suppression.
+  kTtr,       // SWI plus object identity: one candidate per physical object.
+  kTtrPaper,  // SWI plus the paper's alpha/beta redundancy suppression.
 };
-inline constexpr std::array<Variant, 4> kAllVariants = {Variant::kMeteor, Variant::kAvg,
-                                                        Variant::kSwi, Variant::kTtr};
-const char* VariantName(Variant v);  // "meteor", "avg", "swi", "ttr".
+inline constexpr std::array<Variant, 5> kAllVariants = {
+    Variant::kMeteor, Variant::kAvg, Variant::kSwi, Variant::kTtr, Variant::kTtrPaper};
+const char* VariantName(Variant v);  // "meteor", "avg", "swi", "ttr", "ttr-paper".
 // Parses a variant name; "" means ttr. False when unknown.
 bool ParseVariant(const std::string& name, Variant* out);
 
 // Cutoffs and class weights of one variant (DESIGN.md section 3).
 struct GroundingParams {
   float alpha = 0.5f;  // Similarity cutoff: keep captions with f(A, c) > alpha.
-  float beta = 0.5f;   // IoU cutoff of redundancy suppression (ttr only).
+  float beta = 0.5f;   // IoU cutoff of redundancy suppression (ttr, ttr-paper).
+  // ttr: two descriptions of one object whose boxes overlap by more than this
+  // intersection-over-the-smaller-box are one physical object (when they name
+  // the same object with compatible attributes).
+  float containment = 0.5f;
+  // ttr: an object described by one caption only, with a captioner score below
+  // this, is not made a candidate (dense captioners hallucinate; a second
+  // caption of the same object makes it real). DenseCap scores are logits, so 0
+  // is "as likely as not"; captioners with scores in [0, 1] are never cut.
+  float min_score = 0.0f;
   // SWI class weights lambda, indexed by common::SemanticClass
   // (object, attribute, spatial_landmark, other).
   std::array<float, common::kNumSemanticClasses> weights = {1.0f, 0.6f, 0.2f, 0.05f};
@@ -85,6 +95,9 @@ struct GroundResult {
 
 // IoU of two boxes in [0, 1]; 0 when either has no area.
 float IoU(const Box& a, const Box& b);
+// Intersection over the smaller box's area in [0, 1]: 1 when one box lies inside
+// the other; 0 when either has no area.
+float Containment(const Box& a, const Box& b);
 // Smallest box containing both.
 Box UnionBox(const Box& a, const Box& b);
 

@@ -1,7 +1,7 @@
 # Tests for services/grounding.
 ttr_cc_test(NAME grounding_matching_test SRCS matching_test.cc DEPS grounding_lib LABELS unit)
 ttr_cc_test(NAME grounding_similarity_test SRCS similarity_test.cc DEPS grounding_lib LABELS unit)
-ttr_cc_test(NAME grounding_grounder_test SRCS grounder_test.cc DEPS grounding_lib LABELS unit)
+ttr_cc_test(NAME grounding_grounder_test SRCS grounder_test.cc identity_test.cc DEPS grounding_lib LABELS unit)
 ttr_cc_test(NAME grounding_params_test SRCS params_test.cc DEPS grounding_lib LABELS unit)
 ttr_cc_test(NAME grounding_service_test SRCS grounding_service_test.cc
   DEPS grounding_service ttr_common_server LABELS unit)

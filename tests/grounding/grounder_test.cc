@@ -1,5 +1,6 @@
-// The grounding pipeline: pruning, suppression with merging, the seven state
-// rules, the variants and the robustness of the input checks.
+// The grounding pipeline: pruning, the paper's suppression with merging
+// (ttr-paper), the seven state rules, the variants and the robustness of the
+// input checks. Object identity (ttr) is in identity_test.cc.
 #include "services/grounding/grounder.h"
 
 #include <cmath>
@@ -126,7 +127,7 @@ TEST_F(GrounderTest, ZeroRegionsIsNotFound) {
 TEST_F(GrounderTest, MergesDisjointAttributesOfOverlappingProposals) {
   const std::vector<Region> regions = {MakeRegion(10, 10, 100, 100, "a red cup", "xao"),
                                        MakeRegion(12, 8, 100, 104, "a plastic mug", "xao")};
-  const GroundResult r = Run("the cup", "xo", regions);
+  const GroundResult r = Run("the cup", "xo", regions, Variant::kTtrPaper);
   ASSERT_EQ(r.candidates.size(), 1u);
   const Candidate& c = r.candidates[0];
   EXPECT_EQ(c.region_indices.size(), 2u);
@@ -170,8 +171,8 @@ TEST_F(GrounderTest, IouCutoffIsStrict) {
   ASSERT_FLOAT_EQ(IoU(regions[0].box, regions[1].box), 0.8f);
   auto at = Params(0.3f, 0.8f)[0];
   auto below = Params(0.3f, 0.79f)[0];
-  auto r1 = grounder_.Ground(Phrase("the cup", "xo"), regions, Variant::kTtr, &at);
-  auto r2 = grounder_.Ground(Phrase("the cup", "xo"), regions, Variant::kTtr, &below);
+  auto r1 = grounder_.Ground(Phrase("the cup", "xo"), regions, Variant::kTtrPaper, &at);
+  auto r2 = grounder_.Ground(Phrase("the cup", "xo"), regions, Variant::kTtrPaper, &below);
   ASSERT_TRUE(r1.ok() && r2.ok());
   EXPECT_EQ(r1->candidates.size(), 2u);
   EXPECT_EQ(r1->state, AmbiguityState::kAOA);
@@ -189,8 +190,8 @@ TEST_F(GrounderTest, AlphaCutoffIsStrict) {
   const float f = Dot(a, c);
   auto at = Params(f, 0.5f)[0];
   auto below = Params(std::nextafter(f, 0.0f), 0.5f)[0];
-  auto pruned = grounder_.Ground(arg, regions, Variant::kTtr, &at);
-  auto kept = grounder_.Ground(arg, regions, Variant::kTtr, &below);
+  auto pruned = grounder_.Ground(arg, regions, Variant::kTtrPaper, &at);
+  auto kept = grounder_.Ground(arg, regions, Variant::kTtrPaper, &below);
   ASSERT_TRUE(pruned.ok() && kept.ok());
   EXPECT_EQ(pruned->state, AmbiguityState::kNF);
   EXPECT_EQ(pruned->trace[0].action, "pruned");
@@ -203,7 +204,7 @@ TEST_F(GrounderTest, OverlappingOtherObjectIsSuppressedNotMerged) {
   const std::vector<Region> regions = {MakeRegion(0, 0, 100, 100, "a red cup", "xao"),
                                        MakeRegion(0, 0, 100, 100, "a red bottle", "xao")};
   auto params = Params(0.1f, 0.5f)[0];
-  auto r = grounder_.Ground(Phrase("the red cup", "xao"), regions, Variant::kTtr, &params);
+  auto r = grounder_.Ground(Phrase("the red cup", "xao"), regions, Variant::kTtrPaper, &params);
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r->candidates.size(), 1u);
   EXPECT_EQ(r->candidates[0].region_indices.size(), 1u);
@@ -374,7 +375,9 @@ TEST(DescribeObjectTest, FoldsKnownCompoundsButKeepsMaterials) {
   ObjectDescription d = DescribeObject(grounding_test::Phrase("a toilet paper", "xao"), lexicon);
   EXPECT_EQ(d.object.head, "paper");
   EXPECT_EQ(d.object.modifier, "toilet");
-  EXPECT_TRUE(d.attributes.empty());
+  ASSERT_EQ(d.attributes.size(), 1u);  // The modifier as the object's type.
+  EXPECT_EQ(d.attributes[0].text, "toilet");
+  EXPECT_EQ(d.attributes[0].kind, AttributeKind::kType);
   // A material stays an attribute even when labelled object.
   d = DescribeObject(grounding_test::Phrase("a wicker basket", "xoo"), lexicon);
   EXPECT_EQ(d.object.head, "basket");

@@ -29,10 +29,12 @@ TEST(MatchingTest, NamesPluralAndSingular) {
   EXPECT_TRUE(Names("a glass", "xo", "glass", "o"));  // Not stripped to "glas".
 }
 
-TEST(MatchingTest, CompoundNounsNeedAgreeingModifiers) {
+// The modifiers of a compound are type attributes, compared by the state: a
+// dining table is a table, and "the coffee table" in front of it is AM.
+TEST(MatchingTest, CompoundNounsNameTheirHead) {
   EXPECT_TRUE(Names("the coffee table", "xoo", "a wooden table", "xao"));
   EXPECT_TRUE(Names("the table", "xo", "a coffee table", "xoo"));
-  EXPECT_FALSE(Names("the coffee table", "xoo", "a dining table", "xoo"));
+  EXPECT_TRUE(Names("the coffee table", "xoo", "a dining table", "xoo"));
   EXPECT_TRUE(Names("the toilet paper", "xoo", "a toilet roll", "xoo"));
 }
 

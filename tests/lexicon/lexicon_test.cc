@@ -143,6 +143,10 @@ TEST(LexiconTest, ClosedClassesAndContractions) {
   EXPECT_TRUE(Lex().IsFunctionWord("the"));
   EXPECT_FALSE(Lex().IsFunctionWord("cup"));
   EXPECT_TRUE(Lex().IsSpatialWord("behind"));
+  EXPECT_TRUE(Lex().IsGroupWord("several"));
+  EXPECT_TRUE(Lex().IsGroupWord("5"));
+  EXPECT_FALSE(Lex().IsGroupWord("1"));
+  EXPECT_FALSE(Lex().IsGroupWord("cup"));
   ASSERT_NE(Lex().BareContraction("dont"), nullptr);
   EXPECT_THAT(*Lex().BareContraction("dont"), ElementsAre("do", "n't"));
   EXPECT_EQ(Lex().BareContraction("cup"), nullptr);

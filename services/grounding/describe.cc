@@ -1,0 +1,199 @@
+#include "services/grounding/describe.h"
+
+#include <algorithm>
+
+#include "absl/strings/str_replace.h"
+#include "lexicon/lexicon.h"
+
+namespace grounding {
+
+using common::AnnotatedPhrase;
+using common::Attribute;
+using common::AttributeKind;
+using common::SemanticClass;
+
+namespace {
+
+const std::string& LemmaOf(const common::Token& t) { return t.lemma.empty() ? t.text : t.lemma; }
+
+// Index of the token that is the object's head; -1 when none.
+int HeadIndex(const AnnotatedPhrase& phrase, const ObjectTerm& term) {
+  for (size_t i = 0; i < phrase.tokens.size() && !term.empty(); ++i) {
+    const auto& t = phrase.tokens[i];
+    if (t.semantic_class == SemanticClass::kObject && NormaliseCompound(LemmaOf(t)) == term.head) {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+bool IsPlural(const common::Token& t) {
+  return lexicon::Lexicon::Get().Singular(t.text) != t.text && t.text != LemmaOf(t);
+}
+
+// Known-kind attributes, deduplicated by canonical key, `folded` skipped.
+std::vector<Attribute> KnownKinds(std::vector<Attribute> attributes, const std::string& folded) {
+  std::vector<Attribute> out;
+  std::vector<std::string> keys;
+  for (Attribute& a : attributes) {
+    if (!folded.empty() && a.text == folded) continue;
+    a.kind = KindOf(a);
+    if (a.kind == AttributeKind::kUnspecified) continue;
+    std::string key = AttributeSetKey({a});
+    if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+    keys.push_back(std::move(key));
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Attribute> ObjectAttributes(const AnnotatedPhrase& phrase) {
+  const int head = HeadIndex(phrase, ObjectOf(phrase));
+  std::vector<Attribute> out;
+  std::vector<bool> used(phrase.tokens.size(), false);
+  for (const Attribute& a : phrase.attributes) {
+    // Find the attribute's first word among the unused attribute-class tokens.
+    const std::vector<std::string> words = AttributeWords(a.text);
+    int pos = -1;
+    for (size_t i = 0; i < phrase.tokens.size() && pos < 0; ++i) {
+      if (used[i]) continue;
+      const std::vector<std::string> tw = AttributeWords(phrase.tokens[i].text);
+      if (!tw.empty() && !words.empty() && tw[0] == words[0]) pos = static_cast<int>(i);
+    }
+    bool landmark_attribute = false;
+    if (pos >= 0) {
+      used[pos] = true;
+      if (head >= 0 && pos > head) {
+        for (size_t j = pos + 1; j < phrase.tokens.size(); ++j) {
+          if (phrase.tokens[j].semantic_class == SemanticClass::kSpatialLandmark) {
+            landmark_attribute = true;
+            break;
+          }
+        }
+      }
+    }
+    if (!landmark_attribute) out.push_back(a);
+  }
+  return out;
+}
+
+ObjectDescription DescribeObject(const AnnotatedPhrase& phrase, const Lexicon& lexicon) {
+  ObjectDescription d;
+  d.object = ObjectOf(phrase);
+  const int head = HeadIndex(phrase, d.object);
+  std::string folded;
+  if (head > 0 && d.object.modifier.empty()) {
+    const auto& m = phrase.tokens[head - 1];
+    const std::string mod = NormaliseCompound(LemmaOf(m));
+    // A modifier of a known attribute kind stays an attribute ("plastic bag",
+    // "straw hat" are WordNet compounds, but plastic and straw are materials); a
+    // noun of no kind, or a compound the lexicon knows, names the object's type.
+    if (m.semantic_class == SemanticClass::kAttribute &&
+        KindOf({m.text, AttributeKind::kUnspecified}) == AttributeKind::kUnspecified &&
+        (m.pos == "n" || lexicon.KnowsCompound(mod + "_" + d.object.head))) {
+      d.object.modifier = NormaliseCompound(m.text);
+      folded = m.text;
+    }
+  }
+  std::vector<Attribute> attributes = ObjectAttributes(phrase);
+  // Attribute words the labeller took for part of the object's name ("wicker basket").
+  for (int i = 0; i < head; ++i) {
+    const auto& t = phrase.tokens[i];
+    if (t.semantic_class != SemanticClass::kObject) continue;
+    Attribute a{t.text, AttributeKind::kUnspecified};
+    if (KindOf(a) != AttributeKind::kUnspecified) attributes.push_back(a);
+  }
+  d.attributes = KnownKinds(std::move(attributes), folded);
+  if (!d.object.modifier.empty()) {
+    d.attributes.insert(d.attributes.begin(),
+                        {absl::StrReplaceAll(d.object.modifier, {{"_", " "}}), AttributeKind::kType});
+  }
+  if (head >= 0) {
+    d.group = IsPlural(phrase.tokens[head]);
+    for (int i = 0; i < head && !d.group; ++i) {
+      d.group = lexicon::Lexicon::Get().IsGroupWord(phrase.tokens[i].text);
+    }
+  }
+  return d;
+}
+
+ObjectDescription DescribeMention(const AnnotatedPhrase& phrase, const ObjectTerm& object,
+                                  const Lexicon& lexicon) {
+  ObjectDescription d;
+  for (size_t i = 0; i < phrase.tokens.size(); ++i) {
+    const auto& t = phrase.tokens[i];
+    if (t.pos == "v" || t.pos == "r" || lexicon::Lexicon::Get().IsFunctionWord(t.text)) continue;
+    ObjectTerm term;
+    term.head = NormaliseCompound(LemmaOf(t));
+    if (!NamesObject(object, term, lexicon)) continue;
+    d.object = term;
+    d.mention = true;
+    d.group = IsPlural(t);
+    // Known-kind words right before it: "silver" in "wearing a silver backpack".
+    std::vector<Attribute> before;
+    for (size_t j = i; j-- > 0;) {
+      Attribute a{phrase.tokens[j].text, AttributeKind::kUnspecified};
+      if (KindOf(a) == AttributeKind::kUnspecified) break;
+      before.insert(before.begin(), a);
+    }
+    d.attributes = KnownKinds(std::move(before), "");
+    return d;
+  }
+  return d;
+}
+
+AnnotatedPhrase ArgumentForGrounding(const AnnotatedPhrase& argument) {
+  bool has_object = false, has_landmark = false;
+  for (const auto& t : argument.tokens) {
+    has_object |= t.semantic_class == SemanticClass::kObject;
+    has_landmark |= t.semantic_class == SemanticClass::kSpatialLandmark;
+  }
+  if (has_object || !has_landmark) return argument;
+  AnnotatedPhrase p = argument;
+  // The first landmark run is the object; its known attribute words are attributes.
+  p.object_head.clear();
+  bool in_run = false, run_done = false;
+  for (auto& t : p.tokens) {
+    if (t.semantic_class != SemanticClass::kSpatialLandmark) {
+      run_done |= in_run;
+      continue;
+    }
+    if (run_done) continue;
+    in_run = true;
+    Attribute a{t.text, AttributeKind::kUnspecified};
+    if (KindOf(a) != AttributeKind::kUnspecified) {
+      t.semantic_class = SemanticClass::kAttribute;
+      bool seen = false;
+      for (const Attribute& b : p.attributes) seen |= AttributeSetKey({b}) == AttributeSetKey({a});
+      if (!seen) p.attributes.push_back({t.text, KindOf(a)});
+    } else {
+      t.semantic_class = SemanticClass::kObject;
+      p.object_head = LemmaOf(t);
+    }
+  }
+  p.landmark.clear();
+  auto& obj = p.class_vectors[static_cast<int>(SemanticClass::kObject)];
+  auto& lm = p.class_vectors[static_cast<int>(SemanticClass::kSpatialLandmark)];
+  if (obj.empty()) obj.assign(lm.size(), 0.0f);
+  if (obj.size() == lm.size()) {
+    for (size_t i = 0; i < lm.size(); ++i) obj[i] += lm[i];
+    lm.clear();
+  }
+  return p;
+}
+
+ObjectTerm ArgumentObject(const AnnotatedPhrase& argument) {
+  ObjectTerm term = ObjectOf(argument);
+  if (!term.empty()) return term;
+  for (auto it = argument.tokens.rbegin(); it != argument.tokens.rend(); ++it) {
+    if (it->pos == "n" && it->semantic_class != SemanticClass::kSpatialLandmark) {
+      term.head = NormaliseCompound(LemmaOf(*it));
+      return term;
+    }
+  }
+  return term;
+}
+
+}  // namespace grounding

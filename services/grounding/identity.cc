@@ -1,0 +1,152 @@
+#include "services/grounding/identity.h"
+
+#include <algorithm>
+
+#include "absl/strings/str_cat.h"
+#include "services/grounding/state.h"
+
+namespace grounding {
+
+namespace {
+
+struct Cluster {
+  std::vector<int> members;  // Region indices, best first.
+  Box seed_box;              // The first (best) member's box.
+  Box box;                   // Union of the members' boxes.
+  ObjectDescription description;
+  float best_score = 0;      // Highest captioner score among the members.
+};
+
+// Index of the cluster region `i` belongs to; -1 for a new object.
+int FindCluster(const std::vector<Cluster>& clusters, const Region& region,
+                const ObjectDescription& d, const GroundingParams& p, const Lexicon& lexicon,
+                float* overlap) {
+  int best = -1;
+  *overlap = 0;
+  for (size_t c = 0; c < clusters.size(); ++c) {
+    const ObjectDescription& cd = clusters[c].description;
+    if (cd.group != d.group || !NamesObject(cd.object, d.object, lexicon)) continue;
+    if (!AttributesCompatible(cd.attributes, d.attributes)) continue;
+    const float inside = Containment(clusters[c].seed_box, region.box);
+    const float iou = IoU(clusters[c].box, region.box);
+    if (!(inside > p.containment) && !(iou > p.beta)) continue;
+    const float score = std::max(inside, iou);
+    if (score > *overlap) {
+      *overlap = score;
+      best = static_cast<int>(c);
+    }
+  }
+  return best;
+}
+
+std::vector<Cluster> BuildClusters(absl::Span<const Region> regions, absl::Span<const int> order,
+                             absl::Span<const ObjectDescription> described,
+                             absl::Span<const float> sim, const GroundingParams& p,
+                             const Lexicon& lexicon, std::vector<TraceEntry>* trace) {
+  std::vector<Cluster> clusters;
+  for (int i : order) {
+    const ObjectDescription& d = described[i];
+    if (d.object.empty()) {
+      trace->push_back({i, "pruned", -1, sim[i], 0, 0, "names no object"});
+      continue;
+    }
+    float overlap = 0;
+    const int c = FindCluster(clusters, regions[i], d, p, lexicon, &overlap);
+    if (c < 0) {
+      Cluster nc;
+      nc.members = {i};
+      nc.seed_box = nc.box = regions[i].box;
+      nc.description = d;
+      nc.best_score = regions[i].score;
+      clusters.push_back(std::move(nc));
+      continue;
+    }
+    Cluster& into = clusters[c];
+    into.members.push_back(i);
+    into.box = UnionBox(into.box, regions[i].box);
+    MergeAttributes(d.attributes, &into.description.attributes);
+    into.best_score = std::max(into.best_score, regions[i].score);
+    trace->push_back({i, "merged", -1, sim[i], overlap, 0,
+                      absl::StrCat("'", regions[i].caption.text, "' is the same object as '",
+                                   regions[into.members[0]].caption.text, "'")});
+  }
+  return clusters;
+}
+
+Candidate ToCandidate(const Cluster& c, absl::Span<const Region> regions,
+                      absl::Span<const float> sim) {
+  Candidate cand;
+  cand.box = c.box;
+  cand.object_head = c.description.object.head;
+  cand.attributes = c.description.attributes;
+  cand.score = sim[c.members[0]];
+  cand.region_indices = c.members;
+  cand.caption = c.members.size() == 1 ? regions[c.members[0]].caption.text
+                                       : CandidateCaption(cand.attributes, c.description.object);
+  return cand;
+}
+
+void AddCandidate(const Cluster& c, absl::Span<const Region> regions, absl::Span<const float> sim,
+                  bool names, const char* action, ObjectsResult* out,
+                  std::vector<TraceEntry>* trace) {
+  const int index = static_cast<int>(out->candidates.size());
+  const int first = c.members[0];
+  out->candidates.push_back(ToCandidate(c, regions, sim));
+  out->candidates.back().matches_argument = names;
+  if (names) out->matching.push_back(index);
+  for (TraceEntry& e : *trace) {
+    if (e.action == "merged" &&
+        std::find(c.members.begin(), c.members.end(), e.region_index) != c.members.end()) {
+      e.into_candidate = index;
+    }
+  }
+  trace->push_back({first, action, index, sim[first], 0, 0,
+                    absl::StrCat("'", regions[first].caption.text, "' (", c.members.size(),
+                                 c.members.size() == 1 ? " caption)" : " captions)")});
+}
+
+}  // namespace
+
+ObjectsResult IdentifyObjects(absl::Span<const Region> regions, absl::Span<const int> order,
+                              absl::Span<const ObjectDescription> described,
+                              absl::Span<const float> sim, const ObjectTerm& arg_object,
+                              const GroundingParams& params, const Lexicon& lexicon,
+                              std::vector<TraceEntry>* trace) {
+  const std::vector<Cluster> clusters =
+      BuildClusters(regions, order, described, sim, params, lexicon, trace);
+  ObjectsResult out;
+  // Singles first; a group naming the argument is added only when it says
+  // more than they do.
+  std::vector<const Cluster*> groups;
+  for (const Cluster& c : clusters) {
+    const int first = c.members[0];
+    if (c.members.size() == 1 && c.best_score < params.min_score) {
+      trace->push_back({first, "pruned", -1, sim[first], 0, 0,
+                        absl::StrCat("only caption of its object and score ", c.best_score,
+                                     " < min_score ", params.min_score)});
+      continue;
+    }
+    const bool names = NamesObject(arg_object, c.description.object, lexicon);
+    if (c.description.group) {
+      if (names) groups.push_back(&c);
+      continue;  // Groups are evidence, not objects.
+    }
+    AddCandidate(c, regions, sim, names, "kept", &out, trace);
+  }
+  // "Two chairs" when one chair or none is described on its own: there are
+  // several, and nothing tells the undescribed ones apart.
+  if (out.matching.size() < 2 && !groups.empty()) {
+    const bool none = out.matching.empty();
+    AddCandidate(*groups[0], regions, sim, true, "group", &out, trace);
+    // The group's other members are undescribed: as far as the captions say they
+    // look like the one described alone, unless the group contradicts it.
+    Candidate& group = out.candidates.back();
+    if (!none && AttributesCompatible(out.candidates[out.matching[0]].attributes, group.attributes)) {
+      group.attributes = out.candidates[out.matching[0]].attributes;
+    }
+    if (none) out.matching.push_back(out.matching.back());
+  }
+  return out;
+}
+
+}  // namespace grounding

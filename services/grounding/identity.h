@@ -1,0 +1,40 @@
+// Object identity (the ttr variant): the relevant captions of a scene become one
+// candidate per physical object. People and dense captioners describe one
+// object several times with boxes that overlap little; two descriptions are one
+// object when they name the same object (head noun, synonym or close hypernym),
+// their attributes do not contradict (AttributesCompatible) and their boxes
+// overlap: one mostly inside the other (intersection over the smaller box >
+// containment) or IoU > beta. Captions about several objects ("two chairs") are
+// evidence that there are several, not candidates of their own, unless they are
+// all the scene says. Pure; thread-safe when the Lexicon is.
+#ifndef TTR_SERVICES_GROUNDING_IDENTITY_H_
+#define TTR_SERVICES_GROUNDING_IDENTITY_H_
+
+#include <vector>
+
+#include "absl/types/span.h"
+#include "services/grounding/describe.h"
+#include "services/grounding/lexicon.h"
+#include "services/grounding/types.h"
+
+namespace grounding {
+
+struct ObjectsResult {
+  std::vector<Candidate> candidates;  // Best similarity first.
+  // Indices of the candidates that name the argument's object, for DecideState;
+  // a group candidate standing for several identical objects appears twice.
+  std::vector<int> matching;
+};
+
+// `order`: the relevant region indices, best f(A, c) first; `described[i]` and
+// `sim[i]` are indexed by region. Appends "kept", "merged", "group" and
+// "pruned" entries to `trace`.
+ObjectsResult IdentifyObjects(absl::Span<const Region> regions, absl::Span<const int> order,
+                              absl::Span<const ObjectDescription> described,
+                              absl::Span<const float> sim, const ObjectTerm& arg_object,
+                              const GroundingParams& params, const Lexicon& lexicon,
+                              std::vector<TraceEntry>* trace);
+
+}  // namespace grounding
+
+#endif  // TTR_SERVICES_GROUNDING_IDENTITY_H_

@@ -1,0 +1,203 @@
+#include "services/grounding/state.h"
+
+#include <algorithm>
+#include <set>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "absl/strings/str_replace.h"
+
+namespace grounding {
+
+using common::Attribute;
+using common::AttributeKind;
+
+namespace {
+
+// Whether the candidates in `subset` can be told apart by their attributes,
+// ignoring the canonical words in `ignore`.
+bool ToldApart(const std::vector<Candidate>& candidates, const std::vector<int>& subset,
+               const std::set<std::string>& ignore) {
+  std::set<std::string> keys;
+  bool any_nonempty = false;
+  for (int i : subset) {
+    std::set<std::string> words;
+    for (const Attribute& a : candidates[i].attributes) {
+      for (auto& w : AttributeWords(a.text)) {
+        if (!ignore.count(w)) words.insert(w);
+      }
+    }
+    any_nonempty |= !words.empty();
+    keys.insert(absl::StrJoin(words, ","));
+  }
+  return any_nonempty && keys.size() > 1;
+}
+
+struct AttributeCheck {
+  bool matched = false;   // Some argument attribute matches.
+  bool conflict = false;  // Some argument attribute meets a different one of its kind.
+};
+
+AttributeCheck CheckAttributes(const std::vector<Attribute>& argument, const Candidate& c) {
+  AttributeCheck check;
+  for (const Attribute& a : argument) {
+    const AttributeKind kind = KindOf(a);
+    bool matched = false, same_kind = false;
+    for (const Attribute& b : c.attributes) {
+      if (AttributeMatches(a, b)) matched = true;
+      if (kind != AttributeKind::kUnspecified && KindOf(b) == kind) same_kind = true;
+    }
+    check.matched |= matched;
+    check.conflict |= !matched && same_kind;
+  }
+  return check;
+}
+
+bool SplitsObjects(AttributeKind k) {
+  return k == AttributeKind::kColour || k == AttributeKind::kMaterial ||
+         k == AttributeKind::kPattern || k == AttributeKind::kType;
+}
+
+int EnglishRank(AttributeKind k) {
+  switch (k) {
+    case AttributeKind::kSize: return 0;
+    case AttributeKind::kState: return 1;
+    case AttributeKind::kShape: return 2;
+    case AttributeKind::kColour: return 3;
+    case AttributeKind::kPattern: return 4;
+    case AttributeKind::kMaterial: return 5;
+    case AttributeKind::kType: return 6;
+    case AttributeKind::kUnspecified: return 7;
+  }
+  return 7;
+}
+
+AmbiguityState DecideOne(const std::vector<Attribute>& argument_attributes, const Candidate& c,
+                         int index, const std::string& arg_words, int* grounded_index,
+                         std::string* reason) {
+  if (argument_attributes.empty()) {
+    if (c.attributes.empty()) {
+      *grounded_index = index;
+      *reason = "one candidate, no attributes asked or seen";
+      return AmbiguityState::kNQ;
+    }
+    *reason = absl::StrCat("one candidate with unasked attributes {", AttributeSetKey(c.attributes), "}");
+    return AmbiguityState::kIMA;
+  }
+  const AttributeCheck check = CheckAttributes(argument_attributes, c);
+  if (check.conflict) {
+    *reason = absl::StrCat("one candidate; its attributes {", AttributeSetKey(c.attributes),
+                           "} differ in kind from the argument's {", arg_words, "}");
+    return AmbiguityState::kAM;
+  }
+  if (check.matched) {
+    *grounded_index = index;
+    *reason = "one candidate with a matching attribute";
+    return AmbiguityState::kNQ;
+  }
+  *reason = absl::StrCat("one candidate; no attribute of the asked kind (has {",
+                         AttributeSetKey(c.attributes), "})");
+  return AmbiguityState::kANF;
+}
+
+}  // namespace
+
+AmbiguityState DecideState(const std::vector<Attribute>& argument_attributes,
+                           const std::vector<Candidate>& candidates,
+                           const std::vector<int>& matching, int* grounded_index,
+                           std::string* reason) {
+  *grounded_index = -1;
+  if (matching.empty()) {
+    *reason = "no candidate names the argument's object";
+    return AmbiguityState::kNF;
+  }
+  std::set<std::string> arg_words;
+  for (const Attribute& a : argument_attributes) {
+    for (auto& w : AttributeWords(a.text)) arg_words.insert(w);
+  }
+  if (matching.size() == 1) {
+    return DecideOne(argument_attributes, candidates[matching[0]], matching[0],
+                     absl::StrJoin(arg_words, ","), grounded_index, reason);
+  }
+  if (argument_attributes.empty()) {
+    const bool apart = ToldApart(candidates, matching, {});
+    *reason = absl::StrCat(matching.size(), " candidates, ",
+                           apart ? "attributes tell them apart" : "attributes cannot tell them apart");
+    return apart ? AmbiguityState::kAA : AmbiguityState::kAOA;
+  }
+  std::vector<int> agreeing;
+  for (int i : matching) {
+    const AttributeCheck check = CheckAttributes(argument_attributes, candidates[i]);
+    if (check.matched && !check.conflict) agreeing.push_back(i);
+  }
+  if (agreeing.size() == 1) {
+    *grounded_index = agreeing[0];
+    *reason = absl::StrCat(matching.size(), " candidates, exactly one has the asked attribute");
+    return AmbiguityState::kNQ;
+  }
+  const std::vector<int>& pool = agreeing.empty() ? matching : agreeing;
+  const bool apart = ToldApart(candidates, pool, agreeing.empty() ? std::set<std::string>{} : arg_words);
+  *reason = absl::StrCat(matching.size(), " candidates, ", agreeing.size(),
+                         " with the asked attribute; ",
+                         apart ? "other attributes tell them apart" : "attributes cannot tell them apart");
+  return apart ? AmbiguityState::kAA : AmbiguityState::kAOA;
+}
+
+bool AttributesCompatible(const std::vector<Attribute>& a, const std::vector<Attribute>& b) {
+  for (const Attribute& x : a) {
+    const AttributeKind kind = KindOf(x);
+    if (!SplitsObjects(kind)) continue;
+    for (const Attribute& y : b) {
+      if (KindOf(y) != kind) continue;
+      if (!AttributeMatches(x, y) && !AttributeMatches(y, x)) return false;
+    }
+  }
+  return true;
+}
+
+void MergeAttributes(const std::vector<Attribute>& from, std::vector<Attribute>* into) {
+  for (const Attribute& a : from) {
+    bool covered = false;
+    for (Attribute& b : *into) {
+      if (KindOf(b) != KindOf(a)) continue;
+      if (AttributeMatches(a, b)) {  // Every word of `a` is in `b`: b says at least as much.
+        covered = true;
+        break;
+      }
+      if (AttributeMatches(b, a)) {  // `a` says more about the same thing.
+        b = a;
+        covered = true;
+        break;
+      }
+    }
+    if (!covered) into->push_back(a);
+  }
+  // One attribute may now cover another that was added before it.
+  for (size_t i = 0; i < into->size(); ++i) {
+    for (size_t j = 0; j < into->size(); ++j) {
+      if (i != j && KindOf((*into)[i]) == KindOf((*into)[j]) &&
+          AttributeMatches((*into)[j], (*into)[i]) && AttributeSetKey({(*into)[i]}) != AttributeSetKey({(*into)[j]})) {
+        into->erase(into->begin() + static_cast<long>(j));
+        i = static_cast<size_t>(-1);
+        break;
+      }
+    }
+  }
+}
+
+std::string CandidateCaption(const std::vector<Attribute>& attributes, const ObjectTerm& object) {
+  std::vector<Attribute> sorted = attributes;
+  std::stable_sort(sorted.begin(), sorted.end(), [](const Attribute& a, const Attribute& b) {
+    return EnglishRank(KindOf(a)) < EnglishRank(KindOf(b));
+  });
+  std::vector<std::string> parts;
+  for (const Attribute& a : sorted) {
+    if (KindOf(a) == AttributeKind::kType) continue;  // Part of the name below.
+    parts.push_back(a.text);
+  }
+  std::string name = object.modifier.empty() ? object.head : object.modifier + "_" + object.head;
+  parts.push_back(absl::StrReplaceAll(name, {{"_", " "}}));
+  return absl::StrJoin(parts, " ");
+}
+
+}  // namespace grounding

@@ -1,0 +1,159 @@
+// Object identity (ttr): one candidate per physical object when people describe
+// it several times, groups as evidence of several, type modifiers, scores.
+#include "services/grounding/identity.h"
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "services/grounding/grounder.h"
+#include "tests/grounding/phrase_builder.h"
+
+namespace grounding {
+namespace {
+
+using grounding_test::MakeRegion;
+using grounding_test::Phrase;
+
+class IdentityTest : public ::testing::Test {
+ protected:
+  IdentityTest() {
+    GroundingParams p;
+    p.alpha = 0.3f;
+    p.beta = 0.5f;
+    p.containment = 0.5f;
+    p.min_score = 0.0f;
+    p.weights = {1.0f, 0.5f, 0.1f, 0.0f};
+    params_.fill(p);
+  }
+  GroundResult Run(const std::string& arg, const std::string& classes,
+                   const std::vector<Region>& regions, Variant v = Variant::kTtr) {
+    Grounder grounder(&lexicon_, params_);
+    auto r = grounder.Ground(Phrase(arg, classes), regions, v);
+    EXPECT_TRUE(r.ok()) << r.status();
+    return r.ok() ? *r : GroundResult{};
+  }
+  BuiltinLexicon lexicon_;
+  ParamsByVariant params_;
+};
+
+// Three people framed one bus differently (IoU < beta, but nested boxes).
+std::vector<Region> OneBusThreeTimes() {
+  return {MakeRegion(100, 100, 200, 100, "a red bus", "xao"),
+          MakeRegion(110, 120, 60, 50, "the bus is long", "xoxa"),
+          MakeRegion(90, 90, 260, 140, "red bus on the road", "aoxxl")};
+}
+
+TEST_F(IdentityTest, NestedDescriptionsAreOneObject) {
+  const GroundResult r = Run("the bus", "xo", OneBusThreeTimes());
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_EQ(r.state, AmbiguityState::kIMA);
+  EXPECT_EQ(r.candidates[0].region_indices.size(), 3u);
+  EXPECT_EQ(r.candidates[0].caption, "long red bus");
+  // The paper's rule splits it (IoU of the small box is below beta).
+  EXPECT_EQ(Run("the bus", "xo", OneBusThreeTimes(), Variant::kTtrPaper).state,
+            AmbiguityState::kAA);
+}
+
+TEST_F(IdentityTest, ContainmentCutoffIsStrict) {
+  // The second box lies half inside the first: containment exactly 0.5.
+  const std::vector<Region> regions = {MakeRegion(0, 0, 100, 100, "a cup", "xo"),
+                                       MakeRegion(50, 0, 100, 100, "a cup", "xo")};
+  params_[static_cast<int>(Variant::kTtr)].beta = 0.9f;
+  params_[static_cast<int>(Variant::kTtr)].containment = 0.5f;
+  EXPECT_EQ(Run("the cup", "xo", regions).candidates.size(), 2u);
+  params_[static_cast<int>(Variant::kTtr)].containment = 0.49f;
+  EXPECT_EQ(Run("the cup", "xo", regions).candidates.size(), 1u);
+}
+
+TEST_F(IdentityTest, ContradictingColoursAreTwoObjects) {
+  const GroundResult r = Run("the car", "xo",
+                             {MakeRegion(0, 0, 100, 60, "a grey car", "xao"),
+                              MakeRegion(10, 5, 80, 50, "a silver car", "xao")});
+  EXPECT_EQ(r.candidates.size(), 2u);
+  EXPECT_EQ(r.state, AmbiguityState::kAA);
+}
+
+TEST_F(IdentityTest, MergedAttributesAreNotRepeated) {
+  const GroundResult r = Run("the chair", "xo",
+                             {MakeRegion(0, 0, 100, 100, "a red and white chair", "xaxao"),
+                              MakeRegion(5, 5, 90, 90, "a white chair", "xao")});
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_EQ(r.candidates[0].caption, "red and white chair");
+}
+
+TEST_F(IdentityTest, SeveralIdenticalObjectsAreAoa) {
+  const GroundResult r = Run("the chair", "xo",
+                             {MakeRegion(0, 0, 100, 100, "a black chair", "xao"),
+                              MakeRegion(300, 0, 100, 100, "a black chair", "xao")});
+  EXPECT_EQ(r.state, AmbiguityState::kAOA);
+}
+
+TEST_F(IdentityTest, AGroupCaptionMeansSeveral) {
+  // One taxi described alone, and "two taxis": the other is undescribed.
+  const GroundResult one = Run("the taxi", "xo",
+                               {MakeRegion(0, 0, 100, 60, "a yellow taxi", "xao"),
+                                MakeRegion(0, 0, 400, 100, "two taxis on the road", "xoxxl")});
+  EXPECT_EQ(one.state, AmbiguityState::kAOA);
+  EXPECT_EQ(Run("the yellow taxi", "xao",
+                {MakeRegion(0, 0, 100, 60, "a yellow taxi", "xao"),
+                 MakeRegion(0, 0, 400, 100, "two taxis on the road", "xoxxl")})
+                .state,
+            AmbiguityState::kAOA);
+  // Only the group: several, alike.
+  EXPECT_EQ(Run("the chair", "xo", {MakeRegion(0, 0, 400, 100, "a row of chairs", "xxxo")}).state,
+            AmbiguityState::kAOA);
+  // Two chairs described alone: the group adds nothing.
+  const GroundResult two = Run("the chair", "xo",
+                               {MakeRegion(0, 0, 100, 100, "a red chair", "xao"),
+                                MakeRegion(300, 0, 100, 100, "a blue chair", "xao"),
+                                MakeRegion(0, 0, 400, 100, "two chairs", "xo")});
+  EXPECT_EQ(two.candidates.size(), 2u);
+  EXPECT_EQ(two.state, AmbiguityState::kAA);
+}
+
+TEST_F(IdentityTest, TypeModifiersTellObjectsApart) {
+  const std::vector<Region> knives = {MakeRegion(0, 0, 100, 30, "a steak knife", "xoo"),
+                                      MakeRegion(300, 0, 100, 30, "a carving knife", "xoo")};
+  int grounded = -1;
+  const GroundResult steak = Run("the steak knife", "xoo", knives);
+  EXPECT_EQ(steak.state, AmbiguityState::kNQ);
+  grounded = steak.grounded_index;
+  ASSERT_GE(grounded, 0);
+  EXPECT_EQ(steak.candidates[grounded].caption, "a steak knife");
+  EXPECT_EQ(Run("the knife", "xo", knives).state, AmbiguityState::kAA);
+  // Only a carving knife: a knife of another type.
+  EXPECT_EQ(Run("the steak knife", "xoo", {knives[1]}).state, AmbiguityState::kAM);
+}
+
+TEST_F(IdentityTest, ALoneLowScoreCaptionIsNoObject) {
+  const GroundResult r = Run("the cup", "xo", {MakeRegion(0, 0, 50, 50, "a cup", "xo", -1.5f)});
+  EXPECT_EQ(r.state, AmbiguityState::kNF);
+  // Seen twice it is real.
+  const GroundResult twice = Run("the cup", "xo",
+                                 {MakeRegion(0, 0, 50, 50, "a cup", "xo", -1.5f),
+                                  MakeRegion(2, 2, 48, 48, "a cup on a table", "xoxxl", -1.0f)});
+  EXPECT_EQ(twice.state, AmbiguityState::kNQ);
+}
+
+TEST_F(IdentityTest, AnObjectOnlyMentionedIsStillThere) {
+  const GroundResult r =
+      Run("the backpack", "xo", {MakeRegion(0, 0, 80, 200, "a man wearing a silver backpack", "xoxxaa")});
+  EXPECT_EQ(r.state, AmbiguityState::kIMA);
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_EQ(r.candidates[0].object_head, "backpack");
+}
+
+TEST_F(IdentityTest, TheTraceSaysWhichCaptionsBecameOneObject) {
+  const GroundResult r = Run("the bus", "xo", OneBusThreeTimes());
+  int merged = 0;
+  for (const TraceEntry& e : r.trace) {
+    if (e.action == "merged") {
+      ++merged;
+      EXPECT_EQ(e.into_candidate, 0);
+      EXPECT_THAT(e.note, ::testing::HasSubstr("is the same object as"));
+    }
+  }
+  EXPECT_EQ(merged, 2);
+}
+
+}  // namespace
+}  // namespace grounding
