@@ -62,19 +62,24 @@ std::vector<Attribute> ObjectAttributes(const AnnotatedPhrase& phrase) {
       const std::vector<std::string> tw = AttributeWords(phrase.tokens[i].text);
       if (!tw.empty() && !words.empty() && tw[0] == words[0]) pos = static_cast<int>(i);
     }
-    bool landmark_attribute = false;
+    // After the head, an attribute followed by another noun describes that noun:
+    // a landmark ("a cup on a wooden table") or a part or feature ("a white
+    // chair with black legs", "a train with red lights").
+    bool other_noun_attribute = false;
     if (pos >= 0) {
       used[pos] = true;
-      if (head >= 0 && pos > head) {
-        for (size_t j = pos + 1; j < phrase.tokens.size(); ++j) {
-          if (phrase.tokens[j].semantic_class == SemanticClass::kSpatialLandmark) {
-            landmark_attribute = true;
-            break;
-          }
+      for (size_t j = pos + 1; head >= 0 && pos > head && j < phrase.tokens.size(); ++j) {
+        const auto& t = phrase.tokens[j];
+        if (t.semantic_class == SemanticClass::kSpatialLandmark ||
+            t.semantic_class == SemanticClass::kObject ||
+            (t.semantic_class == SemanticClass::kAttribute && t.pos == "n" &&
+             KindOf({t.text, AttributeKind::kUnspecified}) == AttributeKind::kUnspecified)) {
+          other_noun_attribute = true;
+          break;
         }
       }
     }
-    if (!landmark_attribute) out.push_back(a);
+    if (!other_noun_attribute) out.push_back(a);
   }
   return out;
 }

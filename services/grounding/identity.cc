@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "absl/strings/str_cat.h"
+#include "lexicon/lexicon.h"
 #include "services/grounding/state.h"
 
 namespace grounding {
@@ -11,8 +12,8 @@ namespace {
 
 struct Cluster {
   std::vector<int> members;  // Region indices, best first.
-  Box seed_box;              // The first (best) member's box.
   Box box;                   // Union of the members' boxes.
+  std::vector<Box> boxes;    // The members' boxes.
   ObjectDescription description;
   float best_score = 0;      // Highest captioner score among the members.
 };
@@ -27,7 +28,8 @@ int FindCluster(const std::vector<Cluster>& clusters, const Region& region,
     const ObjectDescription& cd = clusters[c].description;
     if (cd.group != d.group || !NamesObject(cd.object, d.object, lexicon)) continue;
     if (!AttributesCompatible(cd.attributes, d.attributes)) continue;
-    const float inside = Containment(clusters[c].seed_box, region.box);
+    float inside = 0;
+    for (const Box& b : clusters[c].boxes) inside = std::max(inside, Containment(b, region.box));
     const float iou = IoU(clusters[c].box, region.box);
     if (!(inside > p.containment) && !(iou > p.beta)) continue;
     const float score = std::max(inside, iou);
@@ -55,7 +57,8 @@ std::vector<Cluster> BuildClusters(absl::Span<const Region> regions, absl::Span<
     if (c < 0) {
       Cluster nc;
       nc.members = {i};
-      nc.seed_box = nc.box = regions[i].box;
+      nc.box = regions[i].box;
+      nc.boxes = {regions[i].box};
       nc.description = d;
       nc.best_score = regions[i].score;
       clusters.push_back(std::move(nc));
@@ -64,6 +67,7 @@ std::vector<Cluster> BuildClusters(absl::Span<const Region> regions, absl::Span<
     Cluster& into = clusters[c];
     into.members.push_back(i);
     into.box = UnionBox(into.box, regions[i].box);
+    into.boxes.push_back(regions[i].box);
     MergeAttributes(d.attributes, &into.description.attributes);
     into.best_score = std::max(into.best_score, regions[i].score);
     trace->push_back({i, "merged", -1, sim[i], overlap, 0,
@@ -105,6 +109,17 @@ void AddCandidate(const Cluster& c, absl::Span<const Region> regions, absl::Span
                                  c.members.size() == 1 ? " caption)" : " captions)")});
 }
 
+// 2: the argument's noun or a listed synonym of it; 1: a related noun (a
+// hypernym, a WordNet synonym); 0: another object.
+int NameLevel(const ObjectTerm& arg, const ObjectTerm& cap, const Lexicon& lexicon) {
+  if (!NamesObject(arg, cap, lexicon)) return 0;
+  const lexicon::Lexicon& words = lexicon::Lexicon::Get();
+  const std::string a = lexicon.Stem(arg.head), b = lexicon.Stem(cap.head);
+  if (a == b) return 2;
+  const int g = words.SynonymGroup(a);
+  return g >= 0 && g == words.SynonymGroup(b) ? 2 : 1;
+}
+
 }  // namespace
 
 ObjectsResult IdentifyObjects(absl::Span<const Region> regions, absl::Span<const int> order,
@@ -114,6 +129,13 @@ ObjectsResult IdentifyObjects(absl::Span<const Region> regions, absl::Span<const
                               std::vector<TraceEntry>* trace) {
   const std::vector<Cluster> clusters =
       BuildClusters(regions, order, described, sim, params, lexicon, trace);
+  // The closest name wins: when some object is called what the argument says
+  // (or a listed synonym), objects only related to it (a purse for "the bag")
+  // are other objects.
+  int best_level = 1;
+  for (const Cluster& c : clusters) {
+    best_level = std::max(best_level, NameLevel(arg_object, c.description.object, lexicon));
+  }
   ObjectsResult out;
   // Singles first; a group naming the argument is added only when it says
   // more than they do.
@@ -126,7 +148,7 @@ ObjectsResult IdentifyObjects(absl::Span<const Region> regions, absl::Span<const
                                      " < min_score ", params.min_score)});
       continue;
     }
-    const bool names = NamesObject(arg_object, c.description.object, lexicon);
+    const bool names = NameLevel(arg_object, c.description.object, lexicon) == best_level;
     if (c.description.group) {
       if (names) groups.push_back(&c);
       continue;  // Groups are evidence, not objects.

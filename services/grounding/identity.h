@@ -3,8 +3,10 @@
 // object several times with boxes that overlap little; two descriptions are one
 // object when they name the same object (head noun, synonym or close hypernym),
 // their attributes do not contradict (AttributesCompatible) and their boxes
-// overlap: one mostly inside the other (intersection over the smaller box >
-// containment) or IoU > beta. Captions about several objects ("two chairs") are
+// overlap: one mostly inside a box already described as the object
+// (intersection over the smaller box > containment) or IoU with the object's
+// box > beta. The closest name wins: a purse is not "the bag" when a bag is in
+// view. Captions about several objects ("two chairs") are
 // evidence that there are several, not candidates of their own, unless they are
 // all the scene says. Pure; thread-safe when the Lexicon is.
 #ifndef TTR_SERVICES_GROUNDING_IDENTITY_H_

@@ -72,10 +72,42 @@ int EnglishRank(AttributeKind k) {
   return 7;
 }
 
-AmbiguityState DecideOne(const std::vector<Attribute>& argument_attributes, const Candidate& c,
+std::vector<Attribute> WithoutTypes(const std::vector<Attribute>& attributes) {
+  std::vector<Attribute> out;
+  for (const Attribute& a : attributes) {
+    if (KindOf(a) != AttributeKind::kType) out.push_back(a);
+  }
+  return out;
+}
+
+// One candidate. A type is part of the object's name: the argument's type must
+// not be contradicted (AM) and must be seen (else ANF), but a type alone neither
+// asks for nor adds an attribute ("the fountain" and "a water fountain" is NQ,
+// "the fire alarm" and "a red fire alarm" IMA).
+AmbiguityState DecideOne(const std::vector<Attribute>& argument_attributes, const Candidate& given,
                          int index, const std::string& arg_words, int* grounded_index,
                          std::string* reason) {
-  if (argument_attributes.empty()) {
+  const std::vector<Attribute> asked = WithoutTypes(argument_attributes);
+  std::vector<Attribute> type_attributes;
+  for (const Attribute& a : argument_attributes) {
+    if (KindOf(a) == AttributeKind::kType) type_attributes.push_back(a);
+  }
+  if (!type_attributes.empty()) {
+    const AttributeCheck types = CheckAttributes(type_attributes, given);
+    if (types.conflict) {
+      *reason = absl::StrCat("one candidate of another type {", AttributeSetKey(given.attributes),
+                             "} than the argument's {", arg_words, "}");
+      return AmbiguityState::kAM;
+    }
+    if (!types.matched && asked.empty()) {
+      *reason = absl::StrCat("one candidate; its type is not said (has {",
+                             AttributeSetKey(given.attributes), "})");
+      return AmbiguityState::kANF;
+    }
+  }
+  Candidate c = given;
+  c.attributes = WithoutTypes(given.attributes);
+  if (asked.empty()) {
     if (c.attributes.empty()) {
       *grounded_index = index;
       *reason = "one candidate, no attributes asked or seen";
@@ -84,7 +116,7 @@ AmbiguityState DecideOne(const std::vector<Attribute>& argument_attributes, cons
     *reason = absl::StrCat("one candidate with unasked attributes {", AttributeSetKey(c.attributes), "}");
     return AmbiguityState::kIMA;
   }
-  const AttributeCheck check = CheckAttributes(argument_attributes, c);
+  const AttributeCheck check = CheckAttributes(asked, c);
   if (check.conflict) {
     *reason = absl::StrCat("one candidate; its attributes {", AttributeSetKey(c.attributes),
                            "} differ in kind from the argument's {", arg_words, "}");
