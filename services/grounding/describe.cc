@@ -198,6 +198,18 @@ ObjectTerm ArgumentObject(const AnnotatedPhrase& argument) {
       return term;
     }
   }
+  // "an olive": a determiner and one word, whatever the labeller thought of it
+  // ("the red one" names no object: "one" stands for it).
+  std::vector<const common::Token*> content;
+  for (const auto& t : argument.tokens) {
+    if (t.text == "one" || t.text == "ones") return term;
+    if (!lexicon::Lexicon::Get().IsFunctionWord(t.text) && t.text != "to" && t.text != "for") {
+      content.push_back(&t);
+    }
+  }
+  if (content.size() == 1 && content[0] != &argument.tokens.front()) {
+    term.head = NormaliseCompound(LemmaOf(*content[0]));
+  }
   return term;
 }
 
