@@ -129,7 +129,16 @@ ObjectDescription DescribeMention(const AnnotatedPhrase& phrase, const ObjectTer
   ObjectDescription d;
   for (size_t i = 0; i < phrase.tokens.size(); ++i) {
     const auto& t = phrase.tokens[i];
-    if (t.pos == "v" || t.pos == "r" || lexicon::Lexicon::Get().IsFunctionWord(t.text)) continue;
+    // A landmark is where something else is, not a description of it: "a shoe
+    // on a table" does not show the robot a table it could go to.
+    if (t.pos == "v" || t.pos == "r" || t.semantic_class == SemanticClass::kSpatialLandmark ||
+        lexicon::Lexicon::Get().IsFunctionWord(t.text)) {
+      continue;
+    }
+    // Nor is a noun that names the type of the next one ("table lamp").
+    if (i + 1 < phrase.tokens.size() && phrase.tokens[i + 1].semantic_class == SemanticClass::kObject) {
+      continue;
+    }
     ObjectTerm term;
     term.head = NormaliseCompound(LemmaOf(t));
     if (!NamesObject(object, term, lexicon)) continue;

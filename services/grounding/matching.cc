@@ -30,7 +30,7 @@ ObjectTerm ObjectOf(const common::AnnotatedPhrase& phrase) {
       if (m.semantic_class != SemanticClass::kObject) break;
       // "wicker basket" labelled object object: wicker is a material, not part of the name.
       if (KindOf({m.text, AttributeKind::kUnspecified}) != AttributeKind::kUnspecified) break;
-      mods.insert(mods.begin(), m.lemma.empty() ? m.text : m.lemma);
+      mods.insert(mods.begin(), m.text);  // As said: "washing" machine, not "wash".
     }
     term.modifier = absl::StrJoin(mods, "_");
   }

@@ -53,9 +53,11 @@ AttributeCheck CheckAttributes(const std::vector<Attribute>& argument, const Can
   return check;
 }
 
+// Kinds whose contradiction means two objects. Types are not among them:
+// people name one object's type differently ("potted plant", "house plant").
 bool SplitsObjects(AttributeKind k) {
   return k == AttributeKind::kColour || k == AttributeKind::kMaterial ||
-         k == AttributeKind::kPattern || k == AttributeKind::kType;
+         k == AttributeKind::kPattern;
 }
 
 int EnglishRank(AttributeKind k) {

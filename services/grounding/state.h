@@ -25,10 +25,11 @@ AmbiguityState DecideState(const std::vector<common::Attribute>& argument_attrib
                            std::string* reason);
 
 // True when two descriptions of one object can be the same physical object:
-// no colour, material, pattern or type of one contradicts one of the same kind
-// of the other ("grey car" vs "silver car" are two cars; "red and white chair"
-// and "white chair" can be one). Size, shape and state words are relative or
-// change, so they never split an object.
+// no colour, material or pattern of one contradicts one of the same kind of the
+// other ("grey car" vs "silver car" are two cars; "red and white chair" and
+// "white chair" can be one). Size, shape and state words are relative or
+// change, and people name one object's type differently ("potted plant",
+// "house plant"), so those never split an object.
 bool AttributesCompatible(const std::vector<common::Attribute>& a,
                           const std::vector<common::Attribute>& b);
 
