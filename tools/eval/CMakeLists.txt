@@ -1,5 +1,5 @@
-ttr_cc_library(NAME ttr_eval_lib SRCS metrics.cc jsonl.cc eval_flags.cc
-  DEPS nlohmann_json::nlohmann_json absl::status absl::statusor absl::strings absl::flags)
+ttr_cc_library(NAME ttr_eval_lib SRCS metrics.cc eval_flags.cc
+  DEPS ttr_common_json nlohmann_json::nlohmann_json absl::status absl::statusor absl::strings absl::flags)
 # Each task adds its eval_<task>.cc to SRCS here (not to a library: tasks register
 # themselves through static initialisers, which a static library would drop).
 ttr_cc_binary(NAME ttr-eval SRCS eval_main.cc language_eval.cc eval_ambiguity.cc eval_labels.cc eval_instructions.cc eval_words.cc eval_answers.cc

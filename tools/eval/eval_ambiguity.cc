@@ -16,7 +16,6 @@
 #include "tools/grounding/ambiguity_data.h"
 
 ABSL_FLAG(std::string, variant, "ttr", "ambiguity: variant whose confusion matrix is printed");
-ABSL_FLAG(std::string, split, "", "ambiguity: keep only items with this \"split\" (\"\" = all)");
 ABSL_FLAG(bool, ambiguity_errors, false,
           "ambiguity: print each item --variant gets wrong (argument, prediction, state reason) to stderr");
 ABSL_FLAG(std::string, eval_grounding_params, "data/params/grounding.json",
@@ -51,7 +50,8 @@ int RunAmbiguity() {
   grounding_tools::LoadOptions lopt;
   lopt.no_hints = absl::GetFlag(FLAGS_no_hints);
   lopt.split = absl::GetFlag(FLAGS_split);
-  auto items = grounding_tools::LoadAmbiguityItems(data, **analyzer, lopt);
+  int skipped = 0;
+  auto items = grounding_tools::LoadAmbiguityItems(data, **analyzer, lopt, &skipped);
   if (!items.ok()) {
     std::cerr << "ttr-eval ambiguity: " << items.status() << "\n";
     return 1;
@@ -92,11 +92,13 @@ int RunAmbiguity() {
   const int n = static_cast<int>(items->size());
   const std::string label = lopt.split.empty() ? data : data + " (split " + lopt.split + ")";
   if (absl::GetFlag(FLAGS_json)) {
-    std::cout << ToJson("ambiguity", label, n, reports).dump(2) << "\n";
+    nlohmann::json j = ToJson("ambiguity", label, n, reports);
+    j["skipped_lines"] = skipped;
+    std::cout << j.dump(2) << "\n";
     return 0;
   }
   PrintTable(std::cout, lopt.no_hints ? "ambiguity (no hints)" : "ambiguity (hints)", label, n, reports);
-  std::cout << "\n";
+  std::cout << "lines skipped (reported on stderr): " << skipped << "\n\n";
   counters[static_cast<int>(shown)].PrintConfusion(
       std::cout, std::string("confusion matrix, ") + grounding::VariantName(shown));
   return 0;

@@ -1,30 +1,42 @@
-// ttr-eval answers --data F [--answers_split test|dev|all] [--answers_id_prefix P]
+// ttr-eval answers --data F [--split test|dev|all] [--answers_id_prefix P]
 //   [--answers_errors] [--json]
 // Answer interpretation on the DESIGN.md answers format. For every item the
 // dialogue library renders the question for the item's state (so the options
 // and their order are what a person would have heard), then reads the answer.
 // Systems side by side:
-//   ttr           the dialogue service's own reading of the raw text;
-//   ttr-no-typos  the same with typo correction off (ablation);
-//   ttr+language  the answer also annotated by the language library (as the
-//                 session does through LanguageService.Annotate); shown when
-//                 the models under --models load.
+//   ttr           the deployed path (the default measure): the argument is
+//                 annotated as language's ParseInstruction(describe_arguments)
+//                 does (ArgumentDescription, then Annotate), Ask and Interpret
+//                 get that annotation as the session passes it, and the answer
+//                 is annotated as the session's LanguageService.Annotate call
+//                 does (no vectors) and passed as annotated_answer;
+//   ttr-raw       the dialogue library on the raw text alone (no annotation);
+//   ttr-no-typos  the deployed path with typo correction off (ablation).
+// Candidates are the items' captions and boxes in both paths (the session's
+// come from grounding with heads and attributes; dialogue reads them from the
+// caption when empty). The deployed path needs the models under --models.
 // Reports act accuracy, per-act P/R/F1 and choice_accuracy: over the items with
-// a gold "choice", the share whose predicted choice equals it.
+// a gold "choice", the share whose predicted choice equals it. --split keeps
+// the items whose "split" is S ("all" = every item; --answers_split is the
+// older spelling, used when --split is empty; default "test").
 #include <iostream>
 #include <memory>
 
 #include "absl/flags/flag.h"
+#include "absl/strings/str_cat.h"
+#include "common/json_fields.h"
+#include "common/jsonl_reader.h"
+#include "common/region_json.h"
+#include "common/status_macros.h"
 #include "services/dialogue/interpret.h"
 #include "services/dialogue/question.h"
 #include "services/language/analyzer.h"
 #include "tools/eval/eval_flags.h"
 #include "tools/eval/eval_tasks.h"
-#include "tools/eval/jsonl.h"
 #include "tools/eval/metrics.h"
 
 ABSL_FLAG(std::string, answers_split, "test",
-          "answers: keep only items whose \"split\" is this (\"all\" = every item)");
+          "answers: keep only items whose \"split\" is this (\"all\" = every item); --split wins");
 ABSL_FLAG(std::string, answers_id_prefix, "",
           "answers: keep only items whose id starts with this (\"h-\" = the hand-written ones)");
 ABSL_FLAG(bool, answers_errors, false,
@@ -35,64 +47,86 @@ namespace {
 
 struct AnswerItem {
   std::string id;
-  dialogue::InterpretInput input;
+  std::string split;
+  dialogue::State state = dialogue::State::kUnspecified;
+  std::string argument;
+  std::vector<dialogue::Candidate> candidates;
+  int image_width = 0;
+  std::string answer;
   std::string gold_act;
   int gold_choice = -1;  // -1 when the item gives none.
 };
 
-absl::Status ParseItem(const nlohmann::json& j, AnswerItem* item) {
-  if (!j.is_object()) return absl::InvalidArgumentError("item is not a JSON object");
-  for (const char* key : {"state", "answer", "act"}) {
-    if (!j.contains(key) || !j[key].is_string()) {
-      return absl::InvalidArgumentError(std::string("missing string field \"") + key + "\"");
-    }
+// One line as an item; "<field>: <why>" when a field is missing, mistyped or unknown.
+absl::StatusOr<AnswerItem> ParseItem(const nlohmann::json& j) {
+  AnswerItem item;
+  TTR_ASSIGN_OR_RETURN(item.id, common::OptionalString(j, "id"));
+  TTR_ASSIGN_OR_RETURN(item.split, common::OptionalString(j, "split"));
+  TTR_ASSIGN_OR_RETURN(const std::string state, common::RequiredString(j, "state"));
+  if (!dialogue::ParseState(state, &item.state)) {
+    return common::FieldError("state", absl::StrCat("unknown \"", state, "\""));
   }
-  item->id = j.value("id", "");
-  dialogue::State state;
-  if (!dialogue::ParseState(j["state"].get<std::string>(), &state)) {
-    return absl::InvalidArgumentError("state: unknown \"" + j["state"].get<std::string>() + "\"");
-  }
+  TTR_ASSIGN_OR_RETURN(item.answer, common::RequiredString(j, "answer"));
+  TTR_ASSIGN_OR_RETURN(item.gold_act, common::RequiredString(j, "act"));
   dialogue::Act act;
-  item->gold_act = j["act"].get<std::string>();
-  if (!dialogue::ParseAct(item->gold_act, &act)) {
-    return absl::InvalidArgumentError("act: unknown \"" + item->gold_act + "\"");
+  if (!dialogue::ParseAct(item.gold_act, &act)) {
+    return common::FieldError("act", absl::StrCat("unknown \"", item.gold_act, "\""));
   }
-  std::vector<dialogue::Candidate> candidates;
+  TTR_ASSIGN_OR_RETURN(item.argument, common::OptionalString(j, "argument"));
+  TTR_RETURN_IF_ERROR(common::OptionalString(j, "question").status());
   if (j.contains("candidates")) {
-    if (!j["candidates"].is_array()) return absl::InvalidArgumentError("candidates: not a list");
-    for (const auto& c : j["candidates"]) {
-      dialogue::Candidate cand;
-      cand.caption = c.value("caption", "");
-      const auto& b = c.value("box", nlohmann::json::array());
-      if (!b.is_array() || b.size() != 4) {
-        return absl::InvalidArgumentError("candidates[].box: must be [x, y, w, h]");
-      }
-      cand.box = {b[0].get<float>(), b[1].get<float>(), b[2].get<float>(), b[3].get<float>()};
-      candidates.push_back(cand);
+    TTR_ASSIGN_OR_RETURN(std::vector<common::JsonRegion> regions,
+                         common::RegionListFromJson(j["candidates"], "candidates"));
+    for (const common::JsonRegion& r : regions) {
+      dialogue::Candidate c;
+      c.caption = r.caption;
+      c.box = {r.box.x, r.box.y, r.box.w, r.box.h};
+      item.candidates.push_back(std::move(c));
     }
   }
-  if (j.contains("choice")) {
-    if (!j["choice"].is_number_integer()) return absl::InvalidArgumentError("choice: not an int");
-    item->gold_choice = j["choice"].get<int>();
-    if (item->gold_choice < 0 || item->gold_choice >= static_cast<int>(candidates.size())) {
-      return absl::InvalidArgumentError("choice: outside the candidates");
-    }
+  TTR_ASSIGN_OR_RETURN(item.gold_choice, common::OptionalInt(j, "choice", -1));
+  if (j.contains("choice") &&
+      (item.gold_choice < 0 || item.gold_choice >= static_cast<int>(item.candidates.size()))) {
+    return common::FieldError("choice", absl::StrCat(item.gold_choice, " is outside the ",
+                                                     item.candidates.size(), " candidates"));
   }
+  TTR_ASSIGN_OR_RETURN(const common::JsonImageSize image, common::ImageSizeField(j));
+  item.image_width = image.width;
+  return item;
+}
+
+// What Interpret gets for `item`: with `analyzer` the deployed path's
+// annotations, without it the raw text. Fails when Ask fails.
+absl::StatusOr<dialogue::InterpretInput> BuildInput(const AnswerItem& item,
+                                                    const language::Analyzer* analyzer) {
   dialogue::AskInput ask;
-  ask.state = state;
-  ask.argument.text = j.value("argument", "");
-  ask.candidates = candidates;
-  int width = 0;
-  if (j.contains("image") && j["image"].is_object()) width = j["image"].value("width", 0);
-  ask.image_width = width;
-  absl::StatusOr<dialogue::AskResult> asked = dialogue::Ask(ask, dialogue::AskOptions());
-  if (!asked.ok()) return asked.status();
-  item->input.answer = j["answer"].get<std::string>();
-  if (asked->question.has_value()) item->input.question = *asked->question;
-  item->input.candidates = candidates;
-  item->input.argument = ask.argument;
-  item->input.image_width = width;
-  return absl::OkStatus();
+  ask.state = item.state;
+  ask.argument.text = item.argument;
+  if (analyzer != nullptr && !item.argument.empty()) {
+    // language.ParseInstruction(describe_arguments) -> grounding -> session: the
+    // description annotated with vectors; the session clears them before Ask/Interpret.
+    auto annotated = analyzer->Annotate(language::ArgumentDescription(item.argument),
+                                        /*with_vectors=*/true);
+    if (annotated.ok()) {
+      ask.argument = *std::move(annotated);
+      for (std::vector<float>& v : ask.argument.class_vectors) v.clear();
+    }
+  }
+  ask.candidates = item.candidates;
+  ask.image_width = item.image_width;
+  TTR_ASSIGN_OR_RETURN(dialogue::AskResult asked, dialogue::Ask(ask, dialogue::AskOptions()));
+  dialogue::InterpretInput in;
+  in.answer = item.answer;
+  if (asked.question.has_value()) in.question = *asked.question;
+  in.candidates = item.candidates;
+  in.argument = ask.argument;
+  in.image_width = item.image_width;
+  if (analyzer != nullptr) {
+    // The session's LanguageService.Annotate call (with_vectors unset = false).
+    auto annotated = analyzer->Annotate(item.answer, /*with_vectors=*/false);
+    if (annotated.ok()) in.annotated = *std::move(annotated);
+  }
+  return in;
 }
 
 int RunAnswers() {
@@ -101,52 +135,55 @@ int RunAnswers() {
     std::cerr << "ttr-eval answers: --data is required\n";
     return 2;
   }
-  const std::string split = absl::GetFlag(FLAGS_answers_split);
+  const std::string split = absl::GetFlag(FLAGS_split).empty() ? absl::GetFlag(FLAGS_answers_split)
+                                                               : absl::GetFlag(FLAGS_split);
   const std::string prefix = absl::GetFlag(FLAGS_answers_id_prefix);
-  std::vector<AnswerItem> items;
-  auto stats = ReadJsonLines(data, [&](int, const nlohmann::json& j) -> absl::Status {
-    if (split != "all" && j.is_object() && j.value("split", "") != split) return absl::OkStatus();
-    if (!prefix.empty() && j.is_object() && j.value("id", "").rfind(prefix, 0) != 0) {
-      return absl::OkStatus();
-    }
-    AnswerItem item;
-    absl::Status s = ParseItem(j, &item);
-    if (s.ok()) items.push_back(std::move(item));
-    return s;
-  });
-  if (!stats.ok()) {
-    std::cerr << "ttr-eval answers: " << stats.status() << "\n";
+  int skipped = 0;
+  absl::StatusOr<std::vector<AnswerItem>> all =
+      common::ReadJsonlItems(data, &ParseItem, &std::cerr, &skipped);
+  if (!all.ok()) {
+    std::cerr << "ttr-eval answers: " << all.status() << "\n";
     return 1;
+  }
+  std::vector<AnswerItem> items;
+  for (AnswerItem& item : *all) {
+    if (split != "all" && item.split != split) continue;
+    if (!prefix.empty() && item.id.rfind(prefix, 0) != 0) continue;
+    items.push_back(std::move(item));
   }
   language::AnalyzerOptions aopt;
   aopt.models_dir = absl::GetFlag(FLAGS_models);
   auto analyzer = language::Analyzer::Load(aopt);
   if (!analyzer.ok()) {
-    std::cerr << "ttr-eval answers: ttr+language skipped: " << analyzer.status() << "\n";
+    std::cerr << "ttr-eval answers: the deployed path needs the language models: "
+              << analyzer.status() << "\n";
+    return 1;
   }
   const std::vector<std::string> acts = {"affirm", "deny", "select", "any",
                                          "rephrase", "abort", "unclear"};
   struct System {
     std::string name;
     dialogue::InterpretOptions options;
-    bool annotate;
+    const language::Analyzer* analyzer;  // Null = raw text.
   };
-  std::vector<System> systems = {{"ttr", {}, false}, {"ttr-no-typos", {}, false}};
-  systems[1].options.correct_typos = false;
-  if (analyzer.ok()) systems.push_back({"ttr+language", {}, true});
+  std::vector<System> systems = {{"ttr", {}, analyzer->get()},
+                                 {"ttr-raw", {}, nullptr},
+                                 {"ttr-no-typos", {}, analyzer->get()}};
+  systems[2].options.correct_typos = false;
   std::vector<SystemReport> reports;
+  int ask_failures = 0;
   for (const System& sys : systems) {
     ConfusionCounter counter(acts);
     int choice_items = 0, choice_correct = 0;
     for (const AnswerItem& item : items) {
-      dialogue::InterpretInput in = item.input;
-      if (sys.annotate) {
-        auto annotated = (*analyzer)->Annotate(in.answer, /*with_vectors=*/false);
-        if (annotated.ok()) in.annotated = *annotated;
-        auto arg = (*analyzer)->Annotate(in.argument.text, /*with_vectors=*/false);
-        if (arg.ok()) in.argument = *arg;
+      absl::StatusOr<dialogue::InterpretInput> in = BuildInput(item, sys.analyzer);
+      dialogue::Interpretation r;  // Act::kUnclear when the question cannot be asked.
+      if (in.ok()) {
+        r = dialogue::Interpret(*in, sys.options);
+      } else if (sys.name == "ttr") {
+        ++ask_failures;
+        std::cerr << data << ": item " << item.id << ": Ask failed: " << in.status() << "\n";
       }
-      dialogue::Interpretation r = dialogue::Interpret(in, sys.options);
       const std::string predicted = dialogue::ActName(r.act);
       counter.Add(item.gold_act, predicted);
       if (item.gold_choice >= 0) {
@@ -155,9 +192,9 @@ int RunAnswers() {
       }
       if (sys.name == "ttr" && absl::GetFlag(FLAGS_answers_errors) &&
           (predicted != item.gold_act || (item.gold_choice >= 0 && r.choice != item.gold_choice))) {
-        std::cerr << item.id << " [" << dialogue::StateName(item.input.question.state) << "] gold "
+        std::cerr << item.id << " [" << dialogue::StateName(item.state) << "] gold "
                   << item.gold_act << "/" << item.gold_choice << " got " << predicted << "/"
-                  << r.choice << " \"" << item.input.answer << "\" -> \"" << r.new_description
+                  << r.choice << " \"" << item.answer << "\" -> \"" << r.new_description
                   << "\"\n";
       }
     }
@@ -171,9 +208,13 @@ int RunAnswers() {
       data + " (split " + split + (prefix.empty() ? "" : ", ids " + prefix + "*") + ")";
   const int n = static_cast<int>(items.size());
   if (absl::GetFlag(FLAGS_json)) {
-    std::cout << ToJson("answers", label, n, reports).dump(2) << "\n";
+    nlohmann::json j = ToJson("answers", label, n, reports);
+    j["skipped_lines"] = skipped;
+    j["ask_failures"] = ask_failures;
+    std::cout << j.dump(2) << "\n";
   } else {
     PrintTable(std::cout, "answers", label, n, reports);
+    std::cout << "lines skipped (reported on stderr): " << skipped << "\n";
   }
   return 0;
 }

@@ -11,5 +11,6 @@ ABSL_DECLARE_FLAG(std::string, pairs);
 ABSL_DECLARE_FLAG(bool, json);
 ABSL_DECLARE_FLAG(bool, no_hints);
 ABSL_DECLARE_FLAG(std::string, models);
+ABSL_DECLARE_FLAG(std::string, split);
 
 #endif  // TTR_TOOLS_EVAL_EVAL_FLAGS_H_

@@ -12,7 +12,6 @@
 #include "services/language/corpus.h"
 #include "tools/eval/eval_flags.h"
 #include "tools/eval/eval_tasks.h"
-#include "tools/eval/jsonl.h"
 #include "tools/eval/language_eval.h"
 #include "tools/eval/metrics.h"
 #include "tools/language/grammar_baseline.h"
@@ -86,8 +85,9 @@ int RunInstructions() {
     std::cerr << "ttr-eval instructions: --data is required\n";
     return 2;
   }
+  int skipped = 0;
   absl::StatusOr<std::vector<language::LabelledInstruction>> read =
-      ReadDataset<language::LabelledInstruction>(data, &language::InstructionFromJson);
+      common::ReadJsonlItems(data, &language::InstructionFromJson, &std::cerr, &skipped);
   if (!read.ok()) {
     std::cerr << "ttr-eval instructions: " << read.status() << "\n";
     return 1;
@@ -158,6 +158,7 @@ int RunInstructions() {
   if (absl::GetFlag(FLAGS_json)) {
     nlohmann::json j = ToJson("instructions", data, static_cast<int>(items.size()), systems);
     if (folds > 1) j["cv_folds"] = folds;
+    j["skipped_lines"] = skipped;
     std::cout << j.dump() << "\n";
   } else {
     PrintTable(std::cout, "instructions", title, static_cast<int>(items.size()), systems);

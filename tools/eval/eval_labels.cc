@@ -10,7 +10,6 @@
 #include "services/language/corpus.h"
 #include "tools/eval/eval_flags.h"
 #include "tools/eval/eval_tasks.h"
-#include "tools/eval/jsonl.h"
 #include "tools/eval/language_eval.h"
 #include "tools/eval/metrics.h"
 #include "tools/language/grammar_baseline.h"
@@ -37,8 +36,9 @@ int RunLabels() {
     std::cerr << "ttr-eval labels: --data is required\n";
     return 2;
   }
+  int skipped = 0;
   absl::StatusOr<std::vector<language::LabelledPhrase>> read =
-      ReadDataset<language::LabelledPhrase>(data, &language::PhraseFromJson);
+      common::ReadJsonlItems(data, &language::PhraseFromJson, &std::cerr, &skipped);
   if (!read.ok()) {
     std::cerr << "ttr-eval labels: " << read.status() << "\n";
     return 1;
@@ -99,6 +99,7 @@ int RunLabels() {
   if (absl::GetFlag(FLAGS_json)) {
     nlohmann::json j = ToJson("labels", data, static_cast<int>(items.size()), systems);
     if (folds > 1) j["cv_folds"] = folds;
+    j["skipped_lines"] = skipped;
     std::cout << j.dump() << "\n";
   } else {
     PrintTable(std::cout, "labels", title, static_cast<int>(items.size()), systems);

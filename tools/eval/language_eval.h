@@ -1,5 +1,4 @@
-// What the labels and instructions tasks of ttr-eval share: reading a labelled
-// dataset (malformed lines reported and skipped) and opening WordNet with the two
+// What the labels and instructions tasks of ttr-eval share: opening WordNet with the two
 // feature extractors the CRF systems use (without and with link-grammar features).
 #ifndef TTR_TOOLS_EVAL_LANGUAGE_EVAL_H_
 #define TTR_TOOLS_EVAL_LANGUAGE_EVAL_H_
@@ -12,7 +11,7 @@
 #include "nlohmann/json.hpp"
 #include "services/language/features.h"
 #include "lexicon/wordnet.h"
-#include "tools/eval/jsonl.h"
+#include "common/jsonl_reader.h"
 
 namespace eval {
 
@@ -26,21 +25,6 @@ absl::StatusOr<Extractors> OpenExtractors();
 
 // Lowercases ASCII letters (datasets may carry capitals; the models never see any).
 std::vector<std::string> Lowercase(std::vector<std::string> words);
-
-// Every item of the JSON Lines file at `path` that `parse` accepts.
-template <typename T>
-absl::StatusOr<std::vector<T>> ReadDataset(const std::string& path,
-                                           absl::StatusOr<T> (*parse)(const nlohmann::json&)) {
-  std::vector<T> items;
-  auto stats = ReadJsonLines(path, [&](int, const nlohmann::json& j) -> absl::Status {
-    absl::StatusOr<T> item = parse(j);
-    if (!item.ok()) return item.status();
-    items.push_back(*std::move(item));
-    return absl::OkStatus();
-  });
-  if (!stats.ok()) return stats.status();
-  return items;
-}
 
 }  // namespace eval
 

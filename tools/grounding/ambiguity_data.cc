@@ -1,10 +1,11 @@
 #include "tools/grounding/ambiguity_data.h"
 
-#include <cmath>
-
 #include "absl/strings/str_cat.h"
+#include "common/json_fields.h"
+#include "common/jsonl_reader.h"
+#include "common/region_json.h"
+#include "common/status_macros.h"
 #include "services/grounding/types.h"
-#include "tools/eval/jsonl.h"
 
 namespace grounding_tools {
 
@@ -31,28 +32,61 @@ const language::ArgumentSpan* PickArgument(const language::ParsedInstruction& pa
   return nullptr;
 }
 
-absl::Status ParseRegions(const nlohmann::json& j, const language::Analyzer& analyzer,
-                          std::vector<grounding::Region>* out) {
-  if (!j.contains("regions") || !j["regions"].is_array()) {
-    return absl::InvalidArgumentError("regions: missing or not an array");
-  }
-  for (const auto& r : j["regions"]) {
-    if (!r.contains("box") || !r["box"].is_array() || r["box"].size() != 4) {
-      return absl::InvalidArgumentError("regions[].box: needs [x, y, w, h]");
-    }
+// The regions with their captions annotated (with class vectors).
+std::vector<grounding::Region> AnnotateRegions(std::vector<common::JsonRegion> regions,
+                                               const language::Analyzer& analyzer) {
+  std::vector<grounding::Region> out;
+  for (common::JsonRegion& r : regions) {
     grounding::Region region;
-    region.box = {r["box"][0].get<float>(), r["box"][1].get<float>(), r["box"][2].get<float>(),
-                  r["box"][3].get<float>()};
-    region.score = r.value("score", 0.0f);
-    const std::string caption = r.value("caption", "");
-    auto annotated = analyzer.Annotate(caption, /*with_vectors=*/true);
+    region.box = {r.box.x, r.box.y, r.box.w, r.box.h};
+    region.score = r.score.value_or(0.0f);
+    auto annotated = analyzer.Annotate(r.caption, /*with_vectors=*/true);
     if (annotated.ok()) {
       region.caption = *std::move(annotated);
     } else {
-      region.caption.text = caption;  // No tokens: the grounding skips it.
+      region.caption.text = std::move(r.caption);  // No tokens: the grounding skips it.
     }
-    out->push_back(std::move(region));
+    out.push_back(std::move(region));
   }
+  return out;
+}
+
+// One dataset line as an item; "<field>: <why>" when a field is missing or mistyped.
+absl::Status ParseItem(const nlohmann::json& j, const language::Analyzer& analyzer,
+                       const LoadOptions& options, AmbiguityItem* item, bool* keep) {
+  *keep = false;
+  TTR_ASSIGN_OR_RETURN(item->id, common::OptionalString(j, "id"));
+  TTR_ASSIGN_OR_RETURN(item->gold, common::RequiredString(j, "state"));
+  grounding::AmbiguityState state;
+  if (!grounding::ParseState(item->gold, &state)) {
+    return common::FieldError("state", absl::StrCat("'", item->gold, "' is not a state"));
+  }
+  TTR_ASSIGN_OR_RETURN(item->split, common::OptionalString(j, "split"));
+  TTR_ASSIGN_OR_RETURN(const std::string instruction, common::RequiredString(j, "instruction"));
+  TTR_ASSIGN_OR_RETURN(const std::string task, common::OptionalString(j, "task"));
+  TTR_ASSIGN_OR_RETURN(const std::string argument, common::OptionalString(j, "argument"));
+  TTR_RETURN_IF_ERROR(common::OptionalString(j, "role").status());
+  // Regions are checked before the split filter so a bad line is reported in every run.
+  TTR_ASSIGN_OR_RETURN(std::vector<common::JsonRegion> regions, common::RegionsField(j));
+  if (!options.split.empty() && item->split != options.split) return absl::OkStatus();
+  item->regions = AnnotateRegions(std::move(regions), analyzer);
+  if (options.no_hints || !j.contains("argument")) {
+    auto parsed = analyzer.ParseInstruction(instruction);
+    if (!parsed.ok()) return common::FieldError("instruction", parsed.status().message());
+    item->task = parsed->task;
+    if (const language::ArgumentSpan* a = PickArgument(*parsed)) item->argument = a->text;
+  } else {
+    item->task = task;
+    item->argument = argument;
+  }
+  if (!item->argument.empty()) {
+    auto annotated = analyzer.Annotate(item->argument, /*with_vectors=*/true);
+    if (annotated.ok()) {
+      item->annotated_argument = *std::move(annotated);
+      item->has_argument = true;
+    }
+  }
+  *keep = true;
   return absl::OkStatus();
 }
 
@@ -60,46 +94,20 @@ absl::Status ParseRegions(const nlohmann::json& j, const language::Analyzer& ana
 
 absl::StatusOr<std::vector<AmbiguityItem>> LoadAmbiguityItems(const std::string& path,
                                                               const language::Analyzer& analyzer,
-                                                              const LoadOptions& options) {
+                                                              const LoadOptions& options,
+                                                              int* skipped) {
   std::vector<AmbiguityItem> items;
-  auto stats = eval::ReadJsonLines(path, [&](int, const nlohmann::json& j) -> absl::Status {
-    if (!j.is_object()) return absl::InvalidArgumentError("not a JSON object");
-    AmbiguityItem item;
-    item.id = j.value("id", "");
-    item.gold = j.value("state", "");
-    grounding::AmbiguityState state;
-    if (!grounding::ParseState(item.gold, &state)) {
-      return absl::InvalidArgumentError(absl::StrCat("state: '", item.gold, "' is not a state"));
-    }
-    item.split = j.value("split", "");
-    if (!options.split.empty() && item.split != options.split) return absl::OkStatus();
-    const std::string instruction = j.value("instruction", "");
-    if (options.no_hints || !j.contains("argument")) {
-      auto parsed = analyzer.ParseInstruction(instruction);
-      if (!parsed.ok()) return parsed.status();
-      item.task = parsed->task;
-      if (const language::ArgumentSpan* a = PickArgument(*parsed)) item.argument = a->text;
-    } else {
-      item.task = j.value("task", "");
-      item.argument = j.value("argument", "");
-    }
-    if (!item.argument.empty()) {
-      auto annotated = analyzer.Annotate(item.argument, /*with_vectors=*/true);
-      if (annotated.ok()) {
-        item.annotated_argument = *std::move(annotated);
-        item.has_argument = true;
-      }
-    }
-    try {
-      absl::Status s = ParseRegions(j, analyzer, &item.regions);
-      if (!s.ok()) return s;
-    } catch (const nlohmann::json::exception& e) {  // Wrong JSON types in a region.
-      return absl::InvalidArgumentError(absl::StrCat("regions: ", e.what()));
-    }
-    items.push_back(std::move(item));
-    return absl::OkStatus();
-  });
+  absl::StatusOr<common::JsonlStats> stats =
+      common::ReadJsonl(path, [&](const nlohmann::json& j) -> absl::Status {
+        AmbiguityItem item;
+        bool keep = false;
+        TTR_RETURN_IF_ERROR(ParseItem(j, analyzer, options, &item, &keep));
+        if (keep) items.push_back(std::move(item));
+        return absl::OkStatus();
+      });
   if (!stats.ok()) return stats.status();
+  if (options.report != nullptr) common::PrintReports(path, *stats, *options.report);
+  if (skipped != nullptr) *skipped = stats->skipped;
   return items;
 }
 

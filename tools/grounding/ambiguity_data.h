@@ -7,6 +7,8 @@
 #ifndef TTR_TOOLS_GROUNDING_AMBIGUITY_DATA_H_
 #define TTR_TOOLS_GROUNDING_AMBIGUITY_DATA_H_
 
+#include <iostream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -31,15 +33,19 @@ struct AmbiguityItem {
 struct LoadOptions {
   bool no_hints = false;  // Parse the instruction instead of reading the hints.
   std::string split;      // Keep only items of this split; "" keeps all.
+  std::ostream* report = &std::cerr;  // Where bad lines are reported; null = nowhere.
 };
 
 // The visually grounded role of a task: device for change_state, goal for motion, else object.
 std::string VisualRole(const std::string& task);
 
-// Reads and annotates `path`. Fails only when the file cannot be read.
+// Reads and annotates `path`. Each bad line ("<file>:<line>: <field>: <why>") goes to
+// options.report and is counted in `skipped` (may be null). Fails only when the
+// file cannot be read.
 absl::StatusOr<std::vector<AmbiguityItem>> LoadAmbiguityItems(const std::string& path,
                                                               const language::Analyzer& analyzer,
-                                                              const LoadOptions& options);
+                                                              const LoadOptions& options,
+                                                              int* skipped = nullptr);
 
 // The predicted state name of one item, or "ERR" when the item has no argument
 // or Ground fails. `params` null = the grounder's own.

@@ -8,6 +8,7 @@
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
 #include "absl/strings/str_cat.h"
+#include "common/jsonl_reader.h"
 #include "services/language/corpus.h"
 #include "lexicon/wordnet.h"
 
@@ -32,12 +33,12 @@ double Seconds(std::chrono::steady_clock::time_point start) {
 
 int main(int argc, char** argv) {
   absl::ParseCommandLine(argc, argv);
-  std::vector<std::string> warnings;
-  auto phrases = language::ReadPhrases(absl::GetFlag(FLAGS_phrases), &warnings);
+  auto phrases = common::ReadJsonlItems(absl::GetFlag(FLAGS_phrases), &language::PhraseFromJson, &std::cerr);
   if (!phrases.ok()) return Fail(phrases.status());
-  auto instructions = language::ReadInstructions(absl::GetFlag(FLAGS_instructions), &warnings);
+  auto instructions =
+      common::ReadJsonlItems(absl::GetFlag(FLAGS_instructions),
+                                             &language::InstructionFromJson, &std::cerr);
   if (!instructions.ok()) return Fail(instructions.status());
-  for (const std::string& w : warnings) std::cerr << w << " (skipped)\n";
   auto wordnet = lexicon::WordNet::Open();
   if (!wordnet.ok()) return Fail(wordnet.status());
   const bool lg = absl::GetFlag(FLAGS_link_grammar);
