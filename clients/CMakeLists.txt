@@ -6,7 +6,7 @@ ttr_cc_library(NAME ttr_grpc_tools SRCS grpc_tools.cc
 ttr_cc_library(NAME ttr_robot_client SRCS robot_client.cc
   DEPS ttr_session_proto ttr_common_status absl::statusor absl::strings absl::time)
 ttr_cc_library(NAME ttr_client_scene SRCS scene_io.cc annotate.cc
-  DEPS ttr_session_proto nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs
+  DEPS ttr_session_proto ttr_common_json nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs
        absl::statusor absl::strings absl::str_format)
 ttr_cc_binary(NAME ttr-client SRCS ttr_client_main.cc commands.cc client_flags.cc
   cmd_resolve.cc cmd_interactive.cc cmd_caption.cc cmd_converse.cc

@@ -23,6 +23,7 @@
 #include "clients/commands.h"
 #include "clients/robot_client.h"
 #include "clients/scene_io.h"
+#include "common/region_json.h"
 #include "nlohmann/json.hpp"
 
 ABSL_FLAG(std::string, script, "", "converse: the conversation script (JSON) to play");
@@ -58,9 +59,11 @@ absl::StatusOr<std::optional<ttr::v1::Scene>> SceneOf(const nlohmann::json& turn
     }
     auto scene = clients::LoadSceneFile(resolve(turn[key].get<std::string>()));
     if (!scene.ok()) return scene.status();
-    if (turn.contains("image") && turn["image"].is_object()) {
-      scene->mutable_image_size()->set_width(turn["image"].value("width", 0));
-      scene->mutable_image_size()->set_height(turn["image"].value("height", 0));
+    if (turn.contains("image")) {
+      absl::StatusOr<common::JsonImageSize> size = common::ImageSizeField(turn);
+      if (!size.ok()) return size.status();
+      scene->mutable_image_size()->set_width(size->width);
+      scene->mutable_image_size()->set_height(size->height);
     }
     return std::optional<ttr::v1::Scene>(*scene);
   }

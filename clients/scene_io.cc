@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include "absl/strings/str_cat.h"
+#include "common/region_json.h"
+#include "common/status_macros.h"
 
 namespace clients {
 namespace {
@@ -14,60 +16,33 @@ bool LooksLikeImage(const std::string& bytes) {
           static_cast<unsigned char>(bytes[1]) == 0xD8);
 }
 
-absl::Status RegionFromJson(const nlohmann::json& json, const std::string& where,
-                            ttr::v1::Region* region) {
-  if (!json.is_object()) return absl::InvalidArgumentError(where + ": not an object");
-  auto box = json.find("box");
-  if (box == json.end() || !box->is_array() || box->size() != 4) {
-    return absl::InvalidArgumentError(where + ".box: need 4 numbers [x, y, w, h]");
-  }
-  for (const auto& v : *box) {
-    if (!v.is_number()) return absl::InvalidArgumentError(where + ".box: need 4 numbers");
-  }
-  ttr::v1::Box* b = region->mutable_box();
-  b->set_x((*box)[0].get<float>());
-  b->set_y((*box)[1].get<float>());
-  b->set_w((*box)[2].get<float>());
-  b->set_h((*box)[3].get<float>());
-  auto caption = json.find("caption");
-  if (caption == json.end() || !caption->is_string()) {
-    return absl::InvalidArgumentError(where + ".caption: need a string");
-  }
-  region->set_caption(caption->get<std::string>());
-  auto score = json.find("score");
-  if (score != json.end()) {
-    if (!score->is_number()) return absl::InvalidArgumentError(where + ".score: need a number");
-    region->set_score(score->get<float>());
-  }
-  return absl::OkStatus();
-}
-
 }  // namespace
 
 absl::StatusOr<ttr::v1::Scene> SceneFromJson(const nlohmann::json& json) {
   ttr::v1::Scene scene;
-  const nlohmann::json* regions = nullptr;
+  std::vector<common::JsonRegion> regions;
   if (json.is_array()) {
-    regions = &json;
+    TTR_ASSIGN_OR_RETURN(regions, common::RegionListFromJson(json, "regions"));
   } else if (json.is_object()) {
-    auto it = json.find("regions");
-    if (it == json.end() || !it->is_array()) {
-      return absl::InvalidArgumentError("regions: need an array of regions");
-    }
-    regions = &*it;
-    auto image = json.find("image");
-    if (image != json.end() && image->is_object()) {
-      scene.mutable_image_size()->set_width(image->value("width", 0));
-      scene.mutable_image_size()->set_height(image->value("height", 0));
+    TTR_ASSIGN_OR_RETURN(regions, common::RegionsField(json));
+    TTR_ASSIGN_OR_RETURN(const common::JsonImageSize size, common::ImageSizeField(json));
+    if (json.contains("image")) {
+      scene.mutable_image_size()->set_width(size.width);
+      scene.mutable_image_size()->set_height(size.height);
     }
   } else {
     return absl::InvalidArgumentError("scene: need an object or an array of regions");
   }
   ttr::v1::RegionList* list = scene.mutable_regions();
-  for (size_t i = 0; i < regions->size(); ++i) {
-    absl::Status s =
-        RegionFromJson((*regions)[i], absl::StrCat("regions[", i, "]"), list->add_regions());
-    if (!s.ok()) return s;
+  for (const common::JsonRegion& r : regions) {
+    ttr::v1::Region* region = list->add_regions();
+    ttr::v1::Box* b = region->mutable_box();
+    b->set_x(r.box.x);
+    b->set_y(r.box.y);
+    b->set_w(r.box.w);
+    b->set_h(r.box.h);
+    region->set_caption(r.caption);
+    if (r.score.has_value()) region->set_score(*r.score);
   }
   return scene;
 }

@@ -14,8 +14,8 @@
 
 namespace clients {
 
-// A scene from parsed JSON in one of the layouts above. INVALID_ARGUMENT names the
-// offending field (e.g. "regions[3].box: need 4 numbers").
+// A scene from parsed JSON in one of the layouts above, read by common/region_json.h.
+// INVALID_ARGUMENT names the offending field (e.g. "regions[3].box: w must be > 0 (got 0)").
 absl::StatusOr<ttr::v1::Scene> SceneFromJson(const nlohmann::json& json);
 
 // A scene from a file: PNG/JPEG bytes (by signature) become Scene.image, anything

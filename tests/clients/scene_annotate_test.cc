@@ -33,15 +33,18 @@ TEST(SceneFromJsonTest, AcceptsABareArrayOfRegions) {
 }
 
 TEST(SceneFromJsonTest, NamesTheBadField) {
+  auto message = [](const std::string& json) {
+    return std::string(clients::SceneFromJson(nlohmann::json::parse(json)).status().message());
+  };
   auto bad_box = clients::SceneFromJson(nlohmann::json::parse(
       R"({"regions": [{"box": [0, 0, 1, 1], "caption": "a"}, {"box": [0, 0, 1], "caption": "b"}]})"));
   EXPECT_EQ(bad_box.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(std::string(bad_box.status().message()), HasSubstr("regions[1].box"));
-  auto bad_caption = clients::SceneFromJson(
-      nlohmann::json::parse(R"([{"box": [0, 0, 1, 1], "caption": 3}])"));
-  EXPECT_THAT(std::string(bad_caption.status().message()), HasSubstr("regions[0].caption"));
-  auto no_regions = clients::SceneFromJson(nlohmann::json::parse(R"({"image": {}})"));
-  EXPECT_THAT(std::string(no_regions.status().message()), HasSubstr("regions"));
+  EXPECT_EQ(std::string(bad_box.status().message()), "regions[1].box: not 4 numbers [x, y, w, h]");
+  EXPECT_EQ(message(R"([{"box": [0, 0, 1, 1], "caption": 3}])"), "regions[0].caption: not a string");
+  EXPECT_EQ(message(R"([{"box": [0, 0, 0, 1], "caption": "a"}])"),
+            "regions[0].box: w must be > 0 (got 0)");
+  EXPECT_EQ(message(R"({"image": {}})"), "regions: missing");
+  EXPECT_EQ(message(R"({"image": {"width": "640"}, "regions": []})"), "image.width: not an integer");
 }
 
 TEST(LoadSceneFileTest, TellsImagesFromRegionsAndReportsMissingFiles) {
