@@ -52,6 +52,26 @@ JsonlStats ReadJsonlText(const std::string& name, const std::string& text,
 // <skipped> skipped" when anything was skipped.
 void PrintReports(const std::string& path, const JsonlStats& stats, std::ostream& out);
 
+// Every item of `path` that `parse` accepts, in file order; the bad lines are
+// written to `report` (may be null) as PrintReports does, and counted in
+// `skipped` (may be null). NOT_FOUND only when the file cannot be opened.
+template <typename T>
+absl::StatusOr<std::vector<T>> ReadJsonlItems(const std::string& path,
+                                              absl::StatusOr<T> (*parse)(const nlohmann::json&),
+                                              std::ostream* report, int* skipped = nullptr) {
+  std::vector<T> items;
+  absl::StatusOr<JsonlStats> stats = ReadJsonl(path, [&](const nlohmann::json& j) -> absl::Status {
+    absl::StatusOr<T> item = parse(j);
+    if (!item.ok()) return item.status();
+    items.push_back(*std::move(item));
+    return absl::OkStatus();
+  });
+  if (!stats.ok()) return stats.status();
+  if (report != nullptr) PrintReports(path, *stats, *report);
+  if (skipped != nullptr) *skipped = stats->skipped;
+  return items;
+}
+
 }  // namespace common
 
 #endif  // TTR_COMMON_JSONL_READER_H_

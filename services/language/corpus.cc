@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 
 #include "absl/strings/str_cat.h"
 #include "common/phrase.h"
@@ -86,6 +87,13 @@ absl::StatusOr<LabelledPhrase> PhraseFromJson(const nlohmann::json& item) {
     if (!common::ParseSemanticClass(l, &c)) {
       return absl::InvalidArgumentError(absl::StrCat("labels: unknown class '", l, "'"));
     }
+  }
+  if (auto scene = item.find("scene"); scene != item.end()) {
+    if (!scene->is_number_integer() || scene->get<int64_t>() < 0 ||
+        scene->get<int64_t>() > std::numeric_limits<int>::max()) {
+      return absl::InvalidArgumentError("scene: not a non-negative integer");
+    }
+    p.scene = scene->get<int>();
   }
   return p;
 }

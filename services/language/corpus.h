@@ -19,6 +19,7 @@ namespace language {
 struct LabelledPhrase {
   std::vector<std::string> tokens;
   std::vector<std::string> labels;  // object, attribute, spatial_landmark, other.
+  int scene = -1;                   // The optional "scene" (e.g. a VG image_id); -1 when absent.
 };
 
 struct LabelledInstruction {
@@ -32,7 +33,8 @@ const std::vector<std::string>& TaskTypes();
 const std::vector<std::string>& Roles();
 
 // kInvalidArgument naming the problem (missing field, length mismatch, unknown
-// label or task, malformed BIO tag, empty or non-string token).
+// label or task, malformed BIO tag, empty or non-string token, a "scene" that is
+// not a non-negative integer).
 absl::StatusOr<LabelledPhrase> PhraseFromJson(const nlohmann::json& item);
 absl::StatusOr<LabelledInstruction> InstructionFromJson(const nlohmann::json& item);
 

@@ -24,6 +24,25 @@ TEST(CorpusTest, ParsesPhrasesAndRejectsBadOnes) {
             absl::StatusCode::kInvalidArgument);
 }
 
+TEST(CorpusTest, ReadsTheOptionalSceneOfAPhrase) {
+  auto with_scene = PhraseFromJson(nlohmann::json::parse(
+      R"({"tokens": ["a", "cup"], "labels": ["other", "object"], "scene": 42})"));
+  ASSERT_TRUE(with_scene.ok()) << with_scene.status();
+  EXPECT_EQ(with_scene->scene, 42);
+  auto zero = PhraseFromJson(nlohmann::json::parse(
+      R"({"tokens": ["cup"], "labels": ["object"], "scene": 0})"));
+  EXPECT_EQ(zero->scene, 0);
+  EXPECT_EQ(PhraseFromJson(nlohmann::json::parse(R"({"tokens": ["cup"], "labels": ["object"]})"))
+                ->scene,
+            -1);
+  for (const char* bad : {R"("7")", "-1", "1.5"}) {
+    auto p = PhraseFromJson(nlohmann::json::parse(
+        std::string(R"({"tokens": ["cup"], "labels": ["object"], "scene": )") + bad + "}"));
+    EXPECT_EQ(p.status().code(), absl::StatusCode::kInvalidArgument) << bad;
+    EXPECT_EQ(p.status().message(), "scene: not a non-negative integer") << bad;
+  }
+}
+
 TEST(CorpusTest, ParsesInstructionsAndChecksTagsAndTask) {
   auto ok = InstructionFromJson(nlohmann::json::parse(
       R"({"tokens": ["go", "home"], "task": "motion", "tags": ["O", "B-goal"]})"));

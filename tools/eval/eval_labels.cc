@@ -1,20 +1,33 @@
-// ttr-eval labels --data F [--cv K] [--json]: semantic classes per token.
-// Systems: "crf" (the shipped features, no parse), "crf+parse" (plus
-// link-grammar features) and "grammar" (the link-grammar baseline). Without
-// --cv the models in --models are evaluated (crf+parse only when its -lg files
-// exist); with --cv K the CRFs are trained in-process on K-1 folds of F (item i
-// is in fold i % K) and tested on the remaining fold.
+// ttr-eval labels --data F [--cv K [--cv_by_scene] [--cv_train_extra E]] [--json]:
+// semantic classes per token. Systems: "crf" (the shipped features, no parse),
+// "crf+parse" (plus link-grammar features) and "grammar" (the link-grammar
+// baseline). Without --cv the models in --models are evaluated (crf+parse only
+// when its -lg files exist); with --cv K the CRFs are trained in-process on K-1
+// folds of F and tested on the remaining fold. Item i is in fold i % K; with
+// --cv_by_scene an item with a "scene" is in fold (index of its scene among F's
+// sorted distinct scenes) % K, so one scene's captions never straddle train and
+// test (items without a scene keep i % K). --cv_train_extra E adds E's items to
+// every fold's training set, leaving out each one whose token sequence is a test
+// item of that fold, or already a training item from F (no double weight: E may
+// contain F, as phrases.jsonl contains vg_phrases.jsonl).
 #include <iostream>
 
 #include "absl/flags/flag.h"
 #include "services/language/corpus.h"
 #include "tools/eval/eval_flags.h"
 #include "tools/eval/eval_tasks.h"
+#include "tools/eval/folds.h"
 #include "tools/eval/language_eval.h"
 #include "tools/eval/metrics.h"
 #include "tools/language/grammar_baseline.h"
 
 ABSL_FLAG(int, cv, 0, "labels/instructions: K-fold cross-validation on --data (0 = off)");
+ABSL_FLAG(bool, cv_by_scene, false,
+          "labels: with --cv, fold = index of the item's \"scene\" among the sorted distinct "
+          "scenes, mod K (items without a scene: index mod K)");
+ABSL_FLAG(std::string, cv_train_extra, "",
+          "labels: with --cv, also train every fold on this file's items, except those whose "
+          "token sequence is in the fold's test items or already in its training items");
 
 namespace eval {
 namespace {
@@ -62,18 +75,52 @@ int RunLabels() {
   const int folds = absl::GetFlag(FLAGS_cv);
   if (folds > 1) {
     have_parse_model = true;
+    std::vector<language::LabelledPhrase> extra;
+    const std::string extra_path = absl::GetFlag(FLAGS_cv_train_extra);
+    if (!extra_path.empty()) {
+      auto read_extra =
+          common::ReadJsonlItems(extra_path, &language::PhraseFromJson, &std::cerr);
+      if (!read_extra.ok()) {
+        std::cerr << "ttr-eval labels: " << read_extra.status() << "\n";
+        return 1;
+      }
+      extra = *std::move(read_extra);
+    }
+    std::vector<int> scenes;
+    for (const auto& item : items) scenes.push_back(item.scene);
+    const std::vector<int> fold_of = AssignFolds(scenes, folds, absl::GetFlag(FLAGS_cv_by_scene));
+    std::vector<Tokens> extra_tokens;
+    for (const auto& e : extra) extra_tokens.push_back(e.tokens);
     for (int f = 0; f < folds; ++f) {
       std::vector<language::LabelledPhrase> train;
+      std::vector<Tokens> test_tokens, train_tokens;
+      std::vector<size_t> test;
       for (size_t i = 0; i < items.size(); ++i) {
-        if (static_cast<int>(i % folds) != f) train.push_back(items[i]);
+        if (fold_of[i] == f) {
+          test.push_back(i);
+          test_tokens.push_back(items[i].tokens);
+        } else {
+          train.push_back(items[i]);
+          train_tokens.push_back(items[i].tokens);
+        }
       }
+      const ExtraSelection chosen = SelectExtra(extra_tokens, test_tokens, train_tokens);
+      for (size_t e : chosen.keep) train.push_back(extra[e]);
+      std::cerr << "ttr-eval labels: fold " << f << ": " << test.size() << " test items, "
+                << train.size() << " training items";
+      if (!extra.empty()) {
+        std::cerr << " (" << chosen.keep.size() << " from " << extra_path << "; left out "
+                  << chosen.in_test << " in the test fold, " << chosen.in_train
+                  << " already training)";
+      }
+      std::cerr << "\n";
       auto m_plain = language::TrainClassModel(**plain, train);
       auto m_parse = language::TrainClassModel(**parsed, train);
       if (!m_plain.ok() || !m_parse.ok()) {
         std::cerr << "ttr-eval labels: training failed\n";
         return 1;
       }
-      for (size_t i = f; i < items.size(); i += folds) {
+      for (size_t i : test) {
         Count(&crf, *m_plain, **plain, info[i], items[i]);
         Count(&crf_parse, *m_parse, **parsed, info[i], items[i]);
       }
@@ -95,10 +142,22 @@ int RunLabels() {
   std::vector<SystemReport> systems = {ReportFrom("crf", crf)};
   if (have_parse_model) systems.push_back(ReportFrom("crf+parse", crf_parse));
   systems.push_back(ReportFrom("grammar", grammar));
-  const std::string title = folds > 1 ? data + " (" + std::to_string(folds) + "-fold cv)" : data;
+  std::string title = data;
+  if (folds > 1) {
+    title += " (" + std::to_string(folds) + "-fold cv" +
+             (absl::GetFlag(FLAGS_cv_by_scene) ? " by scene" : "") +
+             (absl::GetFlag(FLAGS_cv_train_extra).empty()
+                  ? ""
+                  : ", training also on " + absl::GetFlag(FLAGS_cv_train_extra)) +
+             ")";
+  }
   if (absl::GetFlag(FLAGS_json)) {
     nlohmann::json j = ToJson("labels", data, static_cast<int>(items.size()), systems);
-    if (folds > 1) j["cv_folds"] = folds;
+    if (folds > 1) {
+      j["cv_folds"] = folds;
+      j["cv_by_scene"] = absl::GetFlag(FLAGS_cv_by_scene);
+      j["cv_train_extra"] = absl::GetFlag(FLAGS_cv_train_extra);
+    }
     j["skipped_lines"] = skipped;
     std::cout << j.dump() << "\n";
   } else {
