@@ -1,4 +1,4 @@
-ttr_cc_library(NAME ttr_eval_lib SRCS metrics.cc eval_flags.cc folds.cc
+ttr_cc_library(NAME ttr_eval_lib SRCS metrics.cc eval_flags.cc folds.cc clauses.cc
   DEPS ttr_common_json nlohmann_json::nlohmann_json absl::status absl::statusor absl::strings absl::flags)
 # Each task adds its eval_<task>.cc to SRCS here (not to a library: tasks register
 # themselves through static initialisers, which a static library would drop).
