@@ -1,7 +1,8 @@
 // ttr-eval instructions --data F [--cv K] [--json]: task type and argument
 // spans. "accuracy" is the task-type accuracy, "span_f1" the exact-span micro
 // F1 of the arguments (role, first and last token must all match) and
-// per_class is keyed by role. Systems as in `labels`: "crf", "crf+parse" and
+// per_class is keyed by role. "clause_accuracy" is the per-clause argument
+// accuracy over the items with 2+ clauses (kClauseDefinition, tools/eval/clauses.h). Systems as in `labels`: "crf", "crf+parse" and
 // the link-grammar "grammar" baseline; --cv K trains in-process (item i in fold
 // i % K), otherwise the models in --models are evaluated.
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "absl/flags/declare.h"
 #include "absl/flags/flag.h"
 #include "services/language/corpus.h"
+#include "tools/eval/clauses.h"
 #include "tools/eval/eval_flags.h"
 #include "tools/eval/eval_tasks.h"
 #include "tools/eval/language_eval.h"
@@ -21,9 +23,24 @@ ABSL_DECLARE_FLAG(int, cv);  // Defined in eval_labels.cc.
 namespace eval {
 namespace {
 
+constexpr char kClauseDefinition[] =
+    "clause_accuracy: items with 2+ clauses, split at words outside the gold spans: \"then\" "
+    "(\", then\", \"and then\"), \"after that/this\", \"afterwards\", or \"and\"/\",\" "
+    "before an imperative verb; a clause is right when the predicted argument spans starting "
+    "in it equal its gold spans exactly (role, first and last token; none = none). "
+    "clause_accuracy_with_args: the same over the clauses with at least one gold span.";
+
+std::vector<ArgSpan> ToArgSpans(const std::vector<language::Span>& spans) {
+  std::vector<ArgSpan> out;
+  for (const language::Span& s : spans) out.push_back({s.role, s.begin, s.end});
+  return out;
+}
+
 struct SpanCounts {
   std::map<std::string, int> tp, fp, fn;
   int tasks = 0, tasks_correct = 0;
+  int multi_clause_items = 0;
+  ClauseScore clauses;
   ConfusionCounter task_counter{language::TaskTypes()};
 
   void Add(const language::LabelledInstruction& gold, const std::string& task,
@@ -42,6 +59,15 @@ struct SpanCounts {
       bool hit = false;
       for (const auto& x : p) hit = hit || x == s;
       if (!hit) ++fn[s.role];
+    }
+    const std::vector<TokenRange> parts = SplitClauses(Lowercase(gold.tokens), gold.tags);
+    if (parts.size() >= 2) {
+      ++multi_clause_items;
+      const ClauseScore c = ScoreClauses(parts, ToArgSpans(g), ToArgSpans(p));
+      clauses.clauses += c.clauses;
+      clauses.correct += c.correct;
+      clauses.clauses_with_args += c.clauses_with_args;
+      clauses.correct_with_args += c.correct_with_args;
     }
   }
 
@@ -75,6 +101,15 @@ struct SpanCounts {
     const double rc = TP + FN ? static_cast<double>(TP) / (TP + FN) : 0;
     r.extra["span_f1"] = p + rc > 0 ? 2 * p * rc / (p + rc) : 0;
     r.extra["task_macro_f1"] = task_counter.MacroF1();
+    r.extra["multi_clause_items"] = multi_clause_items;
+    r.extra["clauses"] = clauses.clauses;
+    r.extra["clause_accuracy"] =
+        clauses.clauses ? static_cast<double>(clauses.correct) / clauses.clauses : 0;
+    r.extra["clauses_with_args"] = clauses.clauses_with_args;
+    r.extra["clause_accuracy_with_args"] =
+        clauses.clauses_with_args
+            ? static_cast<double>(clauses.correct_with_args) / clauses.clauses_with_args
+            : 0;
     return r;
   }
 };
@@ -159,9 +194,11 @@ int RunInstructions() {
     nlohmann::json j = ToJson("instructions", data, static_cast<int>(items.size()), systems);
     if (folds > 1) j["cv_folds"] = folds;
     j["skipped_lines"] = skipped;
+    j["clause_definition"] = kClauseDefinition;
     std::cout << j.dump() << "\n";
   } else {
     PrintTable(std::cout, "instructions", title, static_cast<int>(items.size()), systems);
+    std::cout << kClauseDefinition << "\n";
     crf.task_counter.PrintConfusion(std::cout, "task type, crf (rows gold, columns predicted)");
   }
   return 0;

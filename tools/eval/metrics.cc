@@ -92,14 +92,20 @@ void PrintTable(std::ostream& out, const std::string& task, const std::string& d
   std::set<std::string> classes;
   for (const auto& s : systems)
     for (const auto& [c, m] : s.per_class) classes.insert(c);
-  out << std::left << std::setw(18) << "class";
+  std::set<std::string> extras;
+  for (const auto& s : systems)
+    for (const auto& [k, v] : s.extra) extras.insert(k);
+  size_t w = 18;  // The first column fits the longest class or figure name.
+  for (const auto& names : {classes, extras})
+    for (const auto& n : names) w = std::max(w, n.size() + 1);
+  out << std::left << std::setw(w) << "class";
   for (const auto& s : systems) out << "| " << std::setw(26) << s.name;
-  out << "\n" << std::setw(18) << "";
+  out << "\n" << std::setw(w) << "";
   for (size_t i = 0; i < systems.size(); ++i) out << "| " << std::setw(26) << "P     R     F1    n";
-  out << "\n" << std::string(18 + 28 * systems.size(), '-') << "\n";
+  out << "\n" << std::string(w + 28 * systems.size(), '-') << "\n";
   char buf[64];
   for (const auto& c : classes) {
-    out << std::setw(18) << c;
+    out << std::setw(w) << c;
     for (const auto& s : systems) {
       auto it = s.per_class.find(c);
       ClassMetrics m = it == s.per_class.end() ? ClassMetrics{} : it->second;
@@ -109,9 +115,9 @@ void PrintTable(std::ostream& out, const std::string& task, const std::string& d
     }
     out << "\n";
   }
-  out << std::string(18 + 28 * systems.size(), '-') << "\n";
+  out << std::string(w + 28 * systems.size(), '-') << "\n";
   auto row = [&](const std::string& label, auto get) {
-    out << std::setw(18) << label;
+    out << std::setw(w) << label;
     for (const auto& s : systems) {
       std::snprintf(buf, sizeof(buf), "%.3f", get(s));
       out << "| " << std::setw(26) << buf;
@@ -120,9 +126,6 @@ void PrintTable(std::ostream& out, const std::string& task, const std::string& d
   };
   row("macro F1", [](const SystemReport& s) { return s.macro_f1; });
   row("accuracy", [](const SystemReport& s) { return s.accuracy; });
-  std::set<std::string> extras;
-  for (const auto& s : systems)
-    for (const auto& [k, v] : s.extra) extras.insert(k);
   for (const auto& k : extras) {
     row(k, [&](const SystemReport& s) {
       auto it = s.extra.find(k);
