@@ -10,6 +10,7 @@
 
 #include "absl/flags/declare.h"
 #include "absl/flags/flag.h"
+#include "common/jsonl_reader.h"
 #include "services/language/corpus.h"
 #include "tools/eval/clauses.h"
 #include "tools/eval/eval_flags.h"

@@ -13,6 +13,7 @@
 #include <iostream>
 
 #include "absl/flags/flag.h"
+#include "common/jsonl_reader.h"
 #include "services/language/corpus.h"
 #include "tools/eval/eval_flags.h"
 #include "tools/eval/eval_tasks.h"

@@ -11,7 +11,6 @@
 #include "nlohmann/json.hpp"
 #include "services/language/features.h"
 #include "lexicon/wordnet.h"
-#include "common/jsonl_reader.h"
 
 namespace eval {
 
