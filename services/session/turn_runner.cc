@@ -1,0 +1,333 @@
+#include "services/session/turn_runner.h"
+
+#include "absl/strings/ascii.h"
+#include "absl/strings/str_cat.h"
+#include "common/metrics.h"
+#include "common/status_macros.h"
+#include "services/session/dialogue_requests.h"
+#include "services/session/downstream_call.h"
+#include "services/session/plan_builder.h"
+#include "services/session/plan_proto.h"
+
+namespace session {
+
+using ttr::v1::StoredSession;
+
+namespace {
+
+// What the robot says when it stops for `cause`.
+std::string AbortSaying(AbortCause cause, const std::string& detail) {
+  switch (cause) {
+    case AbortCause::kNotUnderstood:
+      return "Sorry, I didn't understand what to do. Could you say it another way?";
+    case AbortCause::kCannotPlan: return absl::StrCat("Sorry, I can't plan that: ", detail, ".");
+    case AbortCause::kTooManyQuestions:
+      return "Sorry, I couldn't work out which one you mean, so I'll stop here.";
+    case AbortCause::kDeclined: return "OK, I'll stop here. Tell me if you want something else.";
+    case AbortCause::kStopped: return "OK, I'll stop.";
+    case AbortCause::kStillUnclear:
+      return "Sorry, I still don't understand, so I'll stop here. You can give me the task again.";
+    case AbortCause::kCancelled: return "OK, I've cancelled the task.";
+  }
+  return "OK.";
+}
+
+AnswerAct ActFromProto(ttr::v1::AnswerAct act) {
+  switch (act) {
+    case ttr::v1::ANSWER_ACT_AFFIRM: return AnswerAct::kAffirm;
+    case ttr::v1::ANSWER_ACT_DENY: return AnswerAct::kDeny;
+    case ttr::v1::ANSWER_ACT_SELECT: return AnswerAct::kSelect;
+    case ttr::v1::ANSWER_ACT_ANY: return AnswerAct::kAny;
+    case ttr::v1::ANSWER_ACT_REPHRASE: return AnswerAct::kRephrase;
+    case ttr::v1::ANSWER_ACT_ABORT: return AnswerAct::kAbort;
+    default: return AnswerAct::kUnclear;
+  }
+}
+
+// The pending question of `s` as the conversation's rules see it.
+PendingQuestion PendingOf(const StoredSession& s) {
+  PendingQuestion p;
+  p.candidates = s.candidates_size();
+  for (int i = 0; i < p.candidates && p.asked_about < 0; ++i) {
+    if (s.candidates(i).matches_argument()) p.asked_about = i;
+  }
+  const ttr::v1::Question& q = s.pending_question();
+  if (q.options_size() == 1) p.single_option = q.options(0).candidate_index();
+  p.yes_no = q.expected_answer() == ttr::v1::ANSWER_KIND_YES_NO;
+  p.description_request = s.pending_is_description_request();
+  p.not_found = s.state() == ttr::v1::AMBIGUITY_STATE_NF;
+  p.denials = s.denials();
+  p.unclear_answers = s.unclear_answers();
+  return p;
+}
+
+}  // namespace
+
+TurnRunner::TurnRunner(const ResolverOptions& options, const Backends* backends,
+                       const DeploymentMap* map, RandomSource* random, common::Clock* clock)
+    : options_(options),
+      backends_(backends),
+      map_(map),
+      random_(random),
+      scenes_(options.annotation_cache, options.max_regions, backends, clock) {}
+
+absl::Status TurnRunner::Apply(const ttr::v1::ResolveRequest& request, Turn& t) {
+  const ttr::v1::SessionState state = t.s.session_state();
+  switch (request.kind_case()) {
+    case ttr::v1::ResolveRequest::kInstruct: return Instruct(request.instruct(), t);
+    case ttr::v1::ResolveRequest::kObserve:
+      if (state != ttr::v1::SESSION_STATE_AWAITING_SCENE &&
+          state != ttr::v1::SESSION_STATE_AWAITING_ANSWER) {
+        return absl::FailedPreconditionError(
+            absl::StrCat("observe: robot ", request.robot_id(), "'s session is ",
+                         ttr::v1::SessionState_Name(state), "; no task waits for a scene"));
+      }
+      return Observe(request.observe().scene(), t);
+    case ttr::v1::ResolveRequest::kAnswer:
+      if (state != ttr::v1::SESSION_STATE_AWAITING_ANSWER) {
+        return absl::FailedPreconditionError(
+            absl::StrCat("answer: robot ", request.robot_id(), "'s session is ",
+                         ttr::v1::SessionState_Name(state), "; no question is pending"));
+      }
+      return Answer(request.answer().text(), t);
+    case ttr::v1::ResolveRequest::kCancel:
+      Abort(AbortCause::kCancelled, request.cancel().reason(), t);
+      return absl::OkStatus();
+    default: return absl::InvalidArgumentError("kind: set one of instruct, observe, answer, cancel");
+  }
+}
+
+absl::Status TurnRunner::Instruct(const ttr::v1::Instruct& instruct, Turn& t) {
+  StoredSession& s = t.s;
+  s.Clear();
+  s.set_robot_id(t.robot_id);
+  s.set_session_id(NewSessionId(t.robot_id, *random_));
+  s.set_instruction(instruct.instruction());
+  s.set_visual_argument(-1);
+  s.set_session_state(ttr::v1::SESSION_STATE_IDLE);
+  // Caption the scene (and annotate its captions) while the instruction is
+  // parsed: they are independent.
+  if (instruct.has_scene()) scenes_.Start(instruct.scene(), t);
+  auto& parse_request = *t.New<ttr::v1::ParseInstructionRequest>();
+  parse_request.set_text(instruct.instruction());
+  parse_request.set_describe_arguments(true);  // The visual one's annotation comes back with it.
+  auto& parsed = *t.New<ttr::v1::ParseInstructionResponse>();
+  TTR_RETURN_IF_ERROR(Call("language.ParseInstruction", backends_->language.get(),
+                           &ttr::v1::LanguageService::Stub::ParseInstruction, parse_request,
+                           &parsed, t.deadline));
+  if (parsed.argument_descriptions_size() != parsed.task().arguments_size()) {
+    return absl::InternalError(absl::StrCat(
+        "language.ParseInstruction: returned ", parsed.argument_descriptions_size(),
+        " argument descriptions for ", parsed.task().arguments_size(), " arguments"));
+  }
+  *s.mutable_task() = parsed.task();
+  const std::optional<TaskKind> kind = TaskKindFromProto(s.task().type());
+  if (!kind) {
+    Abort(AbortCause::kNotUnderstood, "", t);
+    return absl::OkStatus();
+  }
+  const int visual = VisualArgumentIndex(s.task(), *kind, *map_);
+  if (visual >= 0) {
+    s.set_visual_argument(visual);
+    t.description = parsed.mutable_argument_descriptions(visual);
+    s.set_description(t.description->text());
+  }
+  return StartTask(instruct, t);
+}
+
+absl::Status TurnRunner::StartTask(const ttr::v1::Instruct& instruct, Turn& t) {
+  StoredSession& s = t.s;
+  const ttr::v1::Task& task = s.task();
+  absl::Status planned = Replan(StartLocation::kElsewhere, t);
+  if (!planned.ok()) {
+    Abort(AbortCause::kCannotPlan, std::string(planned.message()), t);
+    return absl::OkStatus();
+  }
+  if (s.visual_argument() < 0) {
+    s.set_session_state(ttr::v1::SESSION_STATE_GROUNDED);
+    t.say = absl::StrCat("OK, I'll ", absl::AsciiStrToLower(s.instruction()), ".");
+    if (task.type() == ttr::v1::TASK_TYPE_MOTION) {
+      for (const auto& a : task.arguments()) {
+        if (a.role() == ttr::v1::ROLE_GOAL) t.say = absl::StrCat("OK, I'll go ", a.text(), ".");
+      }
+    }
+    return absl::OkStatus();
+  }
+  s.set_session_state(ttr::v1::SESSION_STATE_AWAITING_SCENE);
+  if (instruct.has_scene()) return Observe(instruct.scene(), t);
+  std::string where;
+  for (const auto& a : task.arguments()) {
+    if (a.role() != ttr::v1::ROLE_SOURCE && a.role() != ttr::v1::ROLE_AREA) continue;
+    const MapArea* area = map_->Find(a.text());
+    where = area ? absl::StrCat(" in the ", area->name) : absl::StrCat(" ", a.text());
+  }
+  t.say = absl::StrCat("OK, I'll look for ", s.description(), where, ".");
+  return absl::OkStatus();
+}
+
+absl::Status TurnRunner::Observe(const ttr::v1::Scene& scene, Turn& t) {
+  if (t.scene == nullptr) scenes_.Start(scene, t);
+  TTR_RETURN_IF_ERROR(scenes_.TakeRegions(scene, t));
+  t.s.set_unclear_answers(0);
+  t.s.set_pending_is_description_request(false);
+  return GroundDescription(t);
+}
+
+absl::Status TurnRunner::GroundDescription(Turn& t) {
+  StoredSession& s = t.s;
+  auto& ground = *t.New<ttr::v1::GroundRequest>();
+  TTR_RETURN_IF_ERROR(scenes_.FillGroundRequest(t, &ground));
+  auto& grounded = *t.New<ttr::v1::GroundResponse>();
+  TTR_RETURN_IF_ERROR(Call("grounding.Ground", backends_->grounding.get(),
+                           &ttr::v1::GroundingService::Stub::Ground, ground, &grounded,
+                           t.deadline));
+  t.ground = &ground;
+  ground.mutable_argument()->clear_class_vectors();
+  *s.mutable_annotated_argument() = ground.argument();
+  s.set_state(grounded.state());
+  common::CountStateDecided(
+      ttr::v1::AmbiguityState_Name(grounded.state()).substr(sizeof("AMBIGUITY_STATE_") - 1));
+  s.mutable_candidates()->Swap(grounded.mutable_candidates());
+  s.clear_grounded_object();
+  if (grounded.state() == ttr::v1::AMBIGUITY_STATE_NQ) {
+    if (grounded.grounded_index() < 0 || grounded.grounded_index() >= s.candidates_size()) {
+      return absl::InternalError(absl::StrCat("grounding.Ground: state NQ with grounded_index ",
+                                              grounded.grounded_index(), " outside the ",
+                                              s.candidates_size(), " candidates"));
+    }
+    return GroundTo(grounded.grounded_index(), t);
+  }
+  return AskQuestion(0, t);
+}
+
+absl::Status TurnRunner::GroundTo(int candidate, Turn& t) {
+  StoredSession& s = t.s;
+  *s.mutable_grounded_object() = s.candidates(candidate);
+  s.clear_pending_question();
+  s.set_pending_is_description_request(false);
+  absl::Status planned = Replan(StartLocation::kObjectLocation, t);
+  if (!planned.ok()) {
+    Abort(AbortCause::kCannotPlan, std::string(planned.message()), t);
+    return absl::OkStatus();
+  }
+  s.set_session_state(ttr::v1::SESSION_STATE_GROUNDED);
+  auto& ask = *t.New<ttr::v1::AskRequest>();
+  FillAskRequest(s, AskFor::kAcknowledgement, 0, TurnSeed(s.session_id(), t.new_turn), &ask);
+  auto& asked = *t.New<ttr::v1::AskResponse>();
+  TTR_RETURN_IF_ERROR(Call("dialogue.Ask", backends_->dialogue.get(),
+                           &ttr::v1::DialogueService::Stub::Ask, ask, &asked, t.deadline));
+  t.say = asked.acknowledgement().empty() ? "OK." : asked.acknowledgement();
+  return absl::OkStatus();
+}
+
+absl::Status TurnRunner::AskQuestion(int attempt, Turn& t) {
+  StoredSession& s = t.s;
+  if (attempt == 0) {
+    if (!MayAskAnother(s.questions_asked(), options_.max_questions)) {
+      Abort(AbortCause::kTooManyQuestions, absl::StrCat(s.questions_asked()), t);
+      return absl::OkStatus();
+    }
+    s.set_unclear_answers(0);
+  }
+  auto& ask = *t.New<ttr::v1::AskRequest>();
+  FillAskRequest(s, AskFor::kQuestion, attempt, TurnSeed(s.session_id(), t.new_turn), &ask);
+  auto& asked = *t.New<ttr::v1::AskResponse>();
+  TTR_RETURN_IF_ERROR(Call("dialogue.Ask", backends_->dialogue.get(),
+                           &ttr::v1::DialogueService::Stub::Ask, ask, &asked, t.deadline));
+  if (!asked.has_question() || asked.question().text().empty()) {
+    return absl::InternalError(absl::StrCat("dialogue.Ask: no question for state ",
+                                            ttr::v1::AmbiguityState_Name(s.state())));
+  }
+  s.mutable_pending_question()->Swap(asked.mutable_question());
+  s.set_pending_is_description_request(false);
+  if (attempt == 0) s.set_questions_asked(s.questions_asked() + 1);
+  s.set_session_state(ttr::v1::SESSION_STATE_AWAITING_ANSWER);
+  t.say = s.pending_question().text();
+  return absl::OkStatus();
+}
+
+absl::Status TurnRunner::AskForDescription(int attempt, Turn& t) {
+  static constexpr const char* kFirst[] = {
+      "OK, not that one. What should I look for instead?",
+      "All right. Can you describe the one you want?",
+      "OK. Which object should I take instead?"};
+  static constexpr const char* kAgain[] = {
+      "Sorry, I didn't get that. Can you describe the object, like \"the blue mug\"?",
+      "Sorry, I didn't catch that. Which object do you mean? For example \"the small glass\"."};
+  StoredSession& s = t.s;
+  const uint64_t seed = TurnSeed(s.session_id(), t.new_turn);
+  const int phrasing = attempt == 0 ? static_cast<int>(seed % 3) : static_cast<int>(seed % 2);
+  ttr::v1::Question* q = s.mutable_pending_question();
+  q->Clear();
+  q->set_text(attempt == 0 ? kFirst[phrasing] : kAgain[phrasing]);
+  q->set_expected_answer(ttr::v1::ANSWER_KIND_DESCRIPTION);
+  q->set_state(s.state());
+  q->set_phrasing(phrasing);
+  s.set_pending_is_description_request(true);
+  if (attempt == 0) s.set_unclear_answers(0);
+  s.set_session_state(ttr::v1::SESSION_STATE_AWAITING_ANSWER);
+  t.say = q->text();
+  return absl::OkStatus();
+}
+
+absl::Status TurnRunner::Answer(const std::string& text, Turn& t) {
+  StoredSession& s = t.s;
+  auto& interpret = *t.New<ttr::v1::InterpretRequest>();
+  interpret.set_answer(text);
+  auto& annotate = *t.New<ttr::v1::AnnotateRequest>();
+  annotate.add_phrases(text);
+  auto& annotated = *t.New<ttr::v1::AnnotateResponse>();
+  TTR_RETURN_IF_ERROR(Call("language.Annotate", backends_->language.get(),
+                           &ttr::v1::LanguageService::Stub::Annotate, annotate, &annotated,
+                           t.deadline));
+  if (annotated.phrases_size() == 1) {
+    interpret.mutable_annotated_answer()->Swap(annotated.mutable_phrases(0));
+  }
+  FillInterpretRequest(s, &interpret);
+  auto& meaning = *t.New<ttr::v1::InterpretResponse>();
+  TTR_RETURN_IF_ERROR(Call("dialogue.Interpret", backends_->dialogue.get(),
+                           &ttr::v1::DialogueService::Stub::Interpret, interpret, &meaning,
+                           t.deadline));
+  AnswerMeaning m;
+  m.act = ActFromProto(meaning.act());
+  m.choice = meaning.has_choice() ? meaning.choice() : -1;
+  m.has_new_description = !meaning.new_description().empty();
+  const Step step = AfterAnswer(PendingOf(s), m);
+  if (step.kind == StepKind::kGroundDescription) s.set_description(meaning.new_description());
+  return Carry(step, t);
+}
+
+absl::Status TurnRunner::Carry(const Step& step, Turn& t) {
+  StoredSession& s = t.s;
+  if (step.counts_denial) s.set_denials(s.denials() + 1);
+  switch (step.kind) {
+    case StepKind::kGroundTo: return GroundTo(step.candidate, t);
+    case StepKind::kGroundDescription: return GroundDescription(t);
+    case StepKind::kAskForDescription: return AskForDescription(0, t);
+    case StepKind::kAskQuestionAgain:
+      s.set_unclear_answers(1);
+      return AskQuestion(1, t);
+    case StepKind::kAskForDescriptionAgain:
+      s.set_unclear_answers(1);
+      return AskForDescription(1, t);
+    case StepKind::kAbort: Abort(step.cause, "", t); return absl::OkStatus();
+  }
+  return absl::InternalError("conversation: unknown step");
+}
+
+void TurnRunner::Abort(AbortCause cause, const std::string& detail, Turn& t) {
+  t.s.set_session_state(ttr::v1::SESSION_STATE_ABORTED);
+  t.s.set_abort_reason(AbortReason(cause, detail));
+  t.s.clear_pending_question();
+  t.s.set_pending_is_description_request(false);
+  t.s.clear_plan();
+  t.say = AbortSaying(cause, detail);
+}
+
+absl::Status TurnRunner::Replan(StartLocation start, Turn& t) {
+  TTR_ASSIGN_OR_RETURN(ttr::v1::Plan plan, BuildPlan(t.s, start, *map_, options_.planner));
+  t.s.mutable_plan()->Swap(&plan);
+  return absl::OkStatus();
+}
+
+}  // namespace session
