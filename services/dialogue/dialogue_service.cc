@@ -1,7 +1,10 @@
 #include "services/dialogue/dialogue_service.h"
 
 #include "common/grpc_status.h"
+#include "common/status_macros.h"
+#include "common/validation.h"
 #include "services/dialogue/proto_convert.h"
+#include "services/dialogue/sayings.h"
 
 namespace dialogue {
 
@@ -23,6 +26,53 @@ grpc::ServerUnaryReactor* DialogueServiceImpl::Interpret(
   if (!input.ok()) return common::FinishUnary(context, input.status());
   ToProto(dialogue::Interpret(*input, options_.interpret), response);
   return common::FinishUnary(context, absl::OkStatus());
+}
+
+namespace {
+
+// SayRequest as sayings.h takes it (kept here, beside its one user, while
+// proto_convert.cc is being rewritten; it belongs there).
+absl::StatusOr<SayingInput> SayingInputFromProto(const ttr::v1::SayRequest& r) {
+  static constexpr SayingKind kKinds[] = {
+      SayingKind::kWillDo,          SayingKind::kWillLook,          SayingKind::kAskDescription,
+      SayingKind::kAskDescriptionAgain, SayingKind::kAskObject,     SayingKind::kNotUnderstood,
+      SayingKind::kCannotPlan,      SayingKind::kTooManyQuestions,  SayingKind::kDeclined,
+      SayingKind::kStopped,         SayingKind::kStillUnclear,      SayingKind::kCancelled};
+  const int saying = static_cast<int>(r.saying());
+  if (saying < 1 || saying > static_cast<int>(sizeof(kKinds) / sizeof(kKinds[0]))) {
+    return absl::InvalidArgumentError("saying: set one of the SAYING_* values");
+  }
+  const std::pair<const char*, const std::string*> slots[] = {
+      {"task_text", &r.task_text()}, {"goal", &r.goal()},   {"object", &r.object()},
+      {"area", &r.area()},           {"place", &r.place()}, {"reason", &r.reason()}};
+  for (const auto& [field, text] : slots) {
+    TTR_RETURN_IF_ERROR(common::ValidateText(field, *text, 2000, /*allow_empty=*/true));
+  }
+  SayingInput in;
+  in.kind = kKinds[saying - 1];
+  in.task_text = r.task_text();
+  in.goal = r.goal();
+  in.object = r.object();
+  in.area = r.area();
+  in.place = r.place();
+  in.reason = r.reason();
+  in.seed = r.seed();
+  return in;
+}
+
+}  // namespace
+
+grpc::ServerUnaryReactor* DialogueServiceImpl::Say(grpc::CallbackServerContext* context,
+                                                   const ttr::v1::SayRequest* request,
+                                                   ttr::v1::SayResponse* response) {
+  absl::StatusOr<SayingInput> input = SayingInputFromProto(*request);
+  if (!input.ok()) return common::FinishUnary(context, input.status());
+  absl::StatusOr<Saying> said = dialogue::Say(*input);
+  if (said.ok()) {
+    response->set_text(said->text);
+    response->set_phrasing(said->phrasing);
+  }
+  return common::FinishUnary(context, said.status());
 }
 
 }  // namespace dialogue

@@ -30,6 +30,10 @@ class DialogueServiceImpl final : public ttr::v1::DialogueService::CallbackServi
   grpc::ServerUnaryReactor* Interpret(grpc::CallbackServerContext* context,
                                       const ttr::v1::InterpretRequest* request,
                                       ttr::v1::InterpretResponse* response) override;
+  // Any other sentence the robot says (sayings.h).
+  grpc::ServerUnaryReactor* Say(grpc::CallbackServerContext* context,
+                                const ttr::v1::SayRequest* request,
+                                ttr::v1::SayResponse* response) override;
 
  private:
   // Each call's request and response live on one arena (common/arena_allocator.h).

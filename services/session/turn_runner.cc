@@ -1,6 +1,5 @@
 #include "services/session/turn_runner.h"
 
-#include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "common/metrics.h"
 #include "common/status_macros.h"
@@ -15,21 +14,18 @@ using ttr::v1::StoredSession;
 
 namespace {
 
-// What the robot says when it stops for `cause`.
-std::string AbortSaying(AbortCause cause, const std::string& detail) {
+// The dialogue saying for stopping because of `cause`.
+ttr::v1::Saying AbortSaying(AbortCause cause) {
   switch (cause) {
-    case AbortCause::kNotUnderstood:
-      return "Sorry, I didn't understand what to do. Could you say it another way?";
-    case AbortCause::kCannotPlan: return absl::StrCat("Sorry, I can't plan that: ", detail, ".");
-    case AbortCause::kTooManyQuestions:
-      return "Sorry, I couldn't work out which one you mean, so I'll stop here.";
-    case AbortCause::kDeclined: return "OK, I'll stop here. Tell me if you want something else.";
-    case AbortCause::kStopped: return "OK, I'll stop.";
-    case AbortCause::kStillUnclear:
-      return "Sorry, I still don't understand, so I'll stop here. You can give me the task again.";
-    case AbortCause::kCancelled: return "OK, I've cancelled the task.";
+    case AbortCause::kNotUnderstood: return ttr::v1::SAYING_NOT_UNDERSTOOD;
+    case AbortCause::kCannotPlan: return ttr::v1::SAYING_CANNOT_PLAN;
+    case AbortCause::kTooManyQuestions: return ttr::v1::SAYING_TOO_MANY_QUESTIONS;
+    case AbortCause::kDeclined: return ttr::v1::SAYING_DECLINED;
+    case AbortCause::kStopped: return ttr::v1::SAYING_STOPPED;
+    case AbortCause::kStillUnclear: return ttr::v1::SAYING_STILL_UNCLEAR;
+    case AbortCause::kCancelled: return ttr::v1::SAYING_CANCELLED;
   }
-  return "OK.";
+  return ttr::v1::SAYING_STOPPED;
 }
 
 AnswerAct ActFromProto(ttr::v1::AnswerAct act) {
@@ -91,8 +87,7 @@ absl::Status TurnRunner::Apply(const ttr::v1::ResolveRequest& request, Turn& t) 
       }
       return Answer(request.answer().text(), t);
     case ttr::v1::ResolveRequest::kCancel:
-      Abort(AbortCause::kCancelled, request.cancel().reason(), t);
-      return absl::OkStatus();
+      return Abort(AbortCause::kCancelled, request.cancel().reason(), t);
     default: return absl::InvalidArgumentError("kind: set one of instruct, observe, answer, cancel");
   }
 }
@@ -122,10 +117,7 @@ absl::Status TurnRunner::Instruct(const ttr::v1::Instruct& instruct, Turn& t) {
   }
   *s.mutable_task() = parsed.task();
   const std::optional<TaskKind> kind = TaskKindFromProto(s.task().type());
-  if (!kind) {
-    Abort(AbortCause::kNotUnderstood, "", t);
-    return absl::OkStatus();
-  }
+  if (!kind) return Abort(AbortCause::kNotUnderstood, "", t);
   const int visual = VisualArgumentIndex(s.task(), *kind, *map_);
   if (visual >= 0) {
     s.set_visual_argument(visual);
@@ -139,30 +131,30 @@ absl::Status TurnRunner::StartTask(const ttr::v1::Instruct& instruct, Turn& t) {
   StoredSession& s = t.s;
   const ttr::v1::Task& task = s.task();
   absl::Status planned = Replan(StartLocation::kElsewhere, t);
-  if (!planned.ok()) {
-    Abort(AbortCause::kCannotPlan, std::string(planned.message()), t);
-    return absl::OkStatus();
-  }
+  if (!planned.ok()) return Abort(AbortCause::kCannotPlan, std::string(planned.message()), t);
+  auto& say = *t.New<ttr::v1::SayRequest>();
   if (s.visual_argument() < 0) {
     s.set_session_state(ttr::v1::SESSION_STATE_GROUNDED);
-    t.say = absl::StrCat("OK, I'll ", absl::AsciiStrToLower(s.instruction()), ".");
+    say.set_saying(ttr::v1::SAYING_WILL_DO);
+    say.set_task_text(s.instruction());
     if (task.type() == ttr::v1::TASK_TYPE_MOTION) {
       for (const auto& a : task.arguments()) {
-        if (a.role() == ttr::v1::ROLE_GOAL) t.say = absl::StrCat("OK, I'll go ", a.text(), ".");
+        if (a.role() == ttr::v1::ROLE_GOAL) say.set_goal(a.text());
       }
     }
-    return absl::OkStatus();
+    return Say(say, t).status();
   }
   s.set_session_state(ttr::v1::SESSION_STATE_AWAITING_SCENE);
   if (instruct.has_scene()) return Observe(instruct.scene(), t);
-  std::string where;
+  say.set_saying(ttr::v1::SAYING_WILL_LOOK);
+  say.set_object(s.description());
   for (const auto& a : task.arguments()) {
     if (a.role() != ttr::v1::ROLE_SOURCE && a.role() != ttr::v1::ROLE_AREA) continue;
     const MapArea* area = map_->Find(a.text());
-    where = area ? absl::StrCat(" in the ", area->name) : absl::StrCat(" ", a.text());
+    say.set_area(area ? area->name : "");  // The last such span wins.
+    say.set_place(area ? "" : a.text());
   }
-  t.say = absl::StrCat("OK, I'll look for ", s.description(), where, ".");
-  return absl::OkStatus();
+  return Say(say, t).status();
 }
 
 absl::Status TurnRunner::Observe(const ttr::v1::Scene& scene, Turn& t) {
@@ -206,17 +198,17 @@ absl::Status TurnRunner::GroundTo(int candidate, Turn& t) {
   s.clear_pending_question();
   s.set_pending_is_description_request(false);
   absl::Status planned = Replan(StartLocation::kObjectLocation, t);
-  if (!planned.ok()) {
-    Abort(AbortCause::kCannotPlan, std::string(planned.message()), t);
-    return absl::OkStatus();
-  }
+  if (!planned.ok()) return Abort(AbortCause::kCannotPlan, std::string(planned.message()), t);
   s.set_session_state(ttr::v1::SESSION_STATE_GROUNDED);
   auto& ask = *t.New<ttr::v1::AskRequest>();
   FillAskRequest(s, AskFor::kAcknowledgement, 0, TurnSeed(s.session_id(), t.new_turn), &ask);
   auto& asked = *t.New<ttr::v1::AskResponse>();
   TTR_RETURN_IF_ERROR(Call("dialogue.Ask", backends_->dialogue.get(),
                            &ttr::v1::DialogueService::Stub::Ask, ask, &asked, t.deadline));
-  t.say = asked.acknowledgement().empty() ? "OK." : asked.acknowledgement();
+  if (asked.acknowledgement().empty()) {
+    return absl::InternalError("dialogue.Ask: no acknowledgement for state NQ");
+  }
+  t.say = asked.acknowledgement();
   return absl::OkStatus();
 }
 
@@ -224,8 +216,7 @@ absl::Status TurnRunner::AskQuestion(int attempt, Turn& t) {
   StoredSession& s = t.s;
   if (attempt == 0) {
     if (!MayAskAnother(s.questions_asked(), options_.max_questions)) {
-      Abort(AbortCause::kTooManyQuestions, absl::StrCat(s.questions_asked()), t);
-      return absl::OkStatus();
+      return Abort(AbortCause::kTooManyQuestions, absl::StrCat(s.questions_asked()), t);
     }
     s.set_unclear_answers(0);
   }
@@ -247,26 +238,21 @@ absl::Status TurnRunner::AskQuestion(int attempt, Turn& t) {
 }
 
 absl::Status TurnRunner::AskForDescription(int attempt, Turn& t) {
-  static constexpr const char* kFirst[] = {
-      "OK, not that one. What should I look for instead?",
-      "All right. Can you describe the one you want?",
-      "OK. Which object should I take instead?"};
-  static constexpr const char* kAgain[] = {
-      "Sorry, I didn't get that. Can you describe the object, like \"the blue mug\"?",
-      "Sorry, I didn't catch that. Which object do you mean? For example \"the small glass\"."};
   StoredSession& s = t.s;
-  const uint64_t seed = TurnSeed(s.session_id(), t.new_turn);
-  const int phrasing = attempt == 0 ? static_cast<int>(seed % 3) : static_cast<int>(seed % 2);
+  auto& say = *t.New<ttr::v1::SayRequest>();
+  say.set_saying(attempt == 0 ? ttr::v1::SAYING_ASK_DESCRIPTION
+                              : ttr::v1::SAYING_ASK_DESCRIPTION_AGAIN);
+  say.set_seed(TurnSeed(s.session_id(), t.new_turn));
+  TTR_ASSIGN_OR_RETURN(const ttr::v1::SayResponse* said, Say(say, t));
   ttr::v1::Question* q = s.mutable_pending_question();
   q->Clear();
-  q->set_text(attempt == 0 ? kFirst[phrasing] : kAgain[phrasing]);
+  q->set_text(said->text());
   q->set_expected_answer(ttr::v1::ANSWER_KIND_DESCRIPTION);
   q->set_state(s.state());
-  q->set_phrasing(phrasing);
+  q->set_phrasing(said->phrasing());
   s.set_pending_is_description_request(true);
   if (attempt == 0) s.set_unclear_answers(0);
   s.set_session_state(ttr::v1::SESSION_STATE_AWAITING_ANSWER);
-  t.say = q->text();
   return absl::OkStatus();
 }
 
@@ -310,18 +296,34 @@ absl::Status TurnRunner::Carry(const Step& step, Turn& t) {
     case StepKind::kAskForDescriptionAgain:
       s.set_unclear_answers(1);
       return AskForDescription(1, t);
-    case StepKind::kAbort: Abort(step.cause, "", t); return absl::OkStatus();
+    case StepKind::kAbort: return Abort(step.cause, "", t);
   }
   return absl::InternalError("conversation: unknown step");
 }
 
-void TurnRunner::Abort(AbortCause cause, const std::string& detail, Turn& t) {
+absl::Status TurnRunner::Abort(AbortCause cause, const std::string& detail, Turn& t) {
   t.s.set_session_state(ttr::v1::SESSION_STATE_ABORTED);
   t.s.set_abort_reason(AbortReason(cause, detail));
   t.s.clear_pending_question();
   t.s.set_pending_is_description_request(false);
   t.s.clear_plan();
-  t.say = AbortSaying(cause, detail);
+  auto& say = *t.New<ttr::v1::SayRequest>();
+  say.set_saying(AbortSaying(cause));
+  if (cause == AbortCause::kCannotPlan) say.set_reason(detail);
+  return Say(say, t).status();
+}
+
+absl::StatusOr<const ttr::v1::SayResponse*> TurnRunner::Say(const ttr::v1::SayRequest& request,
+                                                            Turn& t) {
+  auto* said = t.New<ttr::v1::SayResponse>();
+  TTR_RETURN_IF_ERROR(Call("dialogue.Say", backends_->dialogue.get(),
+                           &ttr::v1::DialogueService::Stub::Say, request, said, t.deadline));
+  if (said->text().empty()) {
+    return absl::InternalError(absl::StrCat("dialogue.Say: nothing to say for ",
+                                            ttr::v1::Saying_Name(request.saying())));
+  }
+  t.say = said->text();
+  return said;
 }
 
 absl::Status TurnRunner::Replan(StartLocation start, Turn& t) {

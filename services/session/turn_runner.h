@@ -13,6 +13,7 @@
 #include <string>
 
 #include "absl/status/status.h"
+#include "absl/status/statusor.h"
 #include "services/session/backends.h"
 #include "services/session/conversation.h"
 #include "services/session/deployment_map.h"
@@ -21,6 +22,7 @@
 #include "services/session/scene_annotation.h"
 #include "services/session/session_ids.h"
 #include "services/session/turn.h"
+#include "ttr/v1/dialogue.pb.h"
 #include "ttr/v1/session.pb.h"
 
 namespace session {
@@ -48,7 +50,10 @@ class TurnRunner {
   absl::Status GroundTo(int candidate, Turn& t);
   absl::Status AskQuestion(int attempt, Turn& t);
   absl::Status AskForDescription(int attempt, Turn& t);
-  void Abort(AbortCause cause, const std::string& detail, Turn& t);
+  // Ends the conversation for `cause` and says so.
+  absl::Status Abort(AbortCause cause, const std::string& detail, Turn& t);
+  // Has dialogue word `request` (SayResponse on the turn's arena) and sets t.say.
+  absl::StatusOr<const ttr::v1::SayResponse*> Say(const ttr::v1::SayRequest& request, Turn& t);
   // Plans from `start` and stores the plan in the session.
   absl::Status Replan(StartLocation start, Turn& t);
 

@@ -2,6 +2,7 @@
 ttr_cc_test(NAME dialogue_text_test SRCS text_test.cc DEPS dialogue_lib LABELS unit)
 ttr_cc_test(NAME dialogue_question_test SRCS question_test.cc DEPS dialogue_lib LABELS unit)
 ttr_cc_test(NAME dialogue_interpret_test SRCS interpret_test.cc DEPS dialogue_lib LABELS unit)
+ttr_cc_test(NAME dialogue_sayings_test SRCS sayings_test.cc DEPS dialogue_lib LABELS unit)
 ttr_cc_test(NAME dialogue_service_test SRCS dialogue_service_test.cc
   DEPS dialogue_service ttr_common_server LABELS unit)
 # The committed answers set is what its generator writes (deterministic).

@@ -4,13 +4,13 @@ ttr_cc_test(NAME session_planner_test SRCS planner_test.cc DEPS session_lib LABE
 ttr_cc_test(NAME session_store_test SRCS session_store_test.cc DEPS session_lib LABELS unit)
 ttr_cc_test(NAME session_annotation_cache_test SRCS annotation_cache_test.cc DEPS session_lib LABELS unit)
 ttr_cc_test(NAME session_conversation_test SRCS conversation_test.cc
-  DEPS session_service ttr_common_server language_lib LABELS unit)
+  DEPS session_service ttr_common_server language_lib dialogue_service LABELS unit)
 ttr_cc_test(NAME session_redis_test SRCS redis_session_test.cc
-  DEPS session_service ttr_common_server ttr_test_util language_lib LABELS unit)
+  DEPS session_service ttr_common_server ttr_test_util language_lib dialogue_service LABELS unit)
 ttr_cc_benchmark(NAME session_benchmark SRCS session_benchmark.cc
-  DEPS session_service ttr_common_server language_lib)
+  DEPS session_service ttr_common_server language_lib dialogue_service)
 ttr_cc_test(NAME session_converse_test SRCS converse_test.cc
-  DEPS session_service ttr_common_server ttr_test_util language_lib LABELS unit)
+  DEPS session_service ttr_common_server ttr_test_util language_lib dialogue_service LABELS unit)
 add_dependencies(session_converse_test ttr-client)
 ttr_cc_test(NAME session_stack_conversation_test SRCS stack_conversation_test.cc
   DEPS ttr_test_util ttr_grpc_tools ttr_protos LABELS e2e)

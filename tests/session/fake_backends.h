@@ -17,6 +17,7 @@
 #include "absl/synchronization/mutex.h"
 #include "common/grpc_status.h"
 #include "common/server.h"
+#include "services/dialogue/dialogue_service.h"
 #include "services/language/analyzer.h"
 #include "services/session/backends.h"
 #include "services/session/session_service.h"
@@ -167,6 +168,7 @@ class FakeGrounding final : public ttr::v1::GroundingService::CallbackService {
 // Ask renders "<STATE> question, attempt A, phrasing P" (P = seed % 3) with the
 // expected answer kind of the state; NQ gets "OK, I'll take the <caption>.".
 // Interpret answers from `meanings` keyed by the answer text (UNCLEAR otherwise).
+// Say is the real dialogue service's (services/dialogue/sayings.h).
 class FakeDialogue final : public ttr::v1::DialogueService::CallbackService {
  public:
   grpc::ServerUnaryReactor* Ask(grpc::CallbackServerContext* context,
@@ -217,8 +219,21 @@ class FakeDialogue final : public ttr::v1::DialogueService::CallbackService {
     }
     return common::FinishUnary(context, grpc::Status::OK);
   }
+  grpc::ServerUnaryReactor* Say(grpc::CallbackServerContext* context,
+                                const ttr::v1::SayRequest* request,
+                                ttr::v1::SayResponse* response) override {
+    {
+      absl::MutexLock lock(&mu);
+      ++say_calls;
+      last_say = *request;
+    }
+    return real.Say(context, request, response);
+  }
   absl::Mutex mu;
+  dialogue::DialogueServiceImpl real;
   std::map<std::string, ttr::v1::InterpretResponse> meanings;
+  int say_calls = 0;
+  ttr::v1::SayRequest last_say;
   int ask_calls = 0;
   int interpret_calls = 0;
   ttr::v1::AskRequest last_ask;
