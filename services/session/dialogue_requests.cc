@@ -22,8 +22,22 @@ void AcknowledgedArgument(const ttr::v1::StoredSession& s, ttr::v1::AnnotatedPhr
 
 }  // namespace
 
+void FillSceneRegions(const ttr::v1::StoredSession& s, ttr::v1::GroundRequest* grounded,
+                      google::protobuf::RepeatedPtrField<ttr::v1::Region>* to) {
+  const auto& regions = s.scene_regions().regions();
+  if (grounded == nullptr || grounded->regions_size() != regions.size() ||
+      grounded->GetArena() != to->GetArena()) {
+    *to = regions;
+    return;
+  }
+  to->Reserve(regions.size());
+  for (ttr::v1::AnnotatedRegion& r : *grounded->mutable_regions()) {
+    to->Add()->Swap(r.mutable_region());  // Same arena: a pointer swap.
+  }
+}
+
 void FillAskRequest(const ttr::v1::StoredSession& s, AskFor what, int attempt, uint64_t seed,
-                    ttr::v1::AskRequest* ask) {
+                    ttr::v1::GroundRequest* grounded, ttr::v1::AskRequest* ask) {
   if (what == AskFor::kAcknowledgement) {
     ask->set_state(ttr::v1::AMBIGUITY_STATE_NQ);
     AcknowledgedArgument(s, ask->mutable_argument());
@@ -38,6 +52,7 @@ void FillAskRequest(const ttr::v1::StoredSession& s, AskFor what, int attempt, u
   ask->set_attempt(attempt);
   if (s.has_image_size()) *ask->mutable_image_size() = s.image_size();
   ask->set_task_text(s.instruction());
+  FillSceneRegions(s, grounded, ask->mutable_scene_regions());
 }
 
 void FillInterpretRequest(const ttr::v1::StoredSession& s, ttr::v1::InterpretRequest* interpret) {
@@ -45,6 +60,7 @@ void FillInterpretRequest(const ttr::v1::StoredSession& s, ttr::v1::InterpretReq
   *interpret->mutable_candidates() = s.candidates();
   *interpret->mutable_argument() = s.annotated_argument();
   if (s.has_image_size()) *interpret->mutable_image_size() = s.image_size();
+  FillSceneRegions(s, nullptr, interpret->mutable_scene_regions());
 }
 
 }  // namespace session

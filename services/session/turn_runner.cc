@@ -57,6 +57,20 @@ PendingQuestion PendingOf(const StoredSession& s) {
   return p;
 }
 
+// Whether grounding can take `argument` as naming an object: it has an object
+// head, or a token tagged object, or a noun that is no landmark (as
+// grounding's own test). "that", "it" and "the" name none.
+bool NamesAnObject(const ttr::v1::AnnotatedPhrase& argument) {
+  if (!argument.object_head().empty()) return true;
+  for (const ttr::v1::Token& token : argument.tokens()) {
+    if (token.semantic_class() == ttr::v1::SEMANTIC_CLASS_OBJECT) return true;
+    if (token.pos() == "n" && token.semantic_class() != ttr::v1::SEMANTIC_CLASS_SPATIAL_LANDMARK) {
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 TurnRunner::TurnRunner(const ResolverOptions& options, const Backends* backends,
@@ -132,9 +146,9 @@ absl::Status TurnRunner::StartTask(const ttr::v1::Instruct& instruct, Turn& t) {
   const ttr::v1::Task& task = s.task();
   absl::Status planned = Replan(StartLocation::kElsewhere, t);
   if (!planned.ok()) return Abort(AbortCause::kCannotPlan, std::string(planned.message()), t);
-  auto& say = *t.New<ttr::v1::SayRequest>();
   if (s.visual_argument() < 0) {
     s.set_session_state(ttr::v1::SESSION_STATE_GROUNDED);
+    auto& say = *t.New<ttr::v1::SayRequest>();
     say.set_saying(ttr::v1::SAYING_WILL_DO);
     say.set_task_text(s.instruction());
     if (task.type() == ttr::v1::TASK_TYPE_MOTION) {
@@ -144,11 +158,21 @@ absl::Status TurnRunner::StartTask(const ttr::v1::Instruct& instruct, Turn& t) {
     }
     return Say(say, t).status();
   }
+  if (instruct.has_scene()) {
+    s.set_session_state(ttr::v1::SESSION_STATE_AWAITING_SCENE);
+    return Observe(instruct.scene(), t);
+  }
+  if (t.description != nullptr && !NamesAnObject(*t.description)) return AskForObject(t);
+  return LookFor(t);
+}
+
+absl::Status TurnRunner::LookFor(Turn& t) {
+  StoredSession& s = t.s;
   s.set_session_state(ttr::v1::SESSION_STATE_AWAITING_SCENE);
-  if (instruct.has_scene()) return Observe(instruct.scene(), t);
+  auto& say = *t.New<ttr::v1::SayRequest>();
   say.set_saying(ttr::v1::SAYING_WILL_LOOK);
   say.set_object(s.description());
-  for (const auto& a : task.arguments()) {
+  for (const auto& a : s.task().arguments()) {
     if (a.role() != ttr::v1::ROLE_SOURCE && a.role() != ttr::v1::ROLE_AREA) continue;
     const MapArea* area = map_->Find(a.text());
     say.set_area(area ? area->name : "");  // The last such span wins.
@@ -169,6 +193,7 @@ absl::Status TurnRunner::GroundDescription(Turn& t) {
   StoredSession& s = t.s;
   auto& ground = *t.New<ttr::v1::GroundRequest>();
   TTR_RETURN_IF_ERROR(scenes_.FillGroundRequest(t, &ground));
+  if (!NamesAnObject(ground.argument())) return AskForObject(t);
   auto& grounded = *t.New<ttr::v1::GroundResponse>();
   TTR_RETURN_IF_ERROR(Call("grounding.Ground", backends_->grounding.get(),
                            &ttr::v1::GroundingService::Stub::Ground, ground, &grounded,
@@ -201,7 +226,9 @@ absl::Status TurnRunner::GroundTo(int candidate, Turn& t) {
   if (!planned.ok()) return Abort(AbortCause::kCannotPlan, std::string(planned.message()), t);
   s.set_session_state(ttr::v1::SESSION_STATE_GROUNDED);
   auto& ask = *t.New<ttr::v1::AskRequest>();
-  FillAskRequest(s, AskFor::kAcknowledgement, 0, TurnSeed(s.session_id(), t.new_turn), &ask);
+  FillAskRequest(s, AskFor::kAcknowledgement, 0, TurnSeed(s.session_id(), t.new_turn), t.ground,
+                 &ask);
+  t.ground = nullptr;  // Its regions, if any, are the AskRequest's now.
   auto& asked = *t.New<ttr::v1::AskResponse>();
   TTR_RETURN_IF_ERROR(Call("dialogue.Ask", backends_->dialogue.get(),
                            &ttr::v1::DialogueService::Stub::Ask, ask, &asked, t.deadline));
@@ -221,7 +248,9 @@ absl::Status TurnRunner::AskQuestion(int attempt, Turn& t) {
     s.set_unclear_answers(0);
   }
   auto& ask = *t.New<ttr::v1::AskRequest>();
-  FillAskRequest(s, AskFor::kQuestion, attempt, TurnSeed(s.session_id(), t.new_turn), &ask);
+  FillAskRequest(s, AskFor::kQuestion, attempt, TurnSeed(s.session_id(), t.new_turn), t.ground,
+                 &ask);
+  t.ground = nullptr;  // Its regions, if any, are the AskRequest's now.
   auto& asked = *t.New<ttr::v1::AskResponse>();
   TTR_RETURN_IF_ERROR(Call("dialogue.Ask", backends_->dialogue.get(),
                            &ttr::v1::DialogueService::Stub::Ask, ask, &asked, t.deadline));
@@ -237,11 +266,10 @@ absl::Status TurnRunner::AskQuestion(int attempt, Turn& t) {
   return absl::OkStatus();
 }
 
-absl::Status TurnRunner::AskForDescription(int attempt, Turn& t) {
+absl::Status TurnRunner::AskForDescription(int attempt, ttr::v1::Saying saying, Turn& t) {
   StoredSession& s = t.s;
   auto& say = *t.New<ttr::v1::SayRequest>();
-  say.set_saying(attempt == 0 ? ttr::v1::SAYING_ASK_DESCRIPTION
-                              : ttr::v1::SAYING_ASK_DESCRIPTION_AGAIN);
+  say.set_saying(saying);
   say.set_seed(TurnSeed(s.session_id(), t.new_turn));
   TTR_ASSIGN_OR_RETURN(const ttr::v1::SayResponse* said, Say(say, t));
   ttr::v1::Question* q = s.mutable_pending_question();
@@ -253,6 +281,15 @@ absl::Status TurnRunner::AskForDescription(int attempt, Turn& t) {
   s.set_pending_is_description_request(true);
   if (attempt == 0) s.set_unclear_answers(0);
   s.set_session_state(ttr::v1::SESSION_STATE_AWAITING_ANSWER);
+  return absl::OkStatus();
+}
+
+absl::Status TurnRunner::AskForObject(Turn& t) {
+  StoredSession& s = t.s;
+  s.clear_candidates();
+  s.clear_grounded_object();
+  s.set_state(ttr::v1::AMBIGUITY_STATE_UNSPECIFIED);
+  TTR_RETURN_IF_ERROR(AskForDescription(0, ttr::v1::SAYING_ASK_OBJECT, t));
   return absl::OkStatus();
 }
 
@@ -288,14 +325,22 @@ absl::Status TurnRunner::Carry(const Step& step, Turn& t) {
   if (step.counts_denial) s.set_denials(s.denials() + 1);
   switch (step.kind) {
     case StepKind::kGroundTo: return GroundTo(step.candidate, t);
-    case StepKind::kGroundDescription: return GroundDescription(t);
-    case StepKind::kAskForDescription: return AskForDescription(0, t);
+    case StepKind::kGroundDescription:
+      // Described before any scene came ("bring me that", then "the red cup"):
+      // re-plan with the description and look for it.
+      if (!s.has_scene_regions()) {
+        TTR_RETURN_IF_ERROR(Replan(StartLocation::kElsewhere, t));
+        return LookFor(t);
+      }
+      return GroundDescription(t);
+    case StepKind::kAskForDescription:
+      return AskForDescription(0, ttr::v1::SAYING_ASK_DESCRIPTION, t);
     case StepKind::kAskQuestionAgain:
       s.set_unclear_answers(1);
       return AskQuestion(1, t);
     case StepKind::kAskForDescriptionAgain:
       s.set_unclear_answers(1);
-      return AskForDescription(1, t);
+      return AskForDescription(1, ttr::v1::SAYING_ASK_DESCRIPTION_AGAIN, t);
     case StepKind::kAbort: return Abort(step.cause, "", t);
   }
   return absl::InternalError("conversation: unknown step");

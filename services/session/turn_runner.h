@@ -49,7 +49,12 @@ class TurnRunner {
   absl::Status GroundDescription(Turn& t);
   absl::Status GroundTo(int candidate, Turn& t);
   absl::Status AskQuestion(int attempt, Turn& t);
-  absl::Status AskForDescription(int attempt, Turn& t);
+  // Asks for a description in the words of `saying` (ASK_DESCRIPTION[_AGAIN], ASK_OBJECT).
+  absl::Status AskForDescription(int attempt, ttr::v1::Saying saying, Turn& t);
+  // The description names no object ("bring me that"): asks which object is meant.
+  absl::Status AskForObject(Turn& t);
+  // Waits for a scene, saying what the robot will look for and where.
+  absl::Status LookFor(Turn& t);
   // Ends the conversation for `cause` and says so.
   absl::Status Abort(AbortCause cause, const std::string& detail, Turn& t);
   // Has dialogue word `request` (SayResponse on the turn's arena) and sets t.say.

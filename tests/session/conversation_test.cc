@@ -683,3 +683,96 @@ TEST_F(ConversationTest, BadRequestsGetInvalidArgumentNamingTheField) {
 }
 
 }  // namespace
+
+namespace {
+
+Task BringThatTask() {
+  Task t;
+  t.set_type(TASK_TYPE_BRINGING);
+  Argument* me = t.add_arguments();
+  me->set_role(ROLE_BENEFICIARY);
+  me->set_text("me");
+  Argument* that = t.add_arguments();
+  that->set_role(ROLE_OBJECT);
+  that->set_text("that");
+  return t;
+}
+
+ResolveRequest Instruct(const std::string& text, bool with_scene) {
+  ResolveRequest r;
+  r.set_robot_id("r1");
+  r.set_turn(0);
+  r.mutable_instruct()->set_instruction(text);
+  if (with_scene) *r.mutable_instruct()->mutable_scene() = TwoCupScene();
+  return r;
+}
+
+TEST_F(ConversationTest, BringMeThatAsksWhichObjectInsteadOfFailing) {
+  h_.language.tasks["bring me that"] = BringThatTask();
+  GroundsAs(Grounding(AMBIGUITY_STATE_NQ, {MakeCandidate("red cup", 10)}, 0));
+  Means("the red cup", Meaning(ANSWER_ACT_REPHRASE, -1, "the red cup"));
+  ResolveResponse q = Ok(Instruct("bring me that", true));
+  EXPECT_EQ(q.turn(), 1);
+  ASSERT_EQ(q.session_state(), SESSION_STATE_AWAITING_ANSWER) << q.DebugString();
+  EXPECT_THAT(q.question().text(), HasSubstr("Which object do you mean?"));
+  EXPECT_EQ(q.question().expected_answer(), ANSWER_KIND_DESCRIPTION);
+  EXPECT_EQ(q.say(), q.question().text());
+  EXPECT_EQ(q.candidates_size(), 0);
+  EXPECT_EQ(h_.grounding.calls, 0);  // Nothing to ground "that" against.
+  EXPECT_EQ(h_.dialogue.last_say.saying(), SAYING_ASK_OBJECT);
+  ResolveResponse r = Ok(AnswerRequest(q.turn(), "the red cup"));
+  ASSERT_EQ(r.session_state(), SESSION_STATE_GROUNDED) << r.DebugString();
+  EXPECT_EQ(r.turn(), 2);
+  EXPECT_EQ(h_.grounding.last_request.argument().text(), "the red cup");
+  EXPECT_EQ(r.say(), "OK, I'll take the red cup.");
+}
+
+TEST_F(ConversationTest, BringMeThatWithoutASceneAsksThenLooksForWhatWasDescribed) {
+  h_.language.tasks["bring me that"] = BringThatTask();
+  GroundsAs(Grounding(AMBIGUITY_STATE_NQ, {MakeCandidate("red cup", 10)}, 0));
+  Means("the red cup", Meaning(ANSWER_ACT_REPHRASE, -1, "the red cup"));
+  ResolveResponse q = Ok(Instruct("bring me that", false));
+  ASSERT_EQ(q.session_state(), SESSION_STATE_AWAITING_ANSWER) << q.DebugString();
+  EXPECT_THAT(q.question().text(), HasSubstr("Which object do you mean?"));
+  ResolveResponse w = Ok(AnswerRequest(q.turn(), "the red cup"));
+  ASSERT_EQ(w.session_state(), SESSION_STATE_AWAITING_SCENE) << w.DebugString();
+  EXPECT_EQ(w.say(), "OK, I'll look for the red cup.");
+  EXPECT_EQ(w.plan().actions(0).arguments(0).text(), "the red cup");
+  EXPECT_EQ(h_.grounding.calls, 0);
+  ResolveResponse r = Ok(ObserveRequest(w.turn()));
+  EXPECT_EQ(r.session_state(), SESSION_STATE_GROUNDED) << r.DebugString();
+}
+
+TEST_F(ConversationTest, AskAndInterpretCarryTheSceneRegionsAsGroundingSawThem) {
+  GroundsAs(Grounding(AMBIGUITY_STATE_AA, {MakeCandidate("red cup", 10), MakeCandidate("red mug", 200)}));
+  Means("the second one", Meaning(ANSWER_ACT_SELECT, 1));
+  ResolveResponse q = Ok(InstructRequest(0, true));
+  ASSERT_EQ(h_.dialogue.last_ask.scene_regions_size(), 2);
+  EXPECT_EQ(h_.dialogue.last_ask.scene_regions(0).caption(), "a red cup");
+  EXPECT_EQ(h_.dialogue.last_ask.scene_regions(1).caption(), "a blue cup");
+  EXPECT_FLOAT_EQ(h_.dialogue.last_ask.scene_regions(1).box().x(), 200);
+  ResolveResponse r = Ok(AnswerRequest(q.turn(), "the second one"));
+  ASSERT_EQ(h_.dialogue.last_interpret.scene_regions_size(), 2);
+  EXPECT_EQ(h_.dialogue.last_interpret.scene_regions(1).caption(), "a blue cup");
+  // The acknowledgement's AskRequest carries them too.
+  EXPECT_EQ(h_.dialogue.last_ask.state(), AMBIGUITY_STATE_NQ);
+  EXPECT_EQ(h_.dialogue.last_ask.scene_regions_size(), 2);
+  EXPECT_EQ(r.session_state(), SESSION_STATE_GROUNDED);
+}
+
+TEST_F(ConversationTest, TheRobotsOtherSentencesAreWordedByDialogue) {
+  ResolveResponse w = Ok(InstructRequest(0, false));
+  EXPECT_EQ(h_.dialogue.say_calls, 1);
+  EXPECT_EQ(h_.dialogue.last_say.saying(), SAYING_WILL_LOOK);
+  EXPECT_EQ(h_.dialogue.last_say.object(), "the red cup");
+  EXPECT_EQ(h_.dialogue.last_say.area(), "kitchen");
+  ResolveRequest cancel;
+  cancel.set_robot_id("r1");
+  cancel.set_turn(w.turn());
+  cancel.mutable_cancel()->set_reason("battery low");
+  ResolveResponse c = Ok(cancel);
+  EXPECT_EQ(h_.dialogue.last_say.saying(), SAYING_CANCELLED);
+  EXPECT_EQ(c.say(), "OK, I've cancelled the task.");
+}
+
+}  // namespace

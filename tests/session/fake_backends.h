@@ -110,7 +110,8 @@ class FakeLanguage final : public ttr::v1::LanguageService::CallbackService {
     }
     return common::FinishUnary(context, grpc::Status::OK);
   }
-  // Words become tokens, colour words attributes, the last word the object head;
+  // Words become tokens, colour words attributes, the last word the object head
+// (unless it is "that", "it", "the" or "this");
   // with_vectors adds a one-dimensional object vector.
   static void FakeAnnotate(const std::string& phrase, bool with_vectors, ttr::v1::AnnotatedPhrase* p) {
     p->set_text(phrase);
@@ -123,7 +124,10 @@ class FakeLanguage final : public ttr::v1::LanguageService::CallbackService {
         a->set_kind(ttr::v1::ATTRIBUTE_KIND_COLOUR);
       }
     }
-    if (!words.empty()) p->set_object_head(words.back());
+    // A last word that names nothing ("bring me that") gives no object head.
+    const bool names_nothing = !words.empty() && (words.back() == "that" || words.back() == "it" ||
+                                                  words.back() == "the" || words.back() == "this");
+    if (!words.empty() && !names_nothing) p->set_object_head(words.back());
     if (with_vectors) {
       ttr::v1::ClassVector* v = p->add_class_vectors();
       v->set_semantic_class(ttr::v1::SEMANTIC_CLASS_OBJECT);
