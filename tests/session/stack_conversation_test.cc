@@ -185,6 +185,50 @@ TEST_P(StackConversationTest, InstructWithoutSceneWaitsAndCancelAborts) {
   EXPECT_EQ(c.session_state(), SESSION_STATE_ABORTED);
 }
 
+// "Grab the mug": a red cup on the left, a white cup in the middle and a laptop
+// just right of the white cup; no caption links the cup and the laptop.
+std::vector<Region> CupsAndLaptop() {
+  return {R("a red cup", 60, 220, 50, 60, 0.92f), R("a white cup", 300, 215, 50, 62, 0.9f),
+          R("a black laptop", 362, 180, 160, 100, 0.91f)};
+}
+
+// Spatial dialogue (issue 13): the answer picks a candidate by its relation to
+// another region of the scene, read from the boxes (AskRequest/InterpretRequest
+// scene_regions).
+TEST_P(StackConversationTest, TheOneNextToTheLaptopIsTheWhiteCup) {
+  ResolveResponse q = Instruct("grab the mug", CupsAndLaptop());
+  ASSERT_EQ(q.session_state(), SESSION_STATE_AWAITING_ANSWER) << q.DebugString();
+  EXPECT_EQ(q.state(), AMBIGUITY_STATE_AA);
+  ResolveResponse r = Answer("the one next to the laptop");
+  ASSERT_EQ(r.session_state(), SESSION_STATE_GROUNDED) << r.DebugString();
+  EXPECT_THAT(GroundedCaption(r.plan()), HasSubstr("white"));
+}
+
+TEST_P(StackConversationTest, TheQuestionNamesTheLaptopAsALandmark) {
+  ResolveResponse q = Instruct("grab the mug", CupsAndLaptop());
+  ASSERT_EQ(q.session_state(), SESSION_STATE_AWAITING_ANSWER) << q.DebugString();
+  EXPECT_EQ(q.state(), AMBIGUITY_STATE_AA);
+  EXPECT_THAT(q.question().text(), HasSubstr("laptop"));
+  ResolveResponse r = Answer("the one by the laptop");
+  ASSERT_EQ(r.session_state(), SESSION_STATE_GROUNDED) << r.DebugString();
+  EXPECT_THAT(GroundedCaption(r.plan()), HasSubstr("white"));
+}
+
+// Issue 14 item 5: words that name no object get a question, not a client error.
+TEST_P(StackConversationTest, BringMeThatAsksWhichObject) {
+  for (const char* said : {"bring me that", "bring me it", "bring me the"}) {
+    turn_ = 0;
+    ResolveResponse q = Instruct(said, {R("a red cup on the table", 92, 210, 58, 70, 0.93f),
+                                        R("a wooden table", 20, 180, 600, 260, 0.88f)});
+    ASSERT_EQ(q.session_state(), SESSION_STATE_AWAITING_ANSWER) << said << "\n" << q.DebugString();
+    EXPECT_THAT(q.question().text(), HasSubstr("Which object do you mean?")) << said;
+    EXPECT_EQ(q.question().expected_answer(), ANSWER_KIND_DESCRIPTION) << said;
+    ResolveResponse r = Answer("the red cup");
+    ASSERT_EQ(r.session_state(), SESSION_STATE_GROUNDED) << said << "\n" << r.DebugString();
+    EXPECT_THAT(GroundedCaption(r.plan()), HasSubstr("red cup")) << said;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Topologies, StackConversationTest, ::testing::Bool(),
                          [](const auto& info) { return info.param ? "MultiProcess" : "Embedded"; });
 
