@@ -57,8 +57,8 @@ struct Domain {
 
 bool Has(const std::set<RoleKind>& s, RoleKind r) { return s.count(r) > 0; }
 
-// Instantiates the action templates over the problem's symbols.
-absl::StatusOr<Domain> BuildDomain(PlanningProblem p) {
+// INVALID_ARGUMENT when a role the task needs is missing.
+absl::Status RequireRoles(const PlanningProblem& p) {
   auto require = [&](RoleKind r, const char* task) -> absl::Status {
     if (!Has(p.roles, r)) {
       return absl::InvalidArgumentError(
@@ -80,111 +80,144 @@ absl::StatusOr<Domain> BuildDomain(PlanningProblem p) {
                                    : p.task == TaskKind::kSearching ? "searching"
                                                                     : "check_state");
   }
-  if (!s.ok()) return s;
-  if (p.task == TaskKind::kBringing && !Has(p.roles, RoleKind::kBeneficiary) &&
-      !Has(p.roles, RoleKind::kGoal)) {
-    p.roles.insert(RoleKind::kBeneficiary);  // "bring the cup": to the speaker.
-  }
+  return s;
+}
 
-  // The thing the task is about and where it is believed to be.
-  const bool is_device_task = p.task == TaskKind::kChangeState;
-  const RoleKind thing = is_device_task ? RoleKind::kDevice : RoleKind::kObject;
-  std::string thing_place = kHere;
-  if (Has(p.roles, RoleKind::kSource)) thing_place = Sym(RoleKind::kSource);
-  if (p.task == TaskKind::kSearching && Has(p.roles, RoleKind::kArea)) thing_place = Sym(RoleKind::kArea);
+// What the templates are instantiated over.
+struct Symbols {
+  bool is_device_task = false;  // change_state: the thing is a device.
+  RoleKind thing = RoleKind::kObject;  // The thing the task is about...
+  std::string thing_place = kHere;     // ...and where it is believed to be.
+  bool has_thing = false;              // Every task but motion has one.
+  std::vector<RoleKind> places;  // Places the robot can move to: every location role.
+};
 
-  Domain d;
-  // Places the robot can move to: every location role; visual ones once localized.
-  std::vector<RoleKind> places;
+Symbols SymbolsOf(const PlanningProblem& p) {
+  Symbols y;
+  y.is_device_task = p.task == TaskKind::kChangeState;
+  y.thing = y.is_device_task ? RoleKind::kDevice : RoleKind::kObject;
+  if (Has(p.roles, RoleKind::kSource)) y.thing_place = Sym(RoleKind::kSource);
+  if (p.task == TaskKind::kSearching && Has(p.roles, RoleKind::kArea)) y.thing_place = Sym(RoleKind::kArea);
+  y.has_thing = p.task != TaskKind::kMotion;
   for (RoleKind r : {RoleKind::kSource, RoleKind::kGoal, RoleKind::kBeneficiary, RoleKind::kArea}) {
-    if (Has(p.roles, r)) places.push_back(r);
+    if (Has(p.roles, r)) y.places.push_back(r);
   }
+  return y;
+}
+
+State InitialState(const PlanningProblem& p, const Symbols& y) {
+  State initial;
   std::string start = kHere;
   if (p.start == StartLocation::kObjectLocation) {
     start = Has(p.visual, RoleKind::kGoal) && p.task == TaskKind::kMotion ? std::string(kHere)
-                                                                           : thing_place;
+                                                                           : y.thing_place;
   }
-  d.initial.insert(F("at", start));
-  d.initial.insert("hand_empty");
-  for (RoleKind r : places) {
-    if (!Has(p.visual, r)) d.initial.insert(F("navigable", Sym(r)));
+  initial.insert(F("at", start));
+  initial.insert("hand_empty");
+  // Visual places are navigable once localized.
+  for (RoleKind r : y.places) {
+    if (!Has(p.visual, r)) initial.insert(F("navigable", Sym(r)));
   }
-  const bool has_thing = p.task != TaskKind::kMotion;
-  if (has_thing) d.initial.insert(F("believed_at", Sym(thing), thing_place));
+  if (y.has_thing) initial.insert(F("believed_at", Sym(y.thing), y.thing_place));
   if (p.task == TaskKind::kMotion && Has(p.visual, RoleKind::kGoal)) {
-    d.initial.insert(F("believed_at", Sym(RoleKind::kGoal), kHere));
+    initial.insert(F("believed_at", Sym(RoleKind::kGoal), kHere));
   }
+  return initial;
+}
 
+// MOVE_TO, LOCALIZE and SEARCH.
+void AddMovingAndLooking(const PlanningProblem& p, const Symbols& y, std::vector<Operator>* ops) {
   // MOVE_TO(L): pre navigable(L) (or localized(L) for a visual place).
-  for (RoleKind r : places) {
+  for (RoleKind r : y.places) {
     Operator op = Op(ActionKind::kMoveTo, {r}, {}, {F("at", Sym(r))}, {});
     op.pre.push_back(Has(p.visual, r) ? F("localized", Sym(r)) : F("navigable", Sym(r)));
     for (const std::string& other : {std::string(kHere), Sym(RoleKind::kSource), Sym(RoleKind::kGoal),
                                      Sym(RoleKind::kBeneficiary), Sym(RoleKind::kArea)}) {
       if (other != Sym(r)) op.del.push_back(F("at", other));
     }
-    d.operators.push_back(std::move(op));
+    ops->push_back(std::move(op));
   }
   // LOCALIZE(X, L): pre at(L), believed_at(X, L); add localized(X). SEARCH(O, A) for searching.
   std::vector<RoleKind> localizable;
-  if (has_thing) localizable.push_back(thing);
+  if (y.has_thing) localizable.push_back(y.thing);
   if (p.task == TaskKind::kMotion && Has(p.visual, RoleKind::kGoal)) localizable.push_back(RoleKind::kGoal);
   for (RoleKind x : localizable) {
-    const bool thing_here = x != thing || thing_place == kHere;
-    const std::string place = x == thing ? thing_place : std::string(kHere);
+    const bool thing_here = x != y.thing || y.thing_place == kHere;
+    const std::string place = x == y.thing ? y.thing_place : std::string(kHere);
     std::vector<RoleKind> roles = {x};
     if (!thing_here) roles.push_back(p.task == TaskKind::kSearching ? RoleKind::kArea : RoleKind::kSource);
-    ActionKind kind = p.task == TaskKind::kSearching && x == thing ? ActionKind::kSearch
-                                                                    : ActionKind::kLocalize;
+    ActionKind kind = p.task == TaskKind::kSearching && x == y.thing ? ActionKind::kSearch
+                                                                      : ActionKind::kLocalize;
     Operator op = Op(kind, roles, {F("at", place), F("believed_at", Sym(x), place)},
                      {F("localized", Sym(x))}, {});
     if (kind == ActionKind::kSearch) op.add.push_back(F("found", Sym(x)));
-    d.operators.push_back(std::move(op));
+    ops->push_back(std::move(op));
   }
-  if (has_thing && !is_device_task) {
+}
+
+// PICK_UP, PLACE, HAND_OVER, SWITCH and INSPECT.
+void AddHandling(const PlanningProblem& p, const Symbols& y, std::vector<Operator>* ops) {
+  if (y.has_thing && !y.is_device_task) {
     const std::string o = Sym(RoleKind::kObject);
-    d.operators.push_back(Op(ActionKind::kPickUp, {RoleKind::kObject},
-                             {F("localized", o), F("at", thing_place), "hand_empty"},
-                             {F("holding", o)}, {"hand_empty"}));
+    ops->push_back(Op(ActionKind::kPickUp, {RoleKind::kObject},
+                      {F("localized", o), F("at", y.thing_place), "hand_empty"},
+                      {F("holding", o)}, {"hand_empty"}));
     if (Has(p.roles, RoleKind::kGoal)) {
       const std::string g = Sym(RoleKind::kGoal);
-      d.operators.push_back(Op(ActionKind::kPlace, {RoleKind::kObject, RoleKind::kGoal},
-                               {F("holding", o), F("at", g)}, {F("placed", o, g), "hand_empty"},
-                               {F("holding", o)}));
+      ops->push_back(Op(ActionKind::kPlace, {RoleKind::kObject, RoleKind::kGoal},
+                        {F("holding", o), F("at", g)}, {F("placed", o, g), "hand_empty"},
+                        {F("holding", o)}));
     }
     if (Has(p.roles, RoleKind::kBeneficiary)) {
       const std::string b = Sym(RoleKind::kBeneficiary);
-      d.operators.push_back(Op(ActionKind::kHandOver, {RoleKind::kObject, RoleKind::kBeneficiary},
-                               {F("holding", o), F("at", b)}, {F("handed", o, b), "hand_empty"},
-                               {F("holding", o)}));
+      ops->push_back(Op(ActionKind::kHandOver, {RoleKind::kObject, RoleKind::kBeneficiary},
+                        {F("holding", o), F("at", b)}, {F("handed", o, b), "hand_empty"},
+                        {F("holding", o)}));
     }
   }
-  if (is_device_task) {
+  if (y.is_device_task) {
     std::vector<RoleKind> roles = {RoleKind::kDevice};
     if (Has(p.roles, RoleKind::kState)) roles.push_back(RoleKind::kState);
-    d.operators.push_back(Op(ActionKind::kSwitch, roles, {F("localized", Sym(RoleKind::kDevice))},
-                             {F("switched", Sym(RoleKind::kDevice))}, {}));
+    ops->push_back(Op(ActionKind::kSwitch, roles, {F("localized", Sym(RoleKind::kDevice))},
+                      {F("switched", Sym(RoleKind::kDevice))}, {}));
   }
   if (p.task == TaskKind::kCheckState) {
     std::vector<RoleKind> roles = {RoleKind::kObject};
     if (Has(p.roles, RoleKind::kState)) roles.push_back(RoleKind::kState);
-    d.operators.push_back(Op(ActionKind::kInspect, roles, {F("localized", Sym(RoleKind::kObject))},
-                             {F("inspected", Sym(RoleKind::kObject))}, {}));
+    ops->push_back(Op(ActionKind::kInspect, roles, {F("localized", Sym(RoleKind::kObject))},
+                      {F("inspected", Sym(RoleKind::kObject))}, {}));
   }
+}
 
+std::vector<Fact> Goal(const PlanningProblem& p) {
   const std::string o = Sym(RoleKind::kObject);
   switch (p.task) {
     case TaskKind::kBringing:
-      d.goal = {Has(p.roles, RoleKind::kBeneficiary) ? F("handed", o, Sym(RoleKind::kBeneficiary))
-                                                      : F("placed", o, Sym(RoleKind::kGoal))};
-      break;
-    case TaskKind::kTaking: d.goal = {F("holding", o)}; break;
-    case TaskKind::kPlacing: d.goal = {F("placed", o, Sym(RoleKind::kGoal))}; break;
-    case TaskKind::kChangeState: d.goal = {F("switched", Sym(RoleKind::kDevice))}; break;
-    case TaskKind::kCheckState: d.goal = {F("inspected", o)}; break;
-    case TaskKind::kSearching: d.goal = {F("found", o)}; break;
-    case TaskKind::kMotion: d.goal = {F("at", Sym(RoleKind::kGoal))}; break;
+      return {Has(p.roles, RoleKind::kBeneficiary) ? F("handed", o, Sym(RoleKind::kBeneficiary))
+                                                    : F("placed", o, Sym(RoleKind::kGoal))};
+    case TaskKind::kTaking: return {F("holding", o)};
+    case TaskKind::kPlacing: return {F("placed", o, Sym(RoleKind::kGoal))};
+    case TaskKind::kChangeState: return {F("switched", Sym(RoleKind::kDevice))};
+    case TaskKind::kCheckState: return {F("inspected", o)};
+    case TaskKind::kSearching: return {F("found", o)};
+    case TaskKind::kMotion: return {F("at", Sym(RoleKind::kGoal))};
   }
+  return {};
+}
+
+// Instantiates the action templates over the problem's symbols.
+absl::StatusOr<Domain> BuildDomain(PlanningProblem p) {
+  if (absl::Status s = RequireRoles(p); !s.ok()) return s;
+  if (p.task == TaskKind::kBringing && !Has(p.roles, RoleKind::kBeneficiary) &&
+      !Has(p.roles, RoleKind::kGoal)) {
+    p.roles.insert(RoleKind::kBeneficiary);  // "bring the cup": to the speaker.
+  }
+  const Symbols y = SymbolsOf(p);
+  Domain d;
+  d.initial = InitialState(p, y);
+  AddMovingAndLooking(p, y, &d.operators);
+  AddHandling(p, y, &d.operators);
+  d.goal = Goal(p);
   return d;
 }
 
