@@ -12,3 +12,4 @@ ttr_cc_binary(NAME ttr-client SRCS ttr_client_main.cc commands.cc client_flags.c
   cmd_resolve.cc cmd_interactive.cc cmd_caption.cc cmd_converse.cc
   DEPS ttr_grpc_tools ttr_robot_client ttr_client_scene ttr_protos ttr_common_flags)
 add_subdirectory(load)
+add_subdirectory(python)
