@@ -10,7 +10,6 @@ import pytest
 
 from conftest import REPO, Stack
 
-import ttr
 from ttr import Box, Region, RobotClient, RobotClientOptions, TtrError
 from ttr.v1 import common_pb2, session_pb2
 
