@@ -187,7 +187,9 @@ std::vector<TokenInfo> FeatureExtractor::Analyze(const std::vector<std::string>&
       const bool verb_slot = i == 0 || prev == "please" || prev == "you" || prev == "and" ||
                              prev == "then" || prev == "to" || prev == "'ll" || prev == "i" ||
                              prev == "we" || prev == "now" || prev == "just" || prev == "also" ||
-                             prev == "," || prev == "first" || prev == "kindly";
+                             prev == "," || prev == "first" || prev == "kindly" ||
+                             prev == "robot" || prev == "mind" || prev == "go" ||
+                             prev == "come";
       if ((t.wn_mask & kWnVerb) && verb_slot) {
         pos = 'v';
       } else if ((t.wn_mask & kWnAdj) &&
@@ -225,6 +227,7 @@ FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& to
     }
   }
   std::string last_closed = "^";
+  int verbs_before = 0, last_verb = -1;
   for (int i = 0; i < n; ++i) {
     const TokenInfo& t = tokens[i];
     std::vector<std::string>& f = seq[i];
@@ -282,7 +285,21 @@ FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& to
       f.push_back("ll=" + t.link_left);
       f.push_back("lr=" + t.link_right);
     }
+    // Clause position: how many verbs precede the token (the first frame's
+    // arguments follow one verb; later clauses follow two or more), the
+    // distance to the nearest verb on the left and that verb's lemma.
+    f.push_back(absl::StrCat("nv=", std::min(verbs_before, 3)));
+    if (last_verb >= 0) {
+      f.push_back(absl::StrCat("dv=", std::min(i - last_verb, 6)));
+      f.push_back("lv=" + tokens[last_verb].lemma);
+    } else {
+      f.push_back("dv=none");
+    }
     if (t.pos == "x" && t.word != "the" && t.word != "a" && t.word != "an") last_closed = t.word;
+    if (t.pos == "v") {
+      ++verbs_before;
+      last_verb = i;
+    }
   }
   return seq;
 }
