@@ -2,6 +2,7 @@
 ttr_cc_test(NAME language_crf_test SRCS crf_test.cc DEPS language_lib LABELS unit)
 ttr_cc_test(NAME language_embeddings_test SRCS embeddings_test.cc DEPS language_lib LABELS unit)
 ttr_cc_test(NAME language_corpus_test SRCS corpus_test.cc DEPS language_lib LABELS unit)
+ttr_cc_test(NAME language_features_test SRCS features_test.cc DEPS language_lib LABELS unit)
 ttr_cc_test(NAME language_analyzer_test SRCS analyzer_test.cc DEPS language_lib LABELS unit)
 ttr_cc_test(NAME language_service_test SRCS language_service_test.cc
   DEPS language_service ttr_common_server LABELS unit)
