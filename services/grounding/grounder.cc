@@ -12,6 +12,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "common/status_macros.h"
 #include "services/grounding/identity.h"
 #include "services/grounding/matching.h"
 #include "services/grounding/similarity.h"
@@ -203,22 +204,23 @@ ObjectDescription Grounder::Describe(const AnnotatedPhrase& phrase, bool* memoiz
   return d;
 }
 
-absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& given_argument,
-                                              absl::Span<const Region> regions, Variant variant,
-                                              const GroundingParams* override_params) const {
-  const AnnotatedPhrase argument = ArgumentForGrounding(given_argument);
-  const GroundingParams& p = override_params ? *override_params : params(variant);
-  if (regions.size() > options_.max_regions) {
-    return absl::InvalidArgumentError(absl::StrCat("regions: ", regions.size(),
-                                                   " regions exceeds the limit of ",
-                                                   options_.max_regions));
-  }
-  ObjectDescription arg_description = DescribeObject(argument, *lexicon_);
-  if (arg_description.object.empty()) arg_description.object = ArgumentObject(argument);
-  const ObjectTerm& arg_object = arg_description.object;
-  if (arg_object.empty()) {
-    return absl::InvalidArgumentError(absl::StrCat("argument: '", argument.text,
-                                                   "' names no object (no object or noun token)"));
+// f(A, c_i) of every caption, unit caption vectors for f(c_i, c_1), and the
+// region indices best first.
+struct Ranking {
+  std::vector<std::vector<float>> vecs;
+  std::vector<float> sim;
+  std::vector<bool> usable;  // False for an empty caption.
+  std::vector<int> order;
+};
+
+namespace {
+
+// Everything Ground checks before it reads a caption. `dim` gets the vector size.
+absl::Status ValidateInputs(const AnnotatedPhrase& argument, absl::Span<const Region> regions,
+                            Variant variant, size_t max_regions) {
+  if (regions.size() > max_regions) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("regions: ", regions.size(), " regions exceeds the limit of ", max_regions));
   }
   size_t dim = 0;
   if (absl::Status s = ValidateVectors([] { return std::string("argument"); }, argument, &dim);
@@ -233,16 +235,22 @@ absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& given_argum
       return s;
     }
   }
-  const bool vector_variant = variant != Variant::kMeteor;
-  if (vector_variant && !regions.empty() && dim == 0) {
+  if (variant != Variant::kMeteor && !regions.empty() && dim == 0) {
     return absl::InvalidArgumentError(absl::StrCat(
         "argument.class_vectors: variant ", VariantName(variant), " needs class vectors"));
   }
+  return absl::OkStatus();
+}
 
-  GroundResult result;
-  result.variant = variant;
+Ranking Rank(const AnnotatedPhrase& argument, const ObjectTerm& arg_object,
+             absl::Span<const Region> regions, const GroundingParams& p, Variant variant,
+             const Lexicon& lexicon) {
   const size_t n = regions.size();
-  // f(A, c_i), and unit caption vectors for f(c_i, c_1).
+  Ranking r;
+  r.vecs.resize(n);
+  r.sim.assign(n, 0.0f);
+  r.usable.assign(n, true);
+  const bool vector_variant = variant != Variant::kMeteor;
   std::array<float, common::kNumSemanticClasses> weights = p.weights;
   if (variant == Variant::kAvg) weights.fill(1.0f);
   std::vector<float> arg_vec;
@@ -250,69 +258,96 @@ absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& given_argum
     arg_vec = SwiVector(argument, weights);
     Normalise(&arg_vec);
   }
-  std::vector<std::vector<float>> vecs(n);
-  std::vector<float> sim(n, 0.0f);
-  std::vector<bool> usable(n, true);
   for (size_t i = 0; i < n; ++i) {
     const AnnotatedPhrase& cap = regions[i].caption;
     if (cap.text.empty() && cap.tokens.empty()) {
-      usable[i] = false;
+      r.usable[i] = false;
       continue;
     }
     if (vector_variant) {
-      vecs[i] = CaptionVector(cap, argument, arg_object, weights, *lexicon_);
-      Normalise(&vecs[i]);
-      sim[i] = Dot(arg_vec, vecs[i]);
+      r.vecs[i] = CaptionVector(cap, argument, arg_object, weights, lexicon);
+      Normalise(&r.vecs[i]);
+      r.sim[i] = Dot(arg_vec, r.vecs[i]);
     } else {
-      sim[i] = MeteorScore(argument, cap, *lexicon_);
+      r.sim[i] = MeteorScore(argument, cap, lexicon);
     }
   }
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return sim[a] > sim[b]; });
+  r.order.resize(n);
+  std::iota(r.order.begin(), r.order.end(), 0);
+  std::stable_sort(r.order.begin(), r.order.end(),
+                   [&](int a, int b) { return r.sim[a] > r.sim[b]; });
+  return r;
+}
 
-  std::vector<ObjectDescription> described(n);
+}  // namespace
+
+std::vector<int> Grounder::SelectRelevant(absl::Span<const Region> regions, const Ranking& ranking,
+                                          const ObjectTerm& arg_object, const GroundingParams& p,
+                                          Variant variant, std::vector<ObjectDescription>* described,
+                                          GroundResult* result) const {
   std::vector<int> relevant;
-  for (int i : order) {
-    if (!usable[i]) {
-      result.trace.push_back({i, "pruned", -1, 0, 0, 0, "empty caption"});
+  for (int i : ranking.order) {
+    if (!ranking.usable[i]) {
+      result->trace.push_back({i, "pruned", -1, 0, 0, 0, "empty caption"});
       continue;
     }
     // ttr keeps every caption that names the argument's object, however low its
     // f(A, c): an unknown word ("placemat") has no vector to be similar with.
     bool names = false;
-    if (sim[i] <= p.alpha && variant == Variant::kTtr) {
+    if (ranking.sim[i] <= p.alpha && variant == Variant::kTtr) {
       bool memoized = false;
-      described[i] = Describe(regions[i].caption, &memoized);
-      names = NamesObject(arg_object, described[i].object, *lexicon_);
+      (*described)[i] = Describe(regions[i].caption, &memoized);
+      names = NamesObject(arg_object, (*described)[i].object, *lexicon_);
     }
-    if (sim[i] > p.alpha || names) {
+    if (ranking.sim[i] > p.alpha || names) {
       relevant.push_back(i);
     } else {
-      result.trace.push_back({i, "pruned", -1, sim[i], 0, 0, PrunedNote(sim[i], p.alpha)});
+      result->trace.push_back({i, "pruned", -1, ranking.sim[i], 0, 0, PrunedNote(ranking.sim[i], p.alpha)});
     }
   }
   for (int i : relevant) {
     bool memoized = false;
-    described[i] = Describe(regions[i].caption, &memoized);
-    ++(memoized ? result.descriptions_memoized : result.descriptions_computed);
+    (*described)[i] = Describe(regions[i].caption, &memoized);
+    ++(memoized ? result->descriptions_memoized : result->descriptions_computed);
   }
+  return relevant;
+}
+
+absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& given_argument,
+                                              absl::Span<const Region> regions, Variant variant,
+                                              const GroundingParams* override_params) const {
+  const AnnotatedPhrase argument = ArgumentForGrounding(given_argument);
+  const GroundingParams& p = override_params ? *override_params : params(variant);
+  ObjectDescription arg_description = DescribeObject(argument, *lexicon_);
+  if (arg_description.object.empty()) arg_description.object = ArgumentObject(argument);
+  const ObjectTerm& arg_object = arg_description.object;
+  if (regions.size() <= options_.max_regions && arg_object.empty()) {
+    return absl::InvalidArgumentError(absl::StrCat("argument: '", argument.text,
+                                                   "' names no object (no object or noun token)"));
+  }
+  TTR_RETURN_IF_ERROR(ValidateInputs(argument, regions, variant, options_.max_regions));
+
+  GroundResult result;
+  result.variant = variant;
+  const Ranking ranking = Rank(argument, arg_object, regions, p, variant, *lexicon_);
+  std::vector<ObjectDescription> described(regions.size());
+  std::vector<int> relevant =
+      SelectRelevant(regions, ranking, arg_object, p, variant, &described, &result);
   std::vector<int> matching;
   if (variant == Variant::kTtr) {
-    AddMentions(regions, order, usable, arg_object, *lexicon_, &described, &relevant);
-    ObjectsResult objects = IdentifyObjects(regions, relevant, described, sim, arg_object, p,
-                                            *lexicon_, &result.trace);
+    AddMentions(regions, ranking.order, ranking.usable, arg_object, *lexicon_, &described, &relevant);
+    ObjectsResult objects = IdentifyObjects(regions, relevant, described, ranking.sim, arg_object,
+                                            p, *lexicon_, &result.trace);
     result.candidates = std::move(objects.candidates);
     matching = std::move(objects.matching);
   } else {
-    result.candidates = SuppressRedundancy(regions, relevant, described, sim, vecs, p,
-                                           /*suppress=*/variant == Variant::kTtrPaper,
+    result.candidates = SuppressRedundancy(regions, relevant, described, ranking.sim, ranking.vecs,
+                                           p, /*suppress=*/variant == Variant::kTtrPaper,
                                            *lexicon_, &result.trace);
-    for (Candidate& c : result.candidates) {
-      c.matches_argument = NamesObject(arg_object, described[c.region_indices[0]].object, *lexicon_);
-    }
     for (size_t i = 0; i < result.candidates.size(); ++i) {
-      if (result.candidates[i].matches_argument) matching.push_back(static_cast<int>(i));
+      Candidate& c = result.candidates[i];
+      c.matches_argument = NamesObject(arg_object, described[c.region_indices[0]].object, *lexicon_);
+      if (c.matches_argument) matching.push_back(static_cast<int>(i));
     }
   }
   std::string reason;

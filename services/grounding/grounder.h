@@ -38,6 +38,8 @@ struct GrounderOptions {
   size_t max_regions = 10000;  // More regions -> INVALID_ARGUMENT naming "regions".
 };
 
+struct Ranking;  // f(A, c) of each caption, best first (grounder.cc).
+
 class Grounder {
  public:
   Grounder(const Lexicon* lexicon, const ParamsByVariant& params, GrounderOptions options = {});
@@ -60,6 +62,11 @@ class Grounder {
   // scenes again and again, and describing a caption is string work.
   // `memoized` says whether the memo had it.
   ObjectDescription Describe(const common::AnnotatedPhrase& phrase, bool* memoized) const;
+  // The regions kept after pruning, best first, with their descriptions.
+  std::vector<int> SelectRelevant(absl::Span<const Region> regions, const Ranking& ranking,
+                                  const ObjectTerm& arg_object, const GroundingParams& p,
+                                  Variant variant, std::vector<ObjectDescription>* described,
+                                  GroundResult* result) const;
 
   struct DescriptionMemo {
     absl::Mutex mu;
