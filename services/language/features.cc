@@ -214,6 +214,52 @@ std::vector<TokenInfo> FeatureExtractor::Analyze(const std::vector<std::string>&
   return out;
 }
 
+namespace {
+
+// The token's own word: form, lemma, POS guesses, lexicon kind, suffixes, shape.
+void AddWordFeatures(const TokenInfo& t, std::vector<std::string>* f) {
+  f->push_back("b");
+  f->push_back("w=" + t.word);
+  f->push_back("l=" + t.lemma);
+  f->push_back("p=" + t.pos);
+  f->push_back(absl::StrCat("m=", t.wn_mask));
+  if (!t.lexfile.empty()) f->push_back("lex=" + t.lexfile);
+  const common::AttributeKind kind = lexicon::Lexicon::Get().KindOf(t.word);
+  if (kind != common::AttributeKind::kUnspecified) {
+    f->push_back(std::string("k=") + common::AttributeKindName(kind));
+  }
+  if (t.word.size() > 3) {
+    f->push_back("s3=" + t.word.substr(t.word.size() - 3));
+    f->push_back("s2=" + t.word.substr(t.word.size() - 2));
+  }
+  f->push_back("sh=" + Shape(t.word));
+}
+
+// The neighbours two either side: lemma, POS, lexicographer file, kind.
+void AddWindowFeatures(const std::vector<TokenInfo>& tokens, int i, bool link_grammar,
+                       std::vector<std::string>* f) {
+  const int n = static_cast<int>(tokens.size());
+  for (int d : {-2, -1, 1, 2}) {
+    const int j = i + d;
+    const std::string tag = absl::StrCat("[", d, "]");
+    if (j < 0 || j >= n) {
+      f->push_back(tag + (j < 0 ? "BOS" : "EOS"));
+      continue;
+    }
+    const TokenInfo& u = tokens[j];
+    f->push_back(tag + "l=" + u.lemma);
+    f->push_back(tag + "p=" + u.pos);
+    if (!u.lexfile.empty()) f->push_back(tag + "lex=" + u.lexfile);
+    const common::AttributeKind k = lexicon::Lexicon::Get().KindOf(u.word);
+    if (k != common::AttributeKind::kUnspecified) {
+      f->push_back(tag + "k=" + common::AttributeKindName(k));
+    }
+    if (link_grammar && !u.lg_pos.empty()) f->push_back(tag + "lg=" + u.lg_pos);
+  }
+}
+
+}  // namespace
+
 FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& tokens) const {
   const int n = static_cast<int>(tokens.size());
   FeatureSequence seq(n);
@@ -232,38 +278,8 @@ FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& to
     const TokenInfo& t = tokens[i];
     std::vector<std::string>& f = seq[i];
     f.reserve(48);
-    f.push_back("b");
-    f.push_back("w=" + t.word);
-    f.push_back("l=" + t.lemma);
-    f.push_back("p=" + t.pos);
-    f.push_back(absl::StrCat("m=", t.wn_mask));
-    if (!t.lexfile.empty()) f.push_back("lex=" + t.lexfile);
-    const common::AttributeKind kind = lexicon::Lexicon::Get().KindOf(t.word);
-    if (kind != common::AttributeKind::kUnspecified) {
-      f.push_back(std::string("k=") + common::AttributeKindName(kind));
-    }
-    if (t.word.size() > 3) {
-      f.push_back("s3=" + t.word.substr(t.word.size() - 3));
-      f.push_back("s2=" + t.word.substr(t.word.size() - 2));
-    }
-    f.push_back("sh=" + Shape(t.word));
-    for (int d : {-2, -1, 1, 2}) {
-      const int j = i + d;
-      const std::string tag = absl::StrCat("[", d, "]");
-      if (j < 0 || j >= n) {
-        f.push_back(tag + (j < 0 ? "BOS" : "EOS"));
-        continue;
-      }
-      const TokenInfo& u = tokens[j];
-      f.push_back(tag + "l=" + u.lemma);
-      f.push_back(tag + "p=" + u.pos);
-      if (!u.lexfile.empty()) f.push_back(tag + "lex=" + u.lexfile);
-      const common::AttributeKind k = lexicon::Lexicon::Get().KindOf(u.word);
-      if (k != common::AttributeKind::kUnspecified) {
-        f.push_back(tag + "k=" + common::AttributeKindName(k));
-      }
-      if (use_link_grammar() && !u.lg_pos.empty()) f.push_back(tag + "lg=" + u.lg_pos);
-    }
+    AddWordFeatures(t, &f);
+    AddWindowFeatures(tokens, i, use_link_grammar(), &f);
     const std::string prev_pos = i > 0 ? tokens[i - 1].pos : "^";
     const std::string next_pos = i + 1 < n ? tokens[i + 1].pos : "$";
     f.push_back("pp=" + prev_pos + t.pos);
