@@ -1,7 +1,28 @@
-# Pure library: question templates and answer interpretation (no protos).
+# Answer cue lists: data/dialogue/cues/ compiled in (editing a list re-runs CMake),
+# parsed once by cues.cc.
+set(TTR_CUE_LISTS yes.txt no.txt any.txt abort.txt unsure.txt intensifiers.txt hedges.txt
+    fillers.txt glue.txt known_words.txt typo_targets.txt short_words.txt one_words.txt
+    determiners.txt clause_openers.txt question_openers.txt trailers.txt ordinals.tsv
+    numbers.tsv positions.tsv sizes.tsv relations.tsv)
+set(TTR_CUE_ENTRIES "")
+set(TTR_CUE_FILES)
+foreach(list ${TTR_CUE_LISTS})
+  set(path ${PROJECT_SOURCE_DIR}/data/dialogue/cues/${list})
+  file(READ ${path} text)
+  string(APPEND TTR_CUE_ENTRIES "      {\"${list}\", R\"ttrcue(${text})ttrcue\"},\n")
+  list(APPEND TTR_CUE_FILES ${path})
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TTR_CUE_FILES})
+configure_file(cues_data.cc.in ${CMAKE_CURRENT_BINARY_DIR}/cues_data.cc @ONLY)
+
+# Pure library: question templates, spatial relations and the answer-reading
+# stages (no protos).
 ttr_cc_library(NAME dialogue_lib
-  SRCS dialogue_types.cc text.cc geometry.cc question.cc interpret.cc
-  DEPS ttr_common_phrase ttr_lexicon absl::status absl::statusor absl::strings)
+  SRCS dialogue_types.cc text.cc geometry.cc relations.cc question.cc
+       cues.cc ${CMAKE_CURRENT_BINARY_DIR}/cues_data.cc answer_context.cc normalize.cc
+       cue_tagger.cc references.cc resolve.cc decide.cc rewrite.cc interpret.cc
+  DEPS ttr_common_phrase ttr_lexicon absl::status absl::statusor absl::strings
+       absl::flat_hash_map absl::flat_hash_set)
 ttr_cc_library(NAME dialogue_service SRCS dialogue_service.cc proto_convert.cc service_factory.cc
   DEPS dialogue_lib ttr_dialogue_proto ttr_common_status ttr_common_validation ttr_common_phrase
        absl::flags)

@@ -49,6 +49,14 @@ struct Candidate {
   std::string object_head;                     // "mug".
   std::vector<common::Attribute> attributes;   // {"red and white", colour}.
   bool matches_argument = true;                // Names the argument's object.
+  std::vector<int> region_indices;             // Scene regions merged into it, best first.
+};
+
+// One region of the scene as the captioner described it (every region, not
+// only the candidates): landmarks for "the cup next to the laptop".
+struct Region {
+  Box box;
+  std::string caption;  // "a silver laptop".
 };
 
 // One choice offered by a question.

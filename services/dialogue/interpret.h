@@ -1,8 +1,11 @@
 // Answer interpretation: what a person's reply to a pending question means
-// (DESIGN.md section 2 step 3). General mechanisms only: cue lexicons for
-// yes / no / any / abort, typo correction against the words in play, matching
-// of attribute and object words against the candidates, ordinal and position
-// resolution from the boxes, and new descriptions for re-grounding.
+// (DESIGN.md section 2 step 3). General mechanisms only: cue lists for yes /
+// no / any / abort (data/dialogue/cues/) with negation scope, typo correction
+// against the words in play, matching of attribute and object words against
+// the candidates, ordinal and position resolution from the boxes, relations to
+// landmarks in the scene ("the one next to the laptop", relations.h), and new
+// descriptions for re-grounding. The stages live in their own files (see
+// interpret.cc).
 //
 //   InterpretInput in;
 //   in.answer = "umm, i guess the red one?";
@@ -21,6 +24,7 @@
 
 #include "common/phrase.h"
 #include "services/dialogue/dialogue_types.h"
+#include "services/dialogue/relations.h"
 
 namespace dialogue {
 
@@ -28,6 +32,8 @@ struct InterpretOptions {
   // Correct misspelt words against the cue lexicons, the candidates' and the
   // argument's words (edit distance by word length, see AllowedEdits). Default on.
   bool correct_typos = true;
+  // Box thresholds for relations to landmarks (relations.h defaults).
+  RelationOptions relations;
 };
 
 struct InterpretInput {
@@ -37,6 +43,7 @@ struct InterpretInput {
   std::vector<Candidate> candidates;                  // What the question was about.
   common::AnnotatedPhrase argument;                   // The argument being grounded.
   int image_width = 0;                                // Pixels; 0 when unknown.
+  std::vector<Region> scene_regions;                  // Every region of the scene; may be empty.
 };
 
 // Reads the answer. Never fails: an answer it cannot read is Act::kUnclear.

@@ -1,0 +1,166 @@
+#include "services/dialogue/decide.h"
+
+#include <algorithm>
+
+#include "services/dialogue/rewrite.h"
+#include "services/dialogue/text.h"
+
+namespace dialogue {
+namespace {
+
+using common::Attribute;
+using common::AttributeKind;
+
+// An attribute no candidate has, other than one the argument already named.
+bool NovelAttribute(const References& refs, const AnswerContext& ctx) {
+  for (const std::string& a : refs.attributes) {
+    bool in_argument = false;
+    for (const Attribute& w : ctx.argument.attributes) in_argument |= AttributeMatches(a, w.text);
+    if (in_argument) continue;
+    bool anywhere = false;
+    for (size_t c = 0; c < ctx.candidates.size(); ++c) {
+      anywhere |= CandidateMatchesAttribute(ctx, static_cast<int>(c), a);
+    }
+    if (!anywhere) return true;
+  }
+  return false;
+}
+
+// A landmark the offered candidates' captions do not mention and the scene does not resolve.
+bool LandmarkUnmatched(const Reading& r, const AnswerContext& ctx) {
+  if (r.resolution.landmark_in_scene) return false;
+  for (const LandmarkRef& l : r.refs.landmarks) {
+    for (const std::string& w : l.words) {
+      bool hit = false;
+      for (int c : ctx.considered) hit |= CandidateHasWord(ctx, c, w);
+      if (!hit) return true;
+    }
+  }
+  return false;
+}
+
+// The answer names an attribute of the argument that the one offered candidate
+// contradicts with another attribute of the same kind (AM).
+bool InsistsOnArgument(const References& refs, const AnswerContext& ctx) {
+  if (ctx.considered.size() != 1) return false;
+  const int c = ctx.considered[0];
+  for (const std::string& a : refs.attributes) {
+    for (const Attribute& w : ctx.argument.attributes) {
+      if (!AttributeMatches(a, w.text) || CandidateMatchesAttribute(ctx, c, a)) continue;
+      for (const Attribute& seen : ctx.candidates[c].attributes) {
+        if (seen.kind == w.kind && seen.kind != AttributeKind::kUnspecified) return true;
+      }
+    }
+  }
+  return false;
+}
+
+Interpretation Make(Act act, float confidence, int choice = -1) {
+  Interpretation r;
+  r.act = act;
+  r.confidence = confidence;
+  r.choice = choice;
+  return r;
+}
+
+Interpretation Rephrase(const Reading& r, const AnswerContext& ctx, float confidence, int choice) {
+  Interpretation out = Make(Act::kRephrase, confidence, choice);
+  out.new_description = RewriteDescription(r.tokens, r.tags, r.refs, ctx);
+  return out;
+}
+
+// "no, the other one" to a yes/no question about one of exactly two candidates.
+int OtherCandidate(const Reading& r, const AnswerContext& ctx) {
+  if (!r.tags.other_one || ctx.expected != AnswerKind::kYesNo || ctx.candidates.size() != 2 ||
+      ctx.considered.size() != 1) {
+    return -1;
+  }
+  return 1 - ctx.considered[0];
+}
+
+// The acts that follow from what the references resolved to; kUnspecified when none.
+Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, float base) {
+  const std::vector<int>& s = r.resolution.remaining;
+  const bool applied = r.resolution.applied;
+  const bool unique = applied && s.size() == 1;
+  if (r.tags.negated_reference && applied) {
+    std::vector<int> complement;
+    for (int c : ctx.considered) {
+      if (std::find(s.begin(), s.end(), c) == s.end()) complement.push_back(c);
+    }
+    if (ctx.expected == AnswerKind::kChoice && complement.size() == 1) {
+      return Make(Act::kSelect, base * 0.9f, complement[0]);
+    }
+    return Make(Act::kDeny, base * 0.9f);
+  }
+  if (!unique) return Make(Act::kUnspecified, 0);
+  const Cue yes_no = r.tags.LastYesNo();
+  if (ctx.expected == AnswerKind::kYesNo && yes_no == Cue::kYes) return Make(Act::kAffirm, base);
+  if (ctx.expected == AnswerKind::kYesNo && yes_no == Cue::kNo) return Make(Act::kDeny, base);
+  return Make(Act::kSelect, base, s[0]);
+}
+
+// Yes, no, hedge or unclear once no reference settled the answer.
+Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float base) {
+  const float weight = r.resolution.applied ? 0.7f : 1.0f;
+  const Cue yes_no = r.tags.LastYesNo();
+  if (yes_no == Cue::kYes && !r.tags.Has(Cue::kUnsure)) return Make(Act::kAffirm, base * weight);
+  if (yes_no == Cue::kNo) return Make(Act::kDeny, base * weight);
+  if (IsBareHedge(r.tokens, ctx.expected)) return Make(Act::kAffirm, 0.5f);
+  return Make(Act::kUnclear, 0.3f);
+}
+
+}  // namespace
+
+bool IsCounterQuestion(const std::vector<std::string>& tokens) {
+  if (tokens.empty() || tokens.back() != "?") return false;
+  const CueLexicon& cues = CueLexicon::Get();
+  for (const std::string& t : tokens) {
+    if (cues.IsGlue(t)) continue;
+    return cues.IsQuestionOpener(t);
+  }
+  return false;
+}
+
+bool IsBareHedge(const std::vector<std::string>& tokens, AnswerKind expected) {
+  if (expected != AnswerKind::kYesNo) return false;
+  const CueLexicon& cues = CueLexicon::Get();
+  bool leaning = false;
+  for (const std::string& t : tokens) {
+    if (IsPunct(t) || cues.IsGlue(t)) continue;
+    if (!cues.IsHedge(t)) return false;
+    leaning = true;
+  }
+  return leaning;
+}
+
+Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
+  const float base = std::max(0.3f, 0.95f - 0.1f * r.corrections);
+  const std::vector<int>& s = r.resolution.remaining;
+  const bool unique = r.resolution.applied && s.size() == 1;
+  const bool novel = !r.refs.novel_objects.empty() || NovelAttribute(r.refs, ctx) ||
+                     LandmarkUnmatched(r, ctx);
+  const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene;
+  if (r.tags.Has(Cue::kAbort)) return Make(Act::kAbort, base);
+  if (IsCounterQuestion(r.tokens)) return Make(Act::kUnclear, 0.5f);
+  if (novel || relation || (r.refs.clause && !unique)) {
+    return Rephrase(r, ctx, base * 0.9f, unique && !novel ? s[0] : -1);
+  }
+  if (r.tags.Has(Cue::kAny) && !unique) return Make(Act::kAny, base);
+  // Answering "what should I do?", naming an object or attribute describes what to ground next.
+  if (ctx.expected == AnswerKind::kDescription && (r.resolution.applied || r.refs.Any()) &&
+      !r.tags.negated_reference) {
+    return Rephrase(r, ctx, base * 0.9f, unique ? s[0] : -1);
+  }
+  if (ctx.expected == AnswerKind::kYesNo && r.tags.LastYesNo() != Cue::kYes &&
+      InsistsOnArgument(r.refs, ctx)) {
+    return Make(Act::kDeny, base * 0.8f);
+  }
+  const int other = OtherCandidate(r, ctx);
+  if (other >= 0) return Make(Act::kSelect, base * 0.8f, other);
+  Interpretation by_reference = DecideByReference(r, ctx, base);
+  if (by_reference.act != Act::kUnspecified) return by_reference;
+  return DecideByCues(r, ctx, base);
+}
+
+}  // namespace dialogue

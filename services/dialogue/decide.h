@@ -1,0 +1,41 @@
+// Stage 5 of answer reading: the act from the cues, the references and what
+// they resolved to, in order of precedence: abort, a question back (unclear),
+// a new description (rephrase), any, an answer to "what should I do?", a
+// reply insisting on the requested attribute (deny), a negated reference, a
+// unique choice, yes, no, a bare hedge (a reluctant yes), else unclear. Pure;
+// thread-safe.
+#ifndef TTR_SERVICES_DIALOGUE_DECIDE_H_
+#define TTR_SERVICES_DIALOGUE_DECIDE_H_
+
+#include <string>
+#include <vector>
+
+#include "services/dialogue/answer_context.h"
+#include "services/dialogue/cue_tagger.h"
+#include "services/dialogue/references.h"
+#include "services/dialogue/resolve.h"
+
+namespace dialogue {
+
+// Everything the earlier stages found.
+struct Reading {
+  std::vector<std::string> tokens;
+  int corrections = 0;
+  CueTags tags;
+  References refs;
+  Resolution resolution;
+};
+
+Interpretation Decide(const Reading& reading, const AnswerContext& ctx);
+
+// A question back ("are you sure it's brown?"): ends with "?" and opens, after
+// glue words, with an auxiliary or a wh-word.
+bool IsCounterQuestion(const std::vector<std::string>& tokens);
+
+// The whole reply is a hedge leaning to yes ("i guess", "probably"), answering
+// a yes/no question.
+bool IsBareHedge(const std::vector<std::string>& tokens, AnswerKind expected);
+
+}  // namespace dialogue
+
+#endif  // TTR_SERVICES_DIALOGUE_DECIDE_H_

@@ -1,0 +1,167 @@
+#include "services/dialogue/normalize.h"
+
+#include <cctype>
+#include <cstdlib>
+#include <map>
+#include <set>
+
+#include "services/dialogue/cues.h"
+#include "services/dialogue/text.h"
+
+namespace dialogue {
+namespace {
+
+struct BaseTargets {
+  std::vector<Target> list;
+  std::set<std::string> words;
+};
+
+// The fixed targets: cue words and typo_targets.txt (rank 1), known words and
+// fillers (rank 2). Built once.
+const BaseTargets& GetBaseTargets() {
+  static const BaseTargets* base = [] {
+    const CueLexicon& cues = CueLexicon::Get();
+    std::map<std::string, int> rank;
+    auto add = [&](const std::string& w, int r) {
+      auto it = rank.find(w);
+      if (it == rank.end() || it->second > r) rank[w] = r;
+    };
+    for (const CuePhrase& p : cues.phrases()) {
+      for (const std::string& w : p.words) {
+        if (w.size() >= 2 && std::isalpha(static_cast<unsigned char>(w[0]))) add(w, 1);
+      }
+    }
+    for (const std::string& w : cues.typo_targets()) add(w, 1);
+    for (const std::string& w : cues.known_words()) add(w, 2);
+    for (const std::string& w : cues.fillers()) {
+      if (w.size() >= 3) add(w, 2);
+    }
+    auto* b = new BaseTargets();
+    for (const auto& [w, r] : rank) b->list.push_back({w, r});
+    return b;
+  }();
+  return *base;
+}
+
+bool KnownBase(const std::string& w) {
+  const CueLexicon& cues = CueLexicon::Get();
+  static const std::set<std::string>* words = [] {
+    auto* s = new std::set<std::string>();
+    for (const Target& t : GetBaseTargets().list) s->insert(t.first);
+    return s;
+  }();
+  return words->count(w) || cues.IsKnownWord(w) || cues.IsFiller(w);
+}
+
+// Ranking key of a short-word slip; -1 when `cand` cannot be its correction.
+int ShortSlipKey(const std::string& t, const std::string& cand, int rank) {
+  if (CueLexicon::Get().IsShortWord(t)) return -1;
+  // A three-letter word with a vowel may only have lost one letter ("blu" -> "blue").
+  if (t.find_first_of("aeiou") != std::string::npos && (t.size() != 3 || cand.size() != 4)) {
+    return -1;
+  }
+  const int len_diff = static_cast<int>(cand.size()) - static_cast<int>(t.size());
+  if (rank > 1 || cand[0] != t[0] || len_diff <= 0 || len_diff > 2) return -1;
+  size_t k = 0;
+  for (char ch : cand) k += k < t.size() && ch == t[k];
+  if (k != t.size()) return -1;
+  return rank * 100 + len_diff * 10;  // Scene words first for short slips.
+}
+
+int EditKey(const std::string& t, const std::string& cand, int rank) {
+  const int allowed = AllowedEdits(t.size());
+  if (std::abs(static_cast<int>(cand.size()) - static_cast<int>(t.size())) > allowed) return -1;
+  const int d = EditDistance(t, cand);
+  if (d > allowed) return -1;
+  return d * 100 + rank * 10 + (cand[0] == t[0] ? 0 : 1);
+}
+
+// Splits "whiteone" into "white" + "one" when the head is a word in play.
+bool SplitGluedOne(const std::string& t, const std::set<std::string>& scene,
+                   std::vector<std::string>* out) {
+  const CueLexicon& cues = CueLexicon::Get();
+  for (const std::string one : {"ones", "one"}) {
+    if (t.size() < one.size() + 3 || t.compare(t.size() - one.size(), one.size(), one) != 0) {
+      continue;
+    }
+    const std::string head = t.substr(0, t.size() - one.size());
+    Position p;
+    if (scene.count(head) || AttributeKindOf(head) != common::AttributeKind::kUnspecified ||
+        cues.PositionOf(head, &p) || cues.OrdinalOf(head) != -1 || head == "right") {
+      out->push_back(head);
+      out->push_back(one);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<std::string> RawTokens(const AnswerContext& ctx, const std::string& answer) {
+  if (ctx.annotated.has_value() && !ctx.annotated->tokens.empty()) {
+    std::vector<std::string> raw;
+    for (const common::Token& t : ctx.annotated->tokens) raw.push_back(t.text);
+    return raw;
+  }
+  return Tokenize(answer);
+}
+
+std::string CollapseRuns(const std::string& t) {
+  std::string out;
+  for (size_t i = 0; i < t.size(); ++i) {
+    size_t j = i;
+    while (j < t.size() && t[j] == t[i]) ++j;
+    out.append(j - i >= 3 ? 1 : j - i, t[i]);
+    i = j - 1;
+  }
+  return out;
+}
+
+std::string CorrectTypo(const std::string& t, const std::vector<Target>& scene) {
+  std::string best;
+  int best_key = 1 << 30;
+  for (const std::vector<Target>* list : {&scene, &GetBaseTargets().list}) {
+    for (const auto& [cand, rank] : *list) {
+      const int key = t.size() <= 3 ? ShortSlipKey(t, cand, rank) : EditKey(t, cand, rank);
+      if (key >= 0 && key < best_key) {
+        best_key = key;
+        best = cand;
+      }
+    }
+  }
+  return best;
+}
+
+NormalizedAnswer Normalize(const std::vector<std::string>& raw, const AnswerContext& ctx,
+                           bool correct_typos) {
+  std::vector<Target> targets;
+  std::set<std::string> scene;
+  auto add_scene = [&](const std::string& text) {
+    for (const std::string& t : Tokenize(text)) {
+      if (t.size() >= 3 && !IsFunctionWord(t) && scene.insert(t).second) targets.push_back({t, 0});
+    }
+  };
+  for (const Candidate& c : ctx.candidates) add_scene(c.caption);
+  add_scene(ctx.argument.text);
+  NormalizedAnswer out;
+  for (const std::string& token : raw) {
+    std::string t = CollapseRuns(token);
+    if (SplitGluedOne(t, scene, &out.tokens)) continue;
+    const bool skip = t.empty() || IsPunct(t) || scene.count(t) || KnownBase(t) ||
+                      KnownBase(Singular(t)) || scene.count(Singular(t)) ||
+                      std::isdigit(static_cast<unsigned char>(t[0]));
+    if (correct_typos && !skip) {
+      const std::string best = CorrectTypo(t, targets);
+      if (!best.empty()) {
+        ++out.corrections;
+        for (const std::string& piece : Tokenize(best)) out.tokens.push_back(piece);
+        continue;
+      }
+    }
+    out.tokens.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace dialogue

@@ -1,0 +1,253 @@
+#include "services/dialogue/references.h"
+
+#include <cctype>
+#include <set>
+
+#include "services/dialogue/text.h"
+
+namespace dialogue {
+namespace {
+
+using common::AttributeKind;
+
+bool IsAttributeWord(const std::string& t) {
+  return AttributeKindOf(t) != AttributeKind::kUnspecified;
+}
+
+// The scan over the reply's tokens, one token at a time.
+struct Scan {
+  const std::vector<std::string>& tokens;
+  const CueTags& tags;
+  const AnswerContext& ctx;
+  const CueLexicon& cues = CueLexicon::Get();
+  References out;
+  std::set<std::string> annotated_words;  // Attribute words taken from the annotation.
+  bool after_preposition = false;
+
+  const std::string& At(size_t i) const {
+    static const std::string* empty = new std::string();
+    return i < tokens.size() ? tokens[i] : *empty;
+  }
+  bool SideRight(size_t i) const { return tokens[i] == "right" && PositionalRight(ctx, tokens, i); }
+};
+
+// True for words the built-in lists give a meaning.
+bool KnownToLists(const std::string& w) {
+  const CueLexicon& cues = CueLexicon::Get();
+  Position p;
+  return IsAttributeWord(w) || cues.PositionOf(w, &p) || cues.SizeOf(w, &p) ||
+         cues.OrdinalOf(w) != -1 || cues.IsOneWord(w) || cues.IsFiller(w) || w == "left" ||
+         w == "right" || cues.IsCueWord(w);
+}
+
+// The annotation supplements the lists: only attribute words they do not know
+// are taken from it, so "big", "left" or "last" keep their geometric reading.
+void TakeAnnotatedAttributes(Scan* s) {
+  if (!s->ctx.annotated.has_value()) return;
+  for (const common::Attribute& a : s->ctx.annotated->attributes) {
+    std::vector<std::string> words = AttributeWords(a.text);
+    bool unknown = !words.empty();
+    for (const std::string& w : words) unknown &= !KnownToLists(w);
+    if (!unknown) continue;
+    s->out.attributes.push_back(a.text);
+    s->annotated_words.insert(words.begin(), words.end());
+  }
+}
+
+// "second", "2nd from the right", "number 2", "3 one". Advances *i past the
+// words it used. False when tokens[*i] is no ordinal.
+bool TakeOrdinal(Scan* s, size_t* i) {
+  const std::string& t = s->tokens[*i];
+  const std::string& next = s->At(*i + 1);
+  int ord = s->cues.OrdinalOf(t);
+  if (ord == -1 && t == "number") {
+    ord = next == "one" ? 0 : s->cues.NumberOf(next);
+    if (ord != -1) ++*i;
+  } else if (ord == -1 && (next == "one" || next.empty() || IsPunct(next))) {
+    ord = s->cues.NumberOf(t);
+  }
+  if (ord == -1) return false;
+  PositionalRef ref{RefKind::kOrdinal};
+  ref.ordinal = ord;
+  const std::string& after = s->At(*i + 1);
+  const std::string& after2 = s->At(*i + 2);
+  if (after == "from" && (after2 == "the" || after2 == "left" || after2 == "right")) {
+    const std::string& side = after2 == "the" ? s->At(*i + 3) : after2;
+    if (side == "left" || side == "right") {
+      ref.from_side = true;
+      ref.from_right = side == "right";
+      *i += after2 == "the" ? 3 : 2;
+    }
+  }
+  s->out.positional.push_back(ref);
+  return true;
+}
+
+// A position word ("left", "middle", "the right one"); false otherwise.
+bool TakePosition(Scan* s, size_t i) {
+  const std::string& t = s->tokens[i];
+  Position p;
+  if (s->SideRight(i)) {
+    p = Position::kRight;
+  } else if (!s->cues.PositionOf(t, &p)) {
+    return false;
+  }
+  PositionalRef ref{RefKind::kPosition};
+  ref.position = p;
+  s->out.positional.push_back(ref);
+  return true;
+}
+
+// A size word no offered candidate has in its caption ("the big one").
+bool TakeSize(Scan* s, size_t i) {
+  Position p;
+  if (!s->cues.SizeOf(s->tokens[i], &p)) return false;
+  for (int c : s->ctx.considered) {
+    if (CandidateHasWord(s->ctx, c, s->tokens[i])) return false;
+  }
+  PositionalRef ref{RefKind::kSize};
+  ref.position = p;
+  s->out.positional.push_back(ref);
+  return true;
+}
+
+bool RelativeClauseAfter(const Scan& s, size_t i) {
+  return i + 2 < s.tokens.size() && s.cues.IsClauseOpener(s.tokens[i + 1]) &&
+         !IsPunct(s.tokens[i + 2]);
+}
+
+// A content word: attribute-like modifier of "one", landmark, object, caption
+// word, new object or unknown word.
+void TakeContentWord(Scan* s, size_t i) {
+  const std::string& t = s->tokens[i];
+  const std::string s_word = Singular(t);
+  if (!s->after_preposition && s->cues.IsOneWord(s->At(i + 1)) && !IsObjectWord(s->ctx, t)) {
+    s->out.attributes.push_back(t);  // "the mauve one".
+    return;
+  }
+  if (s->after_preposition) {
+    if (s->out.landmarks.empty()) s->out.landmarks.emplace_back();
+    s->out.landmarks.back().words.push_back(s_word);
+    return;
+  }
+  if (IsObjectWord(s->ctx, t)) {
+    s->out.objects.push_back(s_word);
+    return;
+  }
+  // A word the captions use besides head and attributes ("water" in "a metal water bottle").
+  for (int c : s->ctx.considered) {
+    if (CandidateHasWord(s->ctx, c, s_word)) {
+      s->out.attributes.push_back(s_word);
+      return;
+    }
+  }
+  // An unknown word reads as a new object when a determiner or attribute marks it as a noun.
+  bool marked = false;
+  size_t k = i;
+  while (k > 0 && IsAttributeWord(s->tokens[k - 1])) {
+    marked = true;
+    --k;
+  }
+  if (k > 0 && s->cues.IsDeterminer(s->tokens[k - 1]) && s->tokens[k - 1] != "that" &&
+      s->tokens[k - 1] != "this") {
+    marked = true;
+  }
+  if (marked || (s->ctx.annotated.has_value() && SameObject(s_word, s->ctx.annotated->object_head))) {
+    s->out.novel_objects.push_back(s_word);
+  } else {
+    s->out.unknown_words.push_back(t);
+  }
+}
+
+// Words after the relation and position checks: attributes, "one" and fillers, content.
+void TakeWord(Scan* s, size_t i) {
+  const std::string& t = s->tokens[i];
+  const std::string& next = s->At(i + 1);
+  if (s->annotated_words.count(t)) return;
+  if (TakeSize(s, i)) return;
+  if (IsAttributeWord(t) && t != "on" && t != "off" &&
+      !(t == "light" && AttributeKindOf(next) != AttributeKind::kColour &&
+        !s->cues.IsOneWord(next)) &&
+      !s->after_preposition) {
+    s->out.attributes.push_back(t);
+    return;
+  }
+  if (s->cues.IsOneWord(t) && RelativeClauseAfter(*s, i)) s->out.clause = true;
+  if (s->cues.IsOneWord(t) || s->cues.IsFiller(t) || s->cues.IsDeterminer(t)) return;
+  if (std::isdigit(static_cast<unsigned char>(t[0]))) return;
+  TakeContentWord(s, i);
+}
+
+// One token of the scan; returns the index of the last token it used.
+size_t ScanToken(Scan* s, size_t i) {
+  const std::string& t = s->tokens[i];
+  if (s->tags.per_token[i] != Cue::kNone && !s->SideRight(i)) return i;
+  if (IsPunct(t)) {
+    s->after_preposition = false;
+    return i;
+  }
+  if (TakeOrdinal(s, &i)) return i;
+  const RelationWord* relation = s->cues.RelationOf(t);
+  if (relation != nullptr && IsRelation(s->tokens, i)) {
+    s->after_preposition = true;
+    LandmarkRef ref;
+    ref.relation = relation->relation;
+    s->out.landmarks.push_back(ref);
+    return i;
+  }
+  const std::string& next = s->At(i + 1);
+  if (t == "far" && (next == "left" || next == "right" || next == "leftmost" ||
+                     next == "rightmost")) {
+    return i;  // "far right" is the rightmost.
+  }
+  Position p;
+  const bool position_word = s->SideRight(i) || s->cues.PositionOf(t, &p);
+  if (!position_word && (relation != nullptr || IsSpatialPreposition(t) || t == "to" || t == "of")) {
+    return i;  // "on the left", "in the middle", "at the back".
+  }
+  if (TakePosition(s, i)) return i;
+  TakeWord(s, i);
+  return i;
+}
+
+}  // namespace
+
+bool IsRelation(const std::vector<std::string>& tokens, size_t i) {
+  const CueLexicon& cues = CueLexicon::Get();
+  const std::string& t = tokens[i];
+  const RelationWord* relation = cues.RelationOf(t);
+  if (relation == nullptr) return false;
+  size_t k = i + 1;
+  if (relation->needs_of && (k >= tokens.size() || tokens[k] != "of")) return false;
+  bool saw_link = false;
+  while (k < tokens.size() && (tokens[k] == "to" || tokens[k] == "of" ||
+                               cues.IsDeterminer(tokens[k]) || IsAttributeWord(tokens[k]))) {
+    saw_link = true;
+    ++k;
+  }
+  Position p;
+  const bool position_like = cues.PositionOf(t, &p) || t == "next";
+  if (position_like && !saw_link && k < tokens.size() && cues.IsOneWord(tokens[k])) {
+    return false;  // "the near one", "the next one".
+  }
+  if (k >= tokens.size()) return false;
+  const std::string& head = tokens[k];
+  return !(head == "left" || head == "right" || cues.PositionOf(head, &p) || IsPunct(head) ||
+           cues.IsOneWord(head) || cues.IsFiller(head) || cues.OrdinalOf(head) != -1);
+}
+
+References FindReferences(const std::vector<std::string>& tokens, const CueTags& tags,
+                          const AnswerContext& ctx) {
+  Scan scan{tokens, tags, ctx};
+  TakeAnnotatedAttributes(&scan);
+  for (size_t i = 0; i < tokens.size(); ++i) i = ScanToken(&scan, i);
+  // A relation phrase with no content word after it names no landmark.
+  std::vector<LandmarkRef> kept;
+  for (LandmarkRef& l : scan.out.landmarks) {
+    if (!l.words.empty()) kept.push_back(std::move(l));
+  }
+  scan.out.landmarks = std::move(kept);
+  return scan.out;
+}
+
+}  // namespace dialogue

@@ -1,0 +1,62 @@
+// Stage 3 of answer reading: what the reply refers to, outside its cue
+// phrases: attribute words ("the white one"), object words ("the mug"),
+// positions and sizes ("on the left", "the big one"), ordinals ("the second",
+// "number 2", "second from the right"), relations to landmarks ("next to the
+// laptop", "between the plate and the tv") and words that describe something
+// new ("the green bottle"). Pure; thread-safe.
+#ifndef TTR_SERVICES_DIALOGUE_REFERENCES_H_
+#define TTR_SERVICES_DIALOGUE_REFERENCES_H_
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "services/dialogue/answer_context.h"
+#include "services/dialogue/cue_tagger.h"
+#include "services/dialogue/geometry.h"
+#include "services/dialogue/relations.h"
+
+namespace dialogue {
+
+enum class RefKind { kOrdinal, kPosition, kSize };
+
+struct PositionalRef {
+  RefKind kind = RefKind::kPosition;
+  Position position = Position::kLeft;  // kPosition, kSize.
+  int ordinal = -1;                     // kOrdinal: 0-based; -2 for "last".
+  bool from_side = false;               // "second from the left/right": by boxes.
+  bool from_right = false;
+};
+
+// One relation phrase: "next to the silver laptop" -> {kNextTo, {"silver", "laptop"}}.
+struct LandmarkRef {
+  std::optional<Relation> relation;  // Empty for "in the kitchen", "with a lid".
+  std::vector<std::string> words;    // Content words after the preposition (singular).
+};
+
+struct References {
+  std::vector<std::string> attributes;     // Attribute words and phrases.
+  std::vector<std::string> objects;        // Words naming a candidate's or the argument's object.
+  std::vector<std::string> novel_objects;  // Nouns of something not in play ("the bottle").
+  std::vector<LandmarkRef> landmarks;
+  std::vector<PositionalRef> positional;
+  std::vector<std::string> unknown_words;
+  bool clause = false;  // A relative clause after "one" ("the one i use for tea").
+
+  bool Any() const {
+    return !attributes.empty() || !objects.empty() || !novel_objects.empty() ||
+           !landmarks.empty() || !positional.empty();
+  }
+};
+
+References FindReferences(const std::vector<std::string>& tokens, const CueTags& tags,
+                          const AnswerContext& ctx);
+
+// True when tokens[i] opens a relation to a landmark (a noun follows after
+// optional "to"/"of"/determiners/attributes), as opposed to a position ("on the
+// left", "the near one", "in front").
+bool IsRelation(const std::vector<std::string>& tokens, size_t i);
+
+}  // namespace dialogue
+
+#endif  // TTR_SERVICES_DIALOGUE_REFERENCES_H_

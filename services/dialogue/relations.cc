@@ -1,0 +1,150 @@
+#include "services/dialogue/relations.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "services/dialogue/text.h"
+
+namespace dialogue {
+namespace {
+
+struct Names {
+  Relation relation;
+  const char* name;
+  const char* phrase;
+};
+
+constexpr Names kNames[] = {
+    {Relation::kNextTo, "next_to", "next to"},
+    {Relation::kLeftOf, "left_of", "on the left of"},
+    {Relation::kRightOf, "right_of", "on the right of"},
+    {Relation::kOn, "on", "on"},
+    {Relation::kUnder, "under", "under"},
+    {Relation::kInFrontOf, "in_front_of", "in front of"},
+    {Relation::kBehind, "behind", "behind"},
+    {Relation::kNear, "near", "near"},
+    {Relation::kBetween, "between", "between"},
+};
+
+float Right(const Box& b) { return b.x + b.w; }
+float CenterY(const Box& b) { return b.y + b.h / 2; }
+float OverlapX(const Box& a, const Box& b) {
+  return std::max(0.0f, std::min(Right(a), Right(b)) - std::max(a.x, b.x));
+}
+float OverlapY(const Box& a, const Box& b) {
+  return std::max(0.0f, std::min(a.bottom(), b.bottom()) - std::max(a.y, b.y));
+}
+float GapX(const Box& a, const Box& b) {
+  return std::max(0.0f, std::max(a.x, b.x) - std::min(Right(a), Right(b)));
+}
+float GapY(const Box& a, const Box& b) {
+  return std::max(0.0f, std::max(a.y, b.y) - std::min(a.bottom(), b.bottom()));
+}
+
+bool Sideways(const Box& s, const Box& l, const RelationOptions& o) {
+  return OverlapY(s, l) >= o.min_side_overlap * std::min(s.h, l.h) &&
+         OverlapX(s, l) < 0.5f * std::min(s.w, l.w);
+}
+
+bool SideOf(const Box& s, const Box& l, bool left) {
+  const float dx = std::fabs(s.center_x() - l.center_x());
+  const float dy = std::fabs(CenterY(s) - CenterY(l));
+  const bool beyond = left ? s.center_x() < l.x : s.center_x() > Right(l);
+  return beyond && dx >= dy;
+}
+
+bool On(const Box& s, const Box& l, const RelationOptions& o) {
+  return OverlapX(s, l) >= o.min_stack_overlap * s.w && CenterY(s) < CenterY(l) &&
+         s.bottom() >= l.y - o.on_bottom_tolerance * s.h && s.bottom() <= CenterY(l);
+}
+
+}  // namespace
+
+const char* RelationName(Relation relation) {
+  for (const Names& n : kNames) {
+    if (n.relation == relation) return n.name;
+  }
+  return "";
+}
+
+const char* RelationPhrase(Relation relation) {
+  for (const Names& n : kNames) {
+    if (n.relation == relation) return n.phrase;
+  }
+  return "";
+}
+
+bool ParseRelation(const std::string& name, Relation* out) {
+  for (const Names& n : kNames) {
+    if (name == n.name) {
+      *out = n.relation;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool HasRelation(const Box& s, const Box& l, Relation relation, const RelationOptions& o) {
+  switch (relation) {
+    case Relation::kNextTo:
+      return Sideways(s, l, o) && GapX(s, l) <= o.next_to_max_gap * (s.w + l.w) / 2;
+    case Relation::kLeftOf: return SideOf(s, l, /*left=*/true);
+    case Relation::kRightOf: return SideOf(s, l, /*left=*/false);
+    case Relation::kOn: return On(s, l, o);
+    case Relation::kUnder:
+      return OverlapX(s, l) >= o.min_stack_overlap * s.w && s.y >= CenterY(l);
+    case Relation::kInFrontOf:
+      return OverlapX(s, l) >= o.min_depth_overlap * std::min(s.w, l.w) &&
+             s.bottom() > l.bottom() && GapY(s, l) == 0;
+    case Relation::kBehind:
+      return OverlapX(s, l) >= o.min_depth_overlap * std::min(s.w, l.w) &&
+             s.bottom() < l.bottom() && OverlapY(s, l) > 0 && !On(s, l, o);
+    case Relation::kNear: {
+      const float gap = std::hypot(GapX(s, l), GapY(s, l));
+      return gap <= o.near_max_gap * (s.w + s.h + l.w + l.h) / 4;
+    }
+    case Relation::kBetween: return false;
+  }
+  return false;
+}
+
+bool IsBetween(const Box& s, const Box& a, const Box& b) {
+  const float cx = s.center_x(), cy = CenterY(s);
+  const bool along_x = std::min(a.center_x(), b.center_x()) < cx &&
+                       cx < std::max(a.center_x(), b.center_x()) && OverlapY(s, a) > 0 &&
+                       OverlapY(s, b) > 0;
+  const bool along_y = std::min(CenterY(a), CenterY(b)) < cy &&
+                       cy < std::max(CenterY(a), CenterY(b)) && OverlapX(s, a) > 0 &&
+                       OverlapX(s, b) > 0;
+  return along_x || along_y;
+}
+
+std::string RegionHead(const Region& region) { return ReadDescription(region.caption).object_head; }
+
+std::vector<Landmark> FindLandmarks(const std::vector<Candidate>& candidates, int c,
+                                    const std::vector<Region>& scene,
+                                    const RelationOptions& options) {
+  std::set<int> merged;
+  for (const Candidate& k : candidates) merged.insert(k.region_indices.begin(), k.region_indices.end());
+  const Candidate& subject = candidates[c];
+  std::vector<Landmark> out;
+  for (size_t r = 0; r < scene.size(); ++r) {
+    if (merged.count(static_cast<int>(r))) continue;
+    Landmark l;
+    l.region = static_cast<int>(r);
+    l.head = RegionHead(scene[r]);
+    if (l.head.empty() || (!subject.object_head.empty() && SameObject(l.head, subject.object_head))) {
+      continue;
+    }
+    for (Relation rel : {Relation::kNextTo, Relation::kLeftOf, Relation::kRightOf, Relation::kOn,
+                         Relation::kUnder, Relation::kInFrontOf, Relation::kBehind,
+                         Relation::kNear}) {
+      if (HasRelation(subject.box, scene[r].box, rel, options)) l.relations.push_back(rel);
+    }
+    out.push_back(std::move(l));
+  }
+  return out;
+}
+
+}  // namespace dialogue

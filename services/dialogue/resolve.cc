@@ -1,0 +1,175 @@
+#include "services/dialogue/resolve.h"
+
+#include <algorithm>
+
+#include "services/dialogue/text.h"
+
+namespace dialogue {
+namespace {
+
+std::vector<int> ByAttributes(const std::vector<int>& set, const References& refs,
+                              const AnswerContext& ctx, bool* applied) {
+  std::vector<int> best;
+  int best_n = 0;
+  for (int c : set) {
+    int n = 0;
+    for (const std::string& a : refs.attributes) n += CandidateMatchesAttribute(ctx, c, a);
+    if (n > best_n) {
+      best_n = n;
+      best.clear();
+    }
+    if (n == best_n && n > 0) best.push_back(c);
+  }
+  if (best_n == 0) return set;
+  *applied = true;
+  return best;
+}
+
+std::vector<int> ByObjects(const std::vector<int>& set, const References& refs,
+                           const AnswerContext& ctx, bool* applied) {
+  std::vector<int> keep;
+  for (int c : set) {
+    for (const std::string& o : refs.objects) {
+      if (SameObject(o, ctx.candidates[c].object_head)) {
+        keep.push_back(c);
+        break;
+      }
+    }
+  }
+  if (keep.empty() || keep.size() == set.size()) return set;
+  *applied = true;
+  return keep;
+}
+
+// The landmark's head noun: its last word that is not an attribute.
+std::string LandmarkNoun(const std::vector<std::string>& words) {
+  for (auto it = words.rbegin(); it != words.rend(); ++it) {
+    if (AttributeKindOf(*it) == common::AttributeKind::kUnspecified) return *it;
+  }
+  return words.empty() ? "" : words.back();
+}
+
+// The nouns of "between the plate and the laptop".
+std::vector<std::string> LandmarkNouns(const std::vector<std::string>& words) {
+  std::vector<std::string> nouns;
+  for (const std::string& w : words) {
+    if (AttributeKindOf(w) == common::AttributeKind::kUnspecified) nouns.push_back(w);
+  }
+  return nouns;
+}
+
+std::vector<int> RegionsNamed(const AnswerContext& ctx, int c, const std::string& noun,
+                              const RelationOptions& options, Relation relation, bool* any) {
+  std::vector<int> hits;
+  for (const Landmark& l : FindLandmarks(ctx.candidates, c, ctx.scene, options)) {
+    if (!SameObject(noun, l.head)) continue;
+    *any = true;
+    if (std::find(l.relations.begin(), l.relations.end(), relation) != l.relations.end()) {
+      hits.push_back(l.region);
+    }
+  }
+  return hits;
+}
+
+bool BetweenNamed(const AnswerContext& ctx, int c, const std::vector<std::string>& nouns,
+                  const RelationOptions& options, bool* any) {
+  if (nouns.size() < 2) return false;
+  std::vector<int> first, second;
+  for (const Landmark& l : FindLandmarks(ctx.candidates, c, ctx.scene, options)) {
+    if (SameObject(nouns[0], l.head)) first.push_back(l.region);
+    if (SameObject(nouns[1], l.head)) second.push_back(l.region);
+  }
+  if (first.empty() || second.empty()) return false;
+  *any = true;
+  for (int a : first) {
+    for (int b : second) {
+      if (a != b && IsBetween(ctx.candidates[c].box, ctx.scene[a].box, ctx.scene[b].box)) return true;
+    }
+  }
+  return false;
+}
+
+// Old reading without a scene: the landmark word in the candidate's caption
+// ("a cup on the shelf").
+std::vector<int> ByCaptionLandmark(const std::vector<int>& set, const LandmarkRef& ref,
+                                   const AnswerContext& ctx) {
+  std::vector<int> keep;
+  for (int c : set) {
+    bool hit = false;
+    for (const std::string& l : ref.words) {
+      hit |= CandidateHasWord(ctx, c, l);
+      for (const std::string& w : ctx.caption_words[c]) hit |= SameObject(l, w);
+    }
+    if (hit) keep.push_back(c);
+  }
+  return keep;
+}
+
+std::vector<int> ByPosition(const std::vector<int>& set, const PositionalRef& ref,
+                            const AnswerContext& ctx) {
+  std::vector<Box> boxes;
+  for (int c : set) boxes.push_back(ctx.candidates[c].box);
+  int pick = -1;
+  if (ref.kind != RefKind::kOrdinal) {
+    pick = PickByPosition(boxes, ref.position, ctx.image_width);
+  } else if (ref.from_side) {
+    pick = PickNthFrom(boxes, ref.ordinal, ref.from_right);
+  } else if (ref.ordinal == -2) {
+    pick = static_cast<int>(set.size()) - 1;
+  } else if (ref.ordinal < static_cast<int>(set.size())) {
+    pick = ref.ordinal;
+  }
+  return pick >= 0 ? std::vector<int>{set[pick]} : set;
+}
+
+}  // namespace
+
+std::vector<int> ByLandmark(const std::vector<int>& set, const LandmarkRef& ref,
+                            const AnswerContext& ctx, const RelationOptions& options,
+                            bool* in_scene) {
+  *in_scene = false;
+  if (!ref.relation.has_value() || ctx.scene.empty()) return {};
+  std::vector<int> keep;
+  if (*ref.relation == Relation::kBetween) {
+    for (int c : set) {
+      if (BetweenNamed(ctx, c, LandmarkNouns(ref.words), options, in_scene)) keep.push_back(c);
+    }
+    return keep;
+  }
+  const std::string noun = LandmarkNoun(ref.words);
+  for (Relation relation : {*ref.relation, Relation::kNear}) {
+    for (int c : set) {
+      if (!RegionsNamed(ctx, c, noun, options, relation, in_scene).empty()) keep.push_back(c);
+    }
+    if (!keep.empty() || *ref.relation != Relation::kNextTo) break;
+  }
+  return keep;
+}
+
+Resolution Resolve(const References& refs, const AnswerContext& ctx,
+                   const RelationOptions& options) {
+  Resolution r;
+  r.remaining = ctx.considered;
+  if (!refs.attributes.empty()) r.remaining = ByAttributes(r.remaining, refs, ctx, &r.applied);
+  if (!refs.objects.empty()) r.remaining = ByObjects(r.remaining, refs, ctx, &r.applied);
+  r.landmark_in_scene = !refs.landmarks.empty();
+  for (const LandmarkRef& ref : refs.landmarks) {
+    bool in_scene = false;
+    std::vector<int> keep = ByLandmark(r.remaining, ref, ctx, options, &in_scene);
+    r.landmark_in_scene &= in_scene && !keep.empty();
+    if (keep.empty()) keep = ByCaptionLandmark(r.remaining, ref, ctx);
+    if (!keep.empty()) {
+      r.landmark_resolved |= in_scene;
+      r.remaining = keep;
+      r.applied = true;
+    }
+  }
+  for (const PositionalRef& ref : refs.positional) {
+    if (r.remaining.empty()) break;
+    r.remaining = ByPosition(r.remaining, ref, ctx);
+    r.applied = true;
+  }
+  return r;
+}
+
+}  // namespace dialogue
