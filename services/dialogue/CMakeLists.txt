@@ -18,7 +18,7 @@ configure_file(cues_data.cc.in ${CMAKE_CURRENT_BINARY_DIR}/cues_data.cc @ONLY)
 # Pure library: question templates, spatial relations and the answer-reading
 # stages (no protos).
 ttr_cc_library(NAME dialogue_lib
-  SRCS dialogue_types.cc text.cc geometry.cc relations.cc question.cc
+  SRCS dialogue_types.cc text.cc geometry.cc relations.cc question.cc option_labels.cc
        cues.cc ${CMAKE_CURRENT_BINARY_DIR}/cues_data.cc answer_context.cc normalize.cc
        cue_tagger.cc references.cc resolve.cc decide.cc rewrite.cc interpret.cc
   DEPS ttr_common_phrase ttr_lexicon absl::status absl::statusor absl::strings

@@ -33,6 +33,36 @@ absl::Status ValidateCandidates(
   return absl::OkStatus();
 }
 
+// scene_regions: at most Limits::max_regions, boxes and captions as every
+// region list; candidates' region_indices must index them when they are given.
+absl::Status ValidateSceneRegions(
+    const google::protobuf::RepeatedPtrField<ttr::v1::Region>& scene,
+    const google::protobuf::RepeatedPtrField<ttr::v1::Candidate>& candidates) {
+  TTR_RETURN_IF_ERROR(common::ValidateRegions("scene_regions", scene));
+  if (scene.empty()) return absl::OkStatus();
+  for (int i = 0; i < candidates.size(); ++i) {
+    for (int k = 0; k < candidates[i].region_indices_size(); ++k) {
+      const int r = candidates[i].region_indices(k);
+      if (r < 0 || r >= scene.size()) {
+        return absl::InvalidArgumentError(
+            absl::StrCat("candidates[", i, "].region_indices[", k, "]: ", r, " is outside the ",
+                         scene.size(), " scene_regions"));
+      }
+    }
+  }
+  return absl::OkStatus();
+}
+
+std::vector<Region> SceneFromProto(
+    const google::protobuf::RepeatedPtrField<ttr::v1::Region>& scene) {
+  std::vector<Region> out;
+  out.reserve(scene.size());
+  for (const ttr::v1::Region& r : scene) {
+    out.push_back({{r.box().x(), r.box().y(), r.box().w(), r.box().h()}, r.caption()});
+  }
+  return out;
+}
+
 absl::Status ValidatePhrase(const std::string& field, const ttr::v1::AnnotatedPhrase& phrase) {
   const common::Limits& limits = common::DefaultLimits();
   TTR_RETURN_IF_ERROR(common::ValidateText(field + ".text", phrase.text(), limits.max_text_bytes,
@@ -138,6 +168,7 @@ Candidate FromProto(const ttr::v1::Candidate& proto) {
     c.attributes.push_back({a.text(), common::FromProto(a.kind())});
   }
   c.matches_argument = !proto.has_matches_argument() || proto.matches_argument();
+  c.region_indices.assign(proto.region_indices().begin(), proto.region_indices().end());
   return c;
 }
 
@@ -174,6 +205,7 @@ absl::StatusOr<AskInput> AskInputFromProto(const ttr::v1::AskRequest& request,
   TTR_RETURN_IF_ERROR(common::ValidateText("task_text", request.task_text(),
                                            limits.max_text_bytes, /*allow_empty=*/true));
   TTR_RETURN_IF_ERROR(ValidateCandidates(request.candidates(), options.max_candidates));
+  TTR_RETURN_IF_ERROR(ValidateSceneRegions(request.scene_regions(), request.candidates()));
   if (request.attempt() < 0) {
     return absl::InvalidArgumentError("attempt: must be >= 0");
   }
@@ -189,6 +221,7 @@ absl::StatusOr<AskInput> AskInputFromProto(const ttr::v1::AskRequest& request,
   in.seed = request.seed();
   in.attempt = request.attempt();
   in.image_width = request.image_size().width();
+  in.scene_regions = SceneFromProto(request.scene_regions());
   return in;
 }
 
@@ -202,6 +235,7 @@ absl::StatusOr<InterpretInput> InterpretInputFromProto(const ttr::v1::InterpretR
   const common::Limits& limits = common::DefaultLimits();
   TTR_RETURN_IF_ERROR(common::ValidateText("answer", request.answer(), limits.max_text_bytes));
   TTR_RETURN_IF_ERROR(ValidateCandidates(request.candidates(), max_candidates));
+  TTR_RETURN_IF_ERROR(ValidateSceneRegions(request.scene_regions(), request.candidates()));
   TTR_RETURN_IF_ERROR(ValidatePhrase("argument", request.argument()));
   if (request.has_annotated_answer()) {
     TTR_RETURN_IF_ERROR(ValidatePhrase("annotated_answer", request.annotated_answer()));
@@ -229,6 +263,7 @@ absl::StatusOr<InterpretInput> InterpretInputFromProto(const ttr::v1::InterpretR
   for (const ttr::v1::Candidate& c : request.candidates()) in.candidates.push_back(FromProto(c));
   in.argument = common::FromProto(request.argument());
   in.image_width = request.image_size().width();
+  in.scene_regions = SceneFromProto(request.scene_regions());
   return in;
 }
 

@@ -22,14 +22,17 @@ void ToProto(const Question& question, ttr::v1::Question* out);
 
 // Validates and converts an AskRequest. INVALID_ARGUMENT naming the field for
 // an unspecified or unknown state, non-UTF-8 or oversized text (argument.text,
-// task_text, candidates[i].caption), or too many candidates.
+// task_text, candidates[i].caption), too many candidates, more than 10000
+// scene_regions, a bad scene region (box, caption), or a candidate's
+// region_indices outside the scene_regions.
 absl::StatusOr<AskInput> AskInputFromProto(const ttr::v1::AskRequest& request,
                                            const AskOptions& options);
 void ToProto(const AskResult& result, ttr::v1::AskResponse* out);
 
 // Validates and converts an InterpretRequest. INVALID_ARGUMENT naming the field
 // for an empty, non-UTF-8 or oversized answer (2000 bytes), too many candidates,
-// question.options[i].candidate_index outside the candidates, bad boxes.
+// question.options[i].candidate_index outside the candidates, bad boxes, and the
+// scene_regions checks of AskInputFromProto.
 absl::StatusOr<InterpretInput> InterpretInputFromProto(const ttr::v1::InterpretRequest& request,
                                                        int max_candidates);
 void ToProto(const Interpretation& result, ttr::v1::InterpretResponse* out);

@@ -8,6 +8,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "services/dialogue/geometry.h"
+#include "services/dialogue/option_labels.h"
 #include "services/dialogue/text.h"
 
 namespace dialogue {
@@ -106,77 +107,65 @@ absl::Status ValidateInput(const AskInput& input, const AskOptions& options) {
 
 // ---- per-state renderers ----
 
+// "and 2 others" / "and one other"; "or one of the 2 others" / "or one other".
+std::string Summary(size_t more, bool question_form) {
+  if (more == 1) return "one other";
+  return question_form ? absl::StrCat("one of the ", more, " others")
+                       : absl::StrCat(more, " others");
+}
+
+// The option a "Do you mean ..." question names by its landmark: the first
+// with one, or -1.
+int LandmarkOption(const OptionNames& names, size_t listed) {
+  for (size_t k = 0; k < names.landmark_labels.size() && k < listed; ++k) {
+    if (!names.landmark_labels[k].empty()) return static_cast<int>(k);
+  }
+  return -1;
+}
+
 Question RenderAA(const AskInput& in, const AskOptions& options) {
   std::vector<int> set = QuestionCandidates(in.argument, in.candidates);
-  // Attributes shared by every candidate in the set do not tell them apart.
-  std::vector<Attribute> shared = in.candidates[set[0]].attributes;
-  for (int i : set) {
-    std::vector<Attribute> keep;
-    for (const Attribute& a : shared) {
-      if (HasAttribute(in.candidates[i].attributes, a.text)) keep.push_back(a);
-    }
-    shared = keep;
-  }
-  std::vector<std::string> labels(set.size());
-  std::map<std::string, std::vector<size_t>> groups;  // distinguishing label -> members
-  for (size_t k = 0; k < set.size(); ++k) {
-    const Candidate& c = in.candidates[set[k]];
-    std::vector<Attribute> own;
-    for (const Attribute& a : c.attributes) {
-      if (!HasAttribute(shared, a.text)) own.push_back(a);
-    }
-    labels[k] = NounPhrase(own, HeadOf(c, in.argument));
-    groups[own.empty() ? std::string() : labels[k]].push_back(k);
-  }
-  std::vector<Box> set_boxes;
-  for (int i : set) set_boxes.push_back(in.candidates[i].box);
-  std::vector<std::string> set_positions = PositionPhrases(set_boxes);
-  for (const auto& [label, members] : groups) {
-    if (members.size() > 1) {
-      std::vector<Box> boxes;
-      for (size_t k : members) boxes.push_back(set_boxes[k]);
-      std::vector<std::string> pos = PositionPhrases(boxes);
-      for (size_t m = 0; m < members.size(); ++m) {
-        labels[members[m]] += " " + pos[m];
-      }
-    } else if (label.empty()) {
-      labels[members[0]] += " " + set_positions[members[0]];
-    }
-  }
+  const std::string head = in.argument.object_head.empty() ? "object" : in.argument.object_head;
+  OptionNames names = NameOptions(in.candidates, set, in.scene_regions, head, options.relations);
   Question q;
   q.state = State::kAA;
   q.expected_answer = AnswerKind::kChoice;
+  q.phrasing = Phrasing(in.seed, in.attempt, NumPhrasings(State::kAA));
+  const size_t listed_n = std::min(set.size(), static_cast<size_t>(std::max(options.max_listed, 1)));
+  const int by_landmark = q.phrasing == 2 ? LandmarkOption(names, listed_n) : -1;
   std::vector<std::string> listed, listed_the;
   for (size_t k = 0; k < set.size(); ++k) {
-    q.options.push_back({set[k], labels[k]});
-    if (static_cast<int>(k) < options.max_listed) {
-      listed.push_back(WithArticle(labels[k]));
-      listed_the.push_back("the " + labels[k]);
+    std::string label = DropRepeatedWords(static_cast<int>(k) == by_landmark
+                                              ? names.landmark_labels[k]
+                                              : names.labels[k]);
+    q.options.push_back({set[k], label});
+    if (k < listed_n) {
+      listed.push_back(WithArticle(label));
+      listed_the.push_back("the " + label);
     }
   }
-  if (static_cast<int>(set.size()) > options.max_listed) {
-    const size_t more = set.size() - options.max_listed;
-    listed.push_back(absl::StrCat(more, " more"));
-    listed_the.push_back(absl::StrCat("one of the ", more, " others"));
+  if (set.size() > listed_n) {
+    listed.push_back(Summary(set.size() - listed_n, /*question_form=*/false));
+    listed_the.push_back(Summary(set.size() - listed_n, /*question_form=*/true));
   }
-  q.phrasing = Phrasing(in.seed, in.attempt, NumPhrasings(State::kAA));
   switch (q.phrasing) {
     case 0:
       q.text = absl::StrCat("I see ", JoinList(listed, "and"), ". Which one did you mean?");
       break;
     case 1:
-      q.text = absl::StrCat("There are ", JoinList(listed, "and"), " here. Which one do you want?");
+      q.text = absl::StrCat("There's ", JoinList(listed, "and"), " here. Which one do you want?");
       break;
     default:
       q.text = absl::StrCat("Do you mean ", JoinList(listed_the, "or"), "?");
       break;
   }
+  q.text = DropRepeatedWords(q.text);
   return q;
 }
 
 Question RenderAOA(const AskInput& in) {
   std::vector<int> set = QuestionCandidates(in.argument, in.candidates);
-  std::vector<Attribute> shared = in.candidates[set[0]].attributes;
+  std::vector<Attribute> shared = ShownAttributes(in.candidates[set[0]].attributes);
   std::map<std::string, int> head_count;
   for (int i : set) {
     std::vector<Attribute> keep;
@@ -230,7 +219,8 @@ Question RenderAOA(const AskInput& in) {
 
 Question SingleCandidateQuestion(const AskInput& in, State state) {
   int focus = FocusCandidate(in.candidates);
-  const Candidate& c = in.candidates[focus];
+  Candidate c = in.candidates[focus];
+  c.attributes = ShownAttributes(c.attributes);
   std::string head = HeadOf(c, in.argument);
   Question q;
   q.state = state;
@@ -291,21 +281,27 @@ Question SingleCandidateQuestion(const AskInput& in, State state) {
 }
 
 Question RenderNF(const AskInput& in) {
-  std::string head = in.argument.object_head.empty() ? "object" : in.argument.object_head;
-  std::string noun = NounPhrase(in.argument.attributes, head);
+  const ArgumentNoun arg = NounOfArgument(in.argument);
+  const std::string any = arg.possessive ? "your " + arg.noun : "any " + arg.noun;
   Question q;
   q.state = State::kNF;
   q.expected_answer = AnswerKind::kDescription;
   q.phrasing = Phrasing(in.seed, in.attempt, NumPhrasings(State::kNF));
   switch (q.phrasing) {
-    case 0: q.text = absl::StrCat("I can't find any ", noun, ". What should I do?"); break;
+    case 0: q.text = absl::StrCat("I can't find ", any, ". What should I do?"); break;
     case 1:
-      q.text = absl::StrCat("I don't see any ", noun, " here. What would you like me to do?");
+      q.text = absl::StrCat("I don't see ", any, " here. What would you like me to do?");
       break;
     default:
-      q.text = absl::StrCat("There is no ", noun, " that I can see. What should I do instead?");
+      if (arg.possessive) {
+        q.text = absl::StrCat("I can't see your ", arg.noun, " anywhere. What should I do instead?");
+      } else {
+        q.text = absl::StrCat(arg.plural ? "There are no " : "There is no ", arg.noun,
+                              " that I can see. What should I do instead?");
+      }
       break;
   }
+  q.text = DropRepeatedWords(q.text);
   return q;
 }
 
@@ -317,10 +313,12 @@ bool TaskTextHas(const std::string& task_text, const std::string& word) {
 }
 
 std::string Acknowledgement(const AskInput& in) {
-  std::string head = in.argument.object_head;
-  if (head.empty() && !in.candidates.empty()) head = HeadOf(in.candidates[0], in.argument);
-  if (head.empty()) head = "object";
-  std::string the = "the " + NounPhrase(in.argument.attributes, head);
+  common::AnnotatedPhrase argument = in.argument;
+  if (argument.object_head.empty() && !in.candidates.empty()) {
+    argument.object_head = HeadOf(in.candidates[0], in.argument);
+  }
+  const ArgumentNoun arg = NounOfArgument(argument);
+  const std::string the = (arg.possessive ? "your " : "the ") + arg.noun;
   std::string verb;
   switch (in.task) {
     case TaskType::kBringing: verb = "bring " + the; break;

@@ -21,6 +21,7 @@
 #include "absl/status/statusor.h"
 #include "common/phrase.h"
 #include "services/dialogue/dialogue_types.h"
+#include "services/dialogue/relations.h"
 
 namespace dialogue {
 
@@ -28,8 +29,10 @@ struct AskOptions {
   // Most candidates a question may be about; more is INVALID_ARGUMENT. Default 64.
   int max_candidates = 64;
   // Candidates named one by one in an AA question; beyond it the rest are
-  // summarised ("and 3 more"). Default 4.
-  int max_listed = 4;
+  // summarised ("or one of the 2 others", "or one other"). Default 3.
+  int max_listed = 3;
+  // Box thresholds for naming an option by a landmark (relations.h defaults).
+  RelationOptions relations;
 };
 
 struct AskInput {
@@ -41,6 +44,7 @@ struct AskInput {
   uint64_t seed = 0;                 // Chooses the phrasing: same seed -> same text.
   int attempt = 0;                   // 1 asks again in other words.
   int image_width = 0;               // Pixels; 0 when unknown.
+  std::vector<Region> scene_regions; // Every region of the scene; landmarks for options.
 };
 
 struct AskResult {

@@ -27,6 +27,10 @@ constexpr Names kNames[] = {
     {Relation::kBetween, "between", "between"},
 };
 
+// Thresholds are compared with this slack (pixels) so that a value exactly at
+// a limit counts as inside despite float rounding (0.3f x 100 > 30).
+constexpr float kSlack = 1e-3f;
+
 float Right(const Box& b) { return b.x + b.w; }
 float CenterY(const Box& b) { return b.y + b.h / 2; }
 float OverlapX(const Box& a, const Box& b) {
@@ -43,7 +47,7 @@ float GapY(const Box& a, const Box& b) {
 }
 
 bool Sideways(const Box& s, const Box& l, const RelationOptions& o) {
-  return OverlapY(s, l) >= o.min_side_overlap * std::min(s.h, l.h) &&
+  return OverlapY(s, l) + kSlack >= o.min_side_overlap * std::min(s.h, l.h) &&
          OverlapX(s, l) < 0.5f * std::min(s.w, l.w);
 }
 
@@ -55,8 +59,9 @@ bool SideOf(const Box& s, const Box& l, bool left) {
 }
 
 bool On(const Box& s, const Box& l, const RelationOptions& o) {
-  return OverlapX(s, l) >= o.min_stack_overlap * s.w && CenterY(s) < CenterY(l) &&
-         s.bottom() >= l.y - o.on_bottom_tolerance * s.h && s.bottom() <= CenterY(l);
+  return OverlapX(s, l) + kSlack >= o.min_stack_overlap * s.w && CenterY(s) < CenterY(l) &&
+         s.bottom() + kSlack >= l.y - o.on_bottom_tolerance * s.h &&
+         s.bottom() <= l.y + o.on_max_sink * l.h + kSlack;
 }
 
 }  // namespace
@@ -88,21 +93,21 @@ bool ParseRelation(const std::string& name, Relation* out) {
 bool HasRelation(const Box& s, const Box& l, Relation relation, const RelationOptions& o) {
   switch (relation) {
     case Relation::kNextTo:
-      return Sideways(s, l, o) && GapX(s, l) <= o.next_to_max_gap * (s.w + l.w) / 2;
+      return Sideways(s, l, o) && GapX(s, l) <= o.next_to_max_gap * (s.w + l.w) / 2 + kSlack;
     case Relation::kLeftOf: return SideOf(s, l, /*left=*/true);
     case Relation::kRightOf: return SideOf(s, l, /*left=*/false);
     case Relation::kOn: return On(s, l, o);
     case Relation::kUnder:
-      return OverlapX(s, l) >= o.min_stack_overlap * s.w && s.y >= CenterY(l);
+      return OverlapX(s, l) + kSlack >= o.min_stack_overlap * s.w && s.y >= CenterY(l);
     case Relation::kInFrontOf:
-      return OverlapX(s, l) >= o.min_depth_overlap * std::min(s.w, l.w) &&
+      return OverlapX(s, l) + kSlack >= o.min_depth_overlap * std::min(s.w, l.w) &&
              s.bottom() > l.bottom() && GapY(s, l) == 0;
     case Relation::kBehind:
-      return OverlapX(s, l) >= o.min_depth_overlap * std::min(s.w, l.w) &&
+      return OverlapX(s, l) + kSlack >= o.min_depth_overlap * std::min(s.w, l.w) &&
              s.bottom() < l.bottom() && OverlapY(s, l) > 0 && !On(s, l, o);
     case Relation::kNear: {
       const float gap = std::hypot(GapX(s, l), GapY(s, l));
-      return gap <= o.near_max_gap * (s.w + s.h + l.w + l.h) / 4;
+      return gap <= o.near_max_gap * (s.w + s.h + l.w + l.h) / 4 + kSlack;
     }
     case Relation::kBetween: return false;
   }
@@ -120,10 +125,16 @@ bool IsBetween(const Box& s, const Box& a, const Box& b) {
   return along_x || along_y;
 }
 
-std::string RegionHead(const Region& region) { return ReadDescription(region.caption).object_head; }
+std::vector<std::string> RegionHeads(const std::vector<Region>& scene) {
+  std::vector<std::string> heads;
+  heads.reserve(scene.size());
+  for (const Region& r : scene) heads.push_back(ReadDescription(r.caption).object_head);
+  return heads;
+}
 
 std::vector<Landmark> FindLandmarks(const std::vector<Candidate>& candidates, int c,
                                     const std::vector<Region>& scene,
+                                    const std::vector<std::string>& heads,
                                     const RelationOptions& options) {
   std::set<int> merged;
   for (const Candidate& k : candidates) merged.insert(k.region_indices.begin(), k.region_indices.end());
@@ -133,7 +144,7 @@ std::vector<Landmark> FindLandmarks(const std::vector<Candidate>& candidates, in
     if (merged.count(static_cast<int>(r))) continue;
     Landmark l;
     l.region = static_cast<int>(r);
-    l.head = RegionHead(scene[r]);
+    l.head = r < heads.size() ? heads[r] : "";
     if (l.head.empty() || (!subject.object_head.empty() && SameObject(l.head, subject.object_head))) {
       continue;
     }

@@ -34,9 +34,12 @@ struct RelationOptions {
   float min_side_overlap = 0.3f;
   // on / under: horizontal overlap at least this fraction of the subject's width. Default 0.5.
   float min_stack_overlap = 0.5f;
-  // on: the subject's bottom edge lies between the landmark's top minus this
-  // times the subject's height and the landmark's vertical centre. Default 0.25.
+  // on: the subject's bottom edge lies at most this times the subject's height
+  // above the landmark's top. Default 0.25.
   float on_bottom_tolerance = 0.25f;
+  // on: ... and at most this times the landmark's height below its top (the
+  // upper band where things rest). Default 0.25.
+  float on_max_sink = 0.25f;
   // in front of / behind: horizontal overlap at least this fraction of the
   // smaller width. Default 0.2.
   float min_depth_overlap = 0.2f;
@@ -53,11 +56,12 @@ struct RelationOptions {
 //     (right of its right edge), and at least as far sideways as up or down;
 //   on: horizontal overlap >= min_stack_overlap x subject width, subject centre
 //     above the landmark's centre, bottom edge from on_bottom_tolerance x its
-//     height above the landmark's top down to the landmark's centre;
+//     height above the landmark's top down to on_max_sink x the landmark's height below it;
 //   under: same overlap, subject's top edge at or below the landmark's centre;
 //   in front of: horizontal overlap >= min_depth_overlap x smaller width, bottom
 //     edge lower than the landmark's, boxes touching or overlapping vertically;
-//   behind: the same overlap, bottom edge higher, boxes intersecting (partly hidden);
+//   behind: the same overlap, bottom edge higher, boxes intersecting (partly
+//     hidden), and not on it;
 //   near: gap at most near_max_gap x mean side.
 bool HasRelation(const Box& subject, const Box& landmark, Relation relation,
                  const RelationOptions& options);
@@ -77,13 +81,14 @@ struct Landmark {
 // The landmarks of candidates[c]: every scene region not merged into any
 // candidate (Candidate.region_indices) whose head noun names another object
 // than the candidate's (lexicon SameObject), with the relations that hold.
-// Regions without a head noun are skipped.
+// Regions without a head noun are skipped. `heads` are RegionHeads(scene).
 std::vector<Landmark> FindLandmarks(const std::vector<Candidate>& candidates, int c,
                                     const std::vector<Region>& scene,
+                                    const std::vector<std::string>& heads,
                                     const RelationOptions& options);
 
-// Head noun of a region caption read with the lexicon ("a silver laptop" -> "laptop").
-std::string RegionHead(const Region& region);
+// Head noun of each region caption read with the lexicon ("a silver laptop" -> "laptop").
+std::vector<std::string> RegionHeads(const std::vector<Region>& scene);
 
 }  // namespace dialogue
 

@@ -61,7 +61,7 @@ std::vector<std::string> LandmarkNouns(const std::vector<std::string>& words) {
 std::vector<int> RegionsNamed(const AnswerContext& ctx, int c, const std::string& noun,
                               const RelationOptions& options, Relation relation, bool* any) {
   std::vector<int> hits;
-  for (const Landmark& l : FindLandmarks(ctx.candidates, c, ctx.scene, options)) {
+  for (const Landmark& l : FindLandmarks(ctx.candidates, c, ctx.scene, ctx.scene_heads, options)) {
     if (!SameObject(noun, l.head)) continue;
     *any = true;
     if (std::find(l.relations.begin(), l.relations.end(), relation) != l.relations.end()) {
@@ -75,7 +75,7 @@ bool BetweenNamed(const AnswerContext& ctx, int c, const std::vector<std::string
                   const RelationOptions& options, bool* any) {
   if (nouns.size() < 2) return false;
   std::vector<int> first, second;
-  for (const Landmark& l : FindLandmarks(ctx.candidates, c, ctx.scene, options)) {
+  for (const Landmark& l : FindLandmarks(ctx.candidates, c, ctx.scene, ctx.scene_heads, options)) {
     if (SameObject(nouns[0], l.head)) first.push_back(l.region);
     if (SameObject(nouns[1], l.head)) second.push_back(l.region);
   }

@@ -10,3 +10,5 @@ add_test(NAME dialogue_answers_data_fresh
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(dialogue_answers_data_fresh PROPERTIES LABELS unit TIMEOUT 60)
 ttr_cc_benchmark(NAME dialogue_benchmark SRCS dialogue_benchmark.cc DEPS dialogue_lib)
+ttr_cc_test(NAME dialogue_relations_test SRCS relations_test.cc DEPS dialogue_lib LABELS unit)
+ttr_cc_test(NAME dialogue_option_labels_test SRCS option_labels_test.cc DEPS dialogue_lib LABELS unit)

@@ -57,7 +57,7 @@ TEST(QuestionTest, AmbiguousAttributeListsCandidatesByTheirAttributes) {
   EXPECT_EQ(Text(Input(State::kAA, "the cup", c, 0)),
             "I see a red cup and a white cup. Which one did you mean?");
   EXPECT_EQ(Text(Input(State::kAA, "the cup", c, 1)),
-            "There are a red cup and a white cup here. Which one do you want?");
+            "There's a red cup and a white cup here. Which one do you want?");
   EXPECT_EQ(Text(Input(State::kAA, "the cup", c, 2)), "Do you mean the red cup or the white cup?");
 }
 
@@ -97,8 +97,9 @@ TEST(QuestionTest, AmbiguousAttributeSummarisesBeyondTheListedLimit) {
                               Cand("a green cup", 200), Cand("a white cup", 300),
                               Cand("a black cup", 400), Cand("a pink cup", 500)};
   EXPECT_EQ(Text(Input(State::kAA, "the cup", c)),
-            "I see a red cup, a blue cup, a green cup, a white cup and 2 more. Which one did you "
-            "mean?");
+            "I see a red cup, a blue cup, a green cup and 3 others. Which one did you mean?");
+  EXPECT_EQ(Text(Input(State::kAA, "the cup", c, 2)),
+            "Do you mean the red cup, the blue cup, the green cup or one of the 3 others?");
 }
 
 TEST(QuestionTest, AmbiguousObjectStatesOnlyWhatTheRobotSees) {
