@@ -100,7 +100,7 @@ TEST_F(DialogueServiceTest, AskAgainUsesOtherWords) {
   ttr::v1::AskResponse resp;
   ASSERT_TRUE(Ask(req, &resp).ok());
   EXPECT_EQ(resp.question().text(),
-            "There are a red cup and a white cup here. Which one do you want?");
+            "There's a red cup and a white cup here. Which one do you want?");
   EXPECT_EQ(resp.question().phrasing(), 1);
 }
 
@@ -261,6 +261,95 @@ TEST_F(DialogueServiceTest, InterpretUsesTheAnnotatedAnswer) {
   ASSERT_TRUE(Interpret(req, &resp).ok());
   EXPECT_EQ(resp.act(), ttr::v1::ANSWER_ACT_REPHRASE);
   EXPECT_EQ(resp.new_description(), "the mauve cup");
+}
+
+
+// --- scene_regions: landmarks for questions and answers, validated like every region list.
+
+void AddRegion(google::protobuf::RepeatedPtrField<ttr::v1::Region>* list, const std::string& caption,
+               float x, float y, float w, float h) {
+  ttr::v1::Region* r = list->Add();
+  r->set_caption(caption);
+  r->mutable_box()->set_x(x);
+  r->mutable_box()->set_y(y);
+  r->mutable_box()->set_w(w);
+  r->mutable_box()->set_h(h);
+}
+
+// The red and white cups of RedWhiteAsk() and a laptop just right of the white cup.
+void AddCupsAndLaptop(google::protobuf::RepeatedPtrField<ttr::v1::Region>* list) {
+  AddRegion(list, "a red cup", 80, 200, 50, 60);
+  AddRegion(list, "a white cup", 300, 200, 50, 60);
+  AddRegion(list, "a laptop", 370, 170, 160, 100);
+}
+
+TEST_F(DialogueServiceTest, InterpretSelectsByALandmarkInTheScene) {
+  ttr::v1::InterpretRequest req = AnswerTo("the one next to the laptop");
+  AddCupsAndLaptop(req.mutable_scene_regions());
+  ttr::v1::InterpretResponse resp;
+  ASSERT_TRUE(Interpret(req, &resp).ok());
+  EXPECT_EQ(resp.act(), ttr::v1::ANSWER_ACT_SELECT);
+  EXPECT_EQ(resp.choice(), 1);
+}
+
+TEST_F(DialogueServiceTest, AskRejectsTooManySceneRegions) {
+  ttr::v1::AskRequest req = RedWhiteAsk();
+  for (int i = 0; i < 10000; ++i) AddRegion(req.mutable_scene_regions(), "a cup", i, 0, 5, 5);
+  ttr::v1::AskResponse resp;
+  EXPECT_TRUE(Ask(req, &resp).ok());  // 10000 = the limit
+  AddRegion(req.mutable_scene_regions(), "a cup", 1, 1, 5, 5);
+  grpc::Status s = Ask(req, &resp);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_THAT(s.error_message(), HasSubstr("scene_regions"));
+  EXPECT_THAT(s.error_message(), HasSubstr("10001 regions exceeds the limit of 10000"));
+}
+
+TEST_F(DialogueServiceTest, InterpretRejectsTooManySceneRegions) {
+  ttr::v1::InterpretRequest req = AnswerTo("the red one");
+  for (int i = 0; i < 10001; ++i) AddRegion(req.mutable_scene_regions(), "a cup", i, 0, 5, 5);
+  ttr::v1::InterpretResponse resp;
+  grpc::Status s = Interpret(req, &resp);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_THAT(s.error_message(), HasSubstr("scene_regions"));
+  EXPECT_THAT(s.error_message(), HasSubstr("limit of 10000"));
+}
+
+TEST_F(DialogueServiceTest, RejectsInvalidUtf8InASceneCaption) {
+  ttr::v1::AskRequest ask = RedWhiteAsk();
+  AddCupsAndLaptop(ask.mutable_scene_regions());
+  ask.mutable_scene_regions(2)->set_caption("a \xff laptop");
+  ttr::v1::AskResponse asked;
+  grpc::Status s = Ask(ask, &asked);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_THAT(s.error_message(), HasSubstr("scene_regions[2].caption"));
+  ttr::v1::InterpretRequest req = AnswerTo("the red one");
+  AddCupsAndLaptop(req.mutable_scene_regions());
+  req.mutable_scene_regions(0)->set_caption(std::string(501, 'a'));
+  ttr::v1::InterpretResponse resp;
+  s = Interpret(req, &resp);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_THAT(s.error_message(), HasSubstr("scene_regions[0].caption"));
+}
+
+TEST_F(DialogueServiceTest, RejectsASceneRegionWithoutAValidBox) {
+  ttr::v1::AskRequest req = RedWhiteAsk();
+  AddCupsAndLaptop(req.mutable_scene_regions());
+  req.mutable_scene_regions(1)->mutable_box()->set_w(0);
+  ttr::v1::AskResponse resp;
+  grpc::Status s = Ask(req, &resp);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_THAT(s.error_message(), HasSubstr("scene_regions[1].box"));
+}
+
+TEST_F(DialogueServiceTest, RejectsRegionIndicesOutsideTheScene) {
+  ttr::v1::AskRequest req = RedWhiteAsk();
+  AddCupsAndLaptop(req.mutable_scene_regions());
+  req.mutable_candidates(1)->add_region_indices(3);
+  ttr::v1::AskResponse resp;
+  grpc::Status s = Ask(req, &resp);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(s.error_message(),
+            "candidates[1].region_indices[0]: 3 is outside the 3 scene_regions");
 }
 
 }  // namespace
