@@ -156,7 +156,8 @@ Resolution Resolve(const References& refs, const AnswerContext& ctx,
   for (const LandmarkRef& ref : refs.landmarks) {
     bool in_scene = false;
     std::vector<int> keep = ByLandmark(r.remaining, ref, ctx, options, &in_scene);
-    r.landmark_in_scene &= in_scene && !keep.empty();
+    // The scene settles the landmark only when the relation narrows the set.
+    r.landmark_in_scene &= in_scene && !keep.empty() && keep.size() < r.remaining.size();
     if (keep.empty()) keep = ByCaptionLandmark(r.remaining, ref, ctx);
     if (!keep.empty()) {
       r.landmark_resolved |= in_scene;

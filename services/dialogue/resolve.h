@@ -17,7 +17,7 @@ namespace dialogue {
 struct Resolution {
   std::vector<int> remaining;   // Candidate indices left, in option order.
   bool applied = false;         // Some reference narrowed or addressed the set.
-  bool landmark_in_scene = false;  // Every landmark named a scene region (relation checked).
+  bool landmark_in_scene = false;  // Every landmark is a scene region whose relation narrowed the set.
   bool landmark_resolved = false;  // A landmark relation narrowed the set.
 };
 

@@ -12,3 +12,5 @@ set_tests_properties(dialogue_answers_data_fresh PROPERTIES LABELS unit TIMEOUT 
 ttr_cc_benchmark(NAME dialogue_benchmark SRCS dialogue_benchmark.cc DEPS dialogue_lib)
 ttr_cc_test(NAME dialogue_relations_test SRCS relations_test.cc DEPS dialogue_lib LABELS unit)
 ttr_cc_test(NAME dialogue_option_labels_test SRCS option_labels_test.cc DEPS dialogue_lib LABELS unit)
+ttr_cc_test(NAME dialogue_spatial_dialogue_test SRCS spatial_dialogue_test.cc DEPS dialogue_lib
+  LABELS unit)
