@@ -76,12 +76,17 @@ Cue CueTags::LastYesNo() const {
 
 bool NegatesReference(const std::vector<std::string>& tokens, size_t i, const AnswerContext& ctx) {
   const CueLexicon& cues = CueLexicon::Get();
-  for (size_t k = i + 1; k < tokens.size() && k <= i + 3; ++k) {
+  for (size_t k = i + 1; k < tokens.size() && k <= i + 6; ++k) {
     const std::string& t = tokens[k];
-    if (t == "the" || t == "a") continue;
+    // "not the one on the right": determiners, "one" and the preposition of a position.
+    if (cues.IsDeterminer(t) || cues.IsOneWord(t) || t == "on" || t == "in" || t == "at" ||
+        t == "to" || t == "far") {
+      continue;
+    }
     Position p;
     return AttributeKindOf(t) != common::AttributeKind::kUnspecified || cues.PositionOf(t, &p) ||
-           cues.OrdinalOf(t) != -1 || IsObjectWord(ctx, t) || t == "right" || cues.SizeOf(t, &p);
+           cues.OrdinalOf(t) != -1 || IsObjectWord(ctx, t) || cues.SizeOf(t, &p) ||
+           (t == "right" && PositionalRight(ctx, tokens, k));
   }
   return false;
 }

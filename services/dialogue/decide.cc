@@ -107,6 +107,7 @@ Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float ba
   if (yes_no == Cue::kYes && !r.tags.Has(Cue::kUnsure)) return Make(Act::kAffirm, base * weight);
   if (yes_no == Cue::kNo) return Make(Act::kDeny, base * weight);
   if (IsBareHedge(r.tokens, ctx.expected)) return Make(Act::kAffirm, 0.5f);
+  if (IsBareIntensifier(r.tokens, ctx.expected)) return Make(Act::kAffirm, base * 0.8f);
   return Make(Act::kUnclear, 0.3f);
 }
 
@@ -132,6 +133,18 @@ bool IsBareHedge(const std::vector<std::string>& tokens, AnswerKind expected) {
     leaning = true;
   }
   return leaning;
+}
+
+bool IsBareIntensifier(const std::vector<std::string>& tokens, AnswerKind expected) {
+  if (expected != AnswerKind::kYesNo || tokens.empty() || tokens.back() == "?") return false;
+  const CueLexicon& cues = CueLexicon::Get();
+  bool emphatic = false;
+  for (const std::string& t : tokens) {
+    if (IsPunct(t) || cues.IsGlue(t)) continue;
+    if (!cues.IsIntensifier(t)) return false;
+    emphatic = true;
+  }
+  return emphatic;
 }
 
 Interpretation Decide(const Reading& r, const AnswerContext& ctx) {

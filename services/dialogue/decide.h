@@ -36,6 +36,10 @@ bool IsCounterQuestion(const std::vector<std::string>& tokens);
 // a yes/no question.
 bool IsBareHedge(const std::vector<std::string>& tokens, AnswerKind expected);
 
+// The whole reply is emphasis without a cue ("100 percent", "for sure"),
+// answering a yes/no question and not asked back ("really?"): an emphatic yes.
+bool IsBareIntensifier(const std::vector<std::string>& tokens, AnswerKind expected);
+
 }  // namespace dialogue
 
 #endif  // TTR_SERVICES_DIALOGUE_DECIDE_H_

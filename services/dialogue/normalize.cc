@@ -69,6 +69,9 @@ int ShortSlipKey(const std::string& t, const std::string& cand, int rank) {
 }
 
 int EditKey(const std::string& t, const std::string& cand, int rank) {
+  // People rarely mistype the first letter: "weather" is not "leather". Only
+  // this scene's own words may be reached that way.
+  if (cand[0] != t[0] && rank > 0) return -1;
   const int allowed = AllowedEdits(t.size());
   if (std::abs(static_cast<int>(cand.size()) - static_cast<int>(t.size())) > allowed) return -1;
   const int d = EditDistance(t, cand);

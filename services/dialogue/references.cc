@@ -3,6 +3,7 @@
 #include <cctype>
 #include <set>
 
+#include "lexicon/lexicon.h"
 #include "services/dialogue/text.h"
 
 namespace dialogue {
@@ -12,6 +13,13 @@ using common::AttributeKind;
 
 bool IsAttributeWord(const std::string& t) {
   return AttributeKindOf(t) != AttributeKind::kUnspecified;
+}
+
+// A noun the shared lexicon or the cue lists know (synonym groups, compounds,
+// everyday words).
+bool KnownNoun(const std::string& w) {
+  const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
+  return lex.SynonymGroup(w) >= 0 || lex.KnowsCompound(w) || CueLexicon::Get().IsKnownWord(w);
 }
 
 // The scan over the reply's tokens, one token at a time.
@@ -111,9 +119,21 @@ bool TakeSize(Scan* s, size_t i) {
   return true;
 }
 
+// "the one i use for coffee", "the one that has a lid": a clause after "one"
+// that describes the object with at least one content word. A clause made only
+// of fillers points back at the request ("the one i meant", "the one you said").
 bool RelativeClauseAfter(const Scan& s, size_t i) {
-  return i + 2 < s.tokens.size() && s.cues.IsClauseOpener(s.tokens[i + 1]) &&
-         !IsPunct(s.tokens[i + 2]);
+  if (i + 2 >= s.tokens.size() || !s.cues.IsClauseOpener(s.tokens[i + 1]) ||
+      IsPunct(s.tokens[i + 2])) {
+    return false;
+  }
+  for (size_t k = i + 2; k < s.tokens.size() && !IsPunct(s.tokens[k]); ++k) {
+    const std::string& w = s.tokens[k];
+    if (!s.cues.IsFiller(w) && !s.cues.IsClauseOpener(w) && s.tags.per_token[k] == Cue::kNone) {
+      return true;
+    }
+  }
+  return false;
 }
 
 // A content word: attribute-like modifier of "one", landmark, object, caption
@@ -141,7 +161,9 @@ void TakeContentWord(Scan* s, size_t i) {
       return;
     }
   }
-  // An unknown word reads as a new object when a determiner or attribute marks it as a noun.
+  // An unknown word reads as a new object when an attribute marks it as a noun
+  // ("a green bottle"), or a determiner does and the word is a noun the lists
+  // know ("the mug"); "the weather is nice" names nothing to fetch.
   bool marked = false;
   size_t k = i;
   while (k > 0 && IsAttributeWord(s->tokens[k - 1])) {
@@ -149,7 +171,7 @@ void TakeContentWord(Scan* s, size_t i) {
     --k;
   }
   if (k > 0 && s->cues.IsDeterminer(s->tokens[k - 1]) && s->tokens[k - 1] != "that" &&
-      s->tokens[k - 1] != "this") {
+      s->tokens[k - 1] != "this" && KnownNoun(s_word)) {
     marked = true;
   }
   if (marked || (s->ctx.annotated.has_value() && SameObject(s_word, s->ctx.annotated->object_head))) {

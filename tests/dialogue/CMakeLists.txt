@@ -14,3 +14,4 @@ ttr_cc_test(NAME dialogue_relations_test SRCS relations_test.cc DEPS dialogue_li
 ttr_cc_test(NAME dialogue_option_labels_test SRCS option_labels_test.cc DEPS dialogue_lib LABELS unit)
 ttr_cc_test(NAME dialogue_spatial_dialogue_test SRCS spatial_dialogue_test.cc DEPS dialogue_lib
   LABELS unit)
+ttr_cc_test(NAME dialogue_decide_test SRCS decide_test.cc DEPS dialogue_lib LABELS unit)

@@ -1,0 +1,156 @@
+// Specification of the act a reply gets (decide.h, through the whole reading
+// pipeline): emphatic, indirect and chatty yeses and noes, don't-care replies,
+// stops, replies that are off-topic or empty, and the order of precedence
+// between them. Replies here are written for these tests, not taken from any
+// data set.
+#include "services/dialogue/decide.h"
+
+#include "gtest/gtest.h"
+#include "services/dialogue/interpret.h"
+#include "services/dialogue/question.h"
+
+namespace dialogue {
+namespace {
+
+Candidate Cand(const std::string& caption, float x, float y = 200, float w = 50, float h = 60) {
+  Candidate c;
+  c.caption = caption;
+  c.box = {x, y, w, h};
+  return c;
+}
+
+Interpretation Read(State state, const std::string& argument, std::vector<Candidate> candidates,
+                    const std::string& answer) {
+  AskInput ask;
+  ask.state = state;
+  ask.argument.text = argument;
+  ask.candidates = candidates;
+  absl::StatusOr<AskResult> asked = Ask(ask, AskOptions());
+  EXPECT_TRUE(asked.ok()) << asked.status();
+  InterpretInput in;
+  in.answer = answer;
+  if (asked.ok() && asked->question.has_value()) in.question = *asked->question;
+  in.candidates = std::move(candidates);
+  in.argument.text = argument;
+  in.image_width = 640;
+  return Interpret(in, InterpretOptions());
+}
+
+const std::vector<Candidate> kBlueCup = {Cand("a blue cup", 200)};
+const std::vector<Candidate> kRedWhite = {Cand("a red cup", 80), Cand("a white cup", 300)};
+
+Act YesNo(const std::string& answer) { return Read(State::kIMA, "the cup", kBlueCup, answer).act; }
+
+TEST(DecideTest, EmphaticYes) {
+  for (const char* a : {"yes absolutely", "YES!", "yes yes yes", "oh yes, definitely",
+                        "absolutely", "totally", "yup yup", "for sure", "100 percent",
+                        "hell yeah"}) {
+    EXPECT_EQ(YesNo(a), Act::kAffirm) << a;
+  }
+}
+
+TEST(DecideTest, ChattyAndIndirectYes) {
+  for (const char* a : {"yep, go for it", "sure thing", "of course", "that's it",
+                        "that's the one", "correct", "exactly", "go ahead", "please do",
+                        "yeah that's the one i want", "that would be great", "perfect, thanks",
+                        "works for me", "fine by me", "that's what i wanted", "you got it",
+                        "yeah go on then", "sure, why not", "ok cool", "uh huh", "i guess so",
+                        "looks good to me", "yes, that's my cup", "that's right", "yeah bring it over"}) {
+    EXPECT_EQ(YesNo(a), Act::kAffirm) << a;
+  }
+}
+
+TEST(DecideTest, EmphaticAndIndirectNo) {
+  for (const char* a : {"nah", "no no no", "definitely not", "absolutely not", "no way",
+                        "not really", "hmm no", "that's wrong", "nah, wrong one",
+                        "that's not it", "that's not what i asked for", "no it isn't",
+                        "it's not", "not quite", "not exactly", "that's not right",
+                        "please don't", "i'd rather not", "nope, not that", "not the one i meant",
+                        "no, that's not mine", "not that one"}) {
+    EXPECT_EQ(YesNo(a), Act::kDeny) << a;
+  }
+}
+
+TEST(DecideTest, InsistingOnTheRequestedColourIsANo) {
+  EXPECT_EQ(Read(State::kAM, "the red cup", kBlueCup, "i said red").act, Act::kDeny);
+  EXPECT_EQ(Read(State::kAM, "the red cup", kBlueCup, "but i wanted red").act, Act::kDeny);
+}
+
+TEST(DecideTest, DontCare) {
+  for (const char* a : {"whatever", "either", "any of them", "doesn't matter", "you choose",
+                        "either is fine", "any will do", "i don't mind", "whatever you like",
+                        "both are fine", "it doesn't matter to me", "just pick one",
+                        "you decide", "no preference", "don't care", "anything works"}) {
+    Interpretation r = Read(State::kAOA, "the cup", kRedWhite, a);
+    EXPECT_EQ(r.act, Act::kAny) << a;
+    EXPECT_EQ(r.choice, -1) << a;
+  }
+}
+
+TEST(DecideTest, WhicheverIsClosestSelectsByPosition) {
+  // Closest = lowest bottom edge: the white cup reaches further down.
+  std::vector<Candidate> c = {Cand("a cup", 80, 100), Cand("a cup", 300, 250)};
+  for (const char* a : {"whichever is closest", "whichever is nearest", "any, the closest one"}) {
+    Interpretation r = Read(State::kAOA, "the cup", c, a);
+    EXPECT_EQ(r.act, Act::kSelect) << a;
+    EXPECT_EQ(r.choice, 1) << a;
+  }
+}
+
+TEST(DecideTest, Abort) {
+  for (const char* a : {"forget it", "never mind", "stop", "cancel", "don't bother",
+                        "forget about it", "cancel that", "actually forget it",
+                        "nevermind, i'll do it myself", "no, just stop"}) {
+    EXPECT_EQ(YesNo(a), Act::kAbort) << a;
+    EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, a).act, Act::kAbort) << a;
+  }
+}
+
+TEST(DecideTest, OffTopicOrEmptyIsUnclear) {
+  for (const char* a : {"", "?", "hmm", "the weather is nice today", "how are you", "lol",
+                        "asdfgh", "what?", "i'm not sure", "is it blue?", "banana"}) {
+    EXPECT_EQ(YesNo(a), Act::kUnclear) << a;
+  }
+}
+
+TEST(DecideTest, TheOtherOneOfTwoSelectsIt) {
+  // A yes/no question about the red cup, with a white cup also in view.
+  std::vector<Candidate> c = kRedWhite;
+  c[1].matches_argument = false;
+  for (const char* a : {"no, the other one", "the other", "nah, the other one please"}) {
+    Interpretation r = Read(State::kIMA, "the cup", c, a);
+    EXPECT_EQ(r.act, Act::kSelect) << a;
+    EXPECT_EQ(r.choice, 1) << a;
+  }
+  EXPECT_EQ(Read(State::kIMA, "the cup", kBlueCup, "no, the other one").act, Act::kDeny);
+}
+
+TEST(DecideTest, NegatedReferenceSelectsTheRest) {
+  Interpretation r = Read(State::kAA, "the cup", kRedWhite, "not the red one");
+  EXPECT_EQ(r.act, Act::kSelect);
+  EXPECT_EQ(r.choice, 1);
+  r = Read(State::kAA, "the cup", kRedWhite, "no, not the one on the right");
+  EXPECT_EQ(r.act, Act::kSelect);
+  EXPECT_EQ(r.choice, 0);
+}
+
+TEST(DecideTest, AbortOutranksEverythingAndAQuestionBackIsUnclear) {
+  EXPECT_EQ(YesNo("yes, no, stop"), Act::kAbort);
+  EXPECT_EQ(YesNo("are you sure it's a cup?"), Act::kUnclear);
+}
+
+TEST(DecideTest, CounterQuestionNeedsAQuestionMarkAndAnOpener) {
+  EXPECT_TRUE(IsCounterQuestion({"um", ",", "is", "it", "blue", "?"}));
+  EXPECT_FALSE(IsCounterQuestion({"is", "it", "blue"}));
+  EXPECT_FALSE(IsCounterQuestion({"the", "blue", "one", "?"}));
+}
+
+TEST(DecideTest, BareHedgeOnlyAnswersAYesNoQuestion) {
+  EXPECT_TRUE(IsBareHedge({"i", "guess"}, AnswerKind::kYesNo));
+  EXPECT_TRUE(IsBareHedge({"probably", "."}, AnswerKind::kYesNo));
+  EXPECT_FALSE(IsBareHedge({"i", "guess"}, AnswerKind::kChoice));
+  EXPECT_FALSE(IsBareHedge({"probably", "not"}, AnswerKind::kYesNo));
+}
+
+}  // namespace
+}  // namespace dialogue
