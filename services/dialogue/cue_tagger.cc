@@ -8,9 +8,9 @@ namespace {
 bool IsNegation(const std::string& t) { return t == "not" || t == "n't" || t == "never"; }
 
 // The longest cue phrase starting at tokens[i] (higher priority on equal
-// length); nullptr when none. Sets *negated_reference for a "not" before a reference.
+// length); nullptr when none. Records a "not" before a reference in `tags`.
 const CuePhrase* MatchAt(const std::vector<std::string>& tokens, size_t i,
-                         const AnswerContext& ctx, bool* negated_reference) {
+                         const AnswerContext& ctx, CueTags* tags) {
   const CueLexicon& cues = CueLexicon::Get();
   const std::vector<int>* starting = cues.PhrasesStartingWith(tokens[i]);
   if (starting == nullptr) return nullptr;
@@ -23,7 +23,8 @@ const CuePhrase* MatchAt(const std::vector<std::string>& tokens, size_t i,
     if (!match) continue;
     if (p.words[0] == "right" && PositionalRight(ctx, tokens, i)) continue;
     if (IsNegation(p.words[0]) && p.words.size() == 1 && NegatesReference(tokens, i, ctx)) {
-      *negated_reference = true;
+      tags->negated_reference = true;
+      if (tags->negations.empty() || tags->negations.back() != i) tags->negations.push_back(i);
       continue;
     }
     if (!best || p.words.size() > best->words.size() ||
@@ -95,7 +96,7 @@ CueTags TagCues(const std::vector<std::string>& tokens, const AnswerContext& ctx
   CueTags tags;
   tags.per_token.assign(tokens.size(), Cue::kNone);
   for (size_t i = 0; i < tokens.size();) {
-    const CuePhrase* best = MatchAt(tokens, i, ctx, &tags.negated_reference);
+    const CuePhrase* best = MatchAt(tokens, i, ctx, &tags);
     if (!best) {
       ++i;
       continue;

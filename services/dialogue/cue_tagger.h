@@ -20,6 +20,7 @@ struct CueTags {
   std::vector<Cue> per_token;                 // Cue of each token (kNone outside cues).
   std::vector<std::pair<size_t, Cue>> cues;   // Each cue phrase: first token, cue.
   bool negated_reference = false;             // "not the red one", "no, not the left".
+  std::vector<size_t> negations;              // Tokens that negate the reference after them.
   bool other_one = false;                     // "the other one", "the other".
 
   bool Has(Cue cue) const;

@@ -83,13 +83,15 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
   const std::vector<int>& s = r.resolution.remaining;
   const bool applied = r.resolution.applied;
   const bool unique = applied && s.size() == 1;
-  if (r.tags.negated_reference && applied) {
-    std::vector<int> complement;
-    for (int c : ctx.considered) {
-      if (std::find(s.begin(), s.end(), c) == s.end()) complement.push_back(c);
+  if (r.refs.AnyNegated()) {
+    // What is left once the negated references are taken away: a choice when one remains.
+    std::vector<int> rest;
+    for (int c : applied ? s : ctx.considered) {
+      const auto& ex = r.resolution.excluded;
+      if (std::find(ex.begin(), ex.end(), c) == ex.end()) rest.push_back(c);
     }
-    if (ctx.expected == AnswerKind::kChoice && complement.size() == 1) {
-      return Make(Act::kSelect, base * 0.9f, complement[0]);
+    if (ctx.expected == AnswerKind::kChoice && rest.size() == 1 && !r.resolution.excluded.empty()) {
+      return Make(Act::kSelect, base * 0.9f, rest[0]);
     }
     return Make(Act::kDeny, base * 0.9f);
   }
@@ -162,7 +164,7 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   if (r.tags.Has(Cue::kAny) && !unique) return Make(Act::kAny, base);
   // Answering "what should I do?", naming an object or attribute describes what to ground next.
   if (ctx.expected == AnswerKind::kDescription && (r.resolution.applied || r.refs.Any()) &&
-      !r.tags.negated_reference) {
+      !r.refs.AnyNegated()) {
     return Rephrase(r, ctx, base * 0.9f, unique ? s[0] : -1);
   }
   if (ctx.expected == AnswerKind::kYesNo && r.tags.LastYesNo() != Cue::kYes &&

@@ -258,11 +258,35 @@ bool IsRelation(const std::vector<std::string>& tokens, size_t i) {
            cues.IsOneWord(head) || cues.IsFiller(head) || cues.OrdinalOf(head) != -1);
 }
 
+// Moves what the last token added to the positive lists into the negated ones.
+template <typename T>
+void MoveTail(std::vector<T>* from, size_t keep, std::vector<T>* to) {
+  for (size_t k = keep; k < from->size(); ++k) to->push_back(std::move((*from)[k]));
+  from->resize(keep);
+}
+
 References FindReferences(const std::vector<std::string>& tokens, const CueTags& tags,
                           const AnswerContext& ctx) {
   Scan scan{tokens, tags, ctx};
   TakeAnnotatedAttributes(&scan);
-  for (size_t i = 0; i < tokens.size(); ++i) i = ScanToken(&scan, i);
+  bool negated = false;
+  size_t next_negation = 0;
+  for (size_t i = 0; i < tokens.size(); ++i) {
+    if (next_negation < tags.negations.size() && tags.negations[next_negation] == i) {
+      negated = true;
+      ++next_negation;
+    } else if (IsPunct(tokens[i]) || tokens[i] == "but") {
+      negated = false;
+    }
+    References& out = scan.out;
+    const size_t attributes = out.attributes.size(), objects = out.objects.size(),
+                 positional = out.positional.size();
+    i = ScanToken(&scan, i);
+    if (!negated) continue;
+    MoveTail(&out.attributes, attributes, &out.negated_attributes);
+    MoveTail(&out.objects, objects, &out.negated_objects);
+    MoveTail(&out.positional, positional, &out.negated_positional);
+  }
   // A relation phrase with no content word after it names no landmark.
   std::vector<LandmarkRef> kept;
   for (LandmarkRef& l : scan.out.landmarks) {

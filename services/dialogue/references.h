@@ -42,6 +42,14 @@ struct References {
   std::vector<PositionalRef> positional;
   std::vector<std::string> unknown_words;
   bool clause = false;  // A relative clause after "one" ("the one i use for tea").
+  // References inside a negation's scope (from "not" to the next punctuation or
+  // "but"): "not the red one" -> negated_attributes {"red"}.
+  std::vector<std::string> negated_attributes, negated_objects;
+  std::vector<PositionalRef> negated_positional;
+
+  bool AnyNegated() const {
+    return !negated_attributes.empty() || !negated_objects.empty() || !negated_positional.empty();
+  }
 
   bool Any() const {
     return !attributes.empty() || !objects.empty() || !novel_objects.empty() ||

@@ -122,6 +122,25 @@ std::vector<int> ByPosition(const std::vector<int>& set, const PositionalRef& re
   return pick >= 0 ? std::vector<int>{set[pick]} : set;
 }
 
+// The offered candidates that negated references name: "not the red one",
+// "not the mug", "not the one on the left".
+std::vector<int> Excluded(const References& refs, const AnswerContext& ctx) {
+  std::vector<int> out;
+  for (int c : ctx.considered) {
+    bool named = false;
+    for (const std::string& a : refs.negated_attributes) named |= CandidateMatchesAttribute(ctx, c, a);
+    for (const std::string& o : refs.negated_objects) named |= SameObject(o, ctx.candidates[c].object_head);
+    if (named) out.push_back(c);
+  }
+  for (const PositionalRef& ref : refs.negated_positional) {
+    std::vector<int> pick = ByPosition(ctx.considered, ref, ctx);
+    if (pick.size() == 1 && std::find(out.begin(), out.end(), pick[0]) == out.end()) {
+      out.push_back(pick[0]);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<int> ByLandmark(const std::vector<int>& set, const LandmarkRef& ref,
@@ -170,6 +189,7 @@ Resolution Resolve(const References& refs, const AnswerContext& ctx,
     r.remaining = ByPosition(r.remaining, ref, ctx);
     r.applied = true;
   }
+  r.excluded = Excluded(refs, ctx);
   return r;
 }
 

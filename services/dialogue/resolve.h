@@ -19,6 +19,7 @@ struct Resolution {
   bool applied = false;         // Some reference narrowed or addressed the set.
   bool landmark_in_scene = false;  // Every landmark is a scene region whose relation narrowed the set.
   bool landmark_resolved = false;  // A landmark relation narrowed the set.
+  std::vector<int> excluded;       // Offered candidates a negated reference names.
 };
 
 Resolution Resolve(const References& refs, const AnswerContext& ctx,
