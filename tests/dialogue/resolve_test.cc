@@ -1,0 +1,82 @@
+// Specification of resolution against the candidates and the scene.
+#include "services/dialogue/resolve.h"
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/dialogue/stage_test_util.h"
+
+namespace dialogue {
+namespace {
+
+using ::testing::ElementsAre;
+
+// Three cups left to right; a plate under the left one, a laptop beside the
+// right one, a book behind the middle one.
+AnswerContext Scene() {
+  std::vector<Candidate> cups = {StageCand("a red cup", 100, 200, 40, 50),
+                                 StageCand("a white cup", 300, 200, 40, 50),
+                                 StageCand("a blue cup", 500, 200, 40, 50)};
+  std::vector<Region> scene = {{{90, 245, 80, 20}, "a plate"},
+                               {{560, 170, 70, 80}, "an open laptop"},
+                               {{290, 150, 60, 80}, "a book"}};
+  return StageContext("the cup", cups, AnswerKind::kChoice, scene);
+}
+
+Resolution Res(const std::string& reply, const AnswerContext& ctx = Scene()) {
+  std::vector<std::string> tokens = Toks(reply);
+  CueTags tags = TagCues(tokens, ctx);
+  return Resolve(FindReferences(tokens, tags, ctx), ctx, RelationOptions());
+}
+
+TEST(ResolveTest, AttributesNarrowToTheBestMatch) {
+  EXPECT_THAT(Res("the white one").remaining, ElementsAre(1));
+  EXPECT_THAT(Res("the red cup").remaining, ElementsAre(0));
+}
+
+TEST(ResolveTest, PositionsAndOrdinalsPickAmongTheRest) {
+  EXPECT_THAT(Res("the one on the right").remaining, ElementsAre(2));
+  EXPECT_THAT(Res("the middle one").remaining, ElementsAre(1));
+  EXPECT_THAT(Res("the first one").remaining, ElementsAre(0));
+  EXPECT_THAT(Res("the last").remaining, ElementsAre(2));
+}
+
+TEST(ResolveTest, RelationsToSceneRegions) {
+  Resolution r = Res("the one next to the laptop");
+  EXPECT_THAT(r.remaining, ElementsAre(2));
+  EXPECT_TRUE(r.landmark_in_scene);
+  EXPECT_THAT(Res("the one on the plate").remaining, ElementsAre(0));
+  EXPECT_THAT(Res("the cup in front of the book").remaining, ElementsAre(1));
+  EXPECT_THAT(Res("the one by the computer").remaining, ElementsAre(2));  // laptop ~ computer
+}
+
+TEST(ResolveTest, BetweenTwoLandmarks) {
+  std::vector<Candidate> cups = {StageCand("a cup", 100), StageCand("a cup", 300),
+                                 StageCand("a cup", 500)};
+  std::vector<Region> scene = {{{180, 200, 60, 50}, "a plate"}, {{380, 200, 60, 50}, "a book"}};
+  const AnswerContext ctx = StageContext("the cup", cups, AnswerKind::kChoice, scene);
+  EXPECT_THAT(Res("the one between the plate and the book", ctx).remaining, ElementsAre(1));
+  EXPECT_THAT(Res("the one between the book and the plate", ctx).remaining, ElementsAre(1));
+}
+
+TEST(ResolveTest, ALandmarkMissingFromTheSceneDoesNotSettleIt) {
+  Resolution r = Res("the one next to the sink");
+  EXPECT_FALSE(r.landmark_in_scene);
+  EXPECT_THAT(r.remaining, ElementsAre(0, 1, 2));
+}
+
+TEST(ResolveTest, WithoutASceneTheCaptionNamesTheLandmark) {
+  const AnswerContext ctx = StageContext(
+      "the cup", {StageCand("a cup on the table", 10), StageCand("a cup on the shelf", 300)},
+      AnswerKind::kChoice);
+  Resolution r = Res("the one on the shelf", ctx);
+  EXPECT_THAT(r.remaining, ElementsAre(1));
+  EXPECT_FALSE(r.landmark_in_scene);
+}
+
+TEST(ResolveTest, NegatedReferencesExclude) {
+  EXPECT_THAT(Res("not the red one").excluded, ElementsAre(0));
+  EXPECT_THAT(Res("not the one on the left").excluded, ElementsAre(0));
+}
+
+}  // namespace
+}  // namespace dialogue
