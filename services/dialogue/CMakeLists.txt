@@ -2,7 +2,7 @@
 # parsed once by cues.cc.
 set(TTR_CUE_LISTS yes.txt no.txt any.txt abort.txt unsure.txt intensifiers.txt hedges.txt
     fillers.txt glue.txt known_words.txt typo_targets.txt short_words.txt one_words.txt
-    determiners.txt clause_openers.txt question_openers.txt trailers.txt ordinals.tsv
+    determiners.txt fetch_verbs.txt clause_openers.txt question_openers.txt trailers.txt ordinals.tsv
     numbers.tsv positions.tsv sizes.tsv relations.tsv)
 set(TTR_CUE_ENTRIES "")
 set(TTR_CUE_FILES)

@@ -7,29 +7,50 @@ namespace {
 
 bool IsNegation(const std::string& t) { return t == "not" || t == "n't" || t == "never"; }
 
+// Tokens phrase `p` covers from tokens[i], letting intensifiers sit inside it
+// ("don't really care", "doesn't actually matter"); 0 when it does not match.
+size_t Covers(const CuePhrase& p, const std::vector<std::string>& tokens, size_t i) {
+  const CueLexicon& cues = CueLexicon::Get();
+  size_t t = i;
+  for (size_t k = 0; k < p.words.size(); ++k, ++t) {
+    while (k > 0 && t < tokens.size() && tokens[t] != p.words[k] && cues.IsIntensifier(tokens[t])) {
+      ++t;
+    }
+    if (t >= tokens.size() || tokens[t] != p.words[k]) return 0;
+  }
+  return t - i;
+}
+
+// "leave it by the door", "drop it there": a stop phrase ending in "it" that
+// goes on to say where is a placement, not a stop.
+bool PlacesIt(const CuePhrase& p, const std::vector<std::string>& tokens, size_t end) {
+  if (p.cue != Cue::kAbort || p.words.back() != "it" || end >= tokens.size()) return false;
+  const std::string& next = tokens[end];
+  return next == "there" || next == "here" || CueLexicon::Get().RelationOf(next) != nullptr;
+}
+
 // The longest cue phrase starting at tokens[i] (higher priority on equal
-// length); nullptr when none. Records a "not" before a reference in `tags`.
+// length) and the tokens it covers; nullptr when none. Records a "not" before
+// a reference in `tags`.
 const CuePhrase* MatchAt(const std::vector<std::string>& tokens, size_t i,
-                         const AnswerContext& ctx, CueTags* tags) {
+                         const AnswerContext& ctx, CueTags* tags, size_t* covered) {
   const CueLexicon& cues = CueLexicon::Get();
   const std::vector<int>* starting = cues.PhrasesStartingWith(tokens[i]);
   if (starting == nullptr) return nullptr;
   const CuePhrase* best = nullptr;
   for (int index : *starting) {
     const CuePhrase& p = cues.phrases()[index];
-    if (i + p.words.size() > tokens.size()) continue;
-    bool match = true;
-    for (size_t k = 0; k < p.words.size() && match; ++k) match = tokens[i + k] == p.words[k];
-    if (!match) continue;
+    const size_t n = Covers(p, tokens, i);
+    if (n == 0 || PlacesIt(p, tokens, i + n)) continue;
     if (p.words[0] == "right" && PositionalRight(ctx, tokens, i)) continue;
     if (IsNegation(p.words[0]) && p.words.size() == 1 && NegatesReference(tokens, i, ctx)) {
       tags->negated_reference = true;
       if (tags->negations.empty() || tags->negations.back() != i) tags->negations.push_back(i);
       continue;
     }
-    if (!best || p.words.size() > best->words.size() ||
-        (p.words.size() == best->words.size() && CuePriority(p.cue) > CuePriority(best->cue))) {
+    if (!best || n > *covered || (n == *covered && CuePriority(p.cue) > CuePriority(best->cue))) {
       best = &p;
+      *covered = n;
     }
   }
   return best;
@@ -96,17 +117,18 @@ CueTags TagCues(const std::vector<std::string>& tokens, const AnswerContext& ctx
   CueTags tags;
   tags.per_token.assign(tokens.size(), Cue::kNone);
   for (size_t i = 0; i < tokens.size();) {
-    const CuePhrase* best = MatchAt(tokens, i, ctx, &tags);
+    size_t covered = 0;
+    const CuePhrase* best = MatchAt(tokens, i, ctx, &tags, &covered);
     if (!best) {
       ++i;
       continue;
     }
-    for (size_t k = 0; k < best->words.size(); ++k) tags.per_token[i + k] = best->cue;
+    for (size_t k = 0; k < covered; ++k) tags.per_token[i + k] = best->cue;
     tags.cues.push_back({i, best->cue});
     if (tokens[i] == "other" || (i + 1 < tokens.size() && tokens[i + 1] == "other")) {
       tags.other_one = true;
     }
-    i += best->words.size();
+    i += covered;
   }
   ApplyNegationScope(tokens, &tags);
   return tags;

@@ -69,7 +69,7 @@ absl::Status CueLexicon::AddList(const std::string& name, const std::string& tex
       {"known_words.txt", &known_},       {"short_words.txt", &short_words_},
       {"one_words.txt", &one_words_},     {"determiners.txt", &determiners_},
       {"clause_openers.txt", &clause_openers_}, {"question_openers.txt", &question_openers_},
-      {"trailers.txt", &trailers_},       {"typo_targets.txt", nullptr}};
+      {"trailers.txt", &trailers_},       {"fetch_verbs.txt", &fetch_verbs_},       {"typo_targets.txt", nullptr}};
   const Cue cue = PhraseCue(name);
   for (const auto& [n, line] : Lines(text)) {
     auto bad = [&, n = n](absl::string_view why) {
@@ -176,6 +176,12 @@ bool CueLexicon::SizeOf(const std::string& w, Position* out) const {
 const RelationWord* CueLexicon::RelationOf(const std::string& w) const {
   auto it = relations_.find(w);
   return it == relations_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> CueLexicon::RelationWords() const {
+  std::vector<std::string> out;
+  for (const auto& [word, relation] : relations_) out.push_back(word);
+  return out;
 }
 
 }  // namespace dialogue

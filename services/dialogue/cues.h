@@ -65,6 +65,7 @@ class CueLexicon {
   bool IsClauseOpener(const std::string& w) const { return clause_openers_.contains(w); }
   bool IsQuestionOpener(const std::string& w) const { return question_openers_.contains(w); }
   bool IsTrailer(const std::string& w) const { return trailers_.contains(w); }
+  bool IsFetchVerb(const std::string& w) const { return fetch_verbs_.contains(w); }
   const std::vector<std::string>& typo_targets() const { return typo_targets_; }
   const absl::flat_hash_set<std::string>& known_words() const { return known_; }
   const absl::flat_hash_set<std::string>& fillers() const { return fillers_; }
@@ -79,6 +80,8 @@ class CueLexicon {
   bool SizeOf(const std::string& w, Position* out) const;
   // Relation a word introduces; nullptr when it introduces none.
   const RelationWord* RelationOf(const std::string& w) const;
+  // Every word of relations.tsv ("next", "beside", ...), for typo correction.
+  std::vector<std::string> RelationWords() const;
 
  private:
   CueLexicon() = default;
@@ -87,7 +90,7 @@ class CueLexicon {
   std::vector<CuePhrase> phrases_;
   absl::flat_hash_map<std::string, std::vector<int>> by_first_;
   absl::flat_hash_set<std::string> cue_words_, fillers_, glue_, hedges_, intensifiers_, known_,
-      short_words_, one_words_, determiners_, clause_openers_, question_openers_, trailers_;
+      short_words_, one_words_, determiners_, clause_openers_, question_openers_, trailers_, fetch_verbs_;
   std::vector<std::string> typo_targets_;
   absl::flat_hash_map<std::string, int> ordinals_, numbers_;
   absl::flat_hash_map<std::string, Position> positions_, sizes_;

@@ -162,6 +162,11 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
     return Rephrase(r, ctx, base * 0.9f, unique && !novel ? s[0] : -1);
   }
   if (r.tags.Has(Cue::kAny) && !unique) return Make(Act::kAny, base);
+  // "just grab one" answering "which one?": any of them.
+  if (r.refs.fetch_one && !r.resolution.applied && ctx.expected == AnswerKind::kChoice &&
+      r.tags.LastYesNo() == Cue::kNone) {
+    return Make(Act::kAny, base * 0.8f);
+  }
   // Answering "what should I do?", naming an object or attribute describes what to ground next.
   if (ctx.expected == AnswerKind::kDescription && (r.resolution.applied || r.refs.Any()) &&
       !r.refs.AnyNegated()) {

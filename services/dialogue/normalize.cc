@@ -32,6 +32,9 @@ const BaseTargets& GetBaseTargets() {
       }
     }
     for (const std::string& w : cues.typo_targets()) add(w, 1);
+    for (const std::string& w : cues.RelationWords()) {
+      if (w.size() >= 3) add(w, 1);
+    }
     for (const std::string& w : cues.known_words()) add(w, 2);
     for (const std::string& w : cues.fillers()) {
       if (w.size() >= 3) add(w, 2);
@@ -76,7 +79,10 @@ int EditKey(const std::string& t, const std::string& cand, int rank) {
   if (std::abs(static_cast<int>(cand.size()) - static_cast<int>(t.size())) > allowed) return -1;
   const int d = EditDistance(t, cand);
   if (d > allowed) return -1;
-  return d * 100 + rank * 10 + (cand[0] == t[0] ? 0 : 1);
+  // On a tie a dropped letter ("nevr" -> "never") beats a changed one ("near").
+  size_t k = 0;
+  for (char ch : cand) k += k < t.size() && ch == t[k];
+  return d * 100 + rank * 10 + (k == t.size() ? 0 : 2) + (cand[0] == t[0] ? 0 : 1);
 }
 
 // Splits "whiteone" into "white" + "one" when the head is a word in play.

@@ -31,6 +31,7 @@ struct Scan {
   References out;
   std::set<std::string> annotated_words;  // Attribute words taken from the annotation.
   bool after_preposition = false;
+  bool in_goal = false;  // "bring it to the kitchen": words that say where, not which.
 
   const std::string& At(size_t i) const {
     static const std::string* empty = new std::string();
@@ -66,9 +67,20 @@ void TakeAnnotatedAttributes(Scan* s) {
 // words it used. False when tokens[*i] is no ordinal.
 bool TakeOrdinal(Scan* s, size_t* i) {
   const std::string& t = s->tokens[*i];
+  // An ordinal after a content word, or after a verb with a pronoun subject,
+  // says when rather than which ("whichever you find first").
+  const std::string& prev = *i > 0 ? s->tokens[*i - 1] : "";
+  const std::string& prev2 = *i > 1 ? s->tokens[*i - 2] : "";
+  const bool after_verb = (prev2 == "you" || prev2 == "i" || prev2 == "we") &&
+                          !s->cues.IsDeterminer(prev) && !IsPunct(prev);
+  if (after_verb || (!prev.empty() && !IsPunct(prev) && !s->cues.IsDeterminer(prev) &&
+                     !s->cues.IsFiller(prev) && !s->cues.IsCueWord(prev) &&
+                     !s->cues.IsGlue(prev) && prev != "number" && prev != "option")) {
+    return false;
+  }
   const std::string& next = s->At(*i + 1);
   int ord = s->cues.OrdinalOf(t);
-  if (ord == -1 && t == "number") {
+  if (ord == -1 && (t == "number" || t == "option")) {
     ord = next == "one" ? 0 : s->cues.NumberOf(next);
     if (ord != -1) ++*i;
   } else if (ord == -1 && (next == "one" || next.empty() || IsPunct(next))) {
@@ -195,9 +207,33 @@ void TakeWord(Scan* s, size_t i) {
     return;
   }
   if (s->cues.IsOneWord(t) && RelativeClauseAfter(*s, i)) s->out.clause = true;
+  if (t == "one" && i > 0 && (s->cues.IsFetchVerb(s->tokens[i - 1]) ||
+                              (i > 1 && s->tokens[i - 1] == "me" &&
+                               s->cues.IsFetchVerb(s->tokens[i - 2])))) {
+    s->out.fetch_one = true;
+  }
   if (s->cues.IsOneWord(t) || s->cues.IsFiller(t) || s->cues.IsDeterminer(t)) return;
   if (std::isdigit(static_cast<unsigned char>(t[0]))) return;
   TakeContentWord(s, i);
+}
+
+// True when tokens[i] opens a phrase saying where to take the object: "to",
+// "into", "onto" not linking a relation ("next to") nor a side ("to the
+// left"), or a relation word right after "it" / "them" / "that" ("put it on the
+// table", "leave it by the door").
+bool OpensGoal(const Scan& s, size_t i) {
+  const std::string& t = s.tokens[i];
+  const std::string& prev = i > 0 ? s.tokens[i - 1] : "";
+  if (s.cues.RelationOf(t) != nullptr && (prev == "it" || prev == "them" || prev == "that")) {
+    return true;
+  }
+  if (t != "to" && t != "into" && t != "onto") return false;
+  if (s.cues.RelationOf(prev) != nullptr) return false;
+  size_t k = i + 1;
+  while (k < s.tokens.size() && s.cues.IsDeterminer(s.tokens[k])) ++k;
+  Position p;
+  const std::string& head = s.At(k);
+  return !(head == "left" || head == "right" || s.cues.PositionOf(head, &p));
 }
 
 // One token of the scan; returns the index of the last token it used.
@@ -206,6 +242,11 @@ size_t ScanToken(Scan* s, size_t i) {
   if (s->tags.per_token[i] != Cue::kNone && !s->SideRight(i)) return i;
   if (IsPunct(t)) {
     s->after_preposition = false;
+    s->in_goal = false;
+    return i;
+  }
+  if (s->in_goal || OpensGoal(*s, i)) {
+    s->in_goal = true;
     return i;
   }
   if (TakeOrdinal(s, &i)) return i;

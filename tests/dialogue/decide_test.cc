@@ -152,5 +152,31 @@ TEST(DecideTest, BareHedgeOnlyAnswersAYesNoQuestion) {
   EXPECT_FALSE(IsBareHedge({"probably", "not"}, AnswerKind::kYesNo));
 }
 
+TEST(DecideTest, ChattyYesThatSaysWhereToTakeIt) {
+  for (const char* a : {"yes, that's the cup i was talking about, thank you so much!",
+                        "oh yeah that's definitely it, thanks robot", "yep! bring it to me please",
+                        "sure, go ahead and bring it to the kitchen", "yes, put it on the table",
+                        "yeah, take it to the living room", "ok, bring that over to my desk",
+                        "yes and please hurry", "yeah that's fine, just leave it by the door"}) {
+    EXPECT_EQ(YesNo(a), Act::kAffirm) << a;
+  }
+}
+
+TEST(DecideTest, ChattyNo) {
+  for (const char* a : {"no, that's not the one i wanted, sorry", "uh no, that's not what i meant",
+                        "nah that's the wrong colour", "no, wrong colour", "nope, keep looking",
+                        "no, look again please", "sorry, no"}) {
+    EXPECT_EQ(Read(State::kAM, "the red cup", kBlueCup, a).act, Act::kDeny) << a;
+  }
+}
+
+TEST(DecideTest, ChattyDontCare) {
+  for (const char* a : {"i don't really care, just bring me one", "honestly either one is fine",
+                        "any of them works, thanks", "it doesn't really matter which one",
+                        "whichever you find first", "just grab one", "take any of them"}) {
+    EXPECT_EQ(Read(State::kAOA, "the cup", kRedWhite, a).act, Act::kAny) << a;
+  }
+}
+
 }  // namespace
 }  // namespace dialogue
