@@ -163,7 +163,7 @@ Question RenderAA(const AskInput& in, const AskOptions& options) {
   return q;
 }
 
-Question RenderAOA(const AskInput& in) {
+Question RenderAOA(const AskInput& in, const AskOptions& options) {
   std::vector<int> set = QuestionCandidates(in.argument, in.candidates);
   std::vector<Attribute> shared = ShownAttributes(in.candidates[set[0]].attributes);
   std::map<std::string, int> head_count;
@@ -191,13 +191,25 @@ Question RenderAOA(const AskInput& in) {
   Question q;
   q.state = State::kAOA;
   q.expected_answer = AnswerKind::kChoice;
+  q.phrasing = Phrasing(in.seed, in.attempt, NumPhrasings(State::kAOA));
+  // Phrasing 2 may place one look-alike by a landmark only it has ("one next to the laptop").
+  int by_landmark = -1;
+  std::string landmark;
+  if (q.phrasing == 2 && order.size() <= 3 && !in.scene_regions.empty()) {
+    const std::vector<std::string> heads = RegionHeads(in.scene_regions);
+    for (size_t k = 0; k < order.size() && by_landmark < 0; ++k) {
+      landmark = UniqueLandmarkPhrase(in.candidates, order, k, in.scene_regions, heads,
+                                      options.relations);
+      if (!landmark.empty()) by_landmark = static_cast<int>(k);
+    }
+  }
   std::vector<std::string> ones;
   for (size_t k = 0; k < order.size(); ++k) {
-    q.options.push_back({order[k], "the one " + pos[k]});
-    ones.push_back("one " + pos[k]);
+    const std::string where = static_cast<int>(k) == by_landmark ? landmark : pos[k];
+    q.options.push_back({order[k], "the one " + where});
+    ones.push_back("one " + where);
   }
   std::string n = std::to_string(set.size());
-  q.phrasing = Phrasing(in.seed, in.attempt, NumPhrasings(State::kAOA));
   switch (q.phrasing) {
     case 0:
       q.text = absl::StrCat("I see ", n, " ", noun, ". Which one did you mean?");
@@ -413,7 +425,7 @@ absl::StatusOr<AskResult> Ask(const AskInput& raw, const AskOptions& options) {
   switch (in.state) {
     case State::kNQ: result.acknowledgement = Acknowledgement(in); break;
     case State::kAA: result.question = RenderAA(in, options); break;
-    case State::kAOA: result.question = RenderAOA(in); break;
+    case State::kAOA: result.question = RenderAOA(in, options); break;
     case State::kIMA:
     case State::kAM:
     case State::kANF: result.question = SingleCandidateQuestion(in, in.state); break;

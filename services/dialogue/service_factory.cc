@@ -5,7 +5,7 @@
 
 ABSL_FLAG(int, dialogue_max_candidates, 64,
           "Most candidates one Ask/Interpret request may carry (1..10000).");
-ABSL_FLAG(int, dialogue_max_listed, 4,
+ABSL_FLAG(int, dialogue_max_listed, 3,
           "Candidates an AA question names one by one before summarising the rest (1..64).");
 ABSL_FLAG(bool, dialogue_correct_typos, true,
           "Correct misspelt words in answers against the words in play.");

@@ -77,5 +77,29 @@ TEST(CueTaggerTest, RightIsASideWhenAnsweringWhichOne) {
   EXPECT_TRUE(Tag("right", YesNoContext()).Has(Cue::kYes));
 }
 
+TEST(CueTaggerTest, HedgedAgreementIsAYesAndItsNegationANo) {
+  for (const char* reply : {"i believe so", "i reckon so", "looks like it", "seems so",
+                            "i hope so"}) {
+    EXPECT_EQ(Tag(reply).LastYesNo(), Cue::kYes) << reply;
+  }
+  for (const char* reply : {"i don't believe so", "i'm afraid not", "uh-uh",
+                            "doesn't look like it"}) {
+    EXPECT_EQ(Tag(reply).LastYesNo(), Cue::kNo) << reply;
+  }
+}
+
+TEST(CueTaggerTest, IntensifiersMaySitInsideACuePhrase) {
+  EXPECT_TRUE(Tag("i don't really care").Has(Cue::kAny));
+  EXPECT_TRUE(Tag("it doesn't actually matter").Has(Cue::kAny));
+  EXPECT_TRUE(Tag("either way").Has(Cue::kAny));
+  EXPECT_TRUE(Tag("i'm easy").Has(Cue::kAny));
+}
+
+TEST(CueTaggerTest, PlacingItIsNotStopping) {
+  EXPECT_FALSE(Tag("leave it by the door").Has(Cue::kAbort));
+  EXPECT_FALSE(Tag("leave it there").Has(Cue::kAbort));
+  EXPECT_TRUE(Tag("leave it").Has(Cue::kAbort));
+}
+
 }  // namespace
 }  // namespace dialogue

@@ -5,6 +5,8 @@
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "absl/strings/str_split.h"
+#include "lexicon/lexicon.h"
 #include "services/dialogue/question.h"
 
 namespace dialogue {
@@ -136,6 +138,65 @@ TEST(OptionLabelsTest, NotFoundKeepsPluralAndPossessive) {
             "There are no keys that I can see. What should I do instead?");
   EXPECT_EQ(AskText(State::kNF, "the red cup", none, 0),
             "I can't find any red cup. What should I do?");
+}
+
+// Every AA and AOA question over sets of 2-6 chairs with merged, conflicting
+// attributes: no word twice in a row, no "1 others", one colour set per
+// option, at most three options named, and a plural after a count.
+TEST(OptionLabelsTest, QuestionsOverCrowdedScenesKeepTheirGrammar) {
+  const std::vector<std::vector<Attribute>> looks = {
+      {{"white", AttributeKind::kColour}, {"red and white", AttributeKind::kColour}},
+      {{"brown", AttributeKind::kColour}, {"white", AttributeKind::kColour}},
+      {{"white", AttributeKind::kColour}, {"metal", AttributeKind::kMaterial}},
+      {{"white", AttributeKind::kColour}},
+      {},
+      {{"empty", AttributeKind::kState}, {"white", AttributeKind::kColour}}};
+  const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
+  for (size_t n = 2; n <= looks.size(); ++n) {
+    std::vector<Candidate> chairs;
+    for (size_t i = 0; i < n; ++i) {
+      Candidate c = Cand("a chair", 40.0f + 90 * i);
+      c.attributes = looks[i];
+      chairs.push_back(c);
+    }
+    for (State state : {State::kAA, State::kAOA}) {
+      for (int phrasing = 0; phrasing < 3; ++phrasing) {
+        AskInput in;
+        in.state = state;
+        in.argument.text = "the chair";
+        in.candidates = chairs;
+        in.seed = 3;
+        in.attempt = phrasing;
+        absl::StatusOr<AskResult> r = Ask(in, AskOptions());
+        ASSERT_TRUE(r.ok());
+        const std::string& text = r->question->text;
+        EXPECT_EQ(DropRepeatedWords(text), text);
+        EXPECT_EQ(text.find(" 1 others"), std::string::npos) << text;
+        EXPECT_EQ(text.find(" 1 chair"), std::string::npos) << text;
+        if (state == State::kAOA) EXPECT_NE(text.find(std::to_string(n) + " "), std::string::npos);
+        for (const Option& o : r->question->options) {
+          // Colour words form one run ("red and white"), never two ("white red and white").
+          int runs = 0;
+          bool in_run = false;
+          for (absl::string_view w : absl::StrSplit(o.label, ' ')) {
+            const bool colour = lex.KindOf(w) == AttributeKind::kColour;
+            if (colour && !in_run) ++runs;
+            in_run = colour || (in_run && w == "and");
+          }
+          EXPECT_LE(runs, 1) << o.label;
+        }
+        if (state == State::kAA && n > 3) {
+          // "a, b, c and 2 others": three named items, then the summary.
+          size_t commas = 0;
+          for (size_t at = text.find(", "); at != std::string::npos; at = text.find(", ", at + 1)) {
+            ++commas;
+          }
+          EXPECT_EQ(commas, 2u) << text;
+          EXPECT_NE(text.find("other"), std::string::npos) << text;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -99,5 +99,33 @@ TEST_F(SpatialDialogueTest, ALandmarkThatIsNotInTheSceneIsANewDescription) {
   EXPECT_EQ(r.new_description, "the mug next to the sink");
 }
 
+TEST(SpatialLookAlikesTest, AskPlacesOneLookAlikeByItsLandmark) {
+  Candidate left, right;
+  left.caption = right.caption = "a white cup";
+  left.box = {80, 220, 50, 60};
+  right.box = {300, 215, 50, 62};
+  AskInput in;
+  in.state = State::kAOA;
+  in.argument.text = "the cup";
+  in.candidates = {left, right};
+  in.scene_regions = {{{370, 180, 160, 100}, "a laptop"}};
+  in.seed = 3;
+  in.attempt = 2;
+  absl::StatusOr<AskResult> r = Ask(in, AskOptions());
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->question->text,
+            "I can see 2 white cups, one on the left and one next to the laptop. Which one "
+            "should it be?");
+  InterpretInput answer;
+  answer.answer = "the one by the laptop";
+  answer.question = *r->question;
+  answer.candidates = in.candidates;
+  answer.argument = in.argument;
+  answer.scene_regions = in.scene_regions;
+  Interpretation read = Interpret(answer, InterpretOptions());
+  EXPECT_EQ(read.act, Act::kSelect);
+  EXPECT_EQ(read.choice, 1);
+}
+
 }  // namespace
 }  // namespace dialogue
