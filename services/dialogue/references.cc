@@ -217,16 +217,22 @@ void TakeWord(Scan* s, size_t i) {
   TakeContentWord(s, i);
 }
 
-// True when tokens[i] opens a phrase saying where to take the object: "to",
-// "into", "onto" not linking a relation ("next to") nor a side ("to the
-// left"), or a relation word right after "it" / "them" / "that" ("put it on the
-// table", "leave it by the door").
+// True when tokens[i] opens a phrase saying where to take the object or what
+// it is for: "to", "into", "onto" not linking a relation ("next to") nor a side
+// ("to the left"), "for" not after "one", or a relation word right after "it" /
+// "them" / "that" ("put it on the table") or after the speaker ("i'm in the
+// kitchen").
 bool OpensGoal(const Scan& s, size_t i) {
   const std::string& t = s.tokens[i];
   const std::string& prev = i > 0 ? s.tokens[i - 1] : "";
-  if (s.cues.RelationOf(t) != nullptr && (prev == "it" || prev == "them" || prev == "that")) {
-    return true;
+  const std::string& prev2 = i > 1 ? s.tokens[i - 2] : "";
+  const bool about_speaker = prev == "'m" || prev == "am" ||
+                             ((prev == "'re" || prev == "are") && (prev2 == "we" || prev2 == "you"));
+  if (s.cues.RelationOf(t) != nullptr &&
+      (prev == "it" || prev == "them" || prev == "that" || about_speaker)) {
+    return true;  // "put it on the table", "i'm in the kitchen".
   }
+  if (t == "for") return !s.cues.IsOneWord(prev);  // "it's for my coffee", not "the one for tea".
   if (t != "to" && t != "into" && t != "onto") return false;
   if (s.cues.RelationOf(prev) != nullptr) return false;
   size_t k = i + 1;

@@ -178,5 +178,22 @@ TEST(DecideTest, ChattyDontCare) {
   }
 }
 
+TEST(DecideTest, ConfusionAndStallingAreUnclear) {
+  for (const char* a : {"what do you mean?", "huh?", "sorry, i didn't catch that", "say that again",
+                        "hold on", "one sec", "let me think", "wait what", "i'm confused",
+                        "what are the options?", "which ones?", "where?", "hmm let me check",
+                        "i can't see it from here", "can you show me?"}) {
+    EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, a).act, Act::kUnclear) << a;
+    EXPECT_EQ(YesNo(a), Act::kUnclear) << a;
+  }
+}
+
+TEST(DecideTest, ChatWithoutADescriptionIsNotARephrase) {
+  for (const char* a : {"my mom wants it", "it's for my coffee", "i'm in the kitchen",
+                        "the kids broke the last one", "we're at the table now"}) {
+    EXPECT_NE(YesNo(a), Act::kRephrase) << a;
+  }
+}
+
 }  // namespace
 }  // namespace dialogue
