@@ -105,6 +105,18 @@ bool SplitGluedOne(const std::string& t, const std::set<std::string>& scene,
   return false;
 }
 
+// An unknown word whose doubled letter, once single, is a known word: "noo" ->
+// "no", "okk" -> "ok" (runs of three are CollapseRuns' job).
+std::string UndoubleIfUnknown(const std::string& t, const std::set<std::string>& scene) {
+  if (t.size() < 3 || scene.count(t) || KnownBase(t)) return t;
+  for (size_t i = 1; i < t.size(); ++i) {
+    if (t[i] != t[i - 1]) continue;
+    std::string single = t.substr(0, i) + t.substr(i + 1);
+    if (scene.count(single) || KnownBase(single)) return single;
+  }
+  return t;
+}
+
 }  // namespace
 
 std::vector<std::string> RawTokens(const AnswerContext& ctx, const std::string& answer) {
@@ -157,6 +169,7 @@ NormalizedAnswer Normalize(const std::vector<std::string>& raw, const AnswerCont
   for (const std::string& token : raw) {
     std::string t = CollapseRuns(token);
     if (SplitGluedOne(t, scene, &out.tokens)) continue;
+    t = UndoubleIfUnknown(t, scene);
     const bool skip = t.empty() || IsPunct(t) || scene.count(t) || KnownBase(t) ||
                       KnownBase(Singular(t)) || scene.count(Singular(t)) ||
                       std::isdigit(static_cast<unsigned char>(t[0]));

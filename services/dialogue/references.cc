@@ -212,7 +212,11 @@ void TakeWord(Scan* s, size_t i) {
                                s->cues.IsFetchVerb(s->tokens[i - 2])))) {
     s->out.fetch_one = true;
   }
-  if (s->cues.IsOneWord(t) || s->cues.IsFiller(t) || s->cues.IsDeterminer(t)) return;
+  // Intensifiers ("obviously", "definitely") only strengthen: never a noun.
+  if (s->cues.IsOneWord(t) || s->cues.IsFiller(t) || s->cues.IsDeterminer(t) ||
+      s->cues.IsIntensifier(t)) {
+    return;
+  }
   if (std::isdigit(static_cast<unsigned char>(t[0]))) return;
   TakeContentWord(s, i);
 }

@@ -195,5 +195,34 @@ TEST(DecideTest, ChatWithoutADescriptionIsNotARephrase) {
   }
 }
 
+TEST(DecideTest, ChattyChoices) {
+  struct Case { const char* reply; int choice; };
+  for (const Case& c : std::vector<Case>{
+           {"white please", 1},              {"the red one obviously", 0},
+           {"definitely the white one", 1},  {"the white one for sure", 1},
+           {"i'd go with the red one", 0},   {"let's say the white one", 1},
+           {"the red one, i think", 0},      {"red!", 0},
+           {"uh, white?", 1},                {"hmm the white one maybe", 1},
+           {"the latter", 1},                {"the former", 0},
+           {"right one", 1},                 {"the one on the left please", 0},
+           {"that white one", 1},            {"the white cup, thanks", 1},
+           {"white one pls", 1},             {"the 2nd", 1},
+           {"oh the red", 0},                {"i want the red one not the white one", 0}}) {
+    Interpretation r = Read(State::kAA, "the cup", kRedWhite, c.reply);
+    EXPECT_EQ(r.act, Act::kSelect) << c.reply;
+    EXPECT_EQ(r.choice, c.choice) << c.reply;
+  }
+}
+
+TEST(DecideTest, ChatSpellingsAndTypos) {
+  for (const char* a : {"ofc", "np", "yh", "defo", "okk", "yeahh", "yep yep", "kay", "yeha",
+                        "sur", "yesh", "no problem, go ahead"}) {
+    EXPECT_EQ(YesNo(a), Act::kAffirm) << a;
+  }
+  for (const char* a : {"noo", "nop", "nopee", "nahh", "na"}) {
+    EXPECT_EQ(YesNo(a), Act::kDeny) << a;
+  }
+}
+
 }  // namespace
 }  // namespace dialogue

@@ -94,6 +94,7 @@ TEST(ReferencesTest, NewObjectsNeedANounTheListsKnowOrAnAttribute) {
   EXPECT_THAT(Find("the bottle instead", AnswerKind::kYesNo).novel_objects, ElementsAre("bottle"));
   EXPECT_THAT(Find("a green gizmo", AnswerKind::kYesNo).novel_objects, ElementsAre("gizmo"));
   EXPECT_THAT(Find("the weather is nice", AnswerKind::kYesNo).novel_objects, IsEmpty());
+  EXPECT_THAT(Find("red obviously").novel_objects, IsEmpty());  // An intensifier is no noun.
 }
 
 TEST(ReferencesTest, ClausesThatDescribeAndClausesThatPointBack) {
