@@ -30,7 +30,6 @@ AnswerContext MakeContext(const InterpretInput& in) {
   ctx.expected = in.question.expected_answer;
   ctx.image_width = in.image_width;
   ctx.scene = in.scene_regions;
-  ctx.scene_heads = RegionHeads(ctx.scene);
   ctx.annotated = in.annotated;
   return ctx;
 }

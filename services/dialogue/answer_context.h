@@ -24,7 +24,6 @@ struct AnswerContext {
   AnswerKind expected = AnswerKind::kUnspecified;
   int image_width = 0;
   std::vector<Region> scene;                         // Every region of the scene.
-  std::vector<std::string> scene_heads;              // RegionHeads(scene).
   std::optional<common::AnnotatedPhrase> annotated;  // The language service's analysis.
 };
 

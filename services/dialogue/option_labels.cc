@@ -75,14 +75,20 @@ std::vector<Attribute> ShownAttributes(const std::vector<Attribute>& attributes)
   return out;
 }
 
-std::string UniqueLandmarkPhrase(const std::vector<Candidate>& candidates,
-                                 const std::vector<int>& set, size_t k,
-                                 const std::vector<Region>& scene,
-                                 const std::vector<std::string>& heads,
-                                 const RelationOptions& options) {
-  if (scene.empty()) return "";
-  std::vector<std::vector<Landmark>> landmarks;
-  for (int c : set) landmarks.push_back(FindLandmarks(candidates, c, scene, heads, options));
+std::vector<std::vector<Landmark>> SetLandmarks(const std::vector<Candidate>& candidates,
+                                                const std::vector<int>& set,
+                                                const std::vector<Region>& scene,
+                                                const RelationOptions& options) {
+  std::vector<std::vector<Landmark>> out(set.size());
+  if (scene.empty()) return out;
+  const std::vector<std::string> heads = RegionHeads(scene);
+  for (size_t k = 0; k < set.size(); ++k) {
+    out[k] = FindLandmarks(candidates, set[k], scene, heads, options);
+  }
+  return out;
+}
+
+std::string UniqueLandmarkPhrase(const std::vector<std::vector<Landmark>>& landmarks, size_t k) {
   auto has = [&](size_t member, Relation r, const std::string& head) {
     for (const Landmark& l : landmarks[member]) {
       if (!SameObject(l.head, head)) continue;
@@ -97,7 +103,7 @@ std::string UniqueLandmarkPhrase(const std::vector<Candidate>& candidates,
     for (const Landmark& l : landmarks[k]) {
       if (!has(k, r, l.head)) continue;
       bool unique = true;
-      for (size_t j = 0; j < set.size() && unique; ++j) unique = j == k || !has(j, r, l.head);
+      for (size_t j = 0; j < landmarks.size() && unique; ++j) unique = j == k || !has(j, r, l.head);
       if (unique) return std::string(RelationPhrase(r)) + " the " + l.head;
     }
   }
@@ -137,9 +143,9 @@ OptionNames NameOptions(const std::vector<Candidate>& candidates, const std::vec
       names.labels[members[m]] += " " + pos[members.size() > 1 ? m : members[m]];
     }
   }
-  const std::vector<std::string> heads = RegionHeads(scene);
+  const std::vector<std::vector<Landmark>> landmarks = SetLandmarks(candidates, set, scene, options);
   for (size_t k = 0; k < set.size(); ++k) {
-    const std::string phrase = UniqueLandmarkPhrase(candidates, set, k, scene, heads, options);
+    const std::string phrase = UniqueLandmarkPhrase(landmarks, k);
     names.landmark_labels.push_back(
         phrase.empty() ? "" : HeadOf(candidates[set[k]], head) + " " + phrase);
   }

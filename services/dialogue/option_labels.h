@@ -32,15 +32,17 @@ OptionNames NameOptions(const std::vector<Candidate>& candidates, const std::vec
                         const std::vector<Region>& scene, const std::string& head,
                         const RelationOptions& options);
 
-// The relation (if any) that candidates[set[k]] has with a region of some
-// object and no other member of the set has with a region of that object:
-// "next to the laptop"; "" when none. Relations are tried in the order next
-// to, on, under, in front of, behind, left of, right of.
-std::string UniqueLandmarkPhrase(const std::vector<Candidate>& candidates,
-                                 const std::vector<int>& set, size_t k,
-                                 const std::vector<Region>& scene,
-                                 const std::vector<std::string>& heads,
-                                 const RelationOptions& options);
+// The landmarks (relations.h FindLandmarks) of each member of `set`.
+std::vector<std::vector<Landmark>> SetLandmarks(const std::vector<Candidate>& candidates,
+                                                const std::vector<int>& set,
+                                                const std::vector<Region>& scene,
+                                                const RelationOptions& options);
+
+// The relation (if any) that member k has with a region of some object and no
+// other member has with a region of that object: "next to the laptop"; ""
+// when none. `landmarks` are SetLandmarks(...). Relations are tried in the
+// order next to, on, under, in front of, behind, left of, right of.
+std::string UniqueLandmarkPhrase(const std::vector<std::vector<Landmark>>& landmarks, size_t k);
 
 // The argument as the robot repeats it: attributes and head, plural when the
 // argument was ("the gloves" -> "gloves"), possessive turned round ("my" ->

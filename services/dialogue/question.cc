@@ -196,10 +196,10 @@ Question RenderAOA(const AskInput& in, const AskOptions& options) {
   int by_landmark = -1;
   std::string landmark;
   if (q.phrasing == 2 && order.size() <= 3 && !in.scene_regions.empty()) {
-    const std::vector<std::string> heads = RegionHeads(in.scene_regions);
+    const std::vector<std::vector<Landmark>> landmarks =
+        SetLandmarks(in.candidates, order, in.scene_regions, options.relations);
     for (size_t k = 0; k < order.size() && by_landmark < 0; ++k) {
-      landmark = UniqueLandmarkPhrase(in.candidates, order, k, in.scene_regions, heads,
-                                      options.relations);
+      landmark = UniqueLandmarkPhrase(landmarks, k);
       if (!landmark.empty()) by_landmark = static_cast<int>(k);
     }
   }

@@ -59,9 +59,10 @@ std::vector<std::string> LandmarkNouns(const std::vector<std::string>& words) {
 }
 
 std::vector<int> RegionsNamed(const AnswerContext& ctx, int c, const std::string& noun,
+                              const std::vector<std::string>& heads,
                               const RelationOptions& options, Relation relation, bool* any) {
   std::vector<int> hits;
-  for (const Landmark& l : FindLandmarks(ctx.candidates, c, ctx.scene, ctx.scene_heads, options)) {
+  for (const Landmark& l : FindLandmarks(ctx.candidates, c, ctx.scene, heads, options)) {
     if (!SameObject(noun, l.head)) continue;
     *any = true;
     if (std::find(l.relations.begin(), l.relations.end(), relation) != l.relations.end()) {
@@ -72,10 +73,11 @@ std::vector<int> RegionsNamed(const AnswerContext& ctx, int c, const std::string
 }
 
 bool BetweenNamed(const AnswerContext& ctx, int c, const std::vector<std::string>& nouns,
-                  const RelationOptions& options, bool* any) {
+                  const std::vector<std::string>& heads, const RelationOptions& options,
+                  bool* any) {
   if (nouns.size() < 2) return false;
   std::vector<int> first, second;
-  for (const Landmark& l : FindLandmarks(ctx.candidates, c, ctx.scene, ctx.scene_heads, options)) {
+  for (const Landmark& l : FindLandmarks(ctx.candidates, c, ctx.scene, heads, options)) {
     if (SameObject(nouns[0], l.head)) first.push_back(l.region);
     if (SameObject(nouns[1], l.head)) second.push_back(l.region);
   }
@@ -144,21 +146,21 @@ std::vector<int> Excluded(const References& refs, const AnswerContext& ctx) {
 }  // namespace
 
 std::vector<int> ByLandmark(const std::vector<int>& set, const LandmarkRef& ref,
-                            const AnswerContext& ctx, const RelationOptions& options,
-                            bool* in_scene) {
+                            const AnswerContext& ctx, const std::vector<std::string>& heads,
+                            const RelationOptions& options, bool* in_scene) {
   *in_scene = false;
   if (!ref.relation.has_value() || ctx.scene.empty()) return {};
   std::vector<int> keep;
   if (*ref.relation == Relation::kBetween) {
     for (int c : set) {
-      if (BetweenNamed(ctx, c, LandmarkNouns(ref.words), options, in_scene)) keep.push_back(c);
+      if (BetweenNamed(ctx, c, LandmarkNouns(ref.words), heads, options, in_scene)) keep.push_back(c);
     }
     return keep;
   }
   const std::string noun = LandmarkNoun(ref.words);
   for (Relation relation : {*ref.relation, Relation::kNear}) {
     for (int c : set) {
-      if (!RegionsNamed(ctx, c, noun, options, relation, in_scene).empty()) keep.push_back(c);
+      if (!RegionsNamed(ctx, c, noun, heads, options, relation, in_scene).empty()) keep.push_back(c);
     }
     if (!keep.empty() || *ref.relation != Relation::kNextTo) break;
   }
@@ -172,9 +174,12 @@ Resolution Resolve(const References& refs, const AnswerContext& ctx,
   if (!refs.attributes.empty()) r.remaining = ByAttributes(r.remaining, refs, ctx, &r.applied);
   if (!refs.objects.empty()) r.remaining = ByObjects(r.remaining, refs, ctx, &r.applied);
   r.landmark_in_scene = !refs.landmarks.empty();
+  // Region head nouns are read only when the reply names a landmark.
+  const std::vector<std::string> heads =
+      refs.landmarks.empty() ? std::vector<std::string>() : RegionHeads(ctx.scene);
   for (const LandmarkRef& ref : refs.landmarks) {
     bool in_scene = false;
-    std::vector<int> keep = ByLandmark(r.remaining, ref, ctx, options, &in_scene);
+    std::vector<int> keep = ByLandmark(r.remaining, ref, ctx, heads, options, &in_scene);
     // The scene settles the landmark only when the relation narrows the set.
     r.landmark_in_scene &= in_scene && !keep.empty() && keep.size() < r.remaining.size();
     if (keep.empty()) keep = ByCaptionLandmark(r.remaining, ref, ctx);

@@ -28,10 +28,10 @@ Resolution Resolve(const References& refs, const AnswerContext& ctx,
 // The candidates among `set` that stand in `ref`'s relation to a scene region
 // whose head noun is the landmark's (lexicon SameObject); next to falls back
 // to near when no candidate is next to one. Sets *in_scene when such a region
-// exists.
+// exists. `heads` are RegionHeads(ctx.scene).
 std::vector<int> ByLandmark(const std::vector<int>& set, const LandmarkRef& ref,
-                            const AnswerContext& ctx, const RelationOptions& options,
-                            bool* in_scene);
+                            const AnswerContext& ctx, const std::vector<std::string>& heads,
+                            const RelationOptions& options, bool* in_scene);
 
 }  // namespace dialogue
 
