@@ -1,6 +1,7 @@
 #include "services/dialogue/option_labels.h"
 
 #include <map>
+#include <set>
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_join.h"
@@ -17,10 +18,6 @@ using common::AttributeKind;
 
 std::string Key(const Attribute& a) { return lexicon::Lexicon::Get().CanonicalAttribute(a.text); }
 
-bool Has(const std::vector<Attribute>& attrs, const Attribute& a) {
-  for (const Attribute& b : attrs) {
-    if (Key(b) == Key(a)) return true;
-  }
   return false;
 }
 
@@ -29,22 +26,25 @@ std::string Phrase(const std::vector<Attribute>& attrs, const std::string& head)
   return joined.empty() ? head : joined + " " + head;
 }
 
-// The fewest own attributes that no other member shows: one attribute (types
-// last), else all of them when that set is unique; empty when none tells it apart.
-std::vector<Attribute> Distinguishing(const std::vector<std::vector<Attribute>>& own, size_t k) {
+// One option's attributes with their canonical keys, computed once.
+struct Member {
+  std::vector<Attribute> own;       // Shown attributes not shared by every member.
+  std::vector<std::string> keys;    // Canonical form of each of `own`.
+  std::string set_key;              // AttributeSetKey(own).
+};
+
+// The fewest own attributes that no other member has (`members_with` counts
+// the members having each key): one attribute (types last), else all of them
+// when that set is unique (`set_count`); empty when none tells it apart.
+std::vector<Attribute> Distinguishing(const Member& m, const std::map<std::string, int>& members_with,
+                                      const std::map<std::string, int>& set_count) {
   for (bool types : {false, true}) {
-    for (const Attribute& a : own[k]) {
-      if ((a.kind == AttributeKind::kType) != types) continue;
-      bool unique = true;
-      for (size_t j = 0; j < own.size() && unique; ++j) unique = j == k || !Has(own[j], a);
-      if (unique) return {a};
+    for (size_t i = 0; i < m.own.size(); ++i) {
+      if ((m.own[i].kind == AttributeKind::kType) != types) continue;
+      if (members_with.at(m.keys[i]) == 1) return {m.own[i]};
     }
   }
-  const std::string key = lexicon::Lexicon::Get().AttributeSetKey(own[k]);
-  for (size_t j = 0; j < own.size(); ++j) {
-    if (j != k && lexicon::Lexicon::Get().AttributeSetKey(own[j]) == key) return {};
-  }
-  return own[k];
+  return set_count.at(m.set_key) == 1 ? m.own : std::vector<Attribute>();
 }
 
 std::string HeadOf(const Candidate& c, const std::string& fallback) {
@@ -55,22 +55,28 @@ std::string HeadOf(const Candidate& c, const std::string& fallback) {
 
 std::vector<Attribute> ShownAttributes(const std::vector<Attribute>& attributes) {
   const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
+  std::vector<std::string> keys;
+  std::vector<bool> colour;
+  for (const Attribute& a : attributes) {
+    keys.push_back(Key(a));
+    colour.push_back(lex.KindOf(a.text) == AttributeKind::kColour);
+  }
   std::vector<Attribute> out;
+  std::set<std::string> shown;
   bool colour_shown = false;
   for (size_t i = 0; i < attributes.size(); ++i) {
-    const Attribute& a = attributes[i];
-    if (Has(out, a)) continue;
-    if (lex.KindOf(a.text) == AttributeKind::kColour) {
+    if (shown.count(keys[i])) continue;
+    if (colour[i]) {
       bool covered = false;
-      for (size_t j = 0; j < attributes.size(); ++j) {
-        covered |= j != i && Key(attributes[j]) != Key(a) &&
-                   lex.KindOf(attributes[j].text) == AttributeKind::kColour &&
-                   lex.AttributeMatches(a.text, attributes[j].text);
+      for (size_t j = 0; j < attributes.size() && !covered; ++j) {
+        covered = j != i && colour[j] && keys[j] != keys[i] &&
+                  lex.AttributeMatches(attributes[i].text, attributes[j].text);
       }
       if (covered || colour_shown) continue;
       colour_shown = true;
     }
-    out.push_back(a);
+    shown.insert(keys[i]);
+    out.push_back(attributes[i]);
   }
   return out;
 }
@@ -113,25 +119,36 @@ std::string UniqueLandmarkPhrase(const std::vector<std::vector<Landmark>>& landm
 OptionNames NameOptions(const std::vector<Candidate>& candidates, const std::vector<int>& set,
                         const std::vector<Region>& scene, const std::string& head,
                         const RelationOptions& options) {
-  std::vector<std::vector<Attribute>> shown;
-  for (int i : set) shown.push_back(ShownAttributes(candidates[i].attributes));
-  std::vector<std::vector<Attribute>> own(set.size());
-  for (size_t k = 0; k < set.size(); ++k) {
-    for (const Attribute& a : shown[k]) {
-      bool shared = true;
-      for (size_t j = 0; j < set.size() && shared; ++j) shared = Has(shown[j], a);
-      if (!shared) own[k].push_back(a);
+  // Each member's shown attributes, keyed once; how many members show each key.
+  std::vector<std::vector<std::pair<Attribute, std::string>>> shown;
+  std::map<std::string, int> members_with;
+  for (int i : set) {
+    std::set<std::string> seen;
+    shown.emplace_back();
+    for (const Attribute& a : ShownAttributes(candidates[i].attributes)) {
+      shown.back().push_back({a, Key(a)});
+      if (seen.insert(shown.back().back().second).second) ++members_with[shown.back().back().second];
     }
+  }
+  std::vector<Member> members(set.size());
+  std::map<std::string, int> set_count;
+  for (size_t k = 0; k < set.size(); ++k) {
+    for (const auto& [a, key] : shown[k]) {
+      if (members_with[key] == static_cast<int>(set.size())) continue;  // Shared by all.
+      members[k].own.push_back(a);
+      members[k].keys.push_back(key);
+    }
+    members[k].set_key = lexicon::Lexicon::Get().AttributeSetKey(members[k].own);
+    ++set_count[members[k].set_key];
   }
   OptionNames names;
   std::map<std::string, std::vector<size_t>> groups;  // Label -> members it does not tell apart.
   std::vector<Box> boxes;
   for (size_t k = 0; k < set.size(); ++k) {
     const std::string h = HeadOf(candidates[set[k]], head);
-    std::vector<Attribute> d = Distinguishing(own, k);
-    if (d.empty()) d = own[k];
-    names.labels.push_back(Phrase(d, h));
-    groups[Distinguishing(own, k).empty() ? names.labels.back() : ""].push_back(k);
+    const std::vector<Attribute> d = Distinguishing(members[k], members_with, set_count);
+    names.labels.push_back(Phrase(d.empty() ? members[k].own : d, h));
+    groups[d.empty() ? names.labels.back() : ""].push_back(k);
     boxes.push_back(candidates[set[k]].box);
   }
   for (const auto& [label, members] : groups) {
