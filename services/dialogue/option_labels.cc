@@ -18,9 +18,6 @@ using common::AttributeKind;
 
 std::string Key(const Attribute& a) { return lexicon::Lexicon::Get().CanonicalAttribute(a.text); }
 
-  return false;
-}
-
 std::string Phrase(const std::vector<Attribute>& attrs, const std::string& head) {
   const std::string joined = JoinAttributes(attrs);
   return joined.empty() ? head : joined + " " + head;
