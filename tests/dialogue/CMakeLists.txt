@@ -11,3 +11,11 @@ add_test(NAME dialogue_answers_data_fresh
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(dialogue_answers_data_fresh PROPERTIES LABELS unit TIMEOUT 60)
 ttr_cc_benchmark(NAME dialogue_benchmark SRCS dialogue_benchmark.cc DEPS dialogue_lib)
+ttr_cc_test(NAME dialogue_relations_test SRCS relations_test.cc DEPS dialogue_lib LABELS unit)
+ttr_cc_test(NAME dialogue_option_labels_test SRCS option_labels_test.cc DEPS dialogue_lib LABELS unit)
+ttr_cc_test(NAME dialogue_spatial_dialogue_test SRCS spatial_dialogue_test.cc DEPS dialogue_lib
+  LABELS unit)
+ttr_cc_test(NAME dialogue_decide_test SRCS decide_test.cc DEPS dialogue_lib LABELS unit)
+foreach(stage cues normalize cue_tagger references resolve rewrite)
+  ttr_cc_test(NAME dialogue_${stage}_test SRCS ${stage}_test.cc DEPS dialogue_lib LABELS unit)
+endforeach()

@@ -1,0 +1,138 @@
+#include "services/dialogue/cue_tagger.h"
+
+#include "services/dialogue/text.h"
+
+namespace dialogue {
+namespace {
+
+bool IsNegation(const std::string& t) { return t == "not" || t == "n't" || t == "never"; }
+
+// Tokens phrase `p` covers from tokens[i], letting intensifiers sit inside it
+// ("don't really care", "doesn't actually matter"); 0 when it does not match.
+size_t Covers(const CuePhrase& p, const std::vector<std::string>& tokens, size_t i) {
+  const CueLexicon& cues = CueLexicon::Get();
+  size_t t = i;
+  for (size_t k = 0; k < p.words.size(); ++k, ++t) {
+    while (k > 0 && t < tokens.size() && tokens[t] != p.words[k] && cues.IsIntensifier(tokens[t])) {
+      ++t;
+    }
+    if (t >= tokens.size() || tokens[t] != p.words[k]) return 0;
+  }
+  return t - i;
+}
+
+// "leave it by the door", "drop it there": a stop phrase ending in "it" that
+// goes on to say where is a placement, not a stop.
+bool PlacesIt(const CuePhrase& p, const std::vector<std::string>& tokens, size_t end) {
+  if (p.cue != Cue::kAbort || p.words.back() != "it" || end >= tokens.size()) return false;
+  const std::string& next = tokens[end];
+  return next == "there" || next == "here" || CueLexicon::Get().RelationOf(next) != nullptr;
+}
+
+// The longest cue phrase starting at tokens[i] (higher priority on equal
+// length) and the tokens it covers; nullptr when none. Records a "not" before
+// a reference in `tags`.
+const CuePhrase* MatchAt(const std::vector<std::string>& tokens, size_t i,
+                         const AnswerContext& ctx, CueTags* tags, size_t* covered) {
+  const CueLexicon& cues = CueLexicon::Get();
+  const std::vector<int>* starting = cues.PhrasesStartingWith(tokens[i]);
+  if (starting == nullptr) return nullptr;
+  const CuePhrase* best = nullptr;
+  for (int index : *starting) {
+    const CuePhrase& p = cues.phrases()[index];
+    const size_t n = Covers(p, tokens, i);
+    if (n == 0 || PlacesIt(p, tokens, i + n)) continue;
+    if (p.words[0] == "right" && PositionalRight(ctx, tokens, i)) continue;
+    if (IsNegation(p.words[0]) && p.words.size() == 1 && NegatesReference(tokens, i, ctx)) {
+      tags->negated_reference = true;
+      if (tags->negations.empty() || tags->negations.back() != i) tags->negations.push_back(i);
+      continue;
+    }
+    if (!best || n > *covered || (n == *covered && CuePriority(p.cue) > CuePriority(best->cue))) {
+      best = &p;
+      *covered = n;
+    }
+  }
+  return best;
+}
+
+// Negation scope: a yes within reach of a preceding negation, with only
+// intensifiers, fillers or punctuation between, is a no ("isn't fine", "not
+// really ok", "not so sure" stays unsure). "not anything" is a stop.
+void ApplyNegationScope(const std::vector<std::string>& tokens, CueTags* tags) {
+  const CueLexicon& cues = CueLexicon::Get();
+  for (auto& [pos, cue] : tags->cues) {
+    if (cue != Cue::kAny || tokens[pos] != "anything") continue;
+    for (size_t k = pos >= 3 ? pos - 3 : 0; k < pos; ++k) {
+      if (tokens[k] == "n't" || tokens[k] == "not") cue = Cue::kAbort;
+    }
+  }
+  for (size_t k = 1; k < tags->cues.size(); ++k) {
+    auto& [pos, cue] = tags->cues[k];
+    const auto& [prev_pos, prev_cue] = tags->cues[k - 1];
+    if (cue != Cue::kYes || prev_cue != Cue::kNo || !IsNegation(tokens[prev_pos])) continue;
+    bool in_scope = true;
+    for (size_t j = prev_pos + 1; j < pos && in_scope; ++j) {
+      in_scope = cues.IsIntensifier(tokens[j]) || cues.IsFiller(tokens[j]);
+    }
+    if (in_scope && pos - prev_pos <= 3) cue = Cue::kNo;
+  }
+}
+
+}  // namespace
+
+bool CueTags::Has(Cue c) const {
+  for (const auto& [pos, cue] : cues) {
+    if (cue == c) return true;
+  }
+  return false;
+}
+
+Cue CueTags::LastYesNo() const {
+  Cue last = Cue::kNone;
+  for (const auto& [pos, cue] : cues) {
+    if (cue == Cue::kYes || cue == Cue::kNo) last = cue;
+  }
+  return last;
+}
+
+bool NegatesReference(const std::vector<std::string>& tokens, size_t i, const AnswerContext& ctx) {
+  const CueLexicon& cues = CueLexicon::Get();
+  for (size_t k = i + 1; k < tokens.size() && k <= i + 6; ++k) {
+    const std::string& t = tokens[k];
+    // "not the one on the right": determiners, "one" and the preposition of a position.
+    if (cues.IsDeterminer(t) || cues.IsOneWord(t) || t == "on" || t == "in" || t == "at" ||
+        t == "to" || t == "far") {
+      continue;
+    }
+    Position p;
+    return AttributeKindOf(t) != common::AttributeKind::kUnspecified || cues.PositionOf(t, &p) ||
+           cues.OrdinalOf(t) != -1 || IsObjectWord(ctx, t) || cues.SizeOf(t, &p) ||
+           (t == "right" && PositionalRight(ctx, tokens, k));
+  }
+  return false;
+}
+
+CueTags TagCues(const std::vector<std::string>& tokens, const AnswerContext& ctx) {
+  CueTags tags;
+  tags.per_token.assign(tokens.size(), Cue::kNone);
+  for (size_t i = 0; i < tokens.size();) {
+    size_t covered = 0;
+    const CuePhrase* best = MatchAt(tokens, i, ctx, &tags, &covered);
+    if (!best) {
+      ++i;
+      continue;
+    }
+    for (size_t k = 0; k < covered; ++k) tags.per_token[i + k] = best->cue;
+    tags.cues.push_back({i, best->cue});
+    if (tokens[i] == "other" || (i + 1 < tokens.size() && tokens[i + 1] == "other")) {
+      tags.other_one = true;
+    }
+    i += covered;
+  }
+  ApplyNegationScope(tokens, &tags);
+  return tags;
+}
+
+}  // namespace dialogue
+

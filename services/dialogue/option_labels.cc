@@ -1,0 +1,193 @@
+#include "services/dialogue/option_labels.h"
+
+#include <map>
+#include <set>
+
+#include "absl/strings/ascii.h"
+#include "absl/strings/str_join.h"
+#include "absl/strings/str_split.h"
+#include "lexicon/lexicon.h"
+#include "services/dialogue/geometry.h"
+#include "services/dialogue/text.h"
+
+namespace dialogue {
+namespace {
+
+using common::Attribute;
+using common::AttributeKind;
+
+std::string Key(const Attribute& a) { return lexicon::Lexicon::Get().CanonicalAttribute(a.text); }
+
+std::string Phrase(const std::vector<Attribute>& attrs, const std::string& head) {
+  const std::string joined = JoinAttributes(attrs);
+  return joined.empty() ? head : joined + " " + head;
+}
+
+// One option's attributes with their canonical keys, computed once.
+struct Member {
+  std::vector<Attribute> own;       // Shown attributes not shared by every member.
+  std::vector<std::string> keys;    // Canonical form of each of `own`.
+  std::string set_key;              // AttributeSetKey(own).
+};
+
+// The fewest own attributes that no other member has (`members_with` counts
+// the members having each key): one attribute (types last), else all of them
+// when that set is unique (`set_count`); empty when none tells it apart.
+std::vector<Attribute> Distinguishing(const Member& m, const std::map<std::string, int>& members_with,
+                                      const std::map<std::string, int>& set_count) {
+  for (bool types : {false, true}) {
+    for (size_t i = 0; i < m.own.size(); ++i) {
+      if ((m.own[i].kind == AttributeKind::kType) != types) continue;
+      if (members_with.at(m.keys[i]) == 1) return {m.own[i]};
+    }
+  }
+  return set_count.at(m.set_key) == 1 ? m.own : std::vector<Attribute>();
+}
+
+std::string HeadOf(const Candidate& c, const std::string& fallback) {
+  return c.object_head.empty() ? fallback : c.object_head;
+}
+
+}  // namespace
+
+std::vector<Attribute> ShownAttributes(const std::vector<Attribute>& attributes) {
+  const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
+  std::vector<std::string> keys;
+  std::vector<bool> colour;
+  for (const Attribute& a : attributes) {
+    keys.push_back(Key(a));
+    colour.push_back(lex.KindOf(a.text) == AttributeKind::kColour);
+  }
+  std::vector<Attribute> out;
+  std::set<std::string> shown;
+  bool colour_shown = false;
+  for (size_t i = 0; i < attributes.size(); ++i) {
+    if (shown.count(keys[i])) continue;
+    if (colour[i]) {
+      bool covered = false;
+      for (size_t j = 0; j < attributes.size() && !covered; ++j) {
+        covered = j != i && colour[j] && keys[j] != keys[i] &&
+                  lex.AttributeMatches(attributes[i].text, attributes[j].text);
+      }
+      if (covered || colour_shown) continue;
+      colour_shown = true;
+    }
+    shown.insert(keys[i]);
+    out.push_back(attributes[i]);
+  }
+  return out;
+}
+
+std::vector<std::vector<Landmark>> SetLandmarks(const std::vector<Candidate>& candidates,
+                                                const std::vector<int>& set,
+                                                const std::vector<Region>& scene,
+                                                const RelationOptions& options) {
+  std::vector<std::vector<Landmark>> out(set.size());
+  if (scene.empty()) return out;
+  const std::vector<std::string> heads = RegionHeads(scene);
+  for (size_t k = 0; k < set.size(); ++k) {
+    out[k] = FindLandmarks(candidates, set[k], scene, heads, options);
+  }
+  return out;
+}
+
+std::string UniqueLandmarkPhrase(const std::vector<std::vector<Landmark>>& landmarks, size_t k) {
+  auto has = [&](size_t member, Relation r, const std::string& head) {
+    for (const Landmark& l : landmarks[member]) {
+      if (!SameObject(l.head, head)) continue;
+      for (Relation x : l.relations) {
+        if (x == r) return true;
+      }
+    }
+    return false;
+  };
+  for (Relation r : {Relation::kNextTo, Relation::kOn, Relation::kUnder, Relation::kInFrontOf,
+                     Relation::kBehind, Relation::kLeftOf, Relation::kRightOf}) {
+    for (const Landmark& l : landmarks[k]) {
+      if (!has(k, r, l.head)) continue;
+      bool unique = true;
+      for (size_t j = 0; j < landmarks.size() && unique; ++j) unique = j == k || !has(j, r, l.head);
+      if (unique) return std::string(RelationPhrase(r)) + " the " + l.head;
+    }
+  }
+  return "";
+}
+
+OptionNames NameOptions(const std::vector<Candidate>& candidates, const std::vector<int>& set,
+                        const std::vector<Region>& scene, const std::string& head,
+                        const RelationOptions& options) {
+  // Each member's shown attributes, keyed once; how many members show each key.
+  std::vector<std::vector<std::pair<Attribute, std::string>>> shown;
+  std::map<std::string, int> members_with;
+  for (int i : set) {
+    std::set<std::string> seen;
+    shown.emplace_back();
+    for (const Attribute& a : ShownAttributes(candidates[i].attributes)) {
+      shown.back().push_back({a, Key(a)});
+      if (seen.insert(shown.back().back().second).second) ++members_with[shown.back().back().second];
+    }
+  }
+  std::vector<Member> members(set.size());
+  std::map<std::string, int> set_count;
+  for (size_t k = 0; k < set.size(); ++k) {
+    for (const auto& [a, key] : shown[k]) {
+      if (members_with[key] == static_cast<int>(set.size())) continue;  // Shared by all.
+      members[k].own.push_back(a);
+      members[k].keys.push_back(key);
+    }
+    members[k].set_key = lexicon::Lexicon::Get().AttributeSetKey(members[k].own);
+    ++set_count[members[k].set_key];
+  }
+  OptionNames names;
+  std::map<std::string, std::vector<size_t>> groups;  // Label -> members it does not tell apart.
+  std::vector<Box> boxes;
+  for (size_t k = 0; k < set.size(); ++k) {
+    const std::string h = HeadOf(candidates[set[k]], head);
+    const std::vector<Attribute> d = Distinguishing(members[k], members_with, set_count);
+    names.labels.push_back(Phrase(d.empty() ? members[k].own : d, h));
+    groups[d.empty() ? names.labels.back() : ""].push_back(k);
+    boxes.push_back(candidates[set[k]].box);
+  }
+  for (const auto& [label, members] : groups) {
+    if (label.empty()) continue;
+    std::vector<Box> group_boxes;
+    for (size_t k : members) group_boxes.push_back(boxes[k]);
+    std::vector<std::string> pos = PositionPhrases(members.size() > 1 ? group_boxes : boxes);
+    for (size_t m = 0; m < members.size(); ++m) {
+      names.labels[members[m]] += " " + pos[members.size() > 1 ? m : members[m]];
+    }
+  }
+  const std::vector<std::vector<Landmark>> landmarks = SetLandmarks(candidates, set, scene, options);
+  for (size_t k = 0; k < set.size(); ++k) {
+    const std::string phrase = UniqueLandmarkPhrase(landmarks, k);
+    names.landmark_labels.push_back(
+        phrase.empty() ? "" : HeadOf(candidates[set[k]], head) + " " + phrase);
+  }
+  return names;
+}
+
+ArgumentNoun NounOfArgument(const common::AnnotatedPhrase& argument) {
+  ArgumentNoun out;
+  const std::string head = argument.object_head.empty() ? "object" : argument.object_head;
+  const std::string last = head.substr(head.find_last_of(' ') + 1);
+  for (const std::string& t : Tokenize(argument.text)) {
+    if (t == "my" || t == "our") out.possessive = true;
+    if (t != last && Singular(t) == last) out.plural = true;
+  }
+  std::string noun = head;
+  if (out.plural) noun = Plural(head);
+  out.noun = JoinAttributes(argument.attributes);
+  out.noun = out.noun.empty() ? noun : out.noun + " " + noun;
+  return out;
+}
+
+std::string DropRepeatedWords(const std::string& text) {
+  std::vector<std::string> out;
+  for (absl::string_view w : absl::StrSplit(text, ' ', absl::SkipEmpty())) {
+    if (!out.empty() && absl::AsciiStrToLower(out.back()) == absl::AsciiStrToLower(w)) continue;
+    out.emplace_back(w);
+  }
+  return absl::StrJoin(out, " ");
+}
+
+}  // namespace dialogue
