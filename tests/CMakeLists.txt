@@ -21,3 +21,11 @@ add_test(NAME language_data_test
   COMMAND sh -c "python3 data/language/tools/check.py && python3 data/language/tools/test_tools.py"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(language_data_test PROPERTIES LABELS unit TIMEOUT 120)
+# Issue 11: the question asked for every item of the real-scene set reads well
+# (no word twice in a row, no "1 others", number agreement, one colour set per
+# option); the run lists any question that breaks one and fails.
+add_test(NAME real_scene_questions_test
+  COMMAND ${PROJECT_BINARY_DIR}/bin/ttr-eval questions --data data/grounding/real/real.jsonl
+          --no_hints --questions_check --models ${PROJECT_BINARY_DIR}/models
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(real_scene_questions_test PROPERTIES LABELS e2e TIMEOUT 300)

@@ -177,7 +177,8 @@ ArgumentNoun NounOfArgument(const common::AnnotatedPhrase& argument) {
   std::string noun = head;
   if (out.plural) noun = Plural(head);
   out.noun = JoinAttributes(argument.attributes);
-  out.noun = out.noun.empty() ? noun : out.noun + " " + noun;
+  // "the glass glass": an attribute read from the head's own word is said once.
+  out.noun = DropRepeatedWords(out.noun.empty() ? noun : out.noun + " " + noun);
   return out;
 }
 

@@ -65,15 +65,19 @@ std::vector<Attribute> ObjectAttributes(const AnnotatedPhrase& phrase) {
     // After the head, an attribute followed by another noun describes that noun:
     // a landmark ("a cup on a wooden table") or a part or feature ("a white
     // chair with black legs", "a train with red lights").
+    // Likewise one after another noun: "a taxi with its headlights on".
     bool other_noun_attribute = false;
+    auto is_noun = [&](size_t j) {
+      const auto& t = phrase.tokens[j];
+      return t.semantic_class == SemanticClass::kSpatialLandmark ||
+             t.semantic_class == SemanticClass::kObject ||
+             (t.semantic_class == SemanticClass::kAttribute && t.pos == "n" &&
+              KindOf({t.text, AttributeKind::kUnspecified}) == AttributeKind::kUnspecified);
+    };
     if (pos >= 0) {
       used[pos] = true;
-      for (size_t j = pos + 1; head >= 0 && pos > head && j < phrase.tokens.size(); ++j) {
-        const auto& t = phrase.tokens[j];
-        if (t.semantic_class == SemanticClass::kSpatialLandmark ||
-            t.semantic_class == SemanticClass::kObject ||
-            (t.semantic_class == SemanticClass::kAttribute && t.pos == "n" &&
-             KindOf({t.text, AttributeKind::kUnspecified}) == AttributeKind::kUnspecified)) {
+      for (size_t j = head + 1; head >= 0 && pos > head && j < phrase.tokens.size(); ++j) {
+        if (j != static_cast<size_t>(pos) && is_noun(j)) {
           other_noun_attribute = true;
           break;
         }

@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "absl/strings/str_split.h"
 #include "lexicon/lexicon.h"
 #include "services/grounding/state.h"
 
@@ -17,6 +19,33 @@ struct Cluster {
   ObjectDescription description;
   float best_score = 0;      // Highest captioner score among the members.
 };
+
+// The type words of a description that say something the object's name does
+// not: "taxi" in "taxi cab" is dropped when the object is a taxi, "city taxi" in
+// "city taxi cab" becomes "city"; an object keeps one type (its best caption's).
+std::vector<common::Attribute> UsefulTypes(const std::vector<common::Attribute>& attributes,
+                                           const ObjectTerm& object, bool has_type,
+                                           const Lexicon& lexicon) {
+  std::vector<common::Attribute> out;
+  for (common::Attribute a : attributes) {
+    if (KindOf(a) == common::AttributeKind::kType) {
+      std::vector<std::string> words = absl::StrSplit(a.text, ' ', absl::SkipEmpty());
+      while (!words.empty() && lexicon.SameObject(words.back(), object.head)) words.pop_back();
+      if (words.empty() || has_type) continue;
+      a.text = absl::StrJoin(words, " ");
+      has_type = true;
+    }
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+bool HasType(const std::vector<common::Attribute>& attributes) {
+  for (const common::Attribute& a : attributes) {
+    if (KindOf(a) == common::AttributeKind::kType) return true;
+  }
+  return false;
+}
 
 // Index of the cluster region `i` belongs to; -1 for a new object.
 int FindCluster(const std::vector<Cluster>& clusters, const Region& region,
@@ -60,6 +89,7 @@ std::vector<Cluster> BuildClusters(absl::Span<const Region> regions, absl::Span<
       nc.box = regions[i].box;
       nc.boxes = {regions[i].box};
       nc.description = d;
+      nc.description.attributes = UsefulTypes(d.attributes, d.object, false, lexicon);
       nc.best_score = regions[i].score;
       clusters.push_back(std::move(nc));
       continue;
@@ -68,7 +98,9 @@ std::vector<Cluster> BuildClusters(absl::Span<const Region> regions, absl::Span<
     into.members.push_back(i);
     into.box = UnionBox(into.box, regions[i].box);
     into.boxes.push_back(regions[i].box);
-    MergeAttributes(d.attributes, &into.description.attributes);
+    MergeAttributes(UsefulTypes(d.attributes, into.description.object,
+                                HasType(into.description.attributes), lexicon),
+                    &into.description.attributes);
     into.best_score = std::max(into.best_score, regions[i].score);
     trace->push_back({i, "merged", -1, sim[i], overlap, 0,
                       absl::StrCat("'", regions[i].caption.text, "' is the same object as '",

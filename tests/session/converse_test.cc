@@ -1,7 +1,10 @@
 // `ttr-client converse` (a real child process) plays a script against a session
 // service with scripted fake backends: the chat output, --json output, scene
 // files relative to the script, and a malformed script.
+#include <filesystem>
 #include <fstream>
+
+#include <unistd.h>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -31,7 +34,10 @@ class ConverseTest : public ::testing::Test {
     g.set_grounded_index(-1);
     h_.grounding.scripts["the cup"] = g;
     h_.dialogue.meanings["the white one"] = Meaning(ANSWER_ACT_SELECT, 1);
-    dir_ = ::testing::TempDir();
+    // A directory of this process's own: other test runs on the machine write
+    // their scripts too.
+    dir_ = ::testing::TempDir() + "converse-" + std::to_string(::getpid());
+    std::filesystem::create_directories(dir_);
     std::ofstream(dir_ + "/scene.json")
         << R"({"image": {"width": 640, "height": 480}, "regions": [
               {"box": [10, 10, 40, 50], "caption": "a red cup", "score": 0.9},

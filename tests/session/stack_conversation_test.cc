@@ -204,11 +204,21 @@ TEST_P(StackConversationTest, TheOneNextToTheLaptopIsTheWhiteCup) {
   EXPECT_THAT(GroundedCaption(r.plan()), HasSubstr("white"));
 }
 
+// One of dialogue's phrasings names an option by its landmark; the phrasing is
+// drawn from the session's seed, so new sessions are started until one does (a
+// miss in 40 would mean the phrasing is never chosen: 2/3 ^ 40 < 1e-7).
 TEST_P(StackConversationTest, TheQuestionNamesTheLaptopAsALandmark) {
-  ResolveResponse q = Instruct("grab the mug", CupsAndLaptop());
-  ASSERT_EQ(q.session_state(), SESSION_STATE_AWAITING_ANSWER) << q.DebugString();
-  EXPECT_EQ(q.state(), AMBIGUITY_STATE_AA);
-  EXPECT_THAT(q.question().text(), HasSubstr("laptop"));
+  const std::string base = robot_.substr(0, 56);
+  ResolveResponse q;
+  for (int i = 0; i < 40; ++i) {
+    robot_ = base + "-" + std::to_string(i);
+    turn_ = 0;
+    q = Instruct("grab the mug", CupsAndLaptop());
+    ASSERT_EQ(q.session_state(), SESSION_STATE_AWAITING_ANSWER) << q.DebugString();
+    EXPECT_EQ(q.state(), AMBIGUITY_STATE_AA);
+    if (q.question().text().find("laptop") != std::string::npos) break;
+  }
+  ASSERT_THAT(q.question().text(), HasSubstr("laptop"));
   ResolveResponse r = Answer("the one by the laptop");
   ASSERT_EQ(r.session_state(), SESSION_STATE_GROUNDED) << r.DebugString();
   EXPECT_THAT(GroundedCaption(r.plan()), HasSubstr("white"));

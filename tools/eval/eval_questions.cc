@@ -56,14 +56,18 @@ std::vector<std::string> QuestionTextProblems(const std::string& text,
     if ((words[i - 1] == "1" || words[i - 1] == "one") && words[i] == "others") {
       problems.push_back("'" + words[i - 1] + " others'");
     }
-    // "2 cup": a count above one before a noun that is its own singular.
-    if (IsNumber(words[i - 1]) && i + 1 <= words.size()) {
-      size_t j = i;  // Skip attribute words: "2 red cups".
-      while (j < words.size() && lex.KindOf(words[j]) != common::AttributeKind::kUnspecified) ++j;
-      if (j < words.size() && !lex.IsFunctionWord(words[j]) && !lex.IsSpatialWord(words[j]) &&
-          lex.Plural(words[j]) != words[j] && lex.Singular(words[j]) == words[j] &&
-          words[j] != "others" && words[j].size() > 2) {
-        problems.push_back("number agreement '" + words[i - 1] + " ... " + words[j] + "'");
+    // "2 red cup": a count above one before a noun phrase whose last word (its
+    // head: "2 palm trees") is singular.
+    if (IsNumber(words[i - 1])) {
+      size_t j = i;
+      while (j < words.size() && !lex.IsFunctionWord(words[j]) && !lex.IsSpatialWord(words[j]) &&
+             absl::ascii_isalnum(words[j][0])) {
+        ++j;
+      }
+      const std::string& head = words[j - 1];
+      if (j > i && lex.KindOf(head) == common::AttributeKind::kUnspecified &&
+          lex.Plural(head) != head && lex.Singular(head) == head && head.size() > 2) {
+        problems.push_back("number agreement '" + words[i - 1] + " ... " + head + "'");
       }
     }
   }
