@@ -35,6 +35,19 @@ std::string WithArticle(const std::string& phrase) {
   return IndefiniteArticle(phrase) + " " + phrase;
 }
 
+// The words of the argument that modify its head when the annotation found no
+// attribute of a known kind ("canvas" in "the canvas awning", "steak" in "the
+// steak knife"): what an ANF or AM question says the robot is unsure of.
+std::string ModifierWords(const common::AnnotatedPhrase& argument, const std::string& head) {
+  std::vector<std::string> words;
+  for (const std::string& t : Tokenize(argument.text)) {
+    if (IsFunctionWord(t) || IsSpatialPreposition(t) || t == "to" || t == "for") continue;
+    if (t == head || Singular(t) == Singular(head)) continue;
+    words.push_back(t);
+  }
+  return absl::StrJoin(words, " ");
+}
+
 std::string NounPhrase(const std::vector<Attribute>& attributes, const std::string& head) {
   std::string attrs = JoinAttributes(attributes);
   return attrs.empty() ? head : attrs + " " + head;
@@ -240,7 +253,8 @@ Question SingleCandidateQuestion(const AskInput& in, State state) {
   q.options.push_back({focus, NounPhrase(c.attributes, head)});
   q.phrasing = Phrasing(in.seed, in.attempt, NumPhrasings(state));
   const std::string full = WithArticle(NounPhrase(c.attributes, head));
-  const std::string arg_attr = JoinAttributes(in.argument.attributes);
+  std::string arg_attr = JoinAttributes(in.argument.attributes);
+  if (arg_attr.empty()) arg_attr = ModifierWords(in.argument, head);
   if (state == State::kIMA) {
     const char* kText[] = {"I see %s. Should I continue?", "There is %s here. Is that the one?",
                            "I found %s. Shall I go ahead with it?"};

@@ -43,8 +43,9 @@ bool IsNumber(const std::string& w) {
 }
 
 // What a careful reader would flag in a question: a word twice in a row, "1
-// others" or "one others", a number above one before a singular noun, or one
-// option naming two colour sets ("white red and white chair").
+// others" or "one others", a number above one before a singular noun, an empty
+// slot ("if it's ."), or one option naming two colour sets ("white red and
+// white chair").
 std::vector<std::string> QuestionTextProblems(const std::string& text,
                                               const std::vector<std::string>& options) {
   std::vector<std::string> problems;
@@ -53,6 +54,11 @@ std::vector<std::string> QuestionTextProblems(const std::string& text,
   for (size_t i = 1; i < words.size(); ++i) {
     const bool punct = words[i].size() == 1 && !absl::ascii_isalnum(words[i][0]);
     if (!punct && words[i] == words[i - 1]) problems.push_back("repeated word '" + words[i] + "'");
+    // An empty slot: "I can't tell if it's ." or "the ?".
+    if (punct && (words[i - 1] == "'s" || words[i - 1] == "the" || words[i - 1] == "a" ||
+                  words[i - 1] == "an" || words[i - 1] == "of" || words[i - 1] == "with")) {
+      problems.push_back("empty slot before '" + words[i] + "'");
+    }
     if ((words[i - 1] == "1" || words[i - 1] == "one") && words[i] == "others") {
       problems.push_back("'" + words[i - 1] + " others'");
     }
