@@ -7,7 +7,8 @@ ttr_cc_library(NAME ttr_common_flags SRCS flags.cc
   DEPS absl::flags absl::flags_parse absl::flags_usage absl::flags_reflection absl::strings absl::synchronization)
 # Server start-up: links gRPC's reflection library (servers only; see clients/).
 ttr_cc_library(NAME ttr_common_metrics SRCS metrics.cc
-  DEPS gRPC::grpc++ absl::statusor absl::strings absl::synchronization absl::time)
+  DEPS prometheus-cpp::core civetweb::civetweb gRPC::grpc++ absl::statusor absl::strings
+       absl::synchronization absl::time)
 ttr_cc_library(NAME ttr_common_server SRCS server.cc server_flags.cc
   DEPS ttr_common_metrics ttr_common_flags ttr_common_logging ttr_common_status gRPC::grpc++ gRPC::grpc++_reflection
        absl::flags absl::statusor absl::time)

@@ -135,10 +135,16 @@ absl::StatusOr<std::unique_ptr<GrpcServer>> GrpcServer::Start(
   absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> credentials =
       ServerCredentialsFor(options);
   if (!credentials.ok()) return credentials.status();
+  std::unique_ptr<MetricRegistry> own_registry;
+  MetricRegistry* registry = options.metrics_registry;
+  if (registry == nullptr) {
+    own_registry = std::make_unique<MetricRegistry>();
+    registry = own_registry.get();
+  }
   std::unique_ptr<MetricsEndpoint> metrics;
   if (!options.metrics_address.empty()) {
     absl::StatusOr<std::unique_ptr<MetricsEndpoint>> endpoint =
-        MetricsEndpoint::Start(options.metrics_address);
+        MetricsEndpoint::Start(options.metrics_address, registry);
     if (!endpoint.ok()) return endpoint.status();
     metrics = std::move(*endpoint);
   }
@@ -146,7 +152,7 @@ absl::StatusOr<std::unique_ptr<GrpcServer>> GrpcServer::Start(
   int port = 0;
   builder.AddListeningPort(options.address, *credentials, &port);
   std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> interceptors;
-  interceptors.push_back(NewRpcMetricsInterceptorFactory());
+  interceptors.push_back(NewRpcMetricsInterceptorFactory(registry));
   builder.experimental().SetInterceptorCreators(std::move(interceptors));
   builder.SetMaxReceiveMessageSize(options.max_message_bytes);
   builder.SetMaxSendMessageSize(options.max_message_bytes);
@@ -159,6 +165,7 @@ absl::StatusOr<std::unique_ptr<GrpcServer>> GrpcServer::Start(
   }
   std::unique_ptr<GrpcServer> started(
       new GrpcServer(options, std::move(server), port, health_names));
+  started->own_registry_ = std::move(own_registry);
   started->metrics_ = std::move(metrics);
   if (started->metrics_ != nullptr) {
     spdlog::info("metrics on http://{}:{}/metrics",

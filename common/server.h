@@ -32,6 +32,9 @@ struct ServerOptions {
   bool serving_at_start = true;
   // HOST:PORT of a Prometheus text endpoint (common/metrics.h); "" = none (default).
   std::string metrics_address;
+  // Registry of the per-RPC metrics and of what /metrics serves (not owned; must
+  // outlive the server). nullptr (default): the server keeps a registry of its own.
+  MetricRegistry* metrics_registry = nullptr;
   // PEM files of the server certificate chain and key; both empty (default) = plaintext.
   std::string tls_cert_file;
   std::string tls_key_file;
@@ -58,6 +61,9 @@ class GrpcServer {
   int port() const { return port_; }
   // Port of the metrics endpoint, 0 when --metrics_address is off.
   int metrics_port() const;
+  // The metrics endpoint, to serve more pages next to /metrics; nullptr when
+  // --metrics_address is off.
+  MetricsEndpoint* metrics_endpoint() const { return metrics_.get(); }
   // "host:port" with the port actually bound.
   std::string bound_address() const;
   // A channel to this server that skips the network stack.
@@ -73,6 +79,7 @@ class GrpcServer {
              std::vector<std::string> health_names);
 
   ServerOptions options_;
+  std::unique_ptr<MetricRegistry> own_registry_;  // When the options name none.
   std::unique_ptr<grpc::Server> server_;
   int port_;
   std::vector<std::string> health_names_;

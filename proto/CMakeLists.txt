@@ -29,7 +29,7 @@ ttr_proto_library(NAME ttr_captioning_proto PROTO ttr/v1/captioning.proto GRPC D
 ttr_proto_library(NAME ttr_language_proto PROTO ttr/v1/language.proto GRPC DEPS ttr_common_proto)
 ttr_proto_library(NAME ttr_grounding_proto PROTO ttr/v1/grounding.proto GRPC DEPS ttr_common_proto)
 ttr_proto_library(NAME ttr_dialogue_proto PROTO ttr/v1/dialogue.proto GRPC DEPS ttr_common_proto)
-ttr_proto_library(NAME ttr_session_proto PROTO ttr/v1/session.proto GRPC DEPS ttr_common_proto)
+ttr_proto_library(NAME ttr_session_proto PROTO ttr/v1/session.proto GRPC DEPS ttr_common_proto ttr_grounding_proto)
 
 # Client-only copies of the standard gRPC contracts (never linked into servers).
 ttr_proto_library(NAME grpc_health_client_proto PROTO grpc/health/v1/health.proto GRPC)

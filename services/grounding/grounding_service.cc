@@ -82,8 +82,12 @@ absl::Status ValidateGroundRequest(const ttr::v1::GroundRequest& request, size_t
 }
 
 GroundingServiceImpl::GroundingServiceImpl(std::unique_ptr<Lexicon> lexicon,
-                                           const ParamsByVariant& params, GrounderOptions options)
-    : lexicon_(std::move(lexicon)), options_(options), grounder_(lexicon_.get(), params, options) {
+                                           const ParamsByVariant& params, GrounderOptions options,
+                                           common::MetricRegistry* metrics)
+    : lexicon_(std::move(lexicon)),
+      options_(options),
+      grounder_(lexicon_.get(), params, options),
+      description_cache_("description", metrics) {
   SetMessageAllocatorFor_Ground(&ground_allocator_);
 }
 
@@ -99,9 +103,8 @@ grpc::ServerUnaryReactor* GroundingServiceImpl::Ground(grpc::CallbackServerConte
   auto result = grounder_.Ground(common::FromProto(request->argument()), regions, variant);
   if (result.ok()) {
     ToProto(*result, response);
-    static auto* memo = new common::CacheCounters("description");
-    for (int i = 0; i < result->descriptions_memoized; ++i) memo->Record(true);
-    for (int i = 0; i < result->descriptions_computed; ++i) memo->Record(false);
+    for (int i = 0; i < result->descriptions_memoized; ++i) description_cache_.Record(true);
+    for (int i = 0; i < result->descriptions_computed; ++i) description_cache_.Record(false);
   }
   return common::FinishUnary(context, result.status());
 }

@@ -10,6 +10,7 @@
 #include "services/grounding/grounder.h"
 #include "services/grounding/lexicon.h"
 #include "common/arena_allocator.h"
+#include "common/metrics.h"
 #include "ttr/v1/grounding.grpc.pb.h"
 
 namespace grounding {
@@ -19,9 +20,10 @@ absl::Status ValidateGroundRequest(const ttr::v1::GroundRequest& request, size_t
 
 class GroundingServiceImpl final : public ttr::v1::GroundingService::CallbackService {
  public:
-  // `lexicon` is owned and used by the grounder for every call.
+  // `lexicon` is owned and used by the grounder for every call. `metrics` (not
+  // owned, may be null) counts ttr_cache_lookups_total{cache="description"}.
   GroundingServiceImpl(std::unique_ptr<Lexicon> lexicon, const ParamsByVariant& params,
-                       GrounderOptions options = {});
+                       GrounderOptions options = {}, common::MetricRegistry* metrics = nullptr);
 
   grpc::ServerUnaryReactor* Ground(grpc::CallbackServerContext* context,
                                    const ttr::v1::GroundRequest* request,
@@ -33,6 +35,7 @@ class GroundingServiceImpl final : public ttr::v1::GroundingService::CallbackSer
   std::unique_ptr<Lexicon> lexicon_;
   GrounderOptions options_;
   Grounder grounder_;
+  common::CacheCounters description_cache_;
 };
 
 }  // namespace grounding

@@ -6,7 +6,9 @@
 int main(int argc, char** argv) {
   common::ServerOptions options = common::InitServerProcess(
       argc, argv, "grounding", "ttr-grounding --address=HOST:PORT: SWI ranking and ambiguity states");
-  auto service = grounding::NewServiceFromFlags();
+  common::MetricRegistry metrics;  // Served at --metrics_address with the RPC counts.
+  options.metrics_registry = &metrics;
+  auto service = grounding::NewServiceFromFlags(&metrics);
   if (!service.ok()) {
     spdlog::critical("{}", service.status().ToString());
     return 1;

@@ -17,7 +17,8 @@ ABSL_FLAG(int, grounding_hypernym_depth, 2,
 
 namespace grounding {
 
-absl::StatusOr<std::unique_ptr<GroundingServiceImpl>> NewServiceFromFlags() {
+absl::StatusOr<std::unique_ptr<GroundingServiceImpl>> NewServiceFromFlags(
+    common::MetricRegistry* metrics) {
   const std::string path = absl::GetFlag(FLAGS_grounding_params);
   auto params = LoadParams(path);
   if (!params.ok()) {
@@ -37,7 +38,8 @@ absl::StatusOr<std::unique_ptr<GroundingServiceImpl>> NewServiceFromFlags() {
     lexicon = std::make_unique<BuiltinLexicon>();
   }
   spdlog::info("grounding: params from {}", path);
-  return std::make_unique<GroundingServiceImpl>(std::move(lexicon), *params);
+  return std::make_unique<GroundingServiceImpl>(std::move(lexicon), *params, GrounderOptions{},
+                                                metrics);
 }
 
 }  // namespace grounding

@@ -28,12 +28,6 @@ absl::Status ValidatePhrases(const google::protobuf::RepeatedPtrField<std::strin
 }
 
 // Analyzer errors name "text"; the RPC names the request field.
-// ttr_cache_lookups_total{cache="annotation"}: the analyzer's text -> annotation cache.
-common::CacheCounters& AnnotationCache() {
-  static auto* counters = new common::CacheCounters("annotation");
-  return *counters;
-}
-
 absl::Status Renamed(const absl::Status& s, const std::string& field) {
   std::string message(s.message());
   if (message.rfind("text", 0) == 0) message = field + message.substr(4);
@@ -61,8 +55,9 @@ absl::Status MergeWeights(const ttr::v1::EncodeRequest& request, ClassWeights* w
 
 }  // namespace
 
-LanguageServiceImpl::LanguageServiceImpl(std::unique_ptr<Analyzer> analyzer, ClassWeights weights)
-    : analyzer_(std::move(analyzer)), weights_(weights) {
+LanguageServiceImpl::LanguageServiceImpl(std::unique_ptr<Analyzer> analyzer, ClassWeights weights,
+                                         common::MetricRegistry* metrics)
+    : analyzer_(std::move(analyzer)), weights_(weights), annotation_cache_("annotation", metrics) {
   SetMessageAllocatorFor_ParseInstruction(&parse_instruction_allocator_);
   SetMessageAllocatorFor_Annotate(&annotate_allocator_);
   SetMessageAllocatorFor_Encode(&encode_allocator_);
@@ -82,7 +77,7 @@ grpc::ServerUnaryReactor* LanguageServiceImpl::ParseInstruction(
       bool hit = false;
       absl::StatusOr<common::AnnotatedPhrase> d = analyzer_->Annotate(
           ArgumentDescription(response->task().arguments(i).text()), /*with_vectors=*/true, &hit);
-      AnnotationCache().Record(hit);
+      annotation_cache_.Record(hit);
       if (!d.ok()) {
         return common::FinishUnary(
             context, Renamed(d.status(), absl::StrCat("task.arguments[", i, "] description")));
@@ -103,7 +98,7 @@ grpc::ServerUnaryReactor* LanguageServiceImpl::Annotate(grpc::CallbackServerCont
     bool hit = false;
     absl::StatusOr<common::AnnotatedPhrase> p =
         analyzer_->Annotate(request->phrases(i), request->with_vectors(), &hit);
-    AnnotationCache().Record(hit);
+    annotation_cache_.Record(hit);
     if (!p.ok()) {
       return common::FinishUnary(context, Renamed(p.status(), absl::StrCat("phrases[", i, "]")));
     }

@@ -8,6 +8,7 @@
 
 #include "services/language/analyzer.h"
 #include "common/arena_allocator.h"
+#include "common/metrics.h"
 #include "ttr/v1/language.grpc.pb.h"
 
 namespace language {
@@ -15,7 +16,9 @@ namespace language {
 class LanguageServiceImpl final : public ttr::v1::LanguageService::CallbackService {
  public:
   // `weights`: the served SWI class weights (Encode requests may override them).
-  LanguageServiceImpl(std::unique_ptr<Analyzer> analyzer, ClassWeights weights);
+  // `metrics` (not owned, may be null) counts ttr_cache_lookups_total{cache="annotation"}.
+  LanguageServiceImpl(std::unique_ptr<Analyzer> analyzer, ClassWeights weights,
+                      common::MetricRegistry* metrics = nullptr);
 
   grpc::ServerUnaryReactor* ParseInstruction(grpc::CallbackServerContext* context,
                                              const ttr::v1::ParseInstructionRequest* request,
@@ -36,6 +39,7 @@ class LanguageServiceImpl final : public ttr::v1::LanguageService::CallbackServi
   common::ArenaMessageAllocator<ttr::v1::EncodeRequest, ttr::v1::EncodeResponse> encode_allocator_;
   std::unique_ptr<Analyzer> analyzer_;
   ClassWeights weights_;
+  common::CacheCounters annotation_cache_;  // The analyzer's text -> annotation cache.
 };
 
 }  // namespace language

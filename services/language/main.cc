@@ -6,7 +6,9 @@
 int main(int argc, char** argv) {
   common::ServerOptions options = common::InitServerProcess(
       argc, argv, "language", "ttr-language --address=HOST:PORT: tokens, CRFs, embeddings");
-  auto service = language::NewServiceFromFlags();
+  common::MetricRegistry metrics;  // Served at --metrics_address with the RPC counts.
+  options.metrics_registry = &metrics;
+  auto service = language::NewServiceFromFlags(&metrics);
   if (!service.ok()) {
     spdlog::critical("{}", service.status().ToString());
     return 1;

@@ -18,7 +18,8 @@ ABSL_FLAG(std::string, language_swi_params, "data/params/grounding.json",
 
 namespace language {
 
-absl::StatusOr<std::unique_ptr<LanguageServiceImpl>> NewServiceFromFlags() {
+absl::StatusOr<std::unique_ptr<LanguageServiceImpl>> NewServiceFromFlags(
+    common::MetricRegistry* metrics) {
   AnalyzerOptions options;
   options.models_dir = absl::GetFlag(FLAGS_language_models_dir);
   options.vectors_path = absl::GetFlag(FLAGS_language_vectors);
@@ -50,7 +51,7 @@ absl::StatusOr<std::unique_ptr<LanguageServiceImpl>> NewServiceFromFlags() {
   spdlog::info("language: {} vectors of dimension {}, SWI weights {} {} {} {}",
                (*analyzer)->has_embeddings() ? (*analyzer)->embeddings().size() : 0,
                (*analyzer)->dimension(), weights[0], weights[1], weights[2], weights[3]);
-  return std::make_unique<LanguageServiceImpl>(*std::move(analyzer), weights);
+  return std::make_unique<LanguageServiceImpl>(*std::move(analyzer), weights, metrics);
 }
 
 }  // namespace language

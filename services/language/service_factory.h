@@ -12,7 +12,9 @@ namespace language {
 
 // Loads whatever the service needs (models, params) as the flags say. Fails with
 // a message naming the flag when a file is missing or malformed.
-absl::StatusOr<std::unique_ptr<LanguageServiceImpl>> NewServiceFromFlags();
+// `metrics` (not owned, may be null) receives the service's cache counters.
+absl::StatusOr<std::unique_ptr<LanguageServiceImpl>> NewServiceFromFlags(
+    common::MetricRegistry* metrics = nullptr);
 
 }  // namespace language
 

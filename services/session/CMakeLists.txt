@@ -10,4 +10,5 @@ ttr_cc_library(NAME session_lib
 # gRPC adapter and the flags that build it (shared by ttr-session and ttr-stack).
 ttr_cc_library(NAME session_service SRCS session_service.cc service_factory.cc
   DEPS session_lib spdlog::spdlog absl::flags)
-ttr_cc_binary(NAME ttr-session SRCS main.cc DEPS session_service ttr_common_server)
+ttr_cc_binary(NAME ttr-session SRCS main.cc DEPS session_service session_console_flags ttr_common_server)
+add_subdirectory(console)

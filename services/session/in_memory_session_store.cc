@@ -3,13 +3,19 @@
 namespace session {
 
 InMemorySessionStore::InMemorySessionStore(const SessionStoreOptions& options, common::Clock* clock)
-    : ttl_(options.ttl), clock_(clock) {}
+    : ttl_(options.ttl), clock_(clock), metrics_(options.metrics) {}
+
+std::map<std::string, InMemorySessionStore::Entry>::iterator
+InMemorySessionStore::EraseExpiredLocked(std::map<std::string, Entry>::iterator it) {
+  if (!it->second.finished) common::CountConversationEnded(metrics_, "expired");
+  return sessions_.erase(it);
+}
 
 void InMemorySessionStore::SweepLocked(absl::Time now) {
   if (now - last_sweep_ < absl::Seconds(1)) return;
   last_sweep_ = now;
   for (auto it = sessions_.begin(); it != sessions_.end();) {
-    it = it->second.expires <= now ? sessions_.erase(it) : std::next(it);
+    it = it->second.expires <= now ? EraseExpiredLocked(it) : std::next(it);
   }
 }
 
@@ -22,7 +28,7 @@ absl::StatusOr<std::optional<ttr::v1::StoredSession>> InMemorySessionStore::Get(
     auto it = sessions_.find(robot_id);
     if (it == sessions_.end()) return std::nullopt;
     if (it->second.expires <= now) {
-      sessions_.erase(it);
+      EraseExpiredLocked(it);
       return std::nullopt;
     }
     bytes = it->second.bytes;
@@ -45,7 +51,10 @@ absl::StatusOr<bool> InMemorySessionStore::CompareAndSet(const std::string& robo
   const bool live = it != sessions_.end() && it->second.expires > now;
   const int64_t current = live ? it->second.turn : 0;
   if (current != expected_turn) return false;
-  sessions_[robot_id] = Entry{std::move(bytes), session.turn(), now + ttl_};
+  if (it != sessions_.end() && !live) EraseExpiredLocked(it);
+  const bool finished = session.session_state() == ttr::v1::SESSION_STATE_GROUNDED ||
+                        session.session_state() == ttr::v1::SESSION_STATE_ABORTED;
+  sessions_[robot_id] = Entry{std::move(bytes), session.turn(), now + ttl_, finished};
   return true;
 }
 

@@ -26,12 +26,17 @@ class InMemorySessionStore final : public SessionStore {
     std::string bytes;  // Serialized StoredSession.
     int64_t turn = 0;
     absl::Time expires;
+    bool finished = false;  // GROUNDED or ABORTED: its expiry ends no conversation.
   };
+  // Erases `it`, counting an unfinished session as an expired conversation.
+  std::map<std::string, Entry>::iterator EraseExpiredLocked(
+      std::map<std::string, Entry>::iterator it) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
   // Drops expired entries; called with mu_ held, at most once per second.
   void SweepLocked(absl::Time now) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
 
   const absl::Duration ttl_;
   common::Clock* const clock_;
+  common::MetricRegistry* const metrics_;
   absl::Mutex mu_;
   std::map<std::string, Entry> sessions_ ABSL_GUARDED_BY(mu_);  // Ordered for paging.
   absl::Time last_sweep_ ABSL_GUARDED_BY(mu_) = absl::InfinitePast();

@@ -1,15 +1,23 @@
 // ttr-session: the session service as its own process, reaching the other four
 // services by address (--captioning_address and friends).
 #include "common/server_flags.h"
+#include "services/session/console/console_flags.h"
 #include "services/session/service_factory.h"
 #include "spdlog/spdlog.h"
 
 int main(int argc, char** argv) {
   common::ServerOptions options = common::InitServerProcess(
       argc, argv, "session", "ttr-session --address=HOST:PORT: per-robot Resolve conversations");
-  auto service = session::NewServiceFromFlags();
+  common::MetricRegistry metrics;  // Served at --metrics_address with the RPC counts.
+  options.metrics_registry = &metrics;
+  auto service = session::NewServiceFromFlags(&metrics);
   if (!service.ok()) {
     spdlog::critical("{}", service.status().ToString());
+    return 1;
+  }
+  auto console = session::NewConsoleFromFlags(service->get(), options);  // nullptr when off.
+  if (!console.ok()) {
+    spdlog::critical("{}", console.status().ToString());
     return 1;
   }
   (*service)->Connect(session::BackendsAt(
@@ -19,6 +27,7 @@ int main(int argc, char** argv) {
     spdlog::critical("{}", server.status().ToString());
     return 1;
   }
+  if (*console != nullptr) session::AttachConsole(console->get(), **server);
   spdlog::info("ttr.v1.SessionService listening on {}", (*server)->bound_address());
   return common::ServeUntilSignal(**server);
 }

@@ -14,8 +14,8 @@ namespace {
 
 // Passes a store result through, counting a failure in ttr_store_errors_total{op}.
 template <typename T>
-T CountStoreFailure(T result, const char* op) {
-  if (!result.ok()) common::CountStoreError(op);
+T CountStoreFailure(T result, const char* op, common::MetricRegistry* metrics) {
+  if (!result.ok()) common::CountStoreError(metrics, op);
   return result;
 }
 
@@ -59,10 +59,11 @@ absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::Resolv
                                                            absl::Time deadline) {
   const std::string& robot = request.robot_id();
   absl::MutexLock lock(&RobotMutex(robot));
+  const absl::Time start = clock_->Now();
   const std::string request_bytes = request.SerializeAsString();
   for (int attempt = 0; attempt <= options_.max_store_retries; ++attempt) {
     TTR_ASSIGN_OR_RETURN(std::optional<StoredSession> stored,
-                         CountStoreFailure(store_->Get(robot), "get"));
+                         CountStoreFailure(store_->Get(robot), "get", options_.metrics));
     if (stored && stored->last_request() == request_bytes) return stored->last_response();
     const int64_t current = stored ? stored->turn() : 0;
     TTR_RETURN_IF_ERROR(CheckTurn(request, stored, current));
@@ -79,9 +80,11 @@ absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::Resolv
     s.set_last_request(request_bytes);
     *s.mutable_last_response() = response;
     TTR_ASSIGN_OR_RETURN(bool written,
-                         CountStoreFailure(store_->CompareAndSet(robot, current, s), "put"));
+                         CountStoreFailure(store_->CompareAndSet(robot, current, s), "put", options_.metrics));
     if (written) {
-      CountAppliedTurn(request, response);
+      CountAppliedTurn(request, response, options_.metrics);
+      common::ObserveTurnLatency(options_.metrics, KindName(request),
+                                 absl::ToDoubleSeconds(clock_->Now() - start));
       return response;
     }
     // Another server applied a turn meanwhile: re-read and decide again.

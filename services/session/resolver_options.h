@@ -3,6 +3,7 @@
 #define TTR_SERVICES_SESSION_RESOLVER_OPTIONS_H_
 
 #include "absl/time/time.h"
+#include "common/metrics.h"
 #include "services/session/annotation_cache.h"
 #include "services/session/planner.h"
 
@@ -26,6 +27,11 @@ struct ResolverOptions {
   PlannerOptions planner;
   // Annotations kept by caption text between turns (annotation_cache.h).
   AnnotationCacheOptions annotation_cache;
+  // Where the conversation's metrics are counted (states, questions, outcomes, store
+  // errors, turn latency, the annotation cache). Not owned; must outlive the
+  // resolver. A dependency riding in the options so the constructors keep their
+  // shape; nullptr (default) counts nothing.
+  common::MetricRegistry* metrics = nullptr;
 };
 
 }  // namespace session

@@ -33,6 +33,8 @@ void RecordTurn(const ttr::v1::ResolveRequest& request, const std::string& say,
               : request.has_cancel() ? request.cancel().reason()
                                      : "");
   h->set_response(say);
+  h->set_state(s->state());
+  h->set_session_state(s->session_state());
   if (s->history_size() > record.max_history) {
     s->mutable_history()->DeleteSubrange(0, s->history_size() - record.max_history);
   }
@@ -69,21 +71,30 @@ ttr::v1::SessionInfo ToSessionInfo(const ttr::v1::StoredSession& s, bool with_hi
   if (s.session_state() == ttr::v1::SESSION_STATE_AWAITING_ANSWER) {
     *info.mutable_pending_question() = s.pending_question();
   }
-  if (with_history) *info.mutable_history() = s.history();
+  if (with_history) {
+    *info.mutable_history() = s.history();
+    info.set_state(s.state());
+    info.set_instruction(s.instruction());
+    *info.mutable_scene_regions() = s.scene_regions();
+    *info.mutable_image_size() = s.image_size();
+    *info.mutable_grounding_trace() = s.grounding_trace();
+    if (s.has_grounded_object()) *info.mutable_grounded_object() = s.grounded_object();
+    if (s.has_abort_reason()) info.set_abort_reason(s.abort_reason());
+  }
   info.set_updated_unix_ms(s.updated_unix_ms());
   info.set_expires_unix_ms(s.expires_unix_ms());
   return info;
 }
 
 void CountAppliedTurn(const ttr::v1::ResolveRequest& request,
-                      const ttr::v1::ResolveResponse& response) {
+                      const ttr::v1::ResolveResponse& response, common::MetricRegistry* metrics) {
   const std::string state =
       ttr::v1::AmbiguityState_Name(response.state()).substr(sizeof("AMBIGUITY_STATE_") - 1);
-  if (response.has_question()) common::CountQuestionAsked(state);
+  if (response.has_question()) common::CountQuestionAsked(metrics, state);
   if (response.session_state() == ttr::v1::SESSION_STATE_GROUNDED && response.has_plan()) {
-    common::CountConversationEnded("grounded");
+    common::CountConversationEnded(metrics, "grounded");
   } else if (response.session_state() == ttr::v1::SESSION_STATE_ABORTED) {
-    common::CountConversationEnded(request.has_cancel() ? "cancelled" : "aborted");
+    common::CountConversationEnded(metrics, request.has_cancel() ? "cancelled" : "aborted");
   }
 }
 

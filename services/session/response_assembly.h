@@ -1,13 +1,14 @@
 // What a turn hands back: the session record finished for storing (turn number,
 // times, history), the ResolveResponse built from it, SessionInfo as clients see
 // a session, and the metrics of an applied turn. Pure functions except
-// CountAppliedTurn (process metrics); thread-safe.
+// CountAppliedTurn (metrics); thread-safe.
 #ifndef TTR_SERVICES_SESSION_RESPONSE_ASSEMBLY_H_
 #define TTR_SERVICES_SESSION_RESPONSE_ASSEMBLY_H_
 
 #include <string>
 
 #include "absl/time/time.h"
+#include "common/metrics.h"
 #include "ttr/v1/session.pb.h"
 
 namespace session {
@@ -38,9 +39,9 @@ ttr::v1::ResolveResponse BuildResponse(const ttr::v1::StoredSession& session,
 ttr::v1::SessionInfo ToSessionInfo(const ttr::v1::StoredSession& session, bool with_history);
 
 // Counts questions asked and conversations ended (ttr_questions_asked_total,
-// ttr_conversations_ended_total).
+// ttr_conversations_total) in `metrics` (null: nowhere).
 void CountAppliedTurn(const ttr::v1::ResolveRequest& request,
-                      const ttr::v1::ResolveResponse& response);
+                      const ttr::v1::ResolveResponse& response, common::MetricRegistry* metrics);
 
 }  // namespace session
 

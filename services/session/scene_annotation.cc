@@ -14,12 +14,6 @@ namespace {
 // Annotations by phrase text; the phrases live on the turn's arena.
 using AnnotationsByText = absl::flat_hash_map<absl::string_view, ttr::v1::AnnotatedPhrase*>;
 
-// ttr_cache_lookups_total{cache="session_annotation"}.
-common::CacheCounters& SessionAnnotationCache() {
-  static auto* counters = new common::CacheCounters("session_annotation");
-  return *counters;
-}
-
 // Adds an Annotate call's phrases to `by_text`, keyed by the request's strings.
 absl::Status CollectAnnotations(const ttr::v1::AnnotateRequest& request,
                                 ttr::v1::AnnotateResponse& response, AnnotationsByText* by_text) {
@@ -48,12 +42,16 @@ struct SceneAnnotator::Annotations {
 };
 
 SceneAnnotator::SceneAnnotator(const AnnotationCacheOptions& cache, int max_regions,
-                               const Backends* backends, common::Clock* clock)
-    : max_regions_(max_regions), backends_(backends), cache_(cache, clock) {}
+                               const Backends* backends, common::Clock* clock,
+                               common::MetricRegistry* metrics)
+    : max_regions_(max_regions),
+      backends_(backends),
+      cache_(cache, clock),
+      cache_counters_("session_annotation", metrics) {}
 
 std::shared_ptr<const ttr::v1::AnnotatedPhrase> SceneAnnotator::Cached(absl::string_view text) {
   std::shared_ptr<const ttr::v1::AnnotatedPhrase> hit = cache_.Get(text);
-  SessionAnnotationCache().Record(hit != nullptr);
+  cache_counters_.Record(hit != nullptr);
   return hit;
 }
 

@@ -17,6 +17,7 @@
 #include "absl/container/flat_hash_map.h"
 #include "absl/status/status.h"
 #include "common/clock.h"
+#include "common/metrics.h"
 #include "services/session/annotation_cache.h"
 #include "services/session/backends.h"
 #include "services/session/downstream_call.h"
@@ -48,8 +49,9 @@ class SceneAnnotator {
  public:
   // `backends` and `clock` (not owned) must outlive the annotator. `max_regions`
   // as ResolverOptions::max_regions.
+  // `metrics` (may be null) counts ttr_cache_lookups_total{cache="session_annotation"}.
   SceneAnnotator(const AnnotationCacheOptions& cache, int max_regions, const Backends* backends,
-                 common::Clock* clock);
+                 common::Clock* clock, common::MetricRegistry* metrics = nullptr);
 
   // Starts the scene's Caption call (an image) or the annotation of its captions
   // and of the session's description (regions); sets turn.scene.
@@ -76,6 +78,7 @@ class SceneAnnotator {
   const int max_regions_;
   const Backends* const backends_;
   AnnotationCache cache_;
+  common::CacheCounters cache_counters_;
 };
 
 }  // namespace session

@@ -38,8 +38,10 @@ ABSL_FLAG(absl::Duration, session_backend_timeout, absl::Seconds(5),
 
 namespace session {
 
-absl::StatusOr<std::unique_ptr<SessionServiceImpl>> NewServiceFromFlags() {
+absl::StatusOr<std::unique_ptr<SessionServiceImpl>> NewServiceFromFlags(
+    common::MetricRegistry* metrics) {
   SessionStoreOptions store_options;
+  store_options.metrics = metrics;
   store_options.backend = absl::GetFlag(FLAGS_session_store);
   store_options.redis_address = absl::GetFlag(FLAGS_session_redis_address);
   store_options.ttl = absl::GetFlag(FLAGS_session_ttl);
@@ -47,6 +49,7 @@ absl::StatusOr<std::unique_ptr<SessionServiceImpl>> NewServiceFromFlags() {
   if (!store.ok()) return store.status();
 
   SessionServiceOptions options;
+  options.resolver.metrics = metrics;
   options.worker_threads = absl::GetFlag(FLAGS_session_workers);
   if (options.worker_threads < 1 || options.worker_threads > 256) {
     return absl::InvalidArgumentError(absl::StrCat("session_workers: must be in [1, 256] (got ",

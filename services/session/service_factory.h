@@ -13,7 +13,9 @@ namespace session {
 
 // Builds the service (store, planner map, options) as the flags say. The caller
 // connects its backends (in-process channel or BackendAddressesFromFlags()).
-absl::StatusOr<std::unique_ptr<SessionServiceImpl>> NewServiceFromFlags();
+// `metrics` (not owned, may be null) receives the conversation's metrics.
+absl::StatusOr<std::unique_ptr<SessionServiceImpl>> NewServiceFromFlags(
+    common::MetricRegistry* metrics = nullptr);
 
 // --captioning_address, --language_address, --grounding_address, --dialogue_address.
 BackendAddresses BackendAddressesFromFlags(int max_message_bytes);

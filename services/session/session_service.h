@@ -40,6 +40,9 @@ class SessionServiceImpl final : public ttr::v1::SessionService::CallbackService
   // Gives the service its downstream stubs. Call once, before serving; until
   // then turns get UNAVAILABLE.
   void Connect(Backends backends);
+  // The conversation library behind the RPCs (the operator console reads sessions
+  // through it); nullptr until Connect().
+  Resolver* resolver() const { return resolver_.get(); }
 
   grpc::ServerUnaryReactor* Resolve(grpc::CallbackServerContext* context,
                                     const ttr::v1::ResolveRequest* request,

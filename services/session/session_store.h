@@ -19,6 +19,7 @@
 #include "absl/status/statusor.h"
 #include "absl/time/time.h"
 #include "common/clock.h"
+#include "common/metrics.h"
 #include "ttr/v1/session.pb.h"
 
 namespace session {
@@ -36,6 +37,10 @@ struct SessionStoreOptions {
   int redis_connections = 8;
   // A session untouched this long is forgotten. Default 30 minutes.
   absl::Duration ttl = absl::Minutes(30);
+  // Counts ttr_conversations_total{outcome="expired"} when the memory store drops
+  // an unfinished session at its TTL (Redis expires keys itself: not counted).
+  // Not owned; nullptr (default) counts nothing.
+  common::MetricRegistry* metrics = nullptr;
 };
 
 struct SessionPage {

@@ -79,7 +79,7 @@ TurnRunner::TurnRunner(const ResolverOptions& options, const Backends* backends,
       backends_(backends),
       map_(map),
       random_(random),
-      scenes_(options.annotation_cache, options.max_regions, backends, clock) {}
+      scenes_(options.annotation_cache, options.max_regions, backends, clock, options.metrics) {}
 
 absl::Status TurnRunner::Apply(const ttr::v1::ResolveRequest& request, Turn& t) {
   const ttr::v1::SessionState state = t.s.session_state();
@@ -202,9 +202,10 @@ absl::Status TurnRunner::GroundDescription(Turn& t) {
   ground.mutable_argument()->clear_class_vectors();
   *s.mutable_annotated_argument() = ground.argument();
   s.set_state(grounded.state());
-  common::CountStateDecided(
+  common::CountStateDecided(options_.metrics,
       ttr::v1::AmbiguityState_Name(grounded.state()).substr(sizeof("AMBIGUITY_STATE_") - 1));
   s.mutable_candidates()->Swap(grounded.mutable_candidates());
+  s.mutable_grounding_trace()->Swap(grounded.mutable_trace());  // The latest only.
   s.clear_grounded_object();
   if (grounded.state() == ttr::v1::AMBIGUITY_STATE_NQ) {
     if (grounded.grounded_index() < 0 || grounded.grounded_index() >= s.candidates_size()) {

@@ -6,6 +6,7 @@
 #include "services/dialogue/service_factory.h"
 #include "services/grounding/service_factory.h"
 #include "services/language/service_factory.h"
+#include "services/session/console/console_flags.h"
 #include "services/session/service_factory.h"
 #include "spdlog/spdlog.h"
 
@@ -26,11 +27,14 @@ int main(int argc, char** argv) {
   common::ServerOptions options = common::InitServerProcess(
       argc, argv, "stack", "ttr-stack --address=HOST:PORT: the five ttr services in one process");
   options.serving_at_start = false;
+  common::MetricRegistry metrics;  // One registry for the five services and /metrics.
+  options.metrics_registry = &metrics;
   auto captioning = OrExit(captioning::NewServiceFromFlags());
-  auto language = OrExit(language::NewServiceFromFlags());
-  auto grounding = OrExit(grounding::NewServiceFromFlags());
+  auto language = OrExit(language::NewServiceFromFlags(&metrics));
+  auto grounding = OrExit(grounding::NewServiceFromFlags(&metrics));
   auto dialogue = OrExit(dialogue::NewServiceFromFlags());
-  auto session = OrExit(session::NewServiceFromFlags());
+  auto session = OrExit(session::NewServiceFromFlags(&metrics));
+  auto console = OrExit(session::NewConsoleFromFlags(session.get(), options));  // Or nullptr.
   auto server = common::GrpcServer::Start(
       options,
       {captioning.get(), language.get(), grounding.get(), dialogue.get(), session.get()},
@@ -41,6 +45,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   session->Connect(session::BackendsOverChannel((*server)->InProcessChannel()));
+  if (console != nullptr) session::AttachConsole(console.get(), **server);
   (*server)->SetServing(true);
   spdlog::info("ttr-stack listening on {} (5 services); stop with SIGTERM or Ctrl-C",
                (*server)->bound_address());

@@ -1,5 +1,6 @@
 // common/metrics: counters, histogram buckets at their bounds, the Prometheus text
-// format, the HTTP endpoint, and per-RPC counts recorded by every GrpcServer.
+// format (prometheus-cpp's), the HTTP endpoint and its extra handlers, per-RPC
+// counts recorded by every GrpcServer, and the domain helpers.
 #include "common/metrics.h"
 
 #include <arpa/inet.h>
@@ -17,8 +18,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// GET / on 127.0.0.1:port; the whole HTTP response.
-std::string HttpGet(int port) {
+// GET `path` on 127.0.0.1:port; the whole HTTP response.
+std::string HttpGet(int port, const std::string& path = "/metrics") {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in addr{};
   addr.sin_family = AF_INET;
@@ -28,7 +29,7 @@ std::string HttpGet(int port) {
     close(fd);
     return "";
   }
-  const std::string request = "GET /metrics HTTP/1.1\r\nHost: x\r\n\r\n";
+  const std::string request = "GET " + path + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n";
   (void)!write(fd, request.data(), request.size());
   std::string response;
   char buffer[4096];
@@ -42,7 +43,7 @@ TEST(MetricCounterTest, AddsIncrements) {
   common::MetricCounter counter;
   counter.Increment();
   counter.Increment(2.5);
-  EXPECT_DOUBLE_EQ(counter.value(), 3.5);
+  EXPECT_DOUBLE_EQ(counter.Value(), 3.5);
 }
 
 TEST(MetricHistogramTest, AValueOnABoundCountsInThatBucket) {
@@ -51,8 +52,13 @@ TEST(MetricHistogramTest, AValueOnABoundCountsInThatBucket) {
   histogram.Observe(0.1000001);  // le="1"
   histogram.Observe(1.0);        // le="1"
   histogram.Observe(1.0000001);  // +Inf only
-  EXPECT_THAT(histogram.CumulativeCounts(), ::testing::ElementsAre(1, 3, 4));
-  EXPECT_NEAR(histogram.sum(), 2.2000002, 1e-9);
+  const prometheus::ClientMetric::Histogram h = histogram.Collect().histogram;
+  ASSERT_EQ(h.bucket.size(), 3u);
+  EXPECT_EQ(h.bucket[0].cumulative_count, 1u);
+  EXPECT_EQ(h.bucket[1].cumulative_count, 3u);
+  EXPECT_EQ(h.bucket[2].cumulative_count, 4u);
+  EXPECT_EQ(h.sample_count, 4u);
+  EXPECT_NEAR(h.sample_sum, 2.2000002, 1e-9);
 }
 
 TEST(CacheCountersTest, CountsHitsAndMissesOfOneCache) {
@@ -70,16 +76,18 @@ TEST(MetricRegistryTest, RendersPrometheusTextFormat) {
   common::MetricRegistry registry;
   registry.Counter("demo_total", "Demo things.", {{"b", "2"}, {"a", "x\"y"}}).Increment(3);
   registry.Histogram("demo_seconds", "Demo latency.", {}, {0.5}).Observe(0.25);
+  // prometheus-cpp's order: counters before histograms, each histogram's
+  // _count and _sum before its buckets; labels sorted, values escaped.
   EXPECT_EQ(registry.RenderText(),
-            "# HELP demo_seconds Demo latency.\n"
-            "# TYPE demo_seconds histogram\n"
-            "demo_seconds_bucket{le=\"0.5\"} 1\n"
-            "demo_seconds_bucket{le=\"+Inf\"} 1\n"
-            "demo_seconds_sum 0.25\n"
-            "demo_seconds_count 1\n"
             "# HELP demo_total Demo things.\n"
             "# TYPE demo_total counter\n"
-            "demo_total{a=\"x\\\"y\",b=\"2\"} 3\n");
+            "demo_total{a=\"x\\\"y\",b=\"2\"} 3\n"
+            "# HELP demo_seconds Demo latency.\n"
+            "# TYPE demo_seconds histogram\n"
+            "demo_seconds_count 1\n"
+            "demo_seconds_sum 0.25\n"
+            "demo_seconds_bucket{le=\"0.5\"} 1\n"
+            "demo_seconds_bucket{le=\"+Inf\"} 1\n");
 }
 
 TEST(MetricRegistryTest, SameNameAndLabelsIsTheSameCounter) {
@@ -87,7 +95,7 @@ TEST(MetricRegistryTest, SameNameAndLabelsIsTheSameCounter) {
   registry.Counter("c_total", "C.", {{"k", "v"}}).Increment();
   registry.Counter("c_total", "ignored", {{"k", "v"}}).Increment();
   registry.Counter("c_total", "C.", {{"k", "w"}}).Increment();
-  EXPECT_DOUBLE_EQ(registry.Counter("c_total", "C.", {{"k", "v"}}).value(), 2.0);
+  EXPECT_DOUBLE_EQ(registry.Counter("c_total", "C.", {{"k", "v"}}).Value(), 2.0);
   EXPECT_THAT(registry.RenderText(), HasSubstr("# HELP c_total C.\n"));
 }
 
@@ -97,7 +105,7 @@ TEST(MetricsEndpointTest, ServesTheRegistryOverHttp) {
   auto endpoint = common::MetricsEndpoint::Start("127.0.0.1:0", &registry);
   ASSERT_TRUE(endpoint.ok()) << endpoint.status();
   const std::string response = HttpGet((*endpoint)->port());
-  EXPECT_THAT(response, HasSubstr("HTTP/1.0 200 OK\r\n"));
+  EXPECT_THAT(response, HasSubstr("HTTP/1.1 200 OK\r\n"));
   EXPECT_THAT(response, HasSubstr("Content-Type: text/plain; version=0.0.4"));
   EXPECT_THAT(response, HasSubstr("\r\n\r\n# HELP served_total Served.\n"));
   EXPECT_THAT(response, HasSubstr("served_total 7\n"));
@@ -106,15 +114,18 @@ TEST(MetricsEndpointTest, ServesTheRegistryOverHttp) {
 TEST(MetricsEndpointTest, RejectsMalformedAddresses) {
   for (const char* bad : {"no-port", "127.0.0.1:70000", "127.0.0.1:-1", "127.0.0.1:x",
                           "example.com:9100"}) {
-    EXPECT_EQ(common::MetricsEndpoint::Start(bad).status().code(),
+    common::MetricRegistry registry;
+    EXPECT_EQ(common::MetricsEndpoint::Start(bad, &registry).status().code(),
               absl::StatusCode::kInvalidArgument) << bad;
   }
 }
 
 TEST(MetricsEndpointTest, ABusyPortIsUnavailable) {
-  auto first = common::MetricsEndpoint::Start("127.0.0.1:0");
+  common::MetricRegistry registry;
+  auto first = common::MetricsEndpoint::Start("127.0.0.1:0", &registry);
   ASSERT_TRUE(first.ok());
-  auto second = common::MetricsEndpoint::Start("127.0.0.1:" + std::to_string((*first)->port()));
+  auto second = common::MetricsEndpoint::Start(
+      "127.0.0.1:" + std::to_string((*first)->port()), &registry);
   EXPECT_EQ(second.status().code(), absl::StatusCode::kUnavailable);
 }
 
@@ -150,17 +161,50 @@ TEST(ServerMetricsTest, CountsEveryRpcByMethodAndStatusCode) {
                               "SessionService/EndSession\"} 1\n"));
 }
 
-TEST(DomainMetricsTest, HelpersCountInTheProcessRegistry) {
-  common::CountStateDecided("AA");
-  common::CountQuestionAsked("AA");
-  common::CountQuestionAsked("AA");
-  common::CountConversationEnded("grounded");
-  common::CountStoreError("put");
-  const std::string text = common::Metrics().RenderText();
+TEST(MetricsEndpointTest, ServesExtraHandlersUnderTheirPrefix) {
+  common::MetricRegistry registry;
+  auto endpoint = common::MetricsEndpoint::Start("127.0.0.1:0", &registry);
+  ASSERT_TRUE(endpoint.ok()) << endpoint.status();
+  (*endpoint)->Handle("/page", [](const common::HttpRequest& request) {
+    common::HttpResponse response;
+    response.status = request.path == "/page/missing" ? 404 : 200;
+    response.body = "path=" + request.path + " query=" + request.query;
+    response.headers.push_back("X-Test: yes");
+    return response;
+  });
+  const std::string ok = HttpGet((*endpoint)->port(), "/page/a?b=c");
+  EXPECT_THAT(ok, HasSubstr("HTTP/1.1 200 OK\r\n"));
+  EXPECT_THAT(ok, HasSubstr("X-Test: yes\r\n"));
+  EXPECT_THAT(ok, HasSubstr("\r\n\r\npath=/page/a query=b=c"));
+  EXPECT_THAT(HttpGet((*endpoint)->port(), "/page/missing"), HasSubstr("HTTP/1.1 404 "));
+  EXPECT_THAT(HttpGet((*endpoint)->port(), "/metrics"), HasSubstr("HTTP/1.1 200 OK\r\n"));
+}
+
+TEST(DomainMetricsTest, HelpersCountInTheGivenRegistry) {
+  common::MetricRegistry registry;
+  common::CountStateDecided(&registry, "AA");
+  common::CountQuestionAsked(&registry, "AA");
+  common::CountQuestionAsked(&registry, "AA");
+  common::CountConversationEnded(&registry, "grounded");
+  common::CountConversationEnded(&registry, "expired");
+  common::CountStoreError(&registry, "put");
+  common::ObserveTurnLatency(&registry, "answer", 0.004);
+  const std::string text = registry.RenderText();
   EXPECT_THAT(text, HasSubstr("ttr_states_decided_total{state=\"AA\"} 1\n"));
   EXPECT_THAT(text, HasSubstr("ttr_questions_asked_total{state=\"AA\"} 2\n"));
   EXPECT_THAT(text, HasSubstr("ttr_conversations_total{outcome=\"grounded\"} 1\n"));
+  EXPECT_THAT(text, HasSubstr("ttr_conversations_total{outcome=\"expired\"} 1\n"));
   EXPECT_THAT(text, HasSubstr("ttr_store_errors_total{op=\"put\"} 1\n"));
+  EXPECT_THAT(text, HasSubstr("ttr_turn_latency_seconds_bucket{kind=\"answer\",le=\"0.0025\"} 0\n"));
+  EXPECT_THAT(text, HasSubstr("ttr_turn_latency_seconds_bucket{kind=\"answer\",le=\"0.005\"} 1\n"));
+  EXPECT_THAT(text, HasSubstr("ttr_turn_latency_seconds_count{kind=\"answer\"} 1\n"));
+}
+
+TEST(DomainMetricsTest, ANullRegistryCountsNothing) {
+  common::CountStateDecided(nullptr, "AA");
+  common::ObserveTurnLatency(nullptr, "answer", 1.0);
+  common::CacheCounters cache("annotation", nullptr);
+  cache.Record(true);
 }
 
 }  // namespace

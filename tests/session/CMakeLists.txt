@@ -18,3 +18,4 @@ ttr_cc_test(NAME session_stack_conversation_test SRCS stack_conversation_test.cc
   DEPS ttr_test_util ttr_grpc_tools ttr_protos LABELS e2e)
 add_dependencies(session_stack_conversation_test ttr-stack ttr-captioning ttr-language
   ttr-grounding ttr-dialogue ttr-session)
+ttr_cc_test(NAME session_console_test SRCS console_test.cc DEPS session_console LABELS unit)
