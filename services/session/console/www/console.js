@@ -23,7 +23,8 @@ function shortEnum(value, prefix) {
   return value ? String(value).replace(prefix, "").replace(/_/g, " ").toLowerCase() : "";
 }
 const sessionState = (s) => shortEnum(s, "SESSION_STATE_");
-const ambiguity = (s) => (s ? String(s).replace("AMBIGUITY_STATE_", "") : "");
+const ambiguity = (s) =>
+  (s && s !== "AMBIGUITY_STATE_UNSPECIFIED" ? String(s).replace("AMBIGUITY_STATE_", "") : "");
 
 function age(nowMs, thenMs) {
   const s = Math.max(0, Math.round((nowMs - Number(thenMs || nowMs)) / 1000));
@@ -119,14 +120,23 @@ function drawScene(session) {
     ctx.fillText(text, x + pad, top + pad);
   }
   let drawn = 0;
+  // Regions merged into a candidate get only their index (the candidate's label
+  // and the trace name them); the others their caption too.
+  const inCandidate = new Set();
+  for (const c of candidates) for (const i of c.region_indices || []) inCandidate.add(i);
   ctx.setLineDash([6 / scale, 4 / scale]);
   regions.forEach((r, i) => {
     const b = r.box || {};
     ctx.strokeStyle = "rgba(203,213,225,0.65)";
     ctx.lineWidth = 1.5 / scale;
     ctx.strokeRect(b.x || 0, b.y || 0, b.w || 0, b.h || 0);
-    ctx.fillStyle = "rgba(203,213,225,0.85)";
-    ctx.fillText(i + ": " + (r.caption || ""), (b.x || 0) + 3 / scale, (b.y || 0) + (b.h || 0) + 3 / scale);
+    ctx.fillStyle = "rgba(203,213,225,0.9)";
+    if (inCandidate.has(i)) {
+      ctx.fillText(String(i), (b.x || 0) + 4 / scale, (b.y || 0) + 4 / scale);
+    } else {  // Bottom-left inside the box, clear of the candidates' labels above.
+      ctx.fillText(i + ": " + (r.caption || ""), (b.x || 0) + 4 / scale,
+                   (b.y || 0) + (b.h || 0) - font - 4 / scale);
+    }
     drawn++;
   });
   ctx.setLineDash([]);
@@ -165,7 +175,7 @@ function renderSession(data) {
   $("detail-state").textContent = sessionState(s.session_state);
   $("detail-state").className = "badge " + (s.session_state || "");
   $("detail-ambiguity").textContent = ambiguity(s.state);
-  $("detail-ambiguity").hidden = !s.state;
+  $("detail-ambiguity").hidden = !ambiguity(s.state);
   $("detail-instruction").textContent = s.instruction ? "\u201c" + s.instruction + "\u201d" : "";
   const pending = s.pending_question && s.pending_question.text;
   $("detail-pending").hidden = !pending;
@@ -191,10 +201,11 @@ function renderSession(data) {
       el("div", { class: "turn-head" },
         el("span", { class: "turn-no" }, "turn " + (h.turn || 0)),
         el("span", { class: "kind" }, h.kind || ""),
-        h.state ? el("span", { class: "badge ambiguity" }, ambiguity(h.state)) : "",
+        ambiguity(h.state) ? el("span", { class: "badge ambiguity" }, ambiguity(h.state)) : "",
         h.session_state ? el("span", { class: "badge " + h.session_state }, sessionState(h.session_state)) : ""));
-    if (h.text) item.append(el("div", { class: "said person" }, "\u{1F9D1} " + h.text));
-    if (h.response) item.append(el("div", { class: "said robot" }, "\u{1F916} " + h.response));
+    if (h.text) item.append(el("div", { class: "said person" }, el("b", {}, "person"), h.text));
+    if (h.kind === "observe") item.append(el("div", { class: "said scene" }, el("b", {}, "robot"), "shows a scene"));
+    if (h.response) item.append(el("div", { class: "said robot" }, el("b", {}, "robot"), h.response));
     log.append(item);
   }
 
@@ -208,7 +219,7 @@ function renderSession(data) {
       el("td", {}, captionOf(s, idx)),
       el("td", {}, el("span", { class: "action" }, t.action || "")),
       el("td", { class: "num" }, t.into_candidate >= 0 ? "#" + t.into_candidate : ""),
-      el("td", { class: "num" }, fmt(t.similarity)),
+      el("td", { class: "num" }, t.action === "state" ? "" : fmt(t.similarity)),
       el("td", { class: "num" }, t.iou ? fmt(t.iou) : ""),
       el("td", { class: "num" }, t.pair_similarity ? fmt(t.pair_similarity) : ""),
       el("td", { class: "note" }, t.note || "")));
