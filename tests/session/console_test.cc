@@ -119,13 +119,5 @@ TEST_F(ConsoleTest, TheLoginFormSetsTheCookieOnlyForAnOperatorToken) {
   EXPECT_THAT(refused.body, HasSubstr("not an operator token"));
 }
 
-TEST(ConsoleTokensTest, ParsesTokensAndNamesAndRejectsAnEmptyFile) {
-  auto tokens = ParseConsoleTokens("# operators\nabc alice\n\ndef\n");
-  ASSERT_TRUE(tokens.ok());
-  EXPECT_EQ(tokens->at("abc"), "alice");
-  EXPECT_EQ(tokens->at("def"), "def...");
-  EXPECT_EQ(ParseConsoleTokens("# none\n").status().code(), absl::StatusCode::kInvalidArgument);
-}
-
 }  // namespace
 }  // namespace session

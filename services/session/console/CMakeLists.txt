@@ -14,4 +14,5 @@ ttr_cc_library(NAME session_console
   SRCS console.cc ${CMAKE_CURRENT_BINARY_DIR}/console_assets.cc
   DEPS session_lib ttr_common_metrics protobuf::libprotobuf absl::strings absl::statusor)
 ttr_cc_library(NAME session_console_flags SRCS console_flags.cc
-  DEPS session_console session_service ttr_common_server absl::flags spdlog::spdlog)
+  DEPS session_console session_service ttr_common_server ttr_common_token_file absl::flags
+       spdlog::spdlog)

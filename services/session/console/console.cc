@@ -1,7 +1,6 @@
 #include "services/session/console/console.h"
 
 #include <algorithm>
-#include <sstream>
 #include <utility>
 
 #include <google/protobuf/util/json_util.h>
@@ -98,21 +97,6 @@ bool IsRobotIdChar(char c) {
 }
 
 }  // namespace
-
-absl::StatusOr<std::map<std::string, std::string>> ParseConsoleTokens(const std::string& text) {
-  std::map<std::string, std::string> tokens;
-  std::istringstream lines(text);
-  std::string line;
-  while (std::getline(lines, line)) {
-    std::istringstream words(line);
-    std::string token, name;
-    if (!(words >> token) || token[0] == '#') continue;
-    words >> name;
-    tokens[token] = name.empty() ? token.substr(0, 4) + "..." : name;
-  }
-  if (tokens.empty()) return absl::InvalidArgumentError("console tokens: the file has no token");
-  return tokens;
-}
 
 Console::Console(ConsoleOptions options, std::function<Resolver*()> resolver, common::Clock* clock)
     : options_(std::move(options)), resolver_(std::move(resolver)), clock_(clock) {}

@@ -56,10 +56,6 @@ class Console {
   common::Clock* const clock_;
 };
 
-// Parses a tokens file's text ("TOKEN [NAME]" per line, '#' comments), as
-// --auth_tokens_file reads it. INVALID_ARGUMENT when it holds no token.
-absl::StatusOr<std::map<std::string, std::string>> ParseConsoleTokens(const std::string& text);
-
 }  // namespace session
 
 #endif  // TTR_SERVICES_SESSION_CONSOLE_CONSOLE_H_

@@ -1,11 +1,9 @@
 #include "services/session/console/console_flags.h"
 
-#include <fstream>
-#include <sstream>
-
 #include "absl/flags/flag.h"
 #include "absl/strings/str_cat.h"
 #include "common/clock.h"
+#include "common/token_file.h"
 #include "spdlog/spdlog.h"
 
 ABSL_FLAG(bool, console, false,
@@ -31,18 +29,9 @@ absl::StatusOr<std::unique_ptr<Console>> NewConsoleFromFlags(const SessionServic
         "--console: with TLS on, the console needs --console_tokens_file (operator tokens)");
   }
   if (!tokens_file.empty()) {
-    std::ifstream in(tokens_file);
-    if (!in) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("--console_tokens_file: cannot read '", tokens_file, "'"));
-    }
-    std::stringstream text;
-    text << in.rdbuf();
-    absl::StatusOr<std::map<std::string, std::string>> tokens = ParseConsoleTokens(text.str());
-    if (!tokens.ok()) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("--console_tokens_file: '", tokens_file, "' has no token"));
-    }
+    absl::StatusOr<std::map<std::string, std::string>> tokens =
+        common::ReadTokenFile(tokens_file, "--console_tokens_file");
+    if (!tokens.ok()) return tokens.status();
     options.tokens = std::move(*tokens);
   }
   return std::make_unique<Console>(
