@@ -113,6 +113,18 @@ Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float ba
   return Make(Act::kUnclear, 0.3f);
 }
 
+// "why do you ask", "who knows", "what are my options": a reply opening with a
+// question word asks back even without a question mark ("whichever" and
+// "whatever" are single words and never match).
+bool OpensWithQuestionWord(const std::vector<std::string>& tokens) {
+  const CueLexicon& cues = CueLexicon::Get();
+  for (const std::string& t : tokens) {
+    if (cues.IsGlue(t) || IsPunct(t)) continue;
+    return t == "what" || t == "why" || t == "who" || t == "how" || t == "where" || t == "when";
+  }
+  return false;
+}
+
 }  // namespace
 
 bool IsCounterQuestion(const std::vector<std::string>& tokens) {
@@ -158,6 +170,12 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene;
   if (r.tags.Has(Cue::kAbort)) return Make(Act::kAbort, base);
   if (IsCounterQuestion(r.tokens)) return Make(Act::kUnclear, 0.5f);
+  // Asking back names nothing to fetch: unclear unless it settles a candidate
+  // ("what about the blue one") or describes a new object ("how about the mug").
+  if (OpensWithQuestionWord(r.tokens) && !unique && !novel && !relation &&
+      !r.tags.Has(Cue::kAny) && r.tags.LastYesNo() == Cue::kNone) {
+    return Make(Act::kUnclear, 0.4f);
+  }
   if (novel || relation || (r.refs.clause && !unique)) {
     return Rephrase(r, ctx, base * 0.9f, unique && !novel ? s[0] : -1);
   }

@@ -49,6 +49,29 @@ bool KnownToLists(const std::string& w) {
          w == "right" || cues.IsCueWord(w);
 }
 
+// An attribute word the annotation found is a description only where it
+// modifies something: "one", an object word or a noun that can name a thing
+// follows it ("the mauve one", "mauve cup"), or the reply is that word alone
+// with determiners ("mauve", "the mauve?"), or the analyzer gave it a kind. "ugh no", "the usual, thanks"
+// describe nothing.
+bool ModifiesSomething(const Scan& s, const std::string& word) {
+  bool alone = true;
+  for (size_t i = 0; i < s.tokens.size(); ++i) {
+    const std::string& t = s.tokens[i];
+    if (t == word) {
+      const std::string& next = s.At(i + 1);
+      if (s.cues.IsOneWord(next) || IsObjectWord(s.ctx, next) ||
+          (!next.empty() && !IsPunct(next) && !s.cues.IsFiller(next) && !s.cues.IsCueWord(next) &&
+           !NamesNoThing(Singular(next)))) {
+        return true;
+      }
+      continue;
+    }
+    if (!IsPunct(t) && !s.cues.IsDeterminer(t)) alone = false;
+  }
+  return alone;
+}
+
 // The annotation supplements the lists: only attribute words they do not know
 // are taken from it, so "big", "left" or "last" keep their geometric reading.
 void TakeAnnotatedAttributes(Scan* s) {
@@ -57,7 +80,10 @@ void TakeAnnotatedAttributes(Scan* s) {
     std::vector<std::string> words = AttributeWords(a.text);
     bool unknown = !words.empty();
     for (const std::string& w : words) unknown &= !KnownToLists(w);
-    if (!unknown) continue;
+    // A kind the analyzer knows (colour, material, ...) is an attribute wherever it stands.
+    if (!unknown || (a.kind == AttributeKind::kUnspecified && !ModifiesSomething(*s, words.back()))) {
+      continue;
+    }
     s->out.attributes.push_back(a.text);
     s->annotated_words.insert(words.begin(), words.end());
   }
@@ -176,6 +202,9 @@ void TakeContentWord(Scan* s, size_t i) {
   // An unknown word reads as a new object when an attribute marks it as a noun
   // ("a green bottle"), or a determiner does and the word is a noun the lists
   // know ("the mug"); "the weather is nice" names nothing to fetch.
+  // A word WordNet knows that names no physical thing ("question", "sec",
+  // "cheers") is never a new object, whatever marks it.
+  const bool no_thing = !KnownNoun(s_word) && NamesNoThing(s_word);
   bool marked = false;
   size_t k = i;
   while (k > 0 && IsAttributeWord(s->tokens[k - 1])) {
@@ -183,10 +212,13 @@ void TakeContentWord(Scan* s, size_t i) {
     --k;
   }
   if (k > 0 && s->cues.IsDeterminer(s->tokens[k - 1]) && s->tokens[k - 1] != "that" &&
-      s->tokens[k - 1] != "this" && KnownNoun(s_word)) {
+      s->tokens[k - 1] != "this" && (KnownNoun(s_word) || WordNetFirstSenseIsThing(s_word))) {
     marked = true;
   }
-  if (marked || (s->ctx.annotated.has_value() && SameObject(s_word, s->ctx.annotated->object_head))) {
+  const bool annotated_head = s->ctx.annotated.has_value() &&
+                              SameObject(s_word, s->ctx.annotated->object_head) &&
+                              !IsFunctionWord(s_word);
+  if (!no_thing && (marked || annotated_head)) {
     s->out.novel_objects.push_back(s_word);
   } else {
     s->out.unknown_words.push_back(t);
@@ -236,7 +268,11 @@ bool OpensGoal(const Scan& s, size_t i) {
       (prev == "it" || prev == "them" || prev == "that" || about_speaker)) {
     return true;  // "put it on the table", "i'm in the kitchen".
   }
-  if (t == "for") return !s.cues.IsOneWord(prev);  // "it's for my coffee", not "the one for tea".
+  // "look for a pink cup", "search for the keys": what to find, not what it is for.
+  if (t == "for") {
+    return !s.cues.IsOneWord(prev) && prev != "look" && prev != "search" && prev != "looking" &&
+           prev != "searching" && prev != "check";
+  }  // "it's for my coffee", not "the one for tea".
   if (t != "to" && t != "into" && t != "onto") return false;
   if (s.cues.RelationOf(prev) != nullptr) return false;
   size_t k = i + 1;
@@ -269,9 +305,10 @@ size_t ScanToken(Scan* s, size_t i) {
     return i;
   }
   const std::string& next = s->At(i + 1);
-  if (t == "far" && (next == "left" || next == "right" || next == "leftmost" ||
+  if ((t == "far" || t == "furthest" || t == "farthest" || t == "further" || t == "farther") &&
+      (next == "left" || next == "right" || next == "leftmost" ||
                      next == "rightmost")) {
-    return i;  // "far right" is the rightmost.
+    return i;  // "far right", "furthest right" is the rightmost.
   }
   Position p;
   const bool position_word = s->SideRight(i) || s->cues.PositionOf(t, &p);
@@ -340,8 +377,11 @@ References FindReferences(const std::vector<std::string>& tokens, const CueTags&
   }
   // A relation phrase with no content word after it names no landmark.
   std::vector<LandmarkRef> kept;
+  // Nor one whose words all name no physical thing ("hang on a sec", "in a minute").
   for (LandmarkRef& l : scan.out.landmarks) {
-    if (!l.words.empty()) kept.push_back(std::move(l));
+    bool thing = false;
+    for (const std::string& w : l.words) thing |= KnownNoun(w) || !NamesNoThing(w);
+    if (thing) kept.push_back(std::move(l));
   }
   scan.out.landmarks = std::move(kept);
   return scan.out;

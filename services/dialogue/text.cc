@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <mutex>
 #include <set>
 
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "lexicon/lexicon.h"
 #include "lexicon/tokenizer.h"
+#include "lexicon/wordnet.h"
 
 namespace dialogue {
 namespace {
@@ -39,6 +41,54 @@ int KindRank(AttributeKind k) {
 }
 
 }  // namespace
+
+namespace {
+const lexicon::WordNet* OpenWordNet() {
+  static const lexicon::WordNet* wn = [] {
+    auto opened = lexicon::WordNet::Open();
+    return opened.ok() ? opened->release() : nullptr;
+  }();
+  return wn;
+}
+}  // namespace
+
+bool WordNetFirstSenseIsThing(const std::string& word) {
+  const lexicon::WordNet* wn = OpenWordNet();
+  if (wn == nullptr || word.empty()) return false;
+  std::string lemma = wn->Lemma(word, 'n');
+  if (lemma.empty()) return false;
+  static const std::set<std::string>* physical = new std::set<std::string>{
+      "noun.artifact", "noun.food", "noun.plant", "noun.object", "noun.substance", "noun.animal"};
+  return physical->count(wn->LexFile(lemma, 'n')) > 0;
+}
+
+Nameable WordNetNameable(const std::string& word) {
+  const lexicon::WordNet* wn = OpenWordNet();
+  if (wn == nullptr || word.empty() || !std::isalpha(static_cast<unsigned char>(word[0]))) {
+    return Nameable::kUnknown;
+  }
+  static std::mutex* mu = new std::mutex();
+  static auto* memo = new std::map<std::string, Nameable>();
+  {
+    std::lock_guard<std::mutex> lock(*mu);
+    auto it = memo->find(word);
+    if (it != memo->end()) return it->second;
+  }
+  const Nameable found = [&] {
+  const int mask = wn->PosMask(word);
+  if (mask == 0) return Nameable::kUnknown;
+  if ((mask & lexicon::kWnNoun) == 0) return Nameable::kNoThing;
+  std::string lemma = wn->Lemma(word, 'n');
+  if (lemma.empty()) lemma = word;
+  for (const std::string& h : wn->Hypernyms(lemma, 'n', 24)) {
+    if (h == "physical entity") return Nameable::kThing;
+  }
+  return Nameable::kNoThing;
+  }();
+  std::lock_guard<std::mutex> lock(*mu);
+  if (memo->size() < 100000) (*memo)[word] = found;
+  return found;
+}
 
 std::vector<std::string> Tokenize(absl::string_view text) { return lexicon::Tokenize(text); }
 

@@ -63,6 +63,22 @@ bool IsFunctionWord(const std::string& word);
 // A preposition that introduces a spatial landmark ("on", "next", "near").
 bool IsSpatialPreposition(const std::string& word);
 
+// What WordNet says a word can name: kThing when one of its noun senses is a
+// physical entity ("sandals", "hardback"), kNoThing when WordNet knows the word
+// and no noun sense of it is ("question", "sec", "usual", "cheers"), kUnknown
+// when WordNet lacks the word or its database is missing (brand names, typos).
+enum class Nameable { kUnknown, kThing, kNoThing };
+Nameable WordNetNameable(const std::string& word);
+// True when WordNet says the word names no physical thing: it cannot be the
+// object of a new description.
+// True when the first WordNet noun sense of the word is a concrete thing (an
+// artifact, food, plant, natural object, substance or animal: "sandal"), not a
+// generic word ("thing", "stuff") whose first sense is abstract.
+bool WordNetFirstSenseIsThing(const std::string& word);
+inline bool NamesNoThing(const std::string& word) {
+  return WordNetNameable(word) == Nameable::kNoThing;
+}
+
 // A short description read with the built-in lexicon.
 struct Description {
   std::vector<std::string> tokens;         // Tokenised text.

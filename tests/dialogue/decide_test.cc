@@ -224,5 +224,26 @@ TEST(DecideTest, ChatSpellingsAndTypos) {
   }
 }
 
+
+TEST(DecideTest, QuestionsBackWithoutAQuestionMark) {
+  for (const char* a : {"why do you ask", "who knows", "what are the options again",
+                        "how should i know", "what do you mean"}) {
+    EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, a).act, Act::kUnclear) << a;
+    EXPECT_EQ(YesNo(a), Act::kUnclear) << a;
+  }
+  // Asking back but naming a candidate still picks it.
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "what about the white one").act, Act::kSelect);
+}
+
+TEST(DecideTest, ChatThatNamesNoThingIsNoDescription) {
+  for (const char* a : {"hang on a sec", "hmm good question", "give me a minute"}) {
+    EXPECT_NE(Read(State::kAA, "the cup", kRedWhite, a).act, Act::kRephrase) << a;
+  }
+  EXPECT_EQ(YesNo("that aint it"), Act::kDeny);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "the white cup, cheers").act, Act::kSelect);
+  EXPECT_EQ(Read(State::kNF, "the red cup", {}, "look for a pink cup instead").act,
+            Act::kRephrase);
+}
+
 }  // namespace
 }  // namespace dialogue

@@ -104,5 +104,63 @@ TEST(ReferencesTest, ClausesThatDescribeAndClausesThatPointBack) {
   EXPECT_FALSE(Find("the one you said").clause);
 }
 
+
+// The deployed path: the language annotation of the reply supplements the lists.
+References FindAnnotated(const std::string& reply, const std::string& head,
+                         std::vector<std::string> attributes, AnswerKind kind = AnswerKind::kYesNo) {
+  AnswerContext ctx = kind == AnswerKind::kChoice
+                          ? StageContext("the cup", {StageCand("a red cup", 80),
+                                                     StageCand("a white cup", 300)}, kind)
+                          : StageContext("the cup", {StageCand("a blue cup", 200)}, kind);
+  common::AnnotatedPhrase a;
+  a.text = reply;
+  a.object_head = head;
+  for (const std::string& w : attributes) {
+    common::Attribute attr;
+    attr.text = w;
+    a.attributes.push_back(attr);
+  }
+  ctx.annotated = a;
+  std::vector<std::string> tokens = Toks(reply);
+  return FindReferences(tokens, TagCues(tokens, ctx), ctx);
+}
+
+TEST(ReferencesTest, WordsThatNameNoThingAreNoNewObject) {
+  // WordNet knows these words and no sense of them is a physical thing.
+  EXPECT_THAT(Find("hmm good question", AnswerKind::kYesNo).novel_objects, IsEmpty());
+  EXPECT_THAT(FindAnnotated("hmm good question", "question", {}).novel_objects, IsEmpty());
+  EXPECT_THAT(FindAnnotated("the blue one, cheers", "cheers", {}).novel_objects, IsEmpty());
+  EXPECT_THAT(FindAnnotated("what are my options", "option", {}).novel_objects, IsEmpty());
+  // A real thing the annotation found stays a new object.
+  EXPECT_THAT(FindAnnotated("bring the sandals instead", "sandal", {}).novel_objects,
+              ElementsAre("sandal"));
+  // After a determiner, a noun whose first WordNet sense is a concrete thing is
+  // one even when the lists lack it; a generic word is not.
+  EXPECT_THAT(Find("bring the sandals instead", AnswerKind::kYesNo).novel_objects,
+              ElementsAre("sandal"));
+  EXPECT_THAT(Find("the thing", AnswerKind::kYesNo).novel_objects, IsEmpty());
+}
+
+TEST(ReferencesTest, AnnotatedAttributesMustModifySomething) {
+  EXPECT_THAT(FindAnnotated("ugh no", "", {"ugh"}).attributes, IsEmpty());
+  EXPECT_THAT(FindAnnotated("nope, wrong one honestly", "", {"honestly"}).attributes, IsEmpty());
+  EXPECT_THAT(FindAnnotated("the mauve one", "", {"mauve"}, AnswerKind::kChoice).attributes,
+              ElementsAre("mauve"));
+  EXPECT_THAT(FindAnnotated("mauve", "", {"mauve"}, AnswerKind::kChoice).attributes,
+              ElementsAre("mauve"));
+}
+
+TEST(ReferencesTest, LandmarksMustNameAThing) {
+  EXPECT_THAT(Find("hang on a sec").landmarks, IsEmpty());
+  EXPECT_THAT(Find("in a minute").landmarks, IsEmpty());
+  EXPECT_EQ(Find("the one next to the laptop").landmarks.size(), 1u);
+}
+
+TEST(ReferencesTest, LookForSaysWhatToFind) {
+  const References r = Find("look for a pink cup instead", AnswerKind::kYesNo);
+  EXPECT_THAT(r.attributes, ElementsAre("pink"));
+  EXPECT_THAT(r.objects, ElementsAre("cup"));
+}
+
 }  // namespace
 }  // namespace dialogue

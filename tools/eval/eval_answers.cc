@@ -1,5 +1,5 @@
 // ttr-eval answers --data F [--split test|dev|all] [--answers_id_prefix P]
-//   [--answers_errors] [--json]
+//   [--answers_errors [--answers_errors_system ttr-raw]] [--json]
 // Answer interpretation on the DESIGN.md answers format. For every item the
 // dialogue library renders the question for the item's state (so the options
 // and their order are what a person would have heard), then reads the answer.
@@ -39,6 +39,8 @@ ABSL_FLAG(std::string, answers_split, "test",
           "answers: keep only items whose \"split\" is this (\"all\" = every item); --split wins");
 ABSL_FLAG(std::string, answers_id_prefix, "",
           "answers: keep only items whose id starts with this (\"h-\" = the hand-written ones)");
+ABSL_FLAG(std::string, answers_errors_system, "ttr",
+          "with --answers_errors, the system whose errors are listed (ttr, ttr-raw, ttr-no-typos)");
 ABSL_FLAG(bool, answers_errors, false,
           "answers: print each item the ttr system gets wrong (gold, predicted, answer)");
 
@@ -190,7 +192,8 @@ int RunAnswers() {
         ++choice_items;
         choice_correct += r.choice == item.gold_choice;
       }
-      if (sys.name == "ttr" && absl::GetFlag(FLAGS_answers_errors) &&
+      if (sys.name == absl::GetFlag(FLAGS_answers_errors_system) &&
+          absl::GetFlag(FLAGS_answers_errors) &&
           (predicted != item.gold_act || (item.gold_choice >= 0 && r.choice != item.gold_choice))) {
         std::cerr << item.id << " [" << dialogue::StateName(item.state) << "] gold "
                   << item.gold_act << "/" << item.gold_choice << " got " << predicted << "/"
