@@ -43,6 +43,13 @@ const CuePhrase* MatchAt(const std::vector<std::string>& tokens, size_t i,
     const size_t n = Covers(p, tokens, i);
     if (n == 0 || PlacesIt(p, tokens, i + n)) continue;
     if (p.words[0] == "right" && PositionalRight(ctx, tokens, i)) continue;
+    // "that one's dirty", "this one is broken": the subject of a comment, not a yes.
+    if (p.cue == Cue::kYes && p.words.size() == 2 && CueLexicon::Get().IsOneWord(p.words[1]) &&
+        i + n < tokens.size() &&
+        (tokens[i + n] == "'s" || tokens[i + n] == "is" || tokens[i + n] == "was" ||
+         tokens[i + n] == "looks" || tokens[i + n] == "seems" || tokens[i + n] == "has")) {
+      continue;
+    }
     if (IsNegation(p.words[0]) && p.words.size() == 1 && NegatesReference(tokens, i, ctx)) {
       tags->negated_reference = true;
       if (tags->negations.empty() || tags->negations.back() != i) tags->negations.push_back(i);

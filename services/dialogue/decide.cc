@@ -78,6 +78,23 @@ int OtherCandidate(const Reading& r, const AnswerContext& ctx) {
   return 1 - ctx.considered[0];
 }
 
+// Strong negation: an intensified no ("absolutely not", "definitely not that")
+// outweighs a later yes-like phrase ("absolutely not, that's my sister's"); a
+// plain no still yields to a later yes ("no wait, yes", "no no, that's fine").
+bool StrongNo(const Reading& r) {
+  const CueLexicon& cues = CueLexicon::Get();
+  for (const auto& [pos, cue] : r.tags.cues) {
+    if (cue != Cue::kNo) continue;
+    if (pos > 0 && cues.IsIntensifier(r.tokens[pos - 1]) && r.tokens[pos - 1] != "just" &&
+        r.tokens[pos - 1] != "actually") {
+      return true;
+    }
+  }
+  return false;
+}
+
+Cue YesNo(const Reading& r) { return StrongNo(r) ? Cue::kNo : r.tags.LastYesNo(); }
+
 // The acts that follow from what the references resolved to; kUnspecified when none.
 Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, float base) {
   const std::vector<int>& s = r.resolution.remaining;
@@ -96,7 +113,7 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
     return Make(Act::kDeny, base * 0.9f);
   }
   if (!unique) return Make(Act::kUnspecified, 0);
-  const Cue yes_no = r.tags.LastYesNo();
+  const Cue yes_no = YesNo(r);
   if (ctx.expected == AnswerKind::kYesNo && yes_no == Cue::kYes) return Make(Act::kAffirm, base);
   if (ctx.expected == AnswerKind::kYesNo && yes_no == Cue::kNo) return Make(Act::kDeny, base);
   return Make(Act::kSelect, base, s[0]);
@@ -105,7 +122,7 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
 // Yes, no, hedge or unclear once no reference settled the answer.
 Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float base) {
   const float weight = r.resolution.applied ? 0.7f : 1.0f;
-  const Cue yes_no = r.tags.LastYesNo();
+  const Cue yes_no = YesNo(r);
   if (yes_no == Cue::kYes && !r.tags.Has(Cue::kUnsure)) return Make(Act::kAffirm, base * weight);
   if (yes_no == Cue::kNo) return Make(Act::kDeny, base * weight);
   if (IsBareHedge(r.tokens, ctx.expected)) return Make(Act::kAffirm, 0.5f);
@@ -124,6 +141,22 @@ bool OpensWithQuestionWord(const std::vector<std::string>& tokens) {
   }
   return false;
 }
+
+// "does it have a handle", "is that the one from yesterday": a yes/no question
+// about the offered object (an auxiliary, then it / that / this / there) asks
+// back, whatever it names; "can you bring the mug" is a request.
+bool AsksAboutTheObject(const std::vector<std::string>& tokens) {
+  const CueLexicon& cues = CueLexicon::Get();
+  for (size_t i = 0; i + 1 < tokens.size(); ++i) {
+    const std::string& t = tokens[i];
+    if (cues.IsGlue(t) || IsPunct(t)) continue;
+    const std::string& next = tokens[i + 1];
+    return (t == "is" || t == "does" || t == "was" || t == "has" || t == "did") &&
+           (next == "it" || next == "that" || next == "this" || next == "there");
+  }
+  return false;
+}
+
 
 }  // namespace
 
@@ -169,7 +202,7 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
                      LandmarkUnmatched(r, ctx);
   const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene;
   if (r.tags.Has(Cue::kAbort)) return Make(Act::kAbort, base);
-  if (IsCounterQuestion(r.tokens)) return Make(Act::kUnclear, 0.5f);
+  if (IsCounterQuestion(r.tokens) || AsksAboutTheObject(r.tokens)) return Make(Act::kUnclear, 0.5f);
   // Asking back names nothing to fetch: unclear unless it settles a candidate
   // ("what about the blue one") or describes a new object ("how about the mug").
   if (OpensWithQuestionWord(r.tokens) && !unique && !novel && !relation &&

@@ -53,7 +53,7 @@ bool KnownBase(const std::string& w) {
     for (const Target& t : GetBaseTargets().list) s->insert(t.first);
     return s;
   }();
-  return words->count(w) || cues.IsKnownWord(w) || cues.IsFiller(w);
+  return words->count(w) || cues.IsKnownWord(w) || cues.IsFiller(w) || cues.IsIntensifier(w);
 }
 
 // Ranking key of a short-word slip; -1 when `cand` cannot be its correction.
@@ -183,7 +183,35 @@ NormalizedAnswer Normalize(const std::vector<std::string>& raw, const AnswerCont
     }
     out.tokens.push_back(t);
   }
+  out.tokens = KeepSelfCorrection(std::move(out.tokens));
   return out;
+}
+
+std::vector<std::string> KeepSelfCorrection(std::vector<std::string> tokens) {
+  const CueLexicon& cues = CueLexicon::Get();
+  size_t keep_from = 0;
+  for (size_t i = 0; i + 1 < tokens.size(); ++i) {
+    const std::string& a = tokens[i];
+    const std::string& b = tokens[i + 1];
+    size_t marker = 0;
+    if ((a == "no" && b == "wait") || (a == "wait" && b == "no") || (a == "i" && b == "mean") ||
+        (a == "or" && b == "rather")) {
+      marker = 2;
+    }
+    if (marker == 0) continue;
+    // Something said before the marker that it takes back ("the white one").
+    bool content = false;
+    for (size_t k = keep_from; k < i; ++k) {
+      const std::string& t = tokens[k];
+      content |= !IsPunct(t) && !cues.IsFiller(t) && !cues.IsCueWord(t) && !cues.IsGlue(t) &&
+                 !cues.IsDeterminer(t) && !cues.IsOneWord(t);
+    }
+    size_t after = i + marker;
+    while (after < tokens.size() && IsPunct(tokens[after])) ++after;
+    if (content && after < tokens.size()) keep_from = after;
+  }
+  if (keep_from == 0) return tokens;
+  return std::vector<std::string>(tokens.begin() + keep_from, tokens.end());
 }
 
 }  // namespace dialogue

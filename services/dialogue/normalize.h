@@ -22,6 +22,12 @@ struct NormalizedAnswer {
 // the shared tokenizer's.
 std::vector<std::string> RawTokens(const AnswerContext& ctx, const std::string& answer);
 
+// A reply that takes back what it said ("the white one, no wait, the red one",
+// "red, i mean white"): only the words after the last correction marker ("no
+// wait", "wait no", "i mean", "or rather") that follows something said are kept.
+// "no wait, yes" and "i mean the red one" are unchanged.
+std::vector<std::string> KeepSelfCorrection(std::vector<std::string> tokens);
+
 NormalizedAnswer Normalize(const std::vector<std::string>& raw, const AnswerContext& ctx,
                            bool correct_typos);
 

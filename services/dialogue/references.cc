@@ -32,6 +32,7 @@ struct Scan {
   std::set<std::string> annotated_words;  // Attribute words taken from the annotation.
   bool after_preposition = false;
   bool in_goal = false;  // "bring it to the kitchen": words that say where, not which.
+  bool in_predicate = false;  // After "it's", "that one is": a comment on the offered object.
 
   const std::string& At(size_t i) const {
     static const std::string* empty = new std::string();
@@ -204,7 +205,10 @@ void TakeContentWord(Scan* s, size_t i) {
   // know ("the mug"); "the weather is nice" names nothing to fetch.
   // A word WordNet knows that names no physical thing ("question", "sec",
   // "cheers") is never a new object, whatever marks it.
-  const bool no_thing = !KnownNoun(s_word) && NamesNoThing(s_word);
+  // "the wrong colour", "wrong cup": what is wrong, not what to fetch.
+  const std::string& before = i > 0 ? s->tokens[i - 1] : "";
+  const bool no_thing = (!KnownNoun(s_word) && NamesNoThing(s_word)) || before == "wrong" ||
+                        before == "incorrect";
   bool marked = false;
   size_t k = i;
   while (k > 0 && IsAttributeWord(s->tokens[k - 1])) {
@@ -215,9 +219,14 @@ void TakeContentWord(Scan* s, size_t i) {
       s->tokens[k - 1] != "this" && (KnownNoun(s_word) || WordNetFirstSenseIsThing(s_word))) {
     marked = true;
   }
-  const bool annotated_head = s->ctx.annotated.has_value() &&
-                              SameObject(s_word, s->ctx.annotated->object_head) &&
-                              !IsFunctionWord(s_word);
+  // The analyzer's head is a new object only when the word can name a concrete
+  // thing: a noun the lists know, one whose first WordNet sense is concrete, or
+  // a word WordNet lacks ("no, that's the wrong colour" names none).
+  const bool annotated_head =
+      s->ctx.annotated.has_value() && SameObject(s_word, s->ctx.annotated->object_head) &&
+      !IsFunctionWord(s_word) &&
+      (KnownNoun(s_word) || WordNetFirstSenseIsThing(s_word) ||
+       WordNetNameable(s_word) == Nameable::kUnknown);
   if (!no_thing && (marked || annotated_head)) {
     s->out.novel_objects.push_back(s_word);
   } else {
@@ -229,8 +238,16 @@ void TakeContentWord(Scan* s, size_t i) {
 void TakeWord(Scan* s, size_t i) {
   const std::string& t = s->tokens[i];
   const std::string& next = s->At(i + 1);
-  if (s->annotated_words.count(t)) return;
+  if (s->annotated_words.count(t) && !s->in_predicate) return;
   if (TakeSize(s, i)) return;
+  // "that one's dirty", "it is broken": a comment on the offered object, not a
+  // description; it counts only when it tells the offered candidates apart.
+  if (s->in_predicate && (IsAttributeWord(t) || s->cues.IsOneWord(next) ||
+                          s->annotated_words.count(t))) {
+    bool some = false;
+    for (int c : s->ctx.considered) some |= CandidateMatchesAttribute(s->ctx, c, t);
+    if (!some) return;
+  }
   if (IsAttributeWord(t) && t != "on" && t != "off" &&
       !(t == "light" && AttributeKindOf(next) != AttributeKind::kColour &&
         !s->cues.IsOneWord(next)) &&
@@ -282,15 +299,35 @@ bool OpensGoal(const Scan& s, size_t i) {
   return !(head == "left" || head == "right" || s.cues.PositionOf(head, &p));
 }
 
+// "'s" / "is" / "are" after a pronoun or "that one" ("it's", "that one's",
+// "they are") opens a comment on the offered object; after "the one that" it
+// is a relative clause ("the one that's red") and describes.
+bool OpensPredicate(const Scan& s, size_t i) {
+  const std::string& t = s.tokens[i];
+  if (t != "'s" && t != "is" && t != "are" && t != "'re" && t != "was" && t != "looks" &&
+      t != "seems") {
+    return false;
+  }
+  const std::string& prev = i > 0 ? s.tokens[i - 1] : "";
+  const std::string& prev2 = i > 1 ? s.tokens[i - 2] : "";
+  if (prev == "it" || prev == "they" || prev == "those" || prev == "these") return true;
+  if (prev == "that" || prev == "this") return !s.cues.IsOneWord(prev2);
+  return s.cues.IsOneWord(prev) && (prev2 == "that" || prev2 == "this");
+}
+
 // One token of the scan; returns the index of the last token it used.
 size_t ScanToken(Scan* s, size_t i) {
   const std::string& t = s->tokens[i];
+  if (t == "but" || t == "and") s->in_predicate = false;
+  if (OpensPredicate(*s, i)) s->in_predicate = true;  // Also inside a cue ("that's my").
   if (s->tags.per_token[i] != Cue::kNone && !s->SideRight(i)) return i;
   if (IsPunct(t)) {
     s->after_preposition = false;
     s->in_goal = false;
+    s->in_predicate = false;
     return i;
   }
+  if (s->in_predicate && OpensPredicate(*s, i)) return i;
   if (s->in_goal || OpensGoal(*s, i)) {
     s->in_goal = true;
     return i;

@@ -101,5 +101,13 @@ TEST(CueTaggerTest, PlacingItIsNotStopping) {
   EXPECT_TRUE(Tag("leave it").Has(Cue::kAbort));
 }
 
+
+TEST(CueTaggerTest, ThatOneAsTheSubjectOfACommentIsNoYes) {
+  EXPECT_EQ(Tag("nah that one's dirty").LastYesNo(), Cue::kNo);
+  EXPECT_EQ(Tag("that one is broken").LastYesNo(), Cue::kNone);
+  EXPECT_EQ(Tag("that one").LastYesNo(), Cue::kYes);
+  EXPECT_EQ(Tag("yes, that one please").LastYesNo(), Cue::kYes);
+}
+
 }  // namespace
 }  // namespace dialogue

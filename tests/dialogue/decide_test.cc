@@ -245,5 +245,41 @@ TEST(DecideTest, ChatThatNamesNoThingIsNoDescription) {
             Act::kRephrase);
 }
 
+
+TEST(DecideTest, IntensifiedNoOutweighsALaterYesPhrase) {
+  for (const char* a : {"absolutely not, that's my sister's", "definitely not, that's the wrong one",
+                        "certainly not that's my old cup", "god no"}) {
+    EXPECT_EQ(YesNo(a), Act::kDeny) << a;
+  }
+  // A plain no still yields to a later yes.
+  EXPECT_EQ(YesNo("no wait, yes"), Act::kAffirm);
+  EXPECT_EQ(YesNo("no no, that's fine"), Act::kAffirm);
+}
+
+TEST(DecideTest, CommentsOnTheOfferedObjectAreNoDescription) {
+  for (const char* a : {"nah that one's dirty", "that one's broken, no", "no, it's cracked",
+                        "no, that's the wrong colour", "wrong colour mate", "no, it's not mine"}) {
+    EXPECT_EQ(YesNo(a), Act::kDeny) << a;
+  }
+  EXPECT_EQ(YesNo("yeah that's mine"), Act::kAffirm);
+  // On a choice question a comment that tells candidates apart still selects.
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "the one that's red").act, Act::kSelect);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "mine is white").choice, 1);
+}
+
+TEST(DecideTest, QuestionsAboutTheOfferedObjectAreUnclear) {
+  for (const char* a : {"does it have a handle", "is that the one from the kitchen",
+                        "is it the one with the lid"}) {
+    EXPECT_EQ(YesNo(a), Act::kUnclear) << a;
+  }
+  EXPECT_EQ(YesNo("can you bring the bowl instead"), Act::kRephrase);
+}
+
+TEST(DecideTest, ASelfCorrectionKeepsTheLastChoice) {
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "hmm the white one, no wait, the red one").choice,
+            0);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "red, i mean white").choice, 1);
+}
+
 }  // namespace
 }  // namespace dialogue

@@ -49,5 +49,17 @@ TEST(NormalizeTest, CountsCorrections) {
   EXPECT_EQ(Normalize(Toks("yess gren"), ctx, true).corrections, 1);  // "yess" is listed.
 }
 
+TEST(NormalizeTest, KeepsWhatFollowsASelfCorrection) {
+  EXPECT_EQ(Norm("the blue one, no wait, the green one"), "the green one");
+  EXPECT_EQ(Norm("blue, i mean green"), "green");
+  EXPECT_EQ(Norm("no wait, yes"), "no wait , yes");           // Nothing taken back.
+  EXPECT_EQ(Norm("no, i mean the green one"), "no , i mean the green one");
+  EXPECT_EQ(Norm("the green one i mean"), "the green one i mean");  // Nothing follows.
+}
+
+TEST(NormalizeTest, CueWordsAreNoTypos) {
+  EXPECT_EQ(Norm("god no"), "god no");  // Not "gold".
+}
+
 }  // namespace
 }  // namespace dialogue
