@@ -22,6 +22,20 @@ bool KnownNoun(const std::string& w) {
   return lex.SynonymGroup(w) >= 0 || lex.KnowsCompound(w) || CueLexicon::Get().IsKnownWord(w);
 }
 
+// A noun the shared lexicon knows (synonym groups, compounds); unlike
+// KnownNoun not the everyday-word list, which also holds verbs ("know", "keep").
+bool LexiconNoun(const std::string& w) {
+  const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
+  return lex.SynonymGroup(w) >= 0 || lex.KnowsCompound(w);
+}
+
+// A word naming a kind of attribute ("colour doesn't matter", "the size is
+// wrong"): it talks about the objects, it is none.
+bool NamesAttributeKind(const std::string& w) {
+  return w == "colour" || w == "color" || w == "size" || w == "shape" || w == "material" ||
+         w == "pattern" || w == "type" || w == "kind" || w == "brand" || w == "style";
+}
+
 // The scan over the reply's tokens, one token at a time.
 struct Scan {
   const std::vector<std::string>& tokens;
@@ -47,7 +61,7 @@ bool KnownToLists(const std::string& w) {
   Position p;
   return IsAttributeWord(w) || cues.PositionOf(w, &p) || cues.SizeOf(w, &p) ||
          cues.OrdinalOf(w) != -1 || cues.IsOneWord(w) || cues.IsFiller(w) || w == "left" ||
-         w == "right" || cues.IsCueWord(w);
+         w == "right" || cues.IsCueWord(w) || w == "number" || w == "option";
 }
 
 // An attribute word the annotation found is a description only where it
@@ -207,8 +221,18 @@ void TakeContentWord(Scan* s, size_t i) {
   // "cheers") is never a new object, whatever marks it.
   // "the wrong colour", "wrong cup": what is wrong, not what to fetch.
   const std::string& before = i > 0 ? s->tokens[i - 1] : "";
+  // A word right after a subject pronoun, perhaps with an adverb, is a verb:
+  // "i only drink from the red one", "you keep asking".
+  size_t subject = i;
+  while (subject > 0 && (s->tokens[subject - 1] == "only" || s->tokens[subject - 1] == "always" ||
+                         s->tokens[subject - 1] == "usually" || s->tokens[subject - 1] == "just" ||
+                         s->tokens[subject - 1] == "never" || s->tokens[subject - 1] == "really")) {
+    --subject;
+  }
+  const std::string& pronoun = subject > 0 ? s->tokens[subject - 1] : "";
+  const bool verb = pronoun == "i" || pronoun == "you" || pronoun == "we" || pronoun == "they";
   const bool no_thing = (!KnownNoun(s_word) && NamesNoThing(s_word)) || before == "wrong" ||
-                        before == "incorrect";
+                        before == "incorrect" || NamesAttributeKind(s_word) || verb;
   bool marked = false;
   size_t k = i;
   while (k > 0 && IsAttributeWord(s->tokens[k - 1])) {
@@ -216,7 +240,7 @@ void TakeContentWord(Scan* s, size_t i) {
     --k;
   }
   if (k > 0 && s->cues.IsDeterminer(s->tokens[k - 1]) && s->tokens[k - 1] != "that" &&
-      s->tokens[k - 1] != "this" && (KnownNoun(s_word) || WordNetFirstSenseIsThing(s_word))) {
+      s->tokens[k - 1] != "this" && KnownNoun(s_word)) {
     marked = true;
   }
   // The analyzer's head is a new object only when the word can name a concrete
@@ -225,7 +249,7 @@ void TakeContentWord(Scan* s, size_t i) {
   const bool annotated_head =
       s->ctx.annotated.has_value() && SameObject(s_word, s->ctx.annotated->object_head) &&
       !IsFunctionWord(s_word) &&
-      (KnownNoun(s_word) || WordNetFirstSenseIsThing(s_word) ||
+      (LexiconNoun(s_word) || WordNetFirstSenseIsThing(s_word) ||
        WordNetNameable(s_word) == Nameable::kUnknown);
   if (!no_thing && (marked || annotated_head)) {
     s->out.novel_objects.push_back(s_word);

@@ -134,11 +134,15 @@ TEST(ReferencesTest, WordsThatNameNoThingAreNoNewObject) {
   // A real thing the annotation found stays a new object.
   EXPECT_THAT(FindAnnotated("bring the sandals instead", "sandal", {}).novel_objects,
               ElementsAre("sandal"));
-  // After a determiner, a noun whose first WordNet sense is a concrete thing is
-  // one even when the lists lack it; a generic word is not.
-  EXPECT_THAT(Find("bring the sandals instead", AnswerKind::kYesNo).novel_objects,
-              ElementsAre("sandal"));
-  EXPECT_THAT(Find("the thing", AnswerKind::kYesNo).novel_objects, IsEmpty());
+  // The analyzer's head must be able to name a concrete thing: not a generic
+  // word ("thing"), a verb from the everyday list ("keep") or an attribute kind.
+  EXPECT_THAT(FindAnnotated("the thing", "thing", {}).novel_objects, IsEmpty());
+  EXPECT_THAT(FindAnnotated("keep looking", "keep", {}).novel_objects, IsEmpty());
+  EXPECT_THAT(FindAnnotated("who knows", "know", {}).novel_objects, IsEmpty());
+  EXPECT_THAT(FindAnnotated("colour doesn't matter", "colour", {}).novel_objects, IsEmpty());
+  // A word right after a subject pronoun is a verb.
+  EXPECT_THAT(FindAnnotated("no, i only drink from the red one", "drink", {}).novel_objects,
+              IsEmpty());
 }
 
 TEST(ReferencesTest, AnnotatedAttributesMustModifySomething) {
