@@ -43,6 +43,12 @@ const CuePhrase* MatchAt(const std::vector<std::string>& tokens, size_t i,
     const size_t n = Covers(p, tokens, i);
     if (n == 0 || PlacesIt(p, tokens, i + n)) continue;
     if (p.words[0] == "right" && PositionalRight(ctx, tokens, i)) continue;
+    // "right now", "right away", "right there": an adverb, not agreement.
+    if (p.words.size() == 1 && p.words[0] == "right" && i + 1 < tokens.size() &&
+        (tokens[i + 1] == "now" || tokens[i + 1] == "away" || tokens[i + 1] == "there" ||
+         tokens[i + 1] == "here")) {
+      continue;
+    }
     // "that one's dirty", "this one is broken": the subject of a comment, not a yes.
     if (p.cue == Cue::kYes && p.words.size() == 2 && CueLexicon::Get().IsOneWord(p.words[1]) &&
         i + n < tokens.size() &&

@@ -206,10 +206,11 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   // Asking back names nothing to fetch: unclear unless it settles a candidate
   // ("what about the blue one") or describes a new object ("how about the mug").
   if (OpensWithQuestionWord(r.tokens) && !unique && !novel && !relation &&
-      !r.tags.Has(Cue::kAny) && r.tags.LastYesNo() == Cue::kNone) {
+      r.tags.LastYesNo() == Cue::kNone) {
     return Make(Act::kUnclear, 0.4f);
   }
-  if (novel || relation || (r.refs.clause && !unique)) {
+  // A clause that only negates a reference ("the one that isn't red") picks by exclusion.
+  if (novel || relation || (r.refs.clause && !unique && !r.refs.AnyNegated())) {
     return Rephrase(r, ctx, base * 0.9f, unique && !novel ? s[0] : -1);
   }
   if (r.tags.Has(Cue::kAny) && !unique) return Make(Act::kAny, base);

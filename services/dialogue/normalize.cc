@@ -174,7 +174,13 @@ NormalizedAnswer Normalize(const std::vector<std::string>& raw, const AnswerCont
                       KnownBase(Singular(t)) || scene.count(Singular(t)) ||
                       std::isdigit(static_cast<unsigned char>(t[0]));
     if (correct_typos && !skip) {
-      const std::string best = CorrectTypo(t, targets);
+      std::string best = CorrectTypo(t, targets);
+      // One real thing is not a slip for another outside the scene: "ask my
+      // wife" is not "wine" (toward a scene word it still may be: "cpu" -> "cup").
+      if (!best.empty() && t.size() >= 4 && !scene.count(best) &&
+          WordNetNameable(t) == Nameable::kThing && WordNetNameable(best) == Nameable::kThing) {
+        best.clear();
+      }
       if (!best.empty()) {
         ++out.corrections;
         for (const std::string& piece : Tokenize(best)) out.tokens.push_back(piece);

@@ -147,6 +147,12 @@ bool TakeOrdinal(Scan* s, size_t* i) {
 // A position word ("left", "middle", "the right one"); false otherwise.
 bool TakePosition(Scan* s, size_t i) {
   const std::string& t = s->tokens[i];
+  // "i left it somewhere": a verb after a subject pronoun.
+  const std::string& prev = i > 0 ? s->tokens[i - 1] : "";
+  if (t == "left" && (prev == "i" || prev == "you" || prev == "we" || prev == "they" ||
+                      prev == "she" || prev == "he")) {
+    return true;  // Consumed, no position.
+  }
   Position p;
   if (s->SideRight(i)) {
     p = Position::kRight;
@@ -240,7 +246,11 @@ void TakeContentWord(Scan* s, size_t i) {
     --k;
   }
   if (k > 0 && s->cues.IsDeterminer(s->tokens[k - 1]) && s->tokens[k - 1] != "that" &&
-      s->tokens[k - 1] != "this" && KnownNoun(s_word)) {
+      s->tokens[k - 1] != "this" &&
+      (KnownNoun(s_word) ||
+       // Not answering "which one?", where a brand or nickname ("the mac") may name a
+       // candidate: a noun whose first WordNet sense is concrete ("the dishwasher").
+       (s->ctx.expected != AnswerKind::kChoice && WordNetFirstSenseIsThing(s_word)))) {
     marked = true;
   }
   // The analyzer's head is a new object only when the word can name a concrete

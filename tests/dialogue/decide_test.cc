@@ -281,5 +281,20 @@ TEST(DecideTest, ASelfCorrectionKeepsTheLastChoice) {
   EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "red, i mean white").choice, 1);
 }
 
+
+TEST(DecideTest, MoreChatThatIsNoReference) {
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "why does it matter").act, Act::kUnclear);
+  EXPECT_NE(YesNo("i'm busy right now"), Act::kAffirm);
+  EXPECT_NE(YesNo("i think i left it somewhere"), Act::kSelect);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "i think i left it somewhere").act,
+            Act::kUnclear);
+  // A clause that only negates a reference picks what is left.
+  const Interpretation r = Read(State::kAA, "the cup", kRedWhite, "the one that isn't red");
+  EXPECT_EQ(r.act, Act::kSelect);
+  EXPECT_EQ(r.choice, 1);
+  // Answering "what should I do?", a concrete noun the lists lack is a new object.
+  EXPECT_EQ(Read(State::kNF, "the red cup", {}, "check the dishwasher").act, Act::kRephrase);
+}
+
 }  // namespace
 }  // namespace dialogue

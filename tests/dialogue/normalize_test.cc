@@ -61,5 +61,10 @@ TEST(NormalizeTest, CueWordsAreNoTypos) {
   EXPECT_EQ(Norm("god no"), "god no");  // Not "gold".
 }
 
+TEST(NormalizeTest, OneRealThingIsNoSlipForAnotherOutsideTheScene) {
+  EXPECT_EQ(Norm("ask my wife"), "ask my wife");  // Not "wine".
+  EXPECT_EQ(Norm("the gren mug"), "the green mug");
+}
+
 }  // namespace
 }  // namespace dialogue
