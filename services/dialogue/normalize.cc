@@ -175,10 +175,13 @@ NormalizedAnswer Normalize(const std::vector<std::string>& raw, const AnswerCont
                       std::isdigit(static_cast<unsigned char>(t[0]));
     if (correct_typos && !skip) {
       std::string best = CorrectTypo(t, targets);
-      // One real thing is not a slip for another outside the scene: "ask my
-      // wife" is not "wine" (toward a scene word it still may be: "cpu" -> "cup").
+      // A common real word is no slip for another word outside the scene:
+      // "ask my wife" is not "wine", "getting cold" not "could", "a bunch" not
+      // "a bench" (toward a scene word it still may be: "cpu" -> "cup"; a rare
+      // word may be a slip: "lave it" -> "leave").
       if (!best.empty() && t.size() >= 4 && !scene.count(best) &&
-          WordNetNameable(t) == Nameable::kThing && WordNetNameable(best) == Nameable::kThing) {
+          (WordNetSenseCount(t) >= 4 || (WordNetNameable(t) == Nameable::kThing &&
+                                         WordNetNameable(best) == Nameable::kThing))) {
         best.clear();
       }
       if (!best.empty()) {

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "lexicon/lexicon.h"
+#include "lexicon/wordnet.h"
 #include "services/dialogue/text.h"
 
 namespace dialogue {
@@ -195,6 +196,29 @@ bool RelativeClauseAfter(const Scan& s, size_t i) {
   return false;
 }
 
+// "my hands are full", "the coffee's getting cold", "the kids broke one": a
+// noun followed by a verb is what a statement is about, not an object to fetch.
+bool SubjectOfAStatement(const Scan& s, size_t i) {
+  const std::string& next = s.At(i + 1);
+  const std::string& next2 = s.At(i + 2);
+  if (next == "is" || next == "are" || next == "was" || next == "were" || next == "'re" ||
+      next == "has" || next == "have" || next == "had" || next == "got" || next == "will" ||
+      next == "wo" || next == "ca" || next == "can" || next == "should" || next == "would") {
+    return true;
+  }
+  if (next == "'s") {  // "the coffee's getting cold", not "the dog's bowl".
+    return next2.empty() || IsPunct(next2) || next2 == "not" || next2 == "n't" ||
+           s.cues.IsDeterminer(next2) || s.cues.IsIntensifier(next2) ||
+           (next2.size() > 4 && next2.compare(next2.size() - 3, 3, "ing") == 0) ||
+           (IsAttributeWord(next2) && !s.cues.IsOneWord(s.At(i + 3)) && !IsObjectWord(s.ctx, s.At(i + 3)));
+  }
+  // A word WordNet knows only as a verb ("broke" aside, "left" is a position).
+  const int mask = WordNetPosMask(next);
+  return mask != 0 && (mask & lexicon::kWnVerb) != 0 && (mask & lexicon::kWnNoun) == 0 &&
+         !IsAttributeWord(next) && s.cues.RelationOf(next) == nullptr && !s.cues.IsCueWord(next) &&
+         !s.cues.IsFiller(next) && !s.cues.IsOneWord(next);
+}
+
 // A content word: attribute-like modifier of "one", landmark, object, caption
 // word, new object or unknown word.
 void TakeContentWord(Scan* s, size_t i) {
@@ -237,7 +261,7 @@ void TakeContentWord(Scan* s, size_t i) {
   }
   const std::string& pronoun = subject > 0 ? s->tokens[subject - 1] : "";
   const bool verb = pronoun == "i" || pronoun == "you" || pronoun == "we" || pronoun == "they";
-  const bool no_thing = (!KnownNoun(s_word) && NamesNoThing(s_word)) || before == "wrong" ||
+  const bool no_thing = (!KnownNoun(s_word) && NamesNoThing(s_word)) || SubjectOfAStatement(*s, i) || before == "wrong" ||
                         before == "incorrect" || NamesAttributeKind(s_word) || verb;
   bool marked = false;
   size_t k = i;
@@ -333,9 +357,10 @@ bool OpensGoal(const Scan& s, size_t i) {
   return !(head == "left" || head == "right" || s.cues.PositionOf(head, &p));
 }
 
-// "'s" / "is" / "are" after a pronoun or "that one" ("it's", "that one's",
-// "they are") opens a comment on the offered object; after "the one that" it
-// is a relative clause ("the one that's red") and describes.
+// "'s" / "is" / "are" after a pronoun, "that one" or a noun ("it's", "that
+// one's", "my hands are") opens a comment: its attributes count only when they
+// tell the offered candidates apart; after "the one that" it is a relative
+// clause ("the one that's red") and describes.
 bool OpensPredicate(const Scan& s, size_t i) {
   const std::string& t = s.tokens[i];
   if (t != "'s" && t != "is" && t != "are" && t != "'re" && t != "was" && t != "looks" &&
@@ -344,9 +369,16 @@ bool OpensPredicate(const Scan& s, size_t i) {
   }
   const std::string& prev = i > 0 ? s.tokens[i - 1] : "";
   const std::string& prev2 = i > 1 ? s.tokens[i - 2] : "";
+  if (prev.empty() || IsPunct(prev)) return false;
   if (prev == "it" || prev == "they" || prev == "those" || prev == "these") return true;
-  if (prev == "that" || prev == "this") return !s.cues.IsOneWord(prev2);
-  return s.cues.IsOneWord(prev) && (prev2 == "that" || prev2 == "this");
+  if (prev == "that" || prev == "this" || prev == "which" || prev == "who") {
+    return !s.cues.IsOneWord(prev2);
+  }
+  if (s.cues.IsOneWord(prev)) return prev2 == "that" || prev2 == "this";
+  // After a noun: "my hands are full", "the coffee's getting cold" ("the dog's
+  // bowl" opens one too, but only attributes are read as comments). "mine is
+  // green" describes the one wanted.
+  return !s.cues.IsFiller(prev);
 }
 
 // One token of the scan; returns the index of the last token it used.

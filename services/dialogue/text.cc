@@ -52,6 +52,22 @@ const lexicon::WordNet* OpenWordNet() {
 }
 }  // namespace
 
+int WordNetPosMask(const std::string& word) {
+  const lexicon::WordNet* wn = OpenWordNet();
+  return wn == nullptr || word.empty() ? 0 : wn->PosMask(word);
+}
+
+int WordNetSenseCount(const std::string& word) {
+  const lexicon::WordNet* wn = OpenWordNet();
+  if (wn == nullptr || word.empty()) return 0;
+  int n = 0;
+  for (char pos : {'n', 'v', 'a', 'r'}) {
+    const std::string lemma = wn->Lemma(word, pos);
+    if (!lemma.empty()) n += wn->SenseCount(lemma, pos);
+  }
+  return n;
+}
+
 bool WordNetFirstSenseIsThing(const std::string& word) {
   const lexicon::WordNet* wn = OpenWordNet();
   if (wn == nullptr || word.empty()) return false;

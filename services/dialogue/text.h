@@ -75,6 +75,10 @@ Nameable WordNetNameable(const std::string& word);
 // artifact, food, plant, natural object, substance or animal: "sandal"), not a
 // generic word ("thing", "stuff") whose first sense is abstract.
 bool WordNetFirstSenseIsThing(const std::string& word);
+// WordNet's parts of speech of the word (lexicon::kWn* bits) and its number of
+// senses over all of them; 0 when WordNet lacks it or its database is missing.
+int WordNetPosMask(const std::string& word);
+int WordNetSenseCount(const std::string& word);
 inline bool NamesNoThing(const std::string& word) {
   return WordNetNameable(word) == Nameable::kNoThing;
 }

@@ -296,5 +296,16 @@ TEST(DecideTest, MoreChatThatIsNoReference) {
   EXPECT_EQ(Read(State::kNF, "the red cup", {}, "check the dishwasher").act, Act::kRephrase);
 }
 
+
+TEST(DecideTest, StatementsAboutOtherThingsAreNoDescription) {
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "white please, my hands are full").choice, 1);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "red one, the coffee's getting cold").choice, 0);
+  EXPECT_EQ(YesNo("no, my hands are full"), Act::kDeny);
+  EXPECT_EQ(YesNo("yeah, my hands are full so be careful"), Act::kAffirm);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "my coffee is getting cold").act, Act::kUnclear);
+  // Describing one's own object is still a new description.
+  EXPECT_EQ(YesNo("nah mine is green"), Act::kRephrase);
+}
+
 }  // namespace
 }  // namespace dialogue

@@ -66,5 +66,10 @@ TEST(NormalizeTest, OneRealThingIsNoSlipForAnotherOutsideTheScene) {
   EXPECT_EQ(Norm("the gren mug"), "the green mug");
 }
 
+TEST(NormalizeTest, CommonWordsAreNoSlips) {
+  EXPECT_EQ(Norm("thanks a bunch"), "thanks a bunch");  // Not "bench".
+  EXPECT_EQ(Norm("it's getting cold"), "it 's getting cold");  // Not "could".
+}
+
 }  // namespace
 }  // namespace dialogue
