@@ -95,6 +95,19 @@ bool StrongNo(const Reading& r) {
 
 Cue YesNo(const Reading& r) { return StrongNo(r) ? Cue::kNo : r.tags.LastYesNo(); }
 
+// "neither, they're both wrong", "none of them, any other cup": a no that
+// rejects every offered candidate outweighs a don't-care word, unless a yes follows.
+bool RejectsAll(const Reading& r) {
+  if (YesNo(r) == Cue::kYes) return false;
+  for (const auto& [pos, cue] : r.tags.cues) {
+    if (cue != Cue::kNo) continue;
+    const std::string& t = r.tokens[pos];
+    if (t == "neither" || t == "none" || t == "wrong") return true;
+  }
+  return false;
+}
+
+
 // The acts that follow from what the references resolved to; kUnspecified when none.
 Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, float base) {
   const std::vector<int>& s = r.resolution.remaining;
@@ -213,7 +226,7 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   if (novel || relation || (r.refs.clause && !unique && !r.refs.AnyNegated())) {
     return Rephrase(r, ctx, base * 0.9f, unique && !novel ? s[0] : -1);
   }
-  if (r.tags.Has(Cue::kAny) && !unique) return Make(Act::kAny, base);
+  if (r.tags.Has(Cue::kAny) && !unique && !RejectsAll(r)) return Make(Act::kAny, base);
   // "just grab one" answering "which one?": any of them.
   if (r.refs.fetch_one && !r.resolution.applied && ctx.expected == AnswerKind::kChoice &&
       r.tags.LastYesNo() == Cue::kNone) {

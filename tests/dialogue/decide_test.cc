@@ -307,5 +307,13 @@ TEST(DecideTest, StatementsAboutOtherThingsAreNoDescription) {
   EXPECT_EQ(YesNo("nah mine is green"), Act::kRephrase);
 }
 
+
+TEST(DecideTest, ANoThatRejectsEveryCandidateOutweighsDontCare) {
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "neither, they're both wrong").act, Act::kDeny);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "both are wrong").act, Act::kDeny);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "either is fine").act, Act::kAny);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "nah, whichever").act, Act::kAny);
+}
+
 }  // namespace
 }  // namespace dialogue
