@@ -78,6 +78,36 @@ int OtherCandidate(const Reading& r, const AnswerContext& ctx) {
   return 1 - ctx.considered[0];
 }
 
+// Strong negation: an intensified no ("absolutely not", "definitely not that")
+// outweighs a later yes-like phrase ("absolutely not, that's my sister's"); a
+// plain no still yields to a later yes ("no wait, yes", "no no, that's fine").
+bool StrongNo(const Reading& r) {
+  const CueLexicon& cues = CueLexicon::Get();
+  for (const auto& [pos, cue] : r.tags.cues) {
+    if (cue != Cue::kNo) continue;
+    if (pos > 0 && cues.IsIntensifier(r.tokens[pos - 1]) && r.tokens[pos - 1] != "just" &&
+        r.tokens[pos - 1] != "actually") {
+      return true;
+    }
+  }
+  return false;
+}
+
+Cue YesNo(const Reading& r) { return StrongNo(r) ? Cue::kNo : r.tags.LastYesNo(); }
+
+// "neither, they're both wrong", "none of them, any other cup": a no that
+// rejects every offered candidate outweighs a don't-care word, unless a yes follows.
+bool RejectsAll(const Reading& r) {
+  if (YesNo(r) == Cue::kYes) return false;
+  for (const auto& [pos, cue] : r.tags.cues) {
+    if (cue != Cue::kNo) continue;
+    const std::string& t = r.tokens[pos];
+    if (t == "neither" || t == "none" || t == "wrong") return true;
+  }
+  return false;
+}
+
+
 // The acts that follow from what the references resolved to; kUnspecified when none.
 Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, float base) {
   const std::vector<int>& s = r.resolution.remaining;
@@ -96,7 +126,7 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
     return Make(Act::kDeny, base * 0.9f);
   }
   if (!unique) return Make(Act::kUnspecified, 0);
-  const Cue yes_no = r.tags.LastYesNo();
+  const Cue yes_no = YesNo(r);
   if (ctx.expected == AnswerKind::kYesNo && yes_no == Cue::kYes) return Make(Act::kAffirm, base);
   if (ctx.expected == AnswerKind::kYesNo && yes_no == Cue::kNo) return Make(Act::kDeny, base);
   return Make(Act::kSelect, base, s[0]);
@@ -105,13 +135,41 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
 // Yes, no, hedge or unclear once no reference settled the answer.
 Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float base) {
   const float weight = r.resolution.applied ? 0.7f : 1.0f;
-  const Cue yes_no = r.tags.LastYesNo();
+  const Cue yes_no = YesNo(r);
   if (yes_no == Cue::kYes && !r.tags.Has(Cue::kUnsure)) return Make(Act::kAffirm, base * weight);
   if (yes_no == Cue::kNo) return Make(Act::kDeny, base * weight);
   if (IsBareHedge(r.tokens, ctx.expected)) return Make(Act::kAffirm, 0.5f);
   if (IsBareIntensifier(r.tokens, ctx.expected)) return Make(Act::kAffirm, base * 0.8f);
   return Make(Act::kUnclear, 0.3f);
 }
+
+// "why do you ask", "who knows", "what are my options": a reply opening with a
+// question word asks back even without a question mark ("whichever" and
+// "whatever" are single words and never match).
+bool OpensWithQuestionWord(const std::vector<std::string>& tokens) {
+  const CueLexicon& cues = CueLexicon::Get();
+  for (const std::string& t : tokens) {
+    if (cues.IsGlue(t) || IsPunct(t)) continue;
+    return t == "what" || t == "why" || t == "who" || t == "how" || t == "where" || t == "when";
+  }
+  return false;
+}
+
+// "does it have a handle", "is that the one from yesterday": a yes/no question
+// about the offered object (an auxiliary, then it / that / this / there) asks
+// back, whatever it names; "can you bring the mug" is a request.
+bool AsksAboutTheObject(const std::vector<std::string>& tokens) {
+  const CueLexicon& cues = CueLexicon::Get();
+  for (size_t i = 0; i + 1 < tokens.size(); ++i) {
+    const std::string& t = tokens[i];
+    if (cues.IsGlue(t) || IsPunct(t)) continue;
+    const std::string& next = tokens[i + 1];
+    return (t == "is" || t == "does" || t == "was" || t == "has" || t == "did") &&
+           (next == "it" || next == "that" || next == "this" || next == "there");
+  }
+  return false;
+}
+
 
 }  // namespace
 
@@ -157,11 +215,18 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
                      LandmarkUnmatched(r, ctx);
   const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene;
   if (r.tags.Has(Cue::kAbort)) return Make(Act::kAbort, base);
-  if (IsCounterQuestion(r.tokens)) return Make(Act::kUnclear, 0.5f);
-  if (novel || relation || (r.refs.clause && !unique)) {
+  if (IsCounterQuestion(r.tokens) || AsksAboutTheObject(r.tokens)) return Make(Act::kUnclear, 0.5f);
+  // Asking back names nothing to fetch: unclear unless it settles a candidate
+  // ("what about the blue one") or describes a new object ("how about the mug").
+  if (OpensWithQuestionWord(r.tokens) && !unique && !novel && !relation &&
+      r.tags.LastYesNo() == Cue::kNone) {
+    return Make(Act::kUnclear, 0.4f);
+  }
+  // A clause that only negates a reference ("the one that isn't red") picks by exclusion.
+  if (novel || relation || (r.refs.clause && !unique && !r.refs.AnyNegated())) {
     return Rephrase(r, ctx, base * 0.9f, unique && !novel ? s[0] : -1);
   }
-  if (r.tags.Has(Cue::kAny) && !unique) return Make(Act::kAny, base);
+  if (r.tags.Has(Cue::kAny) && !unique && !RejectsAll(r)) return Make(Act::kAny, base);
   // "just grab one" answering "which one?": any of them.
   if (r.refs.fetch_one && !r.resolution.applied && ctx.expected == AnswerKind::kChoice &&
       r.tags.LastYesNo() == Cue::kNone) {

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "lexicon/lexicon.h"
+#include "lexicon/wordnet.h"
 #include "services/dialogue/text.h"
 
 namespace dialogue {
@@ -22,6 +23,20 @@ bool KnownNoun(const std::string& w) {
   return lex.SynonymGroup(w) >= 0 || lex.KnowsCompound(w) || CueLexicon::Get().IsKnownWord(w);
 }
 
+// A noun the shared lexicon knows (synonym groups, compounds); unlike
+// KnownNoun not the everyday-word list, which also holds verbs ("know", "keep").
+bool LexiconNoun(const std::string& w) {
+  const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
+  return lex.SynonymGroup(w) >= 0 || lex.KnowsCompound(w);
+}
+
+// A word naming a kind of attribute ("colour doesn't matter", "the size is
+// wrong"): it talks about the objects, it is none.
+bool NamesAttributeKind(const std::string& w) {
+  return w == "colour" || w == "color" || w == "size" || w == "shape" || w == "material" ||
+         w == "pattern" || w == "type" || w == "kind" || w == "brand" || w == "style";
+}
+
 // The scan over the reply's tokens, one token at a time.
 struct Scan {
   const std::vector<std::string>& tokens;
@@ -32,6 +47,7 @@ struct Scan {
   std::set<std::string> annotated_words;  // Attribute words taken from the annotation.
   bool after_preposition = false;
   bool in_goal = false;  // "bring it to the kitchen": words that say where, not which.
+  bool in_predicate = false;  // After "it's", "that one is": a comment on the offered object.
 
   const std::string& At(size_t i) const {
     static const std::string* empty = new std::string();
@@ -46,7 +62,30 @@ bool KnownToLists(const std::string& w) {
   Position p;
   return IsAttributeWord(w) || cues.PositionOf(w, &p) || cues.SizeOf(w, &p) ||
          cues.OrdinalOf(w) != -1 || cues.IsOneWord(w) || cues.IsFiller(w) || w == "left" ||
-         w == "right" || cues.IsCueWord(w);
+         w == "right" || cues.IsCueWord(w) || w == "number" || w == "option";
+}
+
+// An attribute word the annotation found is a description only where it
+// modifies something: "one", an object word or a noun that can name a thing
+// follows it ("the mauve one", "mauve cup"), or the reply is that word alone
+// with determiners ("mauve", "the mauve?"), or the analyzer gave it a kind. "ugh no", "the usual, thanks"
+// describe nothing.
+bool ModifiesSomething(const Scan& s, const std::string& word) {
+  bool alone = true;
+  for (size_t i = 0; i < s.tokens.size(); ++i) {
+    const std::string& t = s.tokens[i];
+    if (t == word) {
+      const std::string& next = s.At(i + 1);
+      if (s.cues.IsOneWord(next) || IsObjectWord(s.ctx, next) ||
+          (!next.empty() && !IsPunct(next) && !s.cues.IsFiller(next) && !s.cues.IsCueWord(next) &&
+           !NamesNoThing(Singular(next)))) {
+        return true;
+      }
+      continue;
+    }
+    if (!IsPunct(t) && !s.cues.IsDeterminer(t)) alone = false;
+  }
+  return alone;
 }
 
 // The annotation supplements the lists: only attribute words they do not know
@@ -57,7 +96,10 @@ void TakeAnnotatedAttributes(Scan* s) {
     std::vector<std::string> words = AttributeWords(a.text);
     bool unknown = !words.empty();
     for (const std::string& w : words) unknown &= !KnownToLists(w);
-    if (!unknown) continue;
+    // A kind the analyzer knows (colour, material, ...) is an attribute wherever it stands.
+    if (!unknown || (a.kind == AttributeKind::kUnspecified && !ModifiesSomething(*s, words.back()))) {
+      continue;
+    }
     s->out.attributes.push_back(a.text);
     s->annotated_words.insert(words.begin(), words.end());
   }
@@ -106,6 +148,12 @@ bool TakeOrdinal(Scan* s, size_t* i) {
 // A position word ("left", "middle", "the right one"); false otherwise.
 bool TakePosition(Scan* s, size_t i) {
   const std::string& t = s->tokens[i];
+  // "i left it somewhere": a verb after a subject pronoun.
+  const std::string& prev = i > 0 ? s->tokens[i - 1] : "";
+  if (t == "left" && (prev == "i" || prev == "you" || prev == "we" || prev == "they" ||
+                      prev == "she" || prev == "he")) {
+    return true;  // Consumed, no position.
+  }
   Position p;
   if (s->SideRight(i)) {
     p = Position::kRight;
@@ -148,6 +196,29 @@ bool RelativeClauseAfter(const Scan& s, size_t i) {
   return false;
 }
 
+// "my hands are full", "the coffee's getting cold", "the kids broke one": a
+// noun followed by a verb is what a statement is about, not an object to fetch.
+bool SubjectOfAStatement(const Scan& s, size_t i) {
+  const std::string& next = s.At(i + 1);
+  const std::string& next2 = s.At(i + 2);
+  if (next == "is" || next == "are" || next == "was" || next == "were" || next == "'re" ||
+      next == "has" || next == "have" || next == "had" || next == "got" || next == "will" ||
+      next == "wo" || next == "ca" || next == "can" || next == "should" || next == "would") {
+    return true;
+  }
+  if (next == "'s") {  // "the coffee's getting cold", not "the dog's bowl".
+    return next2.empty() || IsPunct(next2) || next2 == "not" || next2 == "n't" ||
+           s.cues.IsDeterminer(next2) || s.cues.IsIntensifier(next2) ||
+           (next2.size() > 4 && next2.compare(next2.size() - 3, 3, "ing") == 0) ||
+           (IsAttributeWord(next2) && !s.cues.IsOneWord(s.At(i + 3)) && !IsObjectWord(s.ctx, s.At(i + 3)));
+  }
+  // A word WordNet knows only as a verb ("broke" aside, "left" is a position).
+  const int mask = WordNetPosMask(next);
+  return mask != 0 && (mask & lexicon::kWnVerb) != 0 && (mask & lexicon::kWnNoun) == 0 &&
+         !IsAttributeWord(next) && s.cues.RelationOf(next) == nullptr && !s.cues.IsCueWord(next) &&
+         !s.cues.IsFiller(next) && !s.cues.IsOneWord(next);
+}
+
 // A content word: attribute-like modifier of "one", landmark, object, caption
 // word, new object or unknown word.
 void TakeContentWord(Scan* s, size_t i) {
@@ -176,6 +247,22 @@ void TakeContentWord(Scan* s, size_t i) {
   // An unknown word reads as a new object when an attribute marks it as a noun
   // ("a green bottle"), or a determiner does and the word is a noun the lists
   // know ("the mug"); "the weather is nice" names nothing to fetch.
+  // A word WordNet knows that names no physical thing ("question", "sec",
+  // "cheers") is never a new object, whatever marks it.
+  // "the wrong colour", "wrong cup": what is wrong, not what to fetch.
+  const std::string& before = i > 0 ? s->tokens[i - 1] : "";
+  // A word right after a subject pronoun, perhaps with an adverb, is a verb:
+  // "i only drink from the red one", "you keep asking".
+  size_t subject = i;
+  while (subject > 0 && (s->tokens[subject - 1] == "only" || s->tokens[subject - 1] == "always" ||
+                         s->tokens[subject - 1] == "usually" || s->tokens[subject - 1] == "just" ||
+                         s->tokens[subject - 1] == "never" || s->tokens[subject - 1] == "really")) {
+    --subject;
+  }
+  const std::string& pronoun = subject > 0 ? s->tokens[subject - 1] : "";
+  const bool verb = pronoun == "i" || pronoun == "you" || pronoun == "we" || pronoun == "they";
+  const bool no_thing = (!KnownNoun(s_word) && NamesNoThing(s_word)) || SubjectOfAStatement(*s, i) || before == "wrong" ||
+                        before == "incorrect" || NamesAttributeKind(s_word) || verb;
   bool marked = false;
   size_t k = i;
   while (k > 0 && IsAttributeWord(s->tokens[k - 1])) {
@@ -183,10 +270,22 @@ void TakeContentWord(Scan* s, size_t i) {
     --k;
   }
   if (k > 0 && s->cues.IsDeterminer(s->tokens[k - 1]) && s->tokens[k - 1] != "that" &&
-      s->tokens[k - 1] != "this" && KnownNoun(s_word)) {
+      s->tokens[k - 1] != "this" &&
+      (KnownNoun(s_word) ||
+       // Not answering "which one?", where a brand or nickname ("the mac") may name a
+       // candidate: a noun whose first WordNet sense is concrete ("the dishwasher").
+       (s->ctx.expected != AnswerKind::kChoice && WordNetFirstSenseIsThing(s_word)))) {
     marked = true;
   }
-  if (marked || (s->ctx.annotated.has_value() && SameObject(s_word, s->ctx.annotated->object_head))) {
+  // The analyzer's head is a new object only when the word can name a concrete
+  // thing: a noun the lists know, one whose first WordNet sense is concrete, or
+  // a word WordNet lacks ("no, that's the wrong colour" names none).
+  const bool annotated_head =
+      s->ctx.annotated.has_value() && SameObject(s_word, s->ctx.annotated->object_head) &&
+      !IsFunctionWord(s_word) &&
+      (LexiconNoun(s_word) || WordNetFirstSenseIsThing(s_word) ||
+       WordNetNameable(s_word) == Nameable::kUnknown);
+  if (!no_thing && (marked || annotated_head)) {
     s->out.novel_objects.push_back(s_word);
   } else {
     s->out.unknown_words.push_back(t);
@@ -197,8 +296,16 @@ void TakeContentWord(Scan* s, size_t i) {
 void TakeWord(Scan* s, size_t i) {
   const std::string& t = s->tokens[i];
   const std::string& next = s->At(i + 1);
-  if (s->annotated_words.count(t)) return;
+  if (s->annotated_words.count(t) && !s->in_predicate) return;
   if (TakeSize(s, i)) return;
+  // "that one's dirty", "it is broken": a comment on the offered object, not a
+  // description; it counts only when it tells the offered candidates apart.
+  if (s->in_predicate && (IsAttributeWord(t) || s->cues.IsOneWord(next) ||
+                          s->annotated_words.count(t))) {
+    bool some = false;
+    for (int c : s->ctx.considered) some |= CandidateMatchesAttribute(s->ctx, c, t);
+    if (!some) return;
+  }
   if (IsAttributeWord(t) && t != "on" && t != "off" &&
       !(t == "light" && AttributeKindOf(next) != AttributeKind::kColour &&
         !s->cues.IsOneWord(next)) &&
@@ -236,7 +343,11 @@ bool OpensGoal(const Scan& s, size_t i) {
       (prev == "it" || prev == "them" || prev == "that" || about_speaker)) {
     return true;  // "put it on the table", "i'm in the kitchen".
   }
-  if (t == "for") return !s.cues.IsOneWord(prev);  // "it's for my coffee", not "the one for tea".
+  // "look for a pink cup", "search for the keys": what to find, not what it is for.
+  if (t == "for") {
+    return !s.cues.IsOneWord(prev) && prev != "look" && prev != "search" && prev != "looking" &&
+           prev != "searching" && prev != "check";
+  }  // "it's for my coffee", not "the one for tea".
   if (t != "to" && t != "into" && t != "onto") return false;
   if (s.cues.RelationOf(prev) != nullptr) return false;
   size_t k = i + 1;
@@ -246,15 +357,43 @@ bool OpensGoal(const Scan& s, size_t i) {
   return !(head == "left" || head == "right" || s.cues.PositionOf(head, &p));
 }
 
+// "'s" / "is" / "are" after a pronoun, "that one" or a noun ("it's", "that
+// one's", "my hands are") opens a comment: its attributes count only when they
+// tell the offered candidates apart; after "the one that" it is a relative
+// clause ("the one that's red") and describes.
+bool OpensPredicate(const Scan& s, size_t i) {
+  const std::string& t = s.tokens[i];
+  if (t != "'s" && t != "is" && t != "are" && t != "'re" && t != "was" && t != "looks" &&
+      t != "seems") {
+    return false;
+  }
+  const std::string& prev = i > 0 ? s.tokens[i - 1] : "";
+  const std::string& prev2 = i > 1 ? s.tokens[i - 2] : "";
+  if (prev.empty() || IsPunct(prev)) return false;
+  if (prev == "it" || prev == "they" || prev == "those" || prev == "these") return true;
+  if (prev == "that" || prev == "this" || prev == "which" || prev == "who") {
+    return !s.cues.IsOneWord(prev2);
+  }
+  if (s.cues.IsOneWord(prev)) return prev2 == "that" || prev2 == "this";
+  // After a noun: "my hands are full", "the coffee's getting cold" ("the dog's
+  // bowl" opens one too, but only attributes are read as comments). "mine is
+  // green" describes the one wanted.
+  return !s.cues.IsFiller(prev);
+}
+
 // One token of the scan; returns the index of the last token it used.
 size_t ScanToken(Scan* s, size_t i) {
   const std::string& t = s->tokens[i];
+  if (t == "but" || t == "and") s->in_predicate = false;
+  if (OpensPredicate(*s, i)) s->in_predicate = true;  // Also inside a cue ("that's my").
   if (s->tags.per_token[i] != Cue::kNone && !s->SideRight(i)) return i;
   if (IsPunct(t)) {
     s->after_preposition = false;
     s->in_goal = false;
+    s->in_predicate = false;
     return i;
   }
+  if (s->in_predicate && OpensPredicate(*s, i)) return i;
   if (s->in_goal || OpensGoal(*s, i)) {
     s->in_goal = true;
     return i;
@@ -269,9 +408,10 @@ size_t ScanToken(Scan* s, size_t i) {
     return i;
   }
   const std::string& next = s->At(i + 1);
-  if (t == "far" && (next == "left" || next == "right" || next == "leftmost" ||
+  if ((t == "far" || t == "furthest" || t == "farthest" || t == "further" || t == "farther") &&
+      (next == "left" || next == "right" || next == "leftmost" ||
                      next == "rightmost")) {
-    return i;  // "far right" is the rightmost.
+    return i;  // "far right", "furthest right" is the rightmost.
   }
   Position p;
   const bool position_word = s->SideRight(i) || s->cues.PositionOf(t, &p);
@@ -340,8 +480,11 @@ References FindReferences(const std::vector<std::string>& tokens, const CueTags&
   }
   // A relation phrase with no content word after it names no landmark.
   std::vector<LandmarkRef> kept;
+  // Nor one whose words all name no physical thing ("hang on a sec", "in a minute").
   for (LandmarkRef& l : scan.out.landmarks) {
-    if (!l.words.empty()) kept.push_back(std::move(l));
+    bool thing = false;
+    for (const std::string& w : l.words) thing |= KnownNoun(w) || !NamesNoThing(w);
+    if (thing) kept.push_back(std::move(l));
   }
   scan.out.landmarks = std::move(kept);
   return scan.out;

@@ -224,5 +224,96 @@ TEST(DecideTest, ChatSpellingsAndTypos) {
   }
 }
 
+
+TEST(DecideTest, QuestionsBackWithoutAQuestionMark) {
+  for (const char* a : {"why do you ask", "who knows", "what are the options again",
+                        "how should i know", "what do you mean"}) {
+    EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, a).act, Act::kUnclear) << a;
+    EXPECT_EQ(YesNo(a), Act::kUnclear) << a;
+  }
+  // Asking back but naming a candidate still picks it.
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "what about the white one").act, Act::kSelect);
+}
+
+TEST(DecideTest, ChatThatNamesNoThingIsNoDescription) {
+  for (const char* a : {"hang on a sec", "hmm good question", "give me a minute"}) {
+    EXPECT_NE(Read(State::kAA, "the cup", kRedWhite, a).act, Act::kRephrase) << a;
+  }
+  EXPECT_EQ(YesNo("that aint it"), Act::kDeny);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "the white cup, cheers").act, Act::kSelect);
+  EXPECT_EQ(Read(State::kNF, "the red cup", {}, "look for a pink cup instead").act,
+            Act::kRephrase);
+}
+
+
+TEST(DecideTest, IntensifiedNoOutweighsALaterYesPhrase) {
+  for (const char* a : {"absolutely not, that's my sister's", "definitely not, that's the wrong one",
+                        "certainly not that's my old cup", "god no"}) {
+    EXPECT_EQ(YesNo(a), Act::kDeny) << a;
+  }
+  // A plain no still yields to a later yes.
+  EXPECT_EQ(YesNo("no wait, yes"), Act::kAffirm);
+  EXPECT_EQ(YesNo("no no, that's fine"), Act::kAffirm);
+}
+
+TEST(DecideTest, CommentsOnTheOfferedObjectAreNoDescription) {
+  for (const char* a : {"nah that one's dirty", "that one's broken, no", "no, it's cracked",
+                        "no, that's the wrong colour", "wrong colour mate", "no, it's not mine"}) {
+    EXPECT_EQ(YesNo(a), Act::kDeny) << a;
+  }
+  EXPECT_EQ(YesNo("yeah that's mine"), Act::kAffirm);
+  // On a choice question a comment that tells candidates apart still selects.
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "the one that's red").act, Act::kSelect);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "mine is white").choice, 1);
+}
+
+TEST(DecideTest, QuestionsAboutTheOfferedObjectAreUnclear) {
+  for (const char* a : {"does it have a handle", "is that the one from the kitchen",
+                        "is it the one with the lid"}) {
+    EXPECT_EQ(YesNo(a), Act::kUnclear) << a;
+  }
+  EXPECT_EQ(YesNo("can you bring the bowl instead"), Act::kRephrase);
+}
+
+TEST(DecideTest, ASelfCorrectionKeepsTheLastChoice) {
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "hmm the white one, no wait, the red one").choice,
+            0);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "red, i mean white").choice, 1);
+}
+
+
+TEST(DecideTest, MoreChatThatIsNoReference) {
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "why does it matter").act, Act::kUnclear);
+  EXPECT_NE(YesNo("i'm busy right now"), Act::kAffirm);
+  EXPECT_NE(YesNo("i think i left it somewhere"), Act::kSelect);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "i think i left it somewhere").act,
+            Act::kUnclear);
+  // A clause that only negates a reference picks what is left.
+  const Interpretation r = Read(State::kAA, "the cup", kRedWhite, "the one that isn't red");
+  EXPECT_EQ(r.act, Act::kSelect);
+  EXPECT_EQ(r.choice, 1);
+  // Answering "what should I do?", a concrete noun the lists lack is a new object.
+  EXPECT_EQ(Read(State::kNF, "the red cup", {}, "check the dishwasher").act, Act::kRephrase);
+}
+
+
+TEST(DecideTest, StatementsAboutOtherThingsAreNoDescription) {
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "white please, my hands are full").choice, 1);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "red one, the coffee's getting cold").choice, 0);
+  EXPECT_EQ(YesNo("no, my hands are full"), Act::kDeny);
+  EXPECT_EQ(YesNo("yeah, my hands are full so be careful"), Act::kAffirm);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "my coffee is getting cold").act, Act::kUnclear);
+  // Describing one's own object is still a new description.
+  EXPECT_EQ(YesNo("nah mine is green"), Act::kRephrase);
+}
+
+
+TEST(DecideTest, ANoThatRejectsEveryCandidateOutweighsDontCare) {
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "neither, they're both wrong").act, Act::kDeny);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "both are wrong").act, Act::kDeny);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "either is fine").act, Act::kAny);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "nah, whichever").act, Act::kAny);
+}
+
 }  // namespace
 }  // namespace dialogue

@@ -49,5 +49,27 @@ TEST(NormalizeTest, CountsCorrections) {
   EXPECT_EQ(Normalize(Toks("yess gren"), ctx, true).corrections, 1);  // "yess" is listed.
 }
 
+TEST(NormalizeTest, KeepsWhatFollowsASelfCorrection) {
+  EXPECT_EQ(Norm("the blue one, no wait, the green one"), "the green one");
+  EXPECT_EQ(Norm("blue, i mean green"), "green");
+  EXPECT_EQ(Norm("no wait, yes"), "no wait , yes");           // Nothing taken back.
+  EXPECT_EQ(Norm("no, i mean the green one"), "no , i mean the green one");
+  EXPECT_EQ(Norm("the green one i mean"), "the green one i mean");  // Nothing follows.
+}
+
+TEST(NormalizeTest, CueWordsAreNoTypos) {
+  EXPECT_EQ(Norm("god no"), "god no");  // Not "gold".
+}
+
+TEST(NormalizeTest, OneRealThingIsNoSlipForAnotherOutsideTheScene) {
+  EXPECT_EQ(Norm("ask my wife"), "ask my wife");  // Not "wine".
+  EXPECT_EQ(Norm("the gren mug"), "the green mug");
+}
+
+TEST(NormalizeTest, CommonWordsAreNoSlips) {
+  EXPECT_EQ(Norm("thanks a bunch"), "thanks a bunch");  // Not "bench".
+  EXPECT_EQ(Norm("it's getting cold"), "it 's getting cold");  // Not "could".
+}
+
 }  // namespace
 }  // namespace dialogue
