@@ -18,7 +18,7 @@ spec:
         - name: redis
           image: redis:7-bookworm
           args: ["redis-server", "--appendonly", "yes", "--maxmemory", "400mb",
-                 "--maxmemory-policy", "volatile-ttl"]
+                 "--maxmemory-policy", "noeviction"]
           ports:
             - {name: redis, containerPort: 6379}
           readinessProbe:

@@ -41,8 +41,9 @@ stop_pid() {
 case "${1:-}" in
   start)
     if [ "${2:-}" = "--redis" ]; then
-      redis-server --port "$(port_of redis)" --bind 127.0.0.1 --save "" --appendonly no \
-        --daemonize no >"$RUN/redis.log" 2>&1 &
+      # Append-only file in $RUN (fsync every second): sessions survive a Redis restart.
+      redis-server --port "$(port_of redis)" --bind 127.0.0.1 --dir "$RUN" \
+        --appendonly yes --appendfsync everysec --daemonize no >"$RUN/redis.log" 2>&1 &
       echo $! >"$RUN/redis.pid"
       export TTR_SESSION_STORE="redis" TTR_SESSION_REDIS_ADDRESS="127.0.0.1:$(port_of redis)"
     fi
