@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <grpcpp/health_check_service_interface.h>
 
 #include "absl/strings/str_cat.h"
+#include "common/authorization.h"
 #include "spdlog/spdlog.h"
 
 namespace common {
@@ -38,10 +40,11 @@ absl::StatusOr<std::string> ReadWholeFile(const std::string& path, const char* f
 }
 
 // Accepts a call when its "authorization" metadata is "Bearer <token>" for a token
-// of the file; records the token's name as the auth context property "ttr-client".
+// of the file and the token's grant may call the method (common/authorization.h);
+// records the grant in the auth context for the handlers.
 class BearerTokenProcessor : public grpc::AuthMetadataProcessor {
  public:
-  explicit BearerTokenProcessor(std::map<std::string, std::string> tokens)
+  explicit BearerTokenProcessor(std::map<std::string, Grant> tokens)
       : tokens_(std::move(tokens)) {}
   bool IsBlocking() const override { return false; }
   grpc::Status Process(const InputMetadata& auth_metadata, grpc::AuthContext* context,
@@ -59,13 +62,21 @@ class BearerTokenProcessor : public grpc::AuthMetadataProcessor {
     if (token == tokens_.end()) {
       return grpc::Status(grpc::StatusCode::UNAUTHENTICATED, "authorization: unknown token");
     }
-    context->AddProperty("ttr-client", token->second);
+    auto path = auth_metadata.find(":path");
+    const std::string method =
+        path == auth_metadata.end() ? "" : std::string(path->second.data(), path->second.size());
+    if (!MayCallMethod(token->second, method)) {
+      return grpc::Status(grpc::StatusCode::PERMISSION_DENIED,
+                          absl::StrCat("client '", token->second.name, "' may not call ", method,
+                                       " (an internal service: needs an operator or service token)"));
+    }
+    RecordGrant(token->second, context);
     consumed_auth_metadata->insert(std::make_pair(std::string("authorization"), value));
     return grpc::Status::OK;
   }
 
  private:
-  std::map<std::string, std::string> tokens_;  // token -> name
+  std::map<std::string, Grant> tokens_;  // token -> grant
 };
 
 // Insecure, or TLS from the options' PEM files with an optional token check.
@@ -91,23 +102,24 @@ absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> ServerCredentialsFor(
   if (!options.auth_tokens_file.empty()) {
     absl::StatusOr<std::string> text = ReadWholeFile(options.auth_tokens_file, "--auth_tokens_file");
     if (!text.ok()) return text.status();
-    std::map<std::string, std::string> tokens;
-    std::istringstream lines(*text);
-    std::string line;
-    while (std::getline(lines, line)) {
-      std::istringstream words(line);
-      std::string token, name;
-      if (!(words >> token) || token[0] == '#') continue;
-      words >> name;
-      tokens[token] = name.empty() ? token.substr(0, 4) + "..." : name;
-    }
-    if (tokens.empty()) {
+    absl::StatusOr<std::map<std::string, Grant>> tokens = ParseTokensFile(*text);
+    if (!tokens.ok()) {
       return absl::InvalidArgumentError(
-          absl::StrCat("--auth_tokens_file: '", options.auth_tokens_file, "' has no token"));
+          absl::StrCat(tokens.status().message(), " ('", options.auth_tokens_file, "')"));
     }
-    credentials->SetAuthMetadataProcessor(std::make_shared<BearerTokenProcessor>(std::move(tokens)));
+    credentials->SetAuthMetadataProcessor(std::make_shared<BearerTokenProcessor>(std::move(*tokens)));
   }
   return credentials;
+}
+
+// The server's message limit: internal services take the internal limit.
+int MessageLimit(const ServerOptions& options, const std::vector<std::string>& health_names) {
+  for (const std::string& name : health_names) {
+    if (name != "ttr.v1.SessionService") {
+      return std::max(options.max_message_bytes, options.internal_max_message_bytes);
+    }
+  }
+  return options.max_message_bytes;
 }
 
 }  // namespace
@@ -148,8 +160,9 @@ absl::StatusOr<std::unique_ptr<GrpcServer>> GrpcServer::Start(
   std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> interceptors;
   interceptors.push_back(NewRpcMetricsInterceptorFactory());
   builder.experimental().SetInterceptorCreators(std::move(interceptors));
-  builder.SetMaxReceiveMessageSize(options.max_message_bytes);
-  builder.SetMaxSendMessageSize(options.max_message_bytes);
+  const int limit = MessageLimit(options, health_names);
+  builder.SetMaxReceiveMessageSize(limit);
+  builder.SetMaxSendMessageSize(limit);
   for (grpc::Service* service : services) builder.RegisterService(service);
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (server == nullptr || port == 0) {
@@ -172,6 +185,7 @@ absl::StatusOr<std::unique_ptr<GrpcServer>> GrpcServer::Start(
 GrpcServer::GrpcServer(ServerOptions options, std::unique_ptr<grpc::Server> server, int port,
                        std::vector<std::string> health_names)
     : options_(std::move(options)),
+      message_limit_(MessageLimit(options_, health_names)),
       server_(std::move(server)),
       port_(port),
       health_names_(std::move(health_names)) {}
@@ -187,8 +201,9 @@ std::string GrpcServer::bound_address() const {
 
 std::shared_ptr<grpc::Channel> GrpcServer::InProcessChannel() const {
   grpc::ChannelArguments args;
-  args.SetMaxReceiveMessageSize(options_.max_message_bytes);
-  args.SetMaxSendMessageSize(options_.max_message_bytes);
+  const int limit = std::max(message_limit_, options_.internal_max_message_bytes);
+  args.SetMaxReceiveMessageSize(limit);
+  args.SetMaxSendMessageSize(limit);
   return server_->InProcessChannel(args);
 }
 

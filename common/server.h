@@ -25,6 +25,11 @@ struct ServerOptions {
   std::string address = "127.0.0.1:50051";
   // Largest request or response message, bytes. Default 16 MiB.
   int max_message_bytes = 16 << 20;
+  // Largest message between the services: the session sends whole scenes with
+  // their annotations (a 10,000-region scene's GroundRequest is ~50 MB). A server
+  // hosting an internal service (any health name but ttr.v1.SessionService) and
+  // its in-process channel accept max(max_message_bytes, this). Default 128 MiB.
+  int internal_max_message_bytes = 128 << 20;
   // How long in-flight calls may run after SIGTERM before being cancelled.
   absl::Duration shutdown_deadline = absl::Seconds(5);
   // Report SERVING as soon as the server starts. ttr-stack sets false, wires its
@@ -60,7 +65,7 @@ class GrpcServer {
   int metrics_port() const;
   // "host:port" with the port actually bound.
   std::string bound_address() const;
-  // A channel to this server that skips the network stack.
+  // A channel to this server that skips the network stack (internal message limit).
   std::shared_ptr<grpc::Channel> InProcessChannel() const;
   // Marks every health name NOT_SERVING, then shuts down with the options' deadline.
   void Shutdown();
@@ -73,6 +78,7 @@ class GrpcServer {
              std::vector<std::string> health_names);
 
   ServerOptions options_;
+  int message_limit_;  // The server's own send and receive limit.
   std::unique_ptr<grpc::Server> server_;
   int port_;
   std::vector<std::string> health_names_;

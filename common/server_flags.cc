@@ -10,6 +10,9 @@ ABSL_FLAG(std::string, address, "127.0.0.1:50051",
           "HOST:PORT to listen on; port 0 picks a free port. Env: TTR_ADDRESS");
 ABSL_FLAG(int, max_message_bytes, 16 << 20,
           "Largest request or response, in bytes. Env: TTR_MAX_MESSAGE_BYTES");
+ABSL_FLAG(int, internal_max_message_bytes, 128 << 20,
+          "Largest message between the services (a server hosting an internal service, the "
+          "session's backend channels). Env: TTR_INTERNAL_MAX_MESSAGE_BYTES");
 ABSL_FLAG(absl::Duration, shutdown_deadline, absl::Seconds(5),
           "Grace period for in-flight calls on SIGTERM. Env: TTR_SHUTDOWN_DEADLINE");
 ABSL_FLAG(std::string, metrics_address, "",
@@ -37,6 +40,10 @@ absl::StatusOr<ServerOptions> ServerOptionsFromFlags() {
   options.max_message_bytes = absl::GetFlag(FLAGS_max_message_bytes);
   if (options.max_message_bytes < 4096) {
     return absl::InvalidArgumentError("--max_message_bytes: must be at least 4096");
+  }
+  options.internal_max_message_bytes = absl::GetFlag(FLAGS_internal_max_message_bytes);
+  if (options.internal_max_message_bytes < 4096) {
+    return absl::InvalidArgumentError("--internal_max_message_bytes: must be at least 4096");
   }
   options.shutdown_deadline = absl::GetFlag(FLAGS_shutdown_deadline);
   options.metrics_address = absl::GetFlag(FLAGS_metrics_address);

@@ -1,4 +1,4 @@
-// Flags every server shares (--address, --max_message_bytes, --shutdown_deadline,
+// Flags every server shares (--address, --max_message_bytes, --internal_max_message_bytes, --shutdown_deadline,
 // --metrics_address, --tls_cert, --tls_key, --auth_tokens_file, --log_json, --log_level) and the environment-variable fallback that deploy files
 // use: a flag --foo_bar can also be set as TTR_FOO_BAR; the command line wins.
 #ifndef TTR_COMMON_SERVER_FLAGS_H_
@@ -16,6 +16,7 @@
 
 ABSL_DECLARE_FLAG(std::string, address);
 ABSL_DECLARE_FLAG(int, max_message_bytes);
+ABSL_DECLARE_FLAG(int, internal_max_message_bytes);
 ABSL_DECLARE_FLAG(absl::Duration, shutdown_deadline);
 ABSL_DECLARE_FLAG(bool, log_json);
 ABSL_DECLARE_FLAG(std::string, log_level);

@@ -9,5 +9,5 @@ ttr_cc_library(NAME language_lib
 # gRPC adapter and the factory shared by ttr-language and ttr-stack.
 ttr_cc_library(NAME language_service SRCS language_service.cc proto_convert.cc service_factory.cc
   DEPS language_lib ttr_language_proto ttr_common_status ttr_common_validation ttr_common_phrase ttr_common_metrics
-       absl::flags absl::strings spdlog::spdlog)
+       ttr_common_worker_pool absl::flags absl::strings spdlog::spdlog)
 ttr_cc_binary(NAME ttr-language SRCS main.cc DEPS language_service ttr_common_server)

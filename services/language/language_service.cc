@@ -1,5 +1,6 @@
 #include "services/language/language_service.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
@@ -61,8 +62,19 @@ absl::Status MergeWeights(const ttr::v1::EncodeRequest& request, ClassWeights* w
 
 }  // namespace
 
-LanguageServiceImpl::LanguageServiceImpl(std::unique_ptr<Analyzer> analyzer, ClassWeights weights)
-    : analyzer_(std::move(analyzer)), weights_(weights) {
+LanguageServiceImpl::~LanguageServiceImpl() { own_pool_.reset(); }
+
+LanguageServiceImpl::LanguageServiceImpl(std::unique_ptr<Analyzer> analyzer, ClassWeights weights,
+                                         const AnnotateLimits& limits,
+                                         common::WorkerPool* large_batch_pool)
+    : analyzer_(std::move(analyzer)),
+      weights_(weights),
+      limits_(limits),
+      own_pool_(large_batch_pool != nullptr
+                    ? nullptr
+                    : std::make_unique<common::WorkerPool>(limits.large_batch_threads,
+                                                           limits.max_queued_large_batches)),
+      large_batches_(large_batch_pool != nullptr ? large_batch_pool : own_pool_.get()) {
   SetMessageAllocatorFor_ParseInstruction(&parse_instruction_allocator_);
   SetMessageAllocatorFor_Annotate(&annotate_allocator_);
   SetMessageAllocatorFor_Encode(&encode_allocator_);
@@ -93,23 +105,56 @@ grpc::ServerUnaryReactor* LanguageServiceImpl::ParseInstruction(
   return common::FinishUnary(context, absl::OkStatus());
 }
 
+// Phrases annotated between two looks at the caller's deadline and cancellation.
+constexpr int kPhrasesPerCheck = 16;
+
+absl::Status LanguageServiceImpl::AnnotateAll(grpc::CallbackServerContext* context,
+                                              const ttr::v1::AnnotateRequest& request,
+                                              ttr::v1::AnnotateResponse* response) {
+  const std::chrono::system_clock::time_point deadline = context->deadline();
+  for (int i = 0; i < request.phrases_size(); ++i) {
+    if (i % kPhrasesPerCheck == 0) {
+      const bool cancelled = context->IsCancelled();
+      if (cancelled || std::chrono::system_clock::now() > deadline) {
+        annotates_abandoned_.fetch_add(1);
+        const std::string done =
+            absl::StrCat("stopped after ", i, " of ", request.phrases_size(), " phrases");
+        return cancelled ? absl::CancelledError(absl::StrCat("Annotate: cancelled by the caller; ", done))
+                         : absl::DeadlineExceededError(
+                               absl::StrCat("Annotate: the caller's deadline passed; ", done));
+      }
+    }
+    bool hit = false;
+    absl::StatusOr<common::AnnotatedPhrase> p =
+        analyzer_->Annotate(request.phrases(i), request.with_vectors(), &hit);
+    AnnotationCache().Record(hit);
+    if (!p.ok()) return Renamed(p.status(), absl::StrCat("phrases[", i, "]"));
+    common::ToProto(*p, response->add_phrases());
+  }
+  return absl::OkStatus();
+}
+
 grpc::ServerUnaryReactor* LanguageServiceImpl::Annotate(grpc::CallbackServerContext* context,
                                                         const ttr::v1::AnnotateRequest* request,
                                                         ttr::v1::AnnotateResponse* response) {
   if (absl::Status s = ValidatePhrases(request->phrases()); !s.ok()) {
     return common::FinishUnary(context, s);
   }
-  for (int i = 0; i < request->phrases_size(); ++i) {
-    bool hit = false;
-    absl::StatusOr<common::AnnotatedPhrase> p =
-        analyzer_->Annotate(request->phrases(i), request->with_vectors(), &hit);
-    AnnotationCache().Record(hit);
-    if (!p.ok()) {
-      return common::FinishUnary(context, Renamed(p.status(), absl::StrCat("phrases[", i, "]")));
-    }
-    common::ToProto(*p, response->add_phrases());
+  if (request->phrases_size() <= limits_.inline_phrases) {
+    return common::FinishUnary(context, AnnotateAll(context, *request, response));
   }
-  return common::FinishUnary(context, absl::OkStatus());
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  if (!large_batches_->Submit([this, context, request, response, reactor] {
+        reactor->Finish(common::ToGrpcStatus(AnnotateAll(context, *request, response)));
+      })) {
+    annotates_refused_.fetch_add(1);
+    context->AddTrailingMetadata("retry-after-ms", std::to_string(limits_.retry_after_ms));
+    reactor->Finish(common::ToGrpcStatus(absl::ResourceExhaustedError(absl::StrCat(
+        "Annotate: busy: ", limits_.max_queued_large_batches, " batches of more than ",
+        limits_.inline_phrases, " phrases are already waiting; retry after ",
+        limits_.retry_after_ms, " ms"))));
+  }
+  return reactor;
 }
 
 grpc::ServerUnaryReactor* LanguageServiceImpl::Encode(grpc::CallbackServerContext* context,

@@ -30,7 +30,8 @@ struct BackendAddresses {
   std::string language;    // HOST:PORT of ttr.v1.LanguageService.
   std::string grounding;   // HOST:PORT of ttr.v1.GroundingService.
   std::string dialogue;    // HOST:PORT of ttr.v1.DialogueService.
-  int max_message_bytes = 16 << 20;
+  // Send and receive limit of the channels (--internal_max_message_bytes). Default 128 MiB.
+  int max_message_bytes = 128 << 20;
 };
 
 // One insecure channel per address (separately started services).

@@ -1,15 +1,26 @@
 #include "services/session/in_memory_session_store.h"
 
+#include "absl/strings/str_cat.h"
+
 namespace session {
 
 InMemorySessionStore::InMemorySessionStore(const SessionStoreOptions& options, common::Clock* clock)
-    : ttl_(options.ttl), clock_(clock) {}
+    : ttl_(options.ttl),
+      max_sessions_(options.max_sessions),
+      max_bytes_(options.max_bytes),
+      clock_(clock) {}
+
+std::map<std::string, InMemorySessionStore::Entry>::iterator InMemorySessionStore::EraseLocked(
+    std::map<std::string, Entry>::iterator it) {
+  bytes_ -= static_cast<int64_t>(it->second.bytes.size());
+  return sessions_.erase(it);
+}
 
 void InMemorySessionStore::SweepLocked(absl::Time now) {
   if (now - last_sweep_ < absl::Seconds(1)) return;
   last_sweep_ = now;
   for (auto it = sessions_.begin(); it != sessions_.end();) {
-    it = it->second.expires <= now ? sessions_.erase(it) : std::next(it);
+    it = it->second.expires <= now ? EraseLocked(it) : std::next(it);
   }
 }
 
@@ -22,7 +33,7 @@ absl::StatusOr<std::optional<ttr::v1::StoredSession>> InMemorySessionStore::Get(
     auto it = sessions_.find(robot_id);
     if (it == sessions_.end()) return std::nullopt;
     if (it->second.expires <= now) {
-      sessions_.erase(it);
+      EraseLocked(it);
       return std::nullopt;
     }
     bytes = it->second.bytes;
@@ -45,7 +56,24 @@ absl::StatusOr<bool> InMemorySessionStore::CompareAndSet(const std::string& robo
   const bool live = it != sessions_.end() && it->second.expires > now;
   const int64_t current = live ? it->second.turn : 0;
   if (current != expected_turn) return false;
-  sessions_[robot_id] = Entry{std::move(bytes), session.turn(), now + ttl_};
+  const int64_t replaced = it != sessions_.end() ? static_cast<int64_t>(it->second.bytes.size()) : 0;
+  if (it == sessions_.end() && static_cast<int64_t>(sessions_.size()) >= max_sessions_) {
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "session store: ", sessions_.size(), " live sessions, the limit (--session_max_sessions); "
+        "a new robot can start once others end (EndSession) or expire (--session_ttl)"));
+  }
+  if (bytes_ - replaced + static_cast<int64_t>(bytes.size()) > max_bytes_) {
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "session store: this session (", bytes.size(), " bytes) would take the live sessions past ",
+        max_bytes_, " bytes, the limit (--session_max_store_bytes); send a smaller scene, or wait "
+        "until other sessions end or expire"));
+  }
+  bytes_ += static_cast<int64_t>(bytes.size()) - replaced;
+  if (it != sessions_.end()) {
+    it->second = Entry{std::move(bytes), session.turn(), now + ttl_};
+  } else {
+    sessions_.emplace(robot_id, Entry{std::move(bytes), session.turn(), now + ttl_});
+  }
   return true;
 }
 
@@ -55,7 +83,7 @@ absl::StatusOr<bool> InMemorySessionStore::Delete(const std::string& robot_id) {
   auto it = sessions_.find(robot_id);
   if (it == sessions_.end()) return false;
   const bool live = it->second.expires > now;
-  sessions_.erase(it);
+  EraseLocked(it);
   return live;
 }
 

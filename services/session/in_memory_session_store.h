@@ -30,10 +30,17 @@ class InMemorySessionStore final : public SessionStore {
   // Drops expired entries; called with mu_ held, at most once per second.
   void SweepLocked(absl::Time now) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
 
+  // Erases `it`, keeping bytes_ right.
+  std::map<std::string, Entry>::iterator EraseLocked(
+      std::map<std::string, Entry>::iterator it) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
+
   const absl::Duration ttl_;
+  const int max_sessions_;
+  const int64_t max_bytes_;
   common::Clock* const clock_;
   absl::Mutex mu_;
   std::map<std::string, Entry> sessions_ ABSL_GUARDED_BY(mu_);  // Ordered for paging.
+  int64_t bytes_ ABSL_GUARDED_BY(mu_) = 0;  // Sum of the entries' bytes.
   absl::Time last_sweep_ ABSL_GUARDED_BY(mu_) = absl::InfinitePast();
 };
 

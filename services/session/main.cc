@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   (*service)->Connect(session::BackendsAt(
-      session::BackendAddressesFromFlags(options.max_message_bytes)));
+      session::BackendAddressesFromFlags(options.internal_max_message_bytes)));
   auto server = common::GrpcServer::Start(options, {service->get()}, {"ttr.v1.SessionService"});
   if (!server.ok()) {
     spdlog::critical("{}", server.status().ToString());

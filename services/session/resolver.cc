@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "absl/strings/str_cat.h"
+#include "absl/time/clock.h"
 #include "common/metrics.h"
 #include "common/status_macros.h"
 
@@ -59,6 +60,12 @@ absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::Resolv
                                                            absl::Time deadline) {
   const std::string& robot = request.robot_id();
   absl::MutexLock lock(&RobotMutex(robot));
+  // Real time (the deadline is the gRPC one). Waited for a worker or this robot's previous turn.
+  if (absl::Now() >= deadline) {
+    return absl::DeadlineExceededError(absl::StrCat(
+        "robot ", robot, ": the turn's deadline passed before it could start (the server is "
+        "busy); nothing was applied"));
+  }
   const std::string request_bytes = request.SerializeAsString();
   for (int attempt = 0; attempt <= options_.max_store_retries; ++attempt) {
     TTR_ASSIGN_OR_RETURN(std::optional<StoredSession> stored,

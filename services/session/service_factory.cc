@@ -21,6 +21,18 @@ ABSL_FLAG(std::string, session_redis_address, "127.0.0.1:6379",
           "Redis HOST:PORT for --session_store=redis. Env: TTR_SESSION_REDIS_ADDRESS");
 ABSL_FLAG(absl::Duration, session_ttl, absl::Minutes(30),
           "A session without a turn for this long is forgotten. Env: TTR_SESSION_TTL");
+ABSL_FLAG(int, session_max_sessions, 10000,
+          "Memory store: live sessions at most; a new robot past it gets RESOURCE_EXHAUSTED "
+          "(live sessions are never evicted). Env: TTR_SESSION_MAX_SESSIONS");
+ABSL_FLAG(int64_t, session_max_store_bytes, int64_t{2} << 30,
+          "Memory store: serialized bytes of all live sessions at most. "
+          "Env: TTR_SESSION_MAX_STORE_BYTES");
+ABSL_FLAG(int, session_max_large_turns, 2,
+          "Turns with a large scene (an image, or more than --session_large_turn_regions regions) "
+          "running at once; more get RESOURCE_EXHAUSTED 'busy, retry after'. "
+          "Env: TTR_SESSION_MAX_LARGE_TURNS");
+ABSL_FLAG(int, session_large_turn_regions, 1000,
+          "Regions above which a scene makes a turn large. Env: TTR_SESSION_LARGE_TURN_REGIONS");
 ABSL_FLAG(std::string, session_map, "data/maps/home.json",
           "Deployment map (named areas with aliases and coordinates). Env: TTR_SESSION_MAP");
 ABSL_FLAG(int, session_workers, 8,
@@ -43,6 +55,16 @@ absl::StatusOr<std::unique_ptr<SessionServiceImpl>> NewServiceFromFlags() {
   store_options.backend = absl::GetFlag(FLAGS_session_store);
   store_options.redis_address = absl::GetFlag(FLAGS_session_redis_address);
   store_options.ttl = absl::GetFlag(FLAGS_session_ttl);
+  store_options.max_sessions = absl::GetFlag(FLAGS_session_max_sessions);
+  if (store_options.max_sessions < 1) {
+    return absl::InvalidArgumentError(absl::StrCat("session_max_sessions: must be >= 1 (got ",
+                                                   store_options.max_sessions, ")"));
+  }
+  store_options.max_bytes = absl::GetFlag(FLAGS_session_max_store_bytes);
+  if (store_options.max_bytes < (1 << 20)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "session_max_store_bytes: must be >= 1048576 (got ", store_options.max_bytes, ")"));
+  }
   auto store = NewSessionStore(store_options, common::RealClock::Get());
   if (!store.ok()) return store.status();
 
@@ -51,6 +73,16 @@ absl::StatusOr<std::unique_ptr<SessionServiceImpl>> NewServiceFromFlags() {
   if (options.worker_threads < 1 || options.worker_threads > 256) {
     return absl::InvalidArgumentError(absl::StrCat("session_workers: must be in [1, 256] (got ",
                                                    options.worker_threads, ")"));
+  }
+  options.max_large_turns = absl::GetFlag(FLAGS_session_max_large_turns);
+  if (options.max_large_turns < 1 || options.max_large_turns > options.worker_threads) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "session_max_large_turns: must be in [1, --session_workers=", options.worker_threads,
+        "] (got ", options.max_large_turns, ")"));
+  }
+  options.large_turn_regions = absl::GetFlag(FLAGS_session_large_turn_regions);
+  if (options.large_turn_regions < 1) {
+    return absl::InvalidArgumentError("session_large_turn_regions: must be >= 1");
   }
   options.resolver.max_questions = absl::GetFlag(FLAGS_session_max_questions);
   if (options.resolver.max_questions < 1) {

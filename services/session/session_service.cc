@@ -3,6 +3,8 @@
 #include <chrono>
 
 #include "absl/strings/str_cat.h"
+#include "absl/time/clock.h"
+#include "common/authorization.h"
 #include "common/grpc_status.h"
 #include "common/validation.h"
 
@@ -46,7 +48,8 @@ SessionServiceImpl::SessionServiceImpl(const SessionServiceOptions& options,
       store_(std::move(store)),
       map_(std::move(map)),
       clock_(clock),
-      pool_(std::make_unique<WorkerPool>(options.worker_threads, options.max_queued_turns)) {
+      large_turns_(options.max_large_turns),
+      pool_(std::make_unique<common::WorkerPool>(options.worker_threads, options.max_queued_turns)) {
   SetMessageAllocatorFor_Resolve(&resolve_allocator_);
 }
 
@@ -57,20 +60,46 @@ void SessionServiceImpl::Connect(Backends backends) {
   resolver_ = std::make_unique<Resolver>(options_.resolver, &backends_, store_.get(), &map_, clock_);
 }
 
+namespace {
+
+// True when `request` carries an image or more than `regions` regions.
+bool IsLarge(const ttr::v1::ResolveRequest& request, int regions) {
+  const ttr::v1::Scene* scene = request.has_instruct() && request.instruct().has_scene()
+                                    ? &request.instruct().scene()
+                                    : request.has_observe() ? &request.observe().scene() : nullptr;
+  if (scene == nullptr) return false;
+  return !scene->has_regions() || scene->regions().regions_size() > regions;
+}
+
+}  // namespace
+
 template <typename Work>
 grpc::ServerUnaryReactor* SessionServiceImpl::OnPool(grpc::CallbackServerContext* context,
-                                                     Work work) {
+                                                     Work work, bool large) {
   grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
   if (resolver_ == nullptr) {
     reactor->Finish(common::ToGrpcStatus(
         absl::UnavailableError("session service: not connected to its backends yet")));
     return reactor;
   }
-  if (!pool_->Submit([reactor, work = std::move(work)]() mutable {
-        reactor->Finish(common::ToGrpcStatus(work()));
+  auto busy = [&](const std::string& what) {
+    context->AddTrailingMetadata("retry-after-ms", std::to_string(options_.retry_after_ms));
+    reactor->Finish(common::ToGrpcStatus(absl::ResourceExhaustedError(
+        absl::StrCat("session service: busy: ", what, "; retry after ", options_.retry_after_ms,
+                     " ms"))));
+  };
+  if (large && !large_turns_.TryAcquire()) {
+    busy(absl::StrCat(options_.max_large_turns, " large turns (an image, or more than ",
+                      options_.large_turn_regions, " regions) are already running"));
+    return reactor;
+  }
+  if (!pool_->Submit([this, reactor, large, work = std::move(work)]() mutable {
+        absl::Status status = work();
+        if (large) large_turns_.Release();
+        reactor->Finish(common::ToGrpcStatus(status));
       })) {
-    reactor->Finish(common::ToGrpcStatus(absl::ResourceExhaustedError(absl::StrCat(
-        "session service: more than ", options_.max_queued_turns, " turns are waiting"))));
+    if (large) large_turns_.Release();
+    busy(absl::StrCat("more than ", options_.max_queued_turns, " turns are waiting"));
   }
   return reactor;
 }
@@ -81,21 +110,33 @@ grpc::ServerUnaryReactor* SessionServiceImpl::Resolve(grpc::CallbackServerContex
   if (absl::Status s = ValidateResolveRequest(*request); !s.ok()) {
     return common::FinishUnary(context, s);
   }
-  absl::Time deadline = clock_->Now() + options_.resolver.backend_timeout;
+  if (absl::Status s = common::AuthorizeRobot(common::CallerOf(*context), request->robot_id());
+      !s.ok()) {
+    return common::FinishUnary(context, s);
+  }
+  // Real time, not clock_: it becomes the downstream calls' gRPC deadlines.
+  absl::Time deadline = absl::Now() + options_.resolver.backend_timeout;
   if (context->deadline() != std::chrono::system_clock::time_point::max()) {
     deadline = std::min(deadline, absl::FromChrono(context->deadline()));
   }
-  return OnPool(context, [this, request, response, deadline] {
-    absl::StatusOr<ttr::v1::ResolveResponse> r = resolver_->Resolve(*request, deadline);
-    if (r.ok()) response->Swap(&*r);
-    return r.status();
-  });
+  return OnPool(
+      context,
+      [this, request, response, deadline] {
+        absl::StatusOr<ttr::v1::ResolveResponse> r = resolver_->Resolve(*request, deadline);
+        if (r.ok()) response->Swap(&*r);
+        return r.status();
+      },
+      IsLarge(*request, options_.large_turn_regions));
 }
 
 grpc::ServerUnaryReactor* SessionServiceImpl::GetSession(
     grpc::CallbackServerContext* context, const ttr::v1::GetSessionRequest* request,
     ttr::v1::SessionInfo* response) {
   if (absl::Status s = common::ValidateRobotId("robot_id", request->robot_id()); !s.ok()) {
+    return common::FinishUnary(context, s);
+  }
+  if (absl::Status s = common::AuthorizeRobot(common::CallerOf(*context), request->robot_id());
+      !s.ok()) {
     return common::FinishUnary(context, s);
   }
   return OnPool(context, [this, request, response] {
@@ -109,6 +150,10 @@ grpc::ServerUnaryReactor* SessionServiceImpl::EndSession(
     grpc::CallbackServerContext* context, const ttr::v1::EndSessionRequest* request,
     ttr::v1::EndSessionResponse* response) {
   if (absl::Status s = common::ValidateRobotId("robot_id", request->robot_id()); !s.ok()) {
+    return common::FinishUnary(context, s);
+  }
+  if (absl::Status s = common::AuthorizeRobot(common::CallerOf(*context), request->robot_id());
+      !s.ok()) {
     return common::FinishUnary(context, s);
   }
   return OnPool(context, [this, request, response] {
@@ -131,11 +176,25 @@ grpc::ServerUnaryReactor* SessionServiceImpl::ListSessions(
       !s.ok()) {
     return common::FinishUnary(context, s);
   }
-  return OnPool(context, [this, request, response] {
+  // A robot token sees only the sessions of its own robots: the page is filtered
+  // (it may come back short, or empty with a next_page_token).
+  common::Caller caller = common::CallerOf(*context);
+  return OnPool(context, [this, request, response, caller = std::move(caller)] {
     absl::StatusOr<ttr::v1::ListSessionsResponse> r =
         resolver_->ListSessions(request->page_size(), request->page_token());
-    if (r.ok()) response->Swap(&*r);
-    return r.status();
+    if (!r.ok()) return r.status();
+    if (!common::MayListAll(caller)) {
+      auto* sessions = r->mutable_sessions();
+      int kept = 0;
+      for (int i = 0; i < sessions->size(); ++i) {
+        if (common::MayActFor(caller, sessions->Get(i).robot_id())) {
+          sessions->SwapElements(kept++, i);
+        }
+      }
+      sessions->DeleteSubrange(kept, sessions->size() - kept);
+    }
+    response->Swap(&*r);
+    return absl::OkStatus();
   });
 }
 

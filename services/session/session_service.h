@@ -14,8 +14,8 @@
 #include "services/session/deployment_map.h"
 #include "services/session/resolver.h"
 #include "services/session/session_store.h"
-#include "services/session/worker_pool.h"
 #include "common/arena_allocator.h"
+#include "common/worker_pool.h"
 #include "ttr/v1/session.grpc.pb.h"
 
 namespace session {
@@ -26,6 +26,14 @@ struct SessionServiceOptions {
   int worker_threads = 8;
   // Turns waiting for a worker before new ones get RESOURCE_EXHAUSTED. Default 4096.
   int max_queued_turns = 4096;
+  // Large turns (an image, or a scene of more than large_turn_regions regions)
+  // running or queued at once; more get RESOURCE_EXHAUSTED "busy ... retry after"
+  // at once, so large scenes never hold every worker. Default 2.
+  int max_large_turns = 2;
+  // Regions above which a scene makes its turn large. Default 1000.
+  int large_turn_regions = 1000;
+  // Suggested wait (ms) in a busy answer, also sent as trailer retry-after-ms. Default 500.
+  int retry_after_ms = 500;
 };
 
 // Checks a Resolve request: robot id, turn number, turn kind, texts and scenes.
@@ -59,7 +67,8 @@ class SessionServiceImpl final : public ttr::v1::SessionService::CallbackService
   common::ArenaMessageAllocator<ttr::v1::ResolveRequest, ttr::v1::ResolveResponse> resolve_allocator_;
   // Runs `work` (returns absl::Status) on the pool and finishes the call with it.
   template <typename Work>
-  grpc::ServerUnaryReactor* OnPool(grpc::CallbackServerContext* context, Work work);
+  grpc::ServerUnaryReactor* OnPool(grpc::CallbackServerContext* context, Work work,
+                                   bool large = false);
 
   const SessionServiceOptions options_;
   std::unique_ptr<SessionStore> store_;
@@ -67,7 +76,8 @@ class SessionServiceImpl final : public ttr::v1::SessionService::CallbackService
   common::Clock* const clock_;
   Backends backends_;
   std::unique_ptr<Resolver> resolver_;
-  std::unique_ptr<WorkerPool> pool_;  // Last: joined first on destruction.
+  common::ConcurrencyLimit large_turns_;
+  std::unique_ptr<common::WorkerPool> pool_;  // Last: joined first on destruction.
 };
 
 }  // namespace session

@@ -36,6 +36,13 @@ struct SessionStoreOptions {
   int redis_connections = 8;
   // A session untouched this long is forgotten. Default 30 minutes.
   absl::Duration ttl = absl::Minutes(30);
+  // Memory store: live sessions kept at most; a new robot's first turn past it
+  // gets RESOURCE_EXHAUSTED (live sessions are never evicted to make room).
+  // Default 10000. (Redis: bounded by its maxmemory with noeviction.)
+  int max_sessions = 10000;
+  // Memory store: serialized bytes of all live sessions at most; a write that
+  // would pass it gets RESOURCE_EXHAUSTED. Default 2 GiB.
+  int64_t max_bytes = int64_t{2} << 30;
 };
 
 struct SessionPage {
@@ -53,7 +60,8 @@ class SessionStore {
 
   // Stores `session` (keyed by session.robot_id(), expiring after the TTL) if the
   // stored session's turn is `expected_turn` (0: no live session). Returns false,
-  // without writing, when another writer got there first.
+  // without writing, when another writer got there first; RESOURCE_EXHAUSTED when
+  // the store is full (max_sessions, max_bytes).
   virtual absl::StatusOr<bool> CompareAndSet(const std::string& robot_id, int64_t expected_turn,
                                              const ttr::v1::StoredSession& session) = 0;
 

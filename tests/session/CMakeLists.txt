@@ -18,3 +18,9 @@ ttr_cc_test(NAME session_stack_conversation_test SRCS stack_conversation_test.cc
   DEPS ttr_test_util ttr_grpc_tools ttr_protos LABELS e2e)
 add_dependencies(session_stack_conversation_test ttr-stack ttr-captioning ttr-language
   ttr-grounding ttr-dialogue ttr-session)
+# Who may touch which session: a real TLS server with bearer tokens (openssl makes the certificate).
+ttr_cc_test(NAME session_authorization_test SRCS authorization_test.cc
+  DEPS session_service ttr_common_server ttr_common_authorization grpc_health_client_proto
+       language_lib dialogue_service LABELS unit)
+ttr_cc_test(NAME session_bounded_work_test SRCS bounded_work_test.cc
+  DEPS session_service ttr_common_server language_lib dialogue_service LABELS unit)

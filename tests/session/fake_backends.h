@@ -108,8 +108,31 @@ class FakeLanguage final : public ttr::v1::LanguageService::CallbackService {
     for (const std::string& phrase : request->phrases()) {
       FakeAnnotate(phrase, request->with_vectors(), response->add_phrases());
     }
+    if (hold_phrases_over > 0 && request->phrases_size() > hold_phrases_over) {
+      grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+      held.push_back(reactor);  // Finished by ReleaseHeld().
+      return reactor;
+    }
     return common::FinishUnary(context, grpc::Status::OK);
   }
+  // Annotate calls held unanswered (hold_phrases_over set).
+  int held_calls() {
+    absl::MutexLock lock(&mu);
+    return static_cast<int>(held.size());
+  }
+  // Answers every held call (OK; a caller that gave up ignores it).
+  void ReleaseHeld() {
+    std::vector<grpc::ServerUnaryReactor*> release;
+    {
+      absl::MutexLock lock(&mu);
+      release.swap(held);
+      hold_phrases_over = 0;
+    }
+    for (grpc::ServerUnaryReactor* r : release) r->Finish(grpc::Status::OK);
+  }
+  // Annotate calls of more than this many phrases are held until ReleaseHeld (0 = none).
+  int hold_phrases_over = 0;
+  std::vector<grpc::ServerUnaryReactor*> held;
   // Words become tokens, colour words attributes, the last word the object head
 // (unless it is "that", "it", "the" or "this");
   // with_vectors adds a one-dimensional object vector.
@@ -257,10 +280,12 @@ inline ttr::v1::InterpretResponse Meaning(ttr::v1::AnswerAct act, int choice = -
 // session service reaches the fakes through the server's in-process channel.
 class SessionHarness {
  public:
-  // `store` defaults to an in-memory store on `clock`.
+  // `store` defaults to an in-memory store on `clock`. `server_options` (TLS,
+  // tokens) default to plaintext on 127.0.0.1:0; the stub is then plaintext.
   explicit SessionHarness(session::SessionServiceOptions options = {},
                           std::unique_ptr<session::SessionStore> store = nullptr,
-                          session::DeploymentMap map = session::DeploymentMap()) {
+                          session::DeploymentMap map = session::DeploymentMap(),
+                          const common::ServerOptions* tls_server_options = nullptr) {
     if (store == nullptr) {
       session::SessionStoreOptions store_options;
       store_options.ttl = options.resolver.ttl;
@@ -269,6 +294,7 @@ class SessionHarness {
     service = std::make_unique<session::SessionServiceImpl>(options, std::move(store),
                                                             std::move(map), &clock);
     common::ServerOptions server_options;
+    if (tls_server_options != nullptr) server_options = *tls_server_options;
     server_options.address = "127.0.0.1:0";
     server_options.shutdown_deadline = absl::Seconds(1);
     auto started = common::GrpcServer::Start(
@@ -283,6 +309,7 @@ class SessionHarness {
         grpc::CreateChannel(server->bound_address(), grpc::InsecureChannelCredentials()));
   }
   ~SessionHarness() {
+    language.ReleaseHeld();
     if (server) server->Shutdown();
   }
 

@@ -1,8 +1,8 @@
-#include "services/session/worker_pool.h"
+#include "common/worker_pool.h"
 
 #include <algorithm>
 
-namespace session {
+namespace common {
 
 WorkerPool::WorkerPool(int threads, int max_queued)
     : max_queued_(static_cast<size_t>(std::max(1, max_queued))) {
@@ -24,6 +24,11 @@ bool WorkerPool::Submit(std::function<void()> task) {
   return true;
 }
 
+int WorkerPool::queued() {
+  absl::MutexLock lock(&mu_);
+  return static_cast<int>(queue_.size());
+}
+
 void WorkerPool::Run() {
   while (true) {
     std::function<void()> task;
@@ -40,4 +45,4 @@ void WorkerPool::Run() {
   }
 }
 
-}  // namespace session
+}  // namespace common

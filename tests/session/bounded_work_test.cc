@@ -1,0 +1,171 @@
+// Bounded work in the session service: large turns (an image, or many regions)
+// are limited so small turns always find a worker, a full limit answers
+// RESOURCE_EXHAUSTED "busy ... retry after" at once, a turn stops at its
+// deadline, and the memory store refuses a session past its caps. The fake
+// language service holds large Annotate calls, so nothing here depends on timing.
+#include <future>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/session/fake_backends.h"
+
+namespace {
+
+using ::testing::HasSubstr;
+using namespace ttr::v1;  // NOLINT: test brevity.
+using testing_util::MakeRegion;
+using testing_util::SessionHarness;
+
+constexpr char kBring[] = "bring me the cup";
+
+ResolveRequest Instruct(const std::string& robot, int regions) {
+  ResolveRequest r;
+  r.set_robot_id(robot);
+  r.mutable_instruct()->set_instruction(kBring);
+  auto* scene = r.mutable_instruct()->mutable_scene()->mutable_regions();
+  for (int i = 0; i < regions; ++i) {
+    *scene->add_regions() = MakeRegion("a cup number " + std::to_string(i), 10, 10, 40, 50);
+  }
+  return r;
+}
+
+session::SessionServiceOptions Options() {
+  session::SessionServiceOptions o;
+  o.worker_threads = 4;
+  o.max_large_turns = 1;
+  o.large_turn_regions = 100;
+  return o;
+}
+
+class BoundedWorkTest : public ::testing::Test {
+ protected:
+  BoundedWorkTest() : h_(Options()) {}
+  void SetUp() override {
+    ASSERT_TRUE(h_.start_status.ok()) << h_.start_status;
+    Task task;
+    task.set_type(TASK_TYPE_BRINGING);
+    task.add_arguments()->set_role(ROLE_OBJECT);
+    task.mutable_arguments(0)->set_text("the cup");
+    h_.language.tasks[kBring] = task;
+    h_.language.hold_phrases_over = 100;  // Large scenes' Annotate calls wait for us.
+  }
+  grpc::Status Resolve(const ResolveRequest& request, absl::Duration deadline,
+                       std::multimap<std::string, std::string>* trailers = nullptr) {
+    grpc::ClientContext c;
+    c.set_deadline(absl::ToChronoTime(absl::Now() + deadline));
+    ResolveResponse response;
+    grpc::Status s = h_.stub->Resolve(&c, request, &response);
+    if (trailers != nullptr) {
+      for (const auto& [k, v] : c.GetServerTrailingMetadata()) {
+        trailers->emplace(std::string(k.data(), k.size()), std::string(v.data(), v.size()));
+      }
+    }
+    return s;
+  }
+  // Waits (at most 20 s) until the fake holds `n` Annotate calls.
+  bool WaitForHeld(int n) {
+    const absl::Time until = absl::Now() + absl::Seconds(20);
+    while (h_.language.held_calls() < n) {
+      if (absl::Now() > until) return false;
+      absl::SleepFor(absl::Milliseconds(5));
+    }
+    return true;
+  }
+
+  SessionHarness h_;
+};
+
+TEST_F(BoundedWorkTest, SmallTurnsCompleteWhileALargeTurnIsInFlightAndMoreLargeOnesAreRefused) {
+  auto large = std::async(std::launch::async,
+                          [&] { return Resolve(Instruct("big-1", 200), absl::Seconds(30)); });
+  ASSERT_TRUE(WaitForHeld(1));
+
+  std::multimap<std::string, std::string> trailers;
+  const grpc::Status refused = Resolve(Instruct("big-2", 200), absl::Seconds(30), &trailers);
+  EXPECT_EQ(refused.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+  EXPECT_EQ(refused.error_message(),
+            "session service: busy: 1 large turns (an image, or more than 100 regions) are "
+            "already running; retry after 500 ms");
+  auto retry = trailers.find("retry-after-ms");
+  ASSERT_NE(retry, trailers.end());
+  EXPECT_EQ(retry->second, "500");
+
+  for (int i = 0; i < 5; ++i) {  // Small turns of other robots go through meanwhile.
+    const grpc::Status small = Resolve(Instruct("small-" + std::to_string(i), 2), absl::Seconds(30));
+    EXPECT_TRUE(small.ok()) << small.error_message();
+  }
+  EXPECT_EQ(h_.language.held_calls(), 1);
+  h_.language.ReleaseHeld();
+  const grpc::Status done = large.get();
+  EXPECT_TRUE(done.ok()) << done.error_message();
+  EXPECT_TRUE(Resolve(Instruct("big-2", 200), absl::Seconds(30)).ok());
+}
+
+TEST_F(BoundedWorkTest, ATurnStopsAtItsDeadlineAndFreesItsLargeTurnSlot) {
+  const grpc::Status late = Resolve(Instruct("big-1", 200), absl::Milliseconds(300));
+  EXPECT_EQ(late.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED);
+  // The worker gave up at the deadline: the slot is free for the next large turn.
+  // (The client may see its deadline a moment before the server's worker does.)
+  h_.language.ReleaseHeld();
+  grpc::Status next;
+  for (int i = 0; i < 200; ++i) {
+    next = Resolve(Instruct("big-2", 200), absl::Seconds(30));
+    if (next.error_code() != grpc::StatusCode::RESOURCE_EXHAUSTED) break;
+    absl::SleepFor(absl::Milliseconds(50));
+  }
+  EXPECT_TRUE(next.ok()) << next.error_message();
+  // Nothing was stored for the late turn: the robot starts at turn 0 again.
+  grpc::ClientContext c;
+  GetSessionRequest get;
+  get.set_robot_id("big-1");
+  SessionInfo info;
+  EXPECT_EQ(h_.stub->GetSession(&c, get, &info).error_code(), grpc::StatusCode::NOT_FOUND);
+}
+
+TEST(SessionCapsTest, TheMemoryStoreRefusesANewRobotPastItsSessionCap) {
+  session::SessionStoreOptions store_options;
+  store_options.max_sessions = 2;
+  testing_util::FakeClock clock;
+  auto store = session::NewSessionStore(store_options, &clock);
+  ASSERT_TRUE(store.ok());
+  SessionHarness h(session::SessionServiceOptions{}, std::move(*store));
+  ASSERT_TRUE(h.start_status.ok());
+  ResolveResponse r;
+  EXPECT_TRUE(h.Resolve(Instruct("r1", 2), &r).ok());
+  EXPECT_TRUE(h.Resolve(Instruct("r2", 2), &r).ok());
+  const grpc::Status full = h.Resolve(Instruct("r3", 2), &r);
+  EXPECT_EQ(full.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+  EXPECT_THAT(full.error_message(), HasSubstr("2 live sessions, the limit (--session_max_sessions)"));
+  // Live robots keep going; ending one makes room.
+  ResolveRequest again = Instruct("r1", 2);
+  again.set_turn(1);
+  EXPECT_TRUE(h.Resolve(again, &r).ok());
+  grpc::ClientContext c;
+  EndSessionRequest end;
+  end.set_robot_id("r2");
+  EndSessionResponse ended;
+  ASSERT_TRUE(h.stub->EndSession(&c, end, &ended).ok());
+  EXPECT_TRUE(h.Resolve(Instruct("r3", 2), &r).ok());
+}
+
+TEST(SessionCapsTest, TheMemoryStoreRefusesAWritePastItsByteCap) {
+  session::SessionStoreOptions store_options;
+  store_options.max_bytes = 1 << 20;
+  testing_util::FakeClock clock;
+  auto store = session::NewSessionStore(store_options, &clock);
+  ASSERT_TRUE(store.ok());
+  ttr::v1::StoredSession s;
+  s.set_robot_id("r1");
+  s.set_turn(1);
+  s.set_instruction(std::string(600 << 10, 'x'));
+  EXPECT_TRUE((*store)->CompareAndSet("r1", 0, s).value());
+  s.set_robot_id("r2");
+  auto over = (*store)->CompareAndSet("r2", 0, s);
+  EXPECT_EQ(over.status().code(), absl::StatusCode::kResourceExhausted);
+  EXPECT_THAT(std::string(over.status().message()), HasSubstr("--session_max_store_bytes"));
+  ASSERT_TRUE((*store)->Delete("r1").value());
+  EXPECT_TRUE((*store)->CompareAndSet("r2", 0, s).value());
+}
+
+}  // namespace
