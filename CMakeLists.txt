@@ -31,6 +31,7 @@ pkg_check_modules(LINKGRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
 # thousands of small protobuf objects, and glibc's free/consolidate was a third
 # of the server's CPU (docs/performance.md). -DTTR_JEMALLOC=OFF links glibc's.
 option(TTR_JEMALLOC "Link the binaries against jemalloc" ON)
+option(TTR_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang 14 and libfuzzer-14-dev)" OFF)
 if(TTR_JEMALLOC)
   pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
 endif()

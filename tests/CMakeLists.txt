@@ -8,6 +8,9 @@ add_subdirectory(session)
 add_subdirectory(captioning)
 add_subdirectory(clients)
 add_subdirectory(tools)
+if(TTR_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 add_test(NAME deploy_test COMMAND ${PROJECT_SOURCE_DIR}/tests/deploy/deploy_test.sh
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(deploy_test PROPERTIES LABELS e2e TIMEOUT 300

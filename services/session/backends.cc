@@ -3,14 +3,24 @@
 namespace session {
 namespace {
 
-std::shared_ptr<grpc::Channel> ChannelTo(const std::string& address, int max_message_bytes) {
+std::shared_ptr<grpc::Channel> ChannelTo(const std::string& address, const BackendAddresses& a) {
   grpc::ChannelArguments args;
-  args.SetMaxReceiveMessageSize(max_message_bytes);
-  args.SetMaxSendMessageSize(max_message_bytes);
+  args.SetMaxReceiveMessageSize(a.max_message_bytes);
+  args.SetMaxSendMessageSize(a.max_message_bytes);
   // Spread calls over every address the name resolves to (a Kubernetes headless
   // Service lists one per replica); with one address it behaves like pick_first.
   args.SetLoadBalancingPolicyName("round_robin");
-  return grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), args);
+  std::shared_ptr<grpc::ChannelCredentials> credentials = grpc::InsecureChannelCredentials();
+  if (!a.tls_root_certs_pem.empty()) {
+    grpc::SslCredentialsOptions ssl;
+    ssl.pem_root_certs = a.tls_root_certs_pem;
+    credentials = grpc::SslCredentials(ssl);
+    if (!a.token.empty()) {
+      credentials = grpc::CompositeChannelCredentials(credentials,
+                                                      grpc::AccessTokenCredentials(a.token));
+    }
+  }
+  return grpc::CreateCustomChannel(address, credentials, args);
 }
 
 }  // namespace
@@ -26,10 +36,10 @@ Backends BackendsOverChannel(const std::shared_ptr<grpc::Channel>& channel) {
 
 Backends BackendsAt(const BackendAddresses& a) {
   Backends b;
-  b.captioning = ttr::v1::CaptioningService::NewStub(ChannelTo(a.captioning, a.max_message_bytes));
-  b.language = ttr::v1::LanguageService::NewStub(ChannelTo(a.language, a.max_message_bytes));
-  b.grounding = ttr::v1::GroundingService::NewStub(ChannelTo(a.grounding, a.max_message_bytes));
-  b.dialogue = ttr::v1::DialogueService::NewStub(ChannelTo(a.dialogue, a.max_message_bytes));
+  b.captioning = ttr::v1::CaptioningService::NewStub(ChannelTo(a.captioning, a));
+  b.language = ttr::v1::LanguageService::NewStub(ChannelTo(a.language, a));
+  b.grounding = ttr::v1::GroundingService::NewStub(ChannelTo(a.grounding, a));
+  b.dialogue = ttr::v1::DialogueService::NewStub(ChannelTo(a.dialogue, a));
   return b;
 }
 

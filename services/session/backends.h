@@ -32,9 +32,15 @@ struct BackendAddresses {
   std::string dialogue;    // HOST:PORT of ttr.v1.DialogueService.
   // Send and receive limit of the channels (--internal_max_message_bytes). Default 128 MiB.
   int max_message_bytes = 128 << 20;
+  // PEM roots to check the services' TLS certificates; "" (default) = plaintext.
+  std::string tls_root_certs_pem;
+  // Bearer token (a `service` grant, common/authorization.h) sent on every call
+  // when TLS is on; "" (default) = none.
+  std::string token;
 };
 
-// One insecure channel per address (separately started services).
+// One channel per address (separately started services): plaintext, or TLS with
+// the token when tls_root_certs_pem is set.
 Backends BackendsAt(const BackendAddresses& addresses);
 
 }  // namespace session

@@ -12,8 +12,12 @@ int main(int argc, char** argv) {
     spdlog::critical("{}", service.status().ToString());
     return 1;
   }
-  (*service)->Connect(session::BackendsAt(
-      session::BackendAddressesFromFlags(options.internal_max_message_bytes)));
+  auto backends = session::BackendAddressesFromFlags(options.internal_max_message_bytes);
+  if (!backends.ok()) {
+    spdlog::critical("{}", backends.status().ToString());
+    return 1;
+  }
+  (*service)->Connect(session::BackendsAt(*backends));
   auto server = common::GrpcServer::Start(options, {service->get()}, {"ttr.v1.SessionService"});
   if (!server.ok()) {
     spdlog::critical("{}", server.status().ToString());

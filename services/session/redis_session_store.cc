@@ -5,6 +5,7 @@
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "spdlog/spdlog.h"
 
 namespace session {
 namespace {
@@ -51,12 +52,19 @@ class RedisSessionStore::Connection {
         redisCommandArgv(context_, static_cast<int>(argv.size()), argv.data(), lengths.data())));
     if (reply == nullptr || context_->err) {
       if (!context_->err) context_->err = REDIS_ERR_IO;
-      return absl::UnavailableError(absl::StrCat("session store: redis at ", store_->host_, ":",
-                                                 store_->port_, " failed: ", context_->errstr));
+      // The address goes to the log, not to the client.
+      spdlog::warn("session store: redis at {}:{} failed: {}", store_->host_, store_->port_,
+                   context_->errstr);
+      return absl::UnavailableError(
+          absl::StrCat("session store: redis failed: ", context_->errstr));
     }
     if (reply->type == REDIS_REPLY_ERROR) {
-      return absl::InternalError(absl::StrCat("session store: redis error: ",
-                                              std::string(reply->str, reply->len)));
+      const std::string error(reply->str, reply->len);
+      if (error.rfind("OOM", 0) == 0) {  // maxmemory reached with noeviction.
+        return absl::ResourceExhaustedError(absl::StrCat(
+            "session store: redis is full (maxmemory; no session is evicted): ", error));
+      }
+      return absl::InternalError(absl::StrCat("session store: redis error: ", error));
     }
     return reply;
   }
@@ -102,8 +110,8 @@ absl::StatusOr<RedisSessionStore::Connection> RedisSessionStore::Borrow() {
   if (c == nullptr || c->err) {
     std::string why = c ? c->errstr : "cannot allocate a connection";
     if (c) redisFree(c);
-    return absl::UnavailableError(
-        absl::StrCat("session store: redis at ", host_, ":", port_, " is unreachable: ", why));
+    spdlog::warn("session store: redis at {}:{} is unreachable: {}", host_, port_, why);
+    return absl::UnavailableError(absl::StrCat("session store: redis is unreachable: ", why));
   }
   redisSetTimeout(c, timeout);
   return Connection(this, c);

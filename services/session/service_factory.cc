@@ -4,6 +4,8 @@
 
 #include "absl/flags/flag.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/strip.h"
+#include "absl/strings/ascii.h"
 #include "spdlog/spdlog.h"
 
 ABSL_FLAG(std::string, captioning_address, "127.0.0.1:50052",
@@ -14,6 +16,12 @@ ABSL_FLAG(std::string, grounding_address, "127.0.0.1:50054",
           "ttr-session: ttr.v1.GroundingService HOST:PORT. Env: TTR_GROUNDING_ADDRESS");
 ABSL_FLAG(std::string, dialogue_address, "127.0.0.1:50055",
           "ttr-session: ttr.v1.DialogueService HOST:PORT. Env: TTR_DIALOGUE_ADDRESS");
+ABSL_FLAG(std::string, backend_tls_ca, "",
+          "ttr-session: PEM roots of the four services' TLS certificates; empty = plaintext. "
+          "Env: TTR_BACKEND_TLS_CA");
+ABSL_FLAG(std::string, backend_token_file, "",
+          "ttr-session: file holding the bearer token (a 'service' grant) sent to the four "
+          "services; needs --backend_tls_ca. Env: TTR_BACKEND_TOKEN_FILE");
 ABSL_FLAG(std::string, session_store, "memory",
           "Where sessions live: memory (this process) or redis (shared, survives restarts). "
           "Env: TTR_SESSION_STORE");
@@ -117,11 +125,42 @@ absl::StatusOr<std::unique_ptr<SessionServiceImpl>> NewServiceFromFlags() {
                                               common::RealClock::Get());
 }
 
-BackendAddresses BackendAddressesFromFlags(int max_message_bytes) {
-  return BackendAddresses{absl::GetFlag(FLAGS_captioning_address),
-                          absl::GetFlag(FLAGS_language_address),
-                          absl::GetFlag(FLAGS_grounding_address),
-                          absl::GetFlag(FLAGS_dialogue_address), max_message_bytes};
+namespace {
+
+absl::StatusOr<std::string> ReadFlagFile(const std::string& path, const char* flag) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return absl::InvalidArgumentError(absl::StrCat(flag, ": cannot read '", path, "'"));
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+absl::StatusOr<BackendAddresses> BackendAddressesFromFlags(int max_message_bytes) {
+  BackendAddresses a{absl::GetFlag(FLAGS_captioning_address),
+                     absl::GetFlag(FLAGS_language_address),
+                     absl::GetFlag(FLAGS_grounding_address),
+                     absl::GetFlag(FLAGS_dialogue_address), max_message_bytes};
+  const std::string ca = absl::GetFlag(FLAGS_backend_tls_ca);
+  const std::string token_file = absl::GetFlag(FLAGS_backend_token_file);
+  if (!token_file.empty() && ca.empty()) {
+    return absl::InvalidArgumentError(
+        "--backend_token_file: needs --backend_tls_ca (tokens never travel in plaintext)");
+  }
+  if (!ca.empty()) {
+    absl::StatusOr<std::string> pem = ReadFlagFile(ca, "--backend_tls_ca");
+    if (!pem.ok()) return pem.status();
+    a.tls_root_certs_pem = *std::move(pem);
+  }
+  if (!token_file.empty()) {
+    absl::StatusOr<std::string> token = ReadFlagFile(token_file, "--backend_token_file");
+    if (!token.ok()) return token.status();
+    a.token = std::string(absl::StripAsciiWhitespace(*token));
+    if (a.token.empty()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("--backend_token_file: '", token_file, "' is empty"));
+    }
+  }
+  return a;
 }
 
 }  // namespace session

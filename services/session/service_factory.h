@@ -15,8 +15,10 @@ namespace session {
 // connects its backends (in-process channel or BackendAddressesFromFlags()).
 absl::StatusOr<std::unique_ptr<SessionServiceImpl>> NewServiceFromFlags();
 
-// --captioning_address, --language_address, --grounding_address, --dialogue_address.
-BackendAddresses BackendAddressesFromFlags(int max_message_bytes);
+// --captioning_address, --language_address, --grounding_address, --dialogue_address,
+// --backend_tls_ca and --backend_token_file. INVALID_ARGUMENT for an unreadable file
+// or a token without TLS.
+absl::StatusOr<BackendAddresses> BackendAddressesFromFlags(int max_message_bytes);
 
 }  // namespace session
 

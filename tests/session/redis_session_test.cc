@@ -21,6 +21,7 @@
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing_util::MakeCandidate;
 using testing_util::MakeRegion;
 using testing_util::Meaning;
@@ -240,7 +241,8 @@ TEST_F(RedisSessionTest, RedisDownGivesUnavailableAndTheSessionIsIntactWhenItIsB
   ResolveResponse r;
   grpc::Status down = server->Resolve(Answer(q.turn()), &r);
   EXPECT_EQ(down.error_code(), grpc::StatusCode::UNAVAILABLE);
-  EXPECT_THAT(down.error_message(), HasSubstr("redis at " + redis_.address()));
+  EXPECT_THAT(down.error_message(), HasSubstr("session store: redis"));
+  EXPECT_THAT(down.error_message(), Not(HasSubstr(redis_.address())));  // Never the address.
   ASSERT_TRUE(redis_.Start().ok());
   grpc::Status up = server->Resolve(Answer(q.turn()), &r);
   ASSERT_TRUE(up.ok()) << up.error_message();

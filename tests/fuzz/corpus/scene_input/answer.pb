@@ -1,0 +1,3 @@
+
+robot-7*
+the red one
