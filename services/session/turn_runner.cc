@@ -10,6 +10,9 @@
 
 namespace session {
 
+// Candidates a question may offer (the dialogue service's default limit).
+constexpr int kMaxCandidatesAsked = 64;
+
 using ttr::v1::StoredSession;
 
 namespace {
@@ -213,6 +216,12 @@ absl::Status TurnRunner::GroundDescription(Turn& t) {
                                               s.candidates_size(), " candidates"));
     }
     return GroundTo(grounded.grounded_index(), t);
+  }
+  // Dialogue takes at most kMaxCandidatesAsked candidates (services/dialogue/question.h
+  // max_candidates): the question offers the best ones (Ground sorts them best first).
+  if (s.candidates_size() > kMaxCandidatesAsked) {
+    s.mutable_candidates()->DeleteSubrange(kMaxCandidatesAsked,
+                                           s.candidates_size() - kMaxCandidatesAsked);
   }
   return AskQuestion(0, t);
 }

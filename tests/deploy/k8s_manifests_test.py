@@ -96,6 +96,10 @@ if session is not None:
 redis = container("StatefulSet", "redis")
 check(redis is not None and "limits" in redis.get("resources", {}), "redis: no StatefulSet with limits")
 check(("Service", "redis") in docs, "redis: no Service")
+redis_args = " ".join(str(a) for a in (redis or {}).get("args", []))
+check("--appendonly yes" in redis_args, "redis: no append-only file (sessions would not survive a restart)")
+check("--maxmemory-policy noeviction" in redis_args,
+      "redis: a maxmemory policy other than noeviction drops live sessions silently")
 config = docs.get(("ConfigMap", "ttr-common"))
 check(config is not None and all(isinstance(v, str) for v in config.get("data", {}).values()),
       "config.yaml: ConfigMap ttr-common missing or has non-string values")

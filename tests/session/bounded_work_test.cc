@@ -123,6 +123,21 @@ TEST_F(BoundedWorkTest, ATurnStopsAtItsDeadlineAndFreesItsLargeTurnSlot) {
   EXPECT_EQ(h_.stub->GetSession(&c, get, &info).error_code(), grpc::StatusCode::NOT_FOUND);
 }
 
+TEST_F(BoundedWorkTest, AQuestionOffersTheBest64CandidatesNeverTheDialogueLimitError) {
+  GroundResponse g;
+  g.set_state(AMBIGUITY_STATE_AOA);
+  g.set_grounded_index(-1);
+  for (int i = 0; i < 188; ++i) *g.add_candidates() = testing_util::MakeCandidate("cup", 10.0f + i);
+  h_.grounding.scripts["the cup"] = g;
+  grpc::ClientContext c;
+  c.set_deadline(absl::ToChronoTime(absl::Now() + absl::Seconds(30)));
+  ResolveResponse response;
+  const grpc::Status s = h_.stub->Resolve(&c, Instruct("r1", 2), &response);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  ASSERT_EQ(response.candidates_size(), 64);
+  EXPECT_EQ(response.candidates(63).box().x(), 10.0f + 63);  // The first (best) 64.
+}
+
 TEST(SessionCapsTest, TheMemoryStoreRefusesANewRobotPastItsSessionCap) {
   session::SessionStoreOptions store_options;
   store_options.max_sessions = 2;
