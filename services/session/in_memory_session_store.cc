@@ -1,13 +1,25 @@
 #include "services/session/in_memory_session_store.h"
 
+#include "absl/strings/str_cat.h"
+
 namespace session {
 
 InMemorySessionStore::InMemorySessionStore(const SessionStoreOptions& options, common::Clock* clock)
-    : ttl_(options.ttl), clock_(clock), metrics_(options.metrics) {}
+    : ttl_(options.ttl),
+      max_sessions_(options.max_sessions),
+      max_bytes_(options.max_bytes),
+      clock_(clock),
+      metrics_(options.metrics) {}
 
 std::map<std::string, InMemorySessionStore::Entry>::iterator
 InMemorySessionStore::EraseExpiredLocked(std::map<std::string, Entry>::iterator it) {
   if (!it->second.finished) common::CountConversationEnded(metrics_, "expired");
+  return EraseLocked(it);
+}
+
+std::map<std::string, InMemorySessionStore::Entry>::iterator InMemorySessionStore::EraseLocked(
+    std::map<std::string, Entry>::iterator it) {
+  bytes_ -= static_cast<int64_t>(it->second.bytes.size());
   return sessions_.erase(it);
 }
 
@@ -51,10 +63,30 @@ absl::StatusOr<bool> InMemorySessionStore::CompareAndSet(const std::string& robo
   const bool live = it != sessions_.end() && it->second.expires > now;
   const int64_t current = live ? it->second.turn : 0;
   if (current != expected_turn) return false;
-  if (it != sessions_.end() && !live) EraseExpiredLocked(it);
+  if (it != sessions_.end() && !live) {
+    EraseExpiredLocked(it);
+    it = sessions_.end();
+  }
   const bool finished = session.session_state() == ttr::v1::SESSION_STATE_GROUNDED ||
                         session.session_state() == ttr::v1::SESSION_STATE_ABORTED;
-  sessions_[robot_id] = Entry{std::move(bytes), session.turn(), now + ttl_, finished};
+  const int64_t replaced = it != sessions_.end() ? static_cast<int64_t>(it->second.bytes.size()) : 0;
+  if (it == sessions_.end() && static_cast<int64_t>(sessions_.size()) >= max_sessions_) {
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "session store: ", sessions_.size(), " live sessions, the limit (--session_max_sessions); "
+        "a new robot can start once others end (EndSession) or expire (--session_ttl)"));
+  }
+  if (bytes_ - replaced + static_cast<int64_t>(bytes.size()) > max_bytes_) {
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "session store: this session (", bytes.size(), " bytes) would take the live sessions past ",
+        max_bytes_, " bytes, the limit (--session_max_store_bytes); send a smaller scene, or wait "
+        "until other sessions end or expire"));
+  }
+  bytes_ += static_cast<int64_t>(bytes.size()) - replaced;
+  if (it != sessions_.end()) {
+    it->second = Entry{std::move(bytes), session.turn(), now + ttl_, finished};
+  } else {
+    sessions_.emplace(robot_id, Entry{std::move(bytes), session.turn(), now + ttl_, finished});
+  }
   return true;
 }
 
@@ -64,7 +96,7 @@ absl::StatusOr<bool> InMemorySessionStore::Delete(const std::string& robot_id) {
   auto it = sessions_.find(robot_id);
   if (it == sessions_.end()) return false;
   const bool live = it->second.expires > now;
-  sessions_.erase(it);
+  EraseLocked(it);
   return live;
 }
 

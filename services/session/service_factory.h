@@ -17,8 +17,10 @@ namespace session {
 absl::StatusOr<std::unique_ptr<SessionServiceImpl>> NewServiceFromFlags(
     common::MetricRegistry* metrics = nullptr);
 
-// --captioning_address, --language_address, --grounding_address, --dialogue_address.
-BackendAddresses BackendAddressesFromFlags(int max_message_bytes);
+// --captioning_address, --language_address, --grounding_address, --dialogue_address,
+// --backend_tls_ca and --backend_token_file. INVALID_ARGUMENT for an unreadable file
+// or a token without TLS.
+absl::StatusOr<BackendAddresses> BackendAddressesFromFlags(int max_message_bytes);
 
 }  // namespace session
 
