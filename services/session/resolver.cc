@@ -78,7 +78,15 @@ absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::Resolv
     t.new_turn = current + 1;
     t.deadline = deadline;
     if (stored) t.s = std::move(*stored);
-    TTR_RETURN_IF_ERROR(runner_.Apply(request, t));
+    if (absl::Status applied = runner_.Apply(request, t); !applied.ok()) {
+      if (absl::IsDeadlineExceeded(applied)) {  // Say what the deadline was; nothing is stored.
+        return absl::DeadlineExceededError(absl::StrCat(
+            applied.message(), " (the turn's deadline: --session_backend_timeout=",
+            absl::FormatDuration(options_.backend_timeout),
+            " from its arrival, or the client's if sooner; nothing was applied)"));
+      }
+      return applied;
+    }
 
     StoredSession& s = t.s;
     RecordTurn(request, t.say, {t.new_turn, clock_->Now(), options_.ttl, options_.max_history}, &s);
