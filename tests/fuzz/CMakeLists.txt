@@ -14,6 +14,8 @@ target_link_options(scene_input_fuzzer PRIVATE -fsanitize=fuzzer,address,undefin
 target_link_libraries(scene_input_fuzzer PRIVATE ttr_session_proto nlohmann_json::nlohmann_json
   absl::status absl::statusor absl::strings)
 set_target_properties(scene_input_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+# libFuzzer writes new inputs into its corpus directory: run on a copy in the build tree.
 add_test(NAME scene_input_fuzz
-  COMMAND scene_input_fuzzer -runs=2000 -max_len=4096 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/scene_input)
+  COMMAND sh -c "rm -rf corpus && cp -r ${CMAKE_CURRENT_SOURCE_DIR}/corpus/scene_input corpus && $<TARGET_FILE:scene_input_fuzzer> -runs=2000 -max_len=4096 corpus"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(scene_input_fuzz PROPERTIES LABELS fuzz TIMEOUT 300)
