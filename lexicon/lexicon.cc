@@ -16,18 +16,6 @@ namespace {
 
 using common::AttributeKind;
 
-// Lines of a word list without comments and blank lines, with their numbers.
-std::vector<std::pair<int, std::string>> Lines(absl::string_view text) {
-  std::vector<std::pair<int, std::string>> out;
-  int n = 0;
-  for (absl::string_view line : absl::StrSplit(text, '\n')) {
-    ++n;
-    line = absl::StripAsciiWhitespace(line);
-    if (line.empty() || line[0] == '#') continue;
-    out.emplace_back(n, std::string(line));
-  }
-  return out;
-}
 
 absl::Status LineError(absl::string_view list, int line, absl::string_view why) {
   return absl::InvalidArgumentError(absl::StrCat("lexicon ", list, ":", line, ": ", why));
@@ -60,6 +48,19 @@ std::pair<std::string, std::string> SplitLastWord(absl::string_view noun) {
 
 }  // namespace
 
+std::vector<std::pair<int, std::string>> ListLines(absl::string_view text) {
+  std::vector<std::pair<int, std::string>> out;
+  int n = 0;
+  for (absl::string_view line : absl::StrSplit(text, '\n')) {
+    ++n;
+    const size_t hash = line.find('#');
+    if (hash != absl::string_view::npos) line = line.substr(0, hash);
+    line = absl::StripAsciiWhitespace(line);
+    if (!line.empty()) out.emplace_back(n, std::string(line));
+  }
+  return out;
+}
+
 std::string NormaliseCompound(absl::string_view text) {
   std::string out;
   out.reserve(text.size());
@@ -88,7 +89,7 @@ const Lexicon& Lexicon::Get() {
 
 absl::StatusOr<std::unique_ptr<Lexicon>> Lexicon::Parse(const LexiconSources& s) {
   std::unique_ptr<Lexicon> lex(new Lexicon());
-  for (const auto& [n, line] : Lines(s.attributes)) {
+  for (const auto& [n, line] : ListLines(s.attributes)) {
     std::vector<std::string> f = absl::StrSplit(line, '\t', absl::SkipWhitespace());
     if (f.size() < 2 || f.size() > 4) {
       return LineError("attributes.tsv", n, "want word<TAB>kind[<TAB>canonical[<TAB>broader]]");
@@ -102,12 +103,12 @@ absl::StatusOr<std::unique_ptr<Lexicon>> Lexicon::Parse(const LexiconSources& s)
       return LineError("attributes.tsv", n, "duplicate word " + word);
     }
   }
-  for (const auto& [n, line] : Lines(s.colour_modifiers)) lex->colour_modifiers_.insert(line);
-  for (const auto& [n, line] : Lines(s.connectors)) lex->connectors_.insert(line);
-  for (const auto& [n, line] : Lines(s.function_words)) lex->function_words_.insert(line);
-  for (const auto& [n, line] : Lines(s.spatial_words)) lex->spatial_words_.insert(line);
-  for (const auto& [n, line] : Lines(s.group_words)) lex->group_words_.insert(line);
-  for (const auto& [n, line] : Lines(s.synonyms)) {
+  for (const auto& [n, line] : ListLines(s.colour_modifiers)) lex->colour_modifiers_.insert(line);
+  for (const auto& [n, line] : ListLines(s.connectors)) lex->connectors_.insert(line);
+  for (const auto& [n, line] : ListLines(s.function_words)) lex->function_words_.insert(line);
+  for (const auto& [n, line] : ListLines(s.spatial_words)) lex->spatial_words_.insert(line);
+  for (const auto& [n, line] : ListLines(s.group_words)) lex->group_words_.insert(line);
+  for (const auto& [n, line] : ListLines(s.synonyms)) {
     std::vector<std::string> group;
     for (absl::string_view w : absl::StrSplit(line, ' ', absl::SkipWhitespace())) {
       std::string noun = NormaliseCompound(w);
@@ -118,18 +119,18 @@ absl::StatusOr<std::unique_ptr<Lexicon>> Lexicon::Parse(const LexiconSources& s)
     }
     lex->groups_.push_back(std::move(group));
   }
-  for (const auto& [n, line] : Lines(s.hypernyms)) {
+  for (const auto& [n, line] : ListLines(s.hypernyms)) {
     std::vector<std::string> f = absl::StrSplit(line, '\t', absl::SkipWhitespace());
     if (f.size() != 2) return LineError("hypernyms.tsv", n, "want word<TAB>hypernym");
     lex->hypernyms_[NormaliseCompound(f[0])].push_back(NormaliseCompound(f[1]));
   }
-  for (const auto& [n, line] : Lines(s.plurals)) {
+  for (const auto& [n, line] : ListLines(s.plurals)) {
     std::vector<std::string> f = absl::StrSplit(line, '\t', absl::SkipWhitespace());
     if (f.size() != 2) return LineError("plurals.tsv", n, "want singular<TAB>plural");
     lex->plural_of_.emplace(f[0], f[1]);
     lex->singular_of_.emplace(f[1], f[0]);
   }
-  for (const auto& [n, line] : Lines(s.contractions)) {
+  for (const auto& [n, line] : ListLines(s.contractions)) {
     std::vector<std::string> f = absl::StrSplit(line, '\t', absl::SkipWhitespace());
     if (f.size() != 2) return LineError("contractions.tsv", n, "want word<TAB>tokens");
     lex->contractions_[f[0]] = absl::StrSplit(f[1], ' ', absl::SkipWhitespace());

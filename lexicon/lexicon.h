@@ -151,6 +151,11 @@ class Lexicon {
   absl::flat_hash_set<std::string> group_words_;
 };
 
+// The lines of a word list (the data/lexicon/ and data/dialogue/cues/ format):
+// '#' starts a comment, blank lines are dropped, each kept line is trimmed and
+// paired with its 1-based number for error messages.
+std::vector<std::pair<int, std::string>> ListLines(absl::string_view text);
+
 // Lowercases and joins the words of a compound with '_': "Coffee Table" ->
 // "coffee_table"; leading, trailing and repeated separators are dropped.
 std::string NormaliseCompound(absl::string_view text);

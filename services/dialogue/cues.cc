@@ -7,24 +7,13 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
+#include "lexicon/lexicon.h"
 #include "lexicon/tokenizer.h"
 
 namespace dialogue {
 namespace {
 
-// Lines of a list without comments and blank lines, with their 1-based numbers.
-std::vector<std::pair<int, std::string>> Lines(const std::string& text) {
-  std::vector<std::pair<int, std::string>> out;
-  int n = 0;
-  for (absl::string_view line : absl::StrSplit(text, '\n')) {
-    ++n;
-    const size_t hash = line.find('#');
-    if (hash != absl::string_view::npos) line = line.substr(0, hash);
-    line = absl::StripAsciiWhitespace(line);
-    if (!line.empty()) out.push_back({n, std::string(line)});
-  }
-  return out;
-}
+using lexicon::ListLines;
 
 bool ParsePosition(absl::string_view name, Position* out) {
   static const auto* names = new std::map<std::string, Position, std::less<>>{
@@ -71,7 +60,7 @@ absl::Status CueLexicon::AddList(const std::string& name, const std::string& tex
       {"clause_openers.txt", &clause_openers_}, {"question_openers.txt", &question_openers_},
       {"trailers.txt", &trailers_},       {"fetch_verbs.txt", &fetch_verbs_},       {"typo_targets.txt", nullptr}};
   const Cue cue = PhraseCue(name);
-  for (const auto& [n, line] : Lines(text)) {
+  for (const auto& [n, line] : ListLines(text)) {
     auto bad = [&, n = n](absl::string_view why) {
       return absl::InvalidArgumentError(absl::StrCat(name, ":", n, ": ", why));
     };
