@@ -6,34 +6,19 @@
 #include "services/dialogue/decide.h"
 
 #include "gtest/gtest.h"
+#include "tests/dialogue/dialogue_test_util.h"
 #include "services/dialogue/interpret.h"
 #include "services/dialogue/question.h"
 
 namespace dialogue {
 namespace {
 
-Candidate Cand(const std::string& caption, float x, float y = 200, float w = 50, float h = 60) {
-  Candidate c;
-  c.caption = caption;
-  c.box = {x, y, w, h};
-  return c;
-}
+using dialogue_test::Cand;
 
+// Replies are read with the image width known, as in a deployed turn.
 Interpretation Read(State state, const std::string& argument, std::vector<Candidate> candidates,
                     const std::string& answer) {
-  AskInput ask;
-  ask.state = state;
-  ask.argument.text = argument;
-  ask.candidates = candidates;
-  absl::StatusOr<AskResult> asked = Ask(ask, AskOptions());
-  EXPECT_TRUE(asked.ok()) << asked.status();
-  InterpretInput in;
-  in.answer = answer;
-  if (asked.ok() && asked->question.has_value()) in.question = *asked->question;
-  in.candidates = std::move(candidates);
-  in.argument.text = argument;
-  in.image_width = 640;
-  return Interpret(in, InterpretOptions());
+  return dialogue_test::Read(state, argument, std::move(candidates), answer, /*image_width=*/640);
 }
 
 const std::vector<Candidate> kBlueCup = {Cand("a blue cup", 200)};

@@ -3,34 +3,14 @@
 #include "services/dialogue/interpret.h"
 
 #include "gtest/gtest.h"
+#include "tests/dialogue/dialogue_test_util.h"
 #include "services/dialogue/question.h"
 
 namespace dialogue {
 namespace {
 
-Candidate Cand(const std::string& caption, float x, float y = 200, float w = 50, float h = 60) {
-  Candidate c;
-  c.caption = caption;
-  c.box = {x, y, w, h};
-  return c;
-}
-
-// Asks the question for `state` as the session would, then reads `answer`.
-Interpretation Read(State state, const std::string& argument, std::vector<Candidate> candidates,
-                    const std::string& answer) {
-  AskInput ask;
-  ask.state = state;
-  ask.argument.text = argument;
-  ask.candidates = candidates;
-  absl::StatusOr<AskResult> asked = Ask(ask, AskOptions());
-  EXPECT_TRUE(asked.ok()) << asked.status();
-  InterpretInput in;
-  in.answer = answer;
-  if (asked.ok() && asked->question.has_value()) in.question = *asked->question;
-  in.candidates = std::move(candidates);
-  in.argument.text = argument;
-  return Interpret(in, InterpretOptions());
-}
+using dialogue_test::Cand;
+using dialogue_test::Read;
 
 const std::vector<Candidate> kRedWhite = {Cand("a red cup", 80), Cand("a white cup", 300)};
 const std::vector<Candidate> kBlueCup = {Cand("a blue cup", 200)};

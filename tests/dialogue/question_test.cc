@@ -6,6 +6,7 @@
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "tests/dialogue/dialogue_test_util.h"
 
 namespace dialogue {
 namespace {
@@ -13,12 +14,7 @@ namespace {
 using ::testing::ElementsAre;
 using ::testing::Field;
 
-Candidate Cand(const std::string& caption, float x, float y = 200, float w = 50, float h = 60) {
-  Candidate c;
-  c.caption = caption;
-  c.box = {x, y, w, h};
-  return c;
-}
+using dialogue_test::Cand;
 
 // Seed 3 starts at phrasing 0, so attempt k gives phrasing k.
 constexpr uint64_t kSeed = 3;
