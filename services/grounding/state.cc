@@ -1,6 +1,8 @@
 #include "services/grounding/state.h"
 
 #include <algorithm>
+#include <iterator>
+#include <map>
 #include <set>
 
 #include "absl/strings/str_cat.h"
@@ -15,22 +17,43 @@ using common::AttributeKind;
 namespace {
 
 // Whether the candidates in `subset` can be told apart by their attributes,
-// ignoring the canonical words in `ignore`.
+// ignoring the canonical words in `ignore`: two of them give values of one kind
+// that disagree ("red" and "white", "wooden" and "metal"). A value one of them
+// lacks tells nothing: people describe one of several alike things more fully
+// than the others, and "a chair" beside "a green chair" may well be green too.
 bool ToldApart(const std::vector<Candidate>& candidates, const std::vector<int>& subset,
                const std::set<std::string>& ignore) {
-  std::set<std::string> keys;
-  bool any_nonempty = false;
+  // Distinct values first (a scene may hold thousands of alike candidates), with
+  // the candidates that give each.
+  struct Value {
+    const Attribute* attribute;
+    std::set<int> holders;
+  };
+  std::map<std::string, Value> values;
   for (int i : subset) {
-    std::set<std::string> words;
     for (const Attribute& a : candidates[i].attributes) {
-      for (auto& w : AttributeWords(a.text)) {
-        if (!ignore.count(w)) words.insert(w);
+      if (KindOf(a) == AttributeKind::kUnspecified) continue;
+      const std::vector<std::string> words = AttributeWords(a.text);
+      if (std::all_of(words.begin(), words.end(), [&](const std::string& w) { return ignore.count(w) > 0; })) {
+        continue;
       }
+      auto [it, added] = values.try_emplace(AttributeSetKey({a}), Value{&a, {}});
+      it->second.holders.insert(i);
     }
-    any_nonempty |= !words.empty();
-    keys.insert(absl::StrJoin(words, ","));
   }
-  return any_nonempty && keys.size() > 1;
+  for (auto x = values.begin(); x != values.end(); ++x) {
+    for (auto y = std::next(x); y != values.end(); ++y) {
+      const Attribute& a = *x->second.attribute;
+      const Attribute& b = *y->second.attribute;
+      if (KindOf(a) != KindOf(b) || AttributeMatches(a, b) || AttributeMatches(b, a)) continue;
+      // One object with two values of a kind (one person says red, another orange)
+      // is not two objects told apart.
+      const std::set<int>& p = x->second.holders;
+      const std::set<int>& q = y->second.holders;
+      if (!(p.size() == 1 && q.size() == 1 && *p.begin() == *q.begin())) return true;
+    }
+  }
+  return false;
 }
 
 struct AttributeCheck {

@@ -99,7 +99,10 @@ TEST(DecideStateTest, SeveralCandidatesWithoutAskedAttributes) {
   EXPECT_EQ(Decide({}, {Cand({kRed}), Cand({kBlue})}), AmbiguityState::kAA);
   EXPECT_EQ(Decide({}, {Cand({}), Cand({})}), AmbiguityState::kAOA);
   EXPECT_EQ(Decide({}, {Cand({kRed}), Cand({kRed})}), AmbiguityState::kAOA);
-  EXPECT_EQ(Decide({}, {Cand({kRed}), Cand({})}), AmbiguityState::kAA);
+  // A value only one of them gives does not tell them apart: the other may be red too.
+  EXPECT_EQ(Decide({}, {Cand({kRed}), Cand({})}), AmbiguityState::kAOA);
+  EXPECT_EQ(Decide({}, {Cand({kRed}), Cand({kPlastic})}), AmbiguityState::kAOA);
+  EXPECT_EQ(Decide({}, {Cand({kRed, kPlastic}), Cand({kRed, kCeramic})}), AmbiguityState::kAA);
 }
 
 TEST(DecideStateTest, SeveralCandidatesWithAskedAttributes) {
@@ -148,8 +151,8 @@ TEST_F(GrounderTest, MergesDisjointAttributesOfOverlappingProposals) {
     }
   }
   EXPECT_TRUE(traced);
-  // Without suppression the same scene looks like two cups told apart.
-  EXPECT_EQ(Run("the cup", "xo", regions, Variant::kSwi).state, AmbiguityState::kAA);
+  // Without suppression the same scene looks like two cups.
+  EXPECT_EQ(Run("the cup", "xo", regions, Variant::kSwi).state, AmbiguityState::kAOA);
 }
 
 TEST_F(GrounderTest, KeepsDistantInstancesApart) {
