@@ -145,11 +145,13 @@ void AddCandidate(const Cluster& c, absl::Span<const Region> regions, absl::Span
 // hypernym, a WordNet synonym); 0: another object.
 int NameLevel(const ObjectTerm& arg, const ObjectTerm& cap, const Lexicon& lexicon) {
   if (!NamesObject(arg, cap, lexicon)) return 0;
-  const lexicon::Lexicon& words = lexicon::Lexicon::Get();
-  const std::string a = lexicon.Stem(arg.head), b = lexicon.Stem(cap.head);
-  if (a == b) return 2;
-  const int g = words.SynonymGroup(a);
-  return g >= 0 && g == words.SynonymGroup(b) ? 2 : 1;
+  if (lexicon.SameName(arg.head, cap.head)) return 2;
+  // A whole compound may be the argument's name: "sport utility vehicle" for "the suv".
+  const std::string arg_full = arg.modifier.empty() ? arg.head : arg.modifier + "_" + arg.head;
+  const std::string cap_full = cap.modifier.empty() ? cap.head : cap.modifier + "_" + cap.head;
+  if (cap_full != cap.head && lexicon.SameName(arg.head, cap_full)) return 2;
+  if (arg_full != arg.head && lexicon.SameName(arg_full, cap_full)) return 2;
+  return 1;
 }
 
 }  // namespace

@@ -20,6 +20,13 @@ bool BuiltinLexicon::KnowsCompound(const std::string& compound) const {
   return Words().KnowsCompound(compound);
 }
 
+bool Lexicon::SameName(const std::string& a, const std::string& b) const {
+  const std::string sa = Stem(a), sb = Stem(b);
+  if (sa == sb) return true;
+  const int g = Words().SynonymGroup(sa);
+  return g >= 0 && g == Words().SynonymGroup(sb);
+}
+
 bool BuiltinLexicon::Synonyms(const std::string& a, const std::string& b) const {
   return SameObject(a, b);
 }

@@ -27,6 +27,10 @@ class Lexicon {
   // True when `compound` ('_'-joined, e.g. "mobile_phone") is a known noun, so a
   // modifier labelled attribute belongs to the object's name.
   virtual bool KnowsCompound(const std::string& compound) const = 0;
+  // True when nouns `a` and `b` are two names of one thing, not merely related:
+  // equal stems or one synonym group of the shared lexicon (cup ~ mug). A
+  // hypernym (bag for a purse) is not the same name.
+  virtual bool SameName(const std::string& a, const std::string& b) const;
 };
 
 // The shared lexicon's synonym groups, hypernyms and plurals; no external data.

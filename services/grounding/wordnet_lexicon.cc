@@ -58,6 +58,7 @@ const WordNetLexicon::NounSenses& WordNetLexicon::SensesOf(const std::string& no
         SynsetPtr ss = read_synset(NOUN, static_cast<long>(idx->offset[k]), buf.data());
         if (ss == nullptr) continue;
         AddWords(ss, &senses->synonyms);
+        if (k == 0) AddWords(ss, &senses->first);
         // Breadth-first up the hypernym pointers.
         std::vector<long> frontier;
         for (int p = 0; p < ss->ptrcount; ++p) {
@@ -141,6 +142,15 @@ bool WordNetLexicon::SameObject(const std::string& a, const std::string& b) cons
   if (memo_.size() > 200000) memo_.clear();
   memo_[key] = same;
   return same;
+}
+
+bool WordNetLexicon::SameName(const std::string& a, const std::string& b) const {
+  if (Lexicon::SameName(a, b)) return true;
+  std::string la = wordnet_->Lemma(Spaced(a), 'n'), lb = wordnet_->Lemma(Spaced(b), 'n');
+  if (la.empty() || lb.empty()) return false;
+  la = NormaliseCompound(la);
+  lb = NormaliseCompound(lb);
+  return la == lb || (Contains(SensesOf(la).first, lb) && Contains(SensesOf(lb).first, la));
 }
 
 bool WordNetLexicon::Synonyms(const std::string& a, const std::string& b) const {

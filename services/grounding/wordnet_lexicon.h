@@ -32,9 +32,14 @@ class WordNetLexicon : public Lexicon {
   bool Synonyms(const std::string& a, const std::string& b) const override;
   std::string Stem(const std::string& word) const override;
   bool KnowsCompound(const std::string& compound) const override;
+  // Also true when `a` and `b` share their first (most frequent) WordNet noun
+  // sense: "suv" and "sport utility vehicle". Lower senses do not count ("purse"
+  // is in bag's fourth sense).
+  bool SameName(const std::string& a, const std::string& b) const override;
 
  private:
   struct NounSenses {
+    std::vector<std::string> first;      // Words of the first sense's synset ('_'-joined).
     std::vector<std::string> synonyms;   // Words of the first senses' synsets ('_'-joined).
     std::vector<std::string> hypernyms;  // Words of their hypernyms up to the depth.
   };

@@ -31,6 +31,17 @@ TEST_F(WordNetLexiconTest, CloseHypernymsNameTheSameObject) {
   EXPECT_TRUE(lexicon_->SameObject("shoe", "sneakers"));  // Plural through the lemma.
 }
 
+TEST_F(WordNetLexiconTest, OnlyTheFirstSenseMakesTwoWordsOneName) {
+  EXPECT_TRUE(lexicon_->SameName("suv", "sport_utility_vehicle"));
+  EXPECT_TRUE(lexicon_->SameName("sofa", "couch"));
+  EXPECT_TRUE(lexicon_->SameName("cups", "cup"));
+  EXPECT_TRUE(lexicon_->SameName("mug", "cup"));  // The shared lexicon's group.
+  // Related, not the same name: a purse is in bag's fourth sense, a car is a vehicle.
+  EXPECT_FALSE(lexicon_->SameName("bag", "purse"));
+  EXPECT_FALSE(lexicon_->SameName("vehicle", "car"));
+  EXPECT_FALSE(lexicon_->SameName("chair", "armchair"));
+}
+
 TEST_F(WordNetLexiconTest, DifferentObjectsDoNotMatch) {
   EXPECT_FALSE(lexicon_->SameObject("cup", "bottle"));
   EXPECT_FALSE(lexicon_->SameObject("lamp", "table"));

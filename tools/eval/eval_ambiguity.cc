@@ -5,6 +5,7 @@
 // and accuracy, then the confusion matrix of --variant. With --no_hints the
 // instruction is parsed by the language library (task type, argument, role).
 // An item whose argument cannot be found or grounded counts as predicted "ERR".
+#include "absl/algorithm/container.h"
 #include <iostream>
 
 #include "absl/flags/flag.h"
@@ -18,6 +19,8 @@
 ABSL_FLAG(std::string, variant, "ttr", "ambiguity: variant whose confusion matrix is printed");
 ABSL_FLAG(bool, ambiguity_errors, false,
           "ambiguity: print each item --variant gets wrong (argument, prediction, state reason) to stderr");
+ABSL_FLAG(std::vector<std::string>, ambiguity_trace, {},
+          "ambiguity: item ids whose whole grounding trace (every region's fate) --variant prints to stderr");
 ABSL_FLAG(std::string, eval_grounding_params, "data/params/grounding.json",
           "ambiguity: tuned grounding parameters");
 
@@ -81,6 +84,14 @@ int RunAmbiguity() {
       if (!item.has_argument) continue;
       auto r = grounder.Ground(item.annotated_argument, item.regions, shown);
       if (!r.ok()) continue;
+      if (absl::c_linear_search(absl::GetFlag(FLAGS_ambiguity_trace), item.id)) {
+        for (const auto& t : r->trace) {
+          std::cerr << "    trace " << t.action << " region " << t.region_index;
+          if (t.region_index >= 0) std::cerr << " '" << item.regions[t.region_index].caption.text << "'";
+          std::cerr << " -> " << t.into_candidate << " f=" << t.similarity << " iou=" << t.iou << " " << t.note
+                    << "\n";
+        }
+      }
       for (const auto& c : r->candidates) {
         if (!c.matches_argument) continue;
         std::cerr << "    candidate '" << c.caption << "' score " << c.score << " regions";
