@@ -157,6 +157,11 @@ AmbiguityState DecideOne(const std::vector<Attribute>& argument_attributes, cons
   return AmbiguityState::kANF;
 }
 
+AmbiguityState DecideSeveral(const std::vector<Attribute>& asked,
+                             const std::vector<Candidate>& candidates,
+                             const std::vector<int>& matching, const std::set<std::string>& arg_words,
+                             int* grounded_index, std::string* reason);
+
 }  // namespace
 
 AmbiguityState DecideState(const std::vector<Attribute>& argument_attributes,
@@ -176,7 +181,40 @@ AmbiguityState DecideState(const std::vector<Attribute>& argument_attributes,
     return DecideOne(argument_attributes, candidates[matching[0]], matching[0],
                      absl::StrJoin(arg_words, ","), grounded_index, reason);
   }
-  if (argument_attributes.empty()) {
+  // The argument's type is part of its name ("the street lamp"): when some
+  // candidates are seen with that type, the others are other objects, and the
+  // asked attributes are decided among those.
+  std::vector<Attribute> type_attributes;
+  for (const Attribute& a : argument_attributes) {
+    if (KindOf(a) == AttributeKind::kType) type_attributes.push_back(a);
+  }
+  if (!type_attributes.empty()) {
+    std::vector<int> typed;
+    for (int i : matching) {
+      const AttributeCheck check = CheckAttributes(type_attributes, candidates[i]);
+      if (check.matched && !check.conflict) typed.push_back(i);
+    }
+    if (typed.size() == 1) {
+      const AmbiguityState state = DecideOne(argument_attributes, candidates[typed[0]], typed[0],
+                                             absl::StrJoin(arg_words, ","), grounded_index, reason);
+      *reason = absl::StrCat(matching.size(), " candidates, one of the asked type; ", *reason);
+      return state;
+    }
+    if (typed.size() > 1) {
+      return DecideSeveral(WithoutTypes(argument_attributes), candidates, typed, arg_words,
+                           grounded_index, reason);
+    }
+  }
+  return DecideSeveral(argument_attributes, candidates, matching, arg_words, grounded_index, reason);
+}
+
+namespace {
+
+AmbiguityState DecideSeveral(const std::vector<Attribute>& asked,
+                             const std::vector<Candidate>& candidates,
+                             const std::vector<int>& matching, const std::set<std::string>& arg_words,
+                             int* grounded_index, std::string* reason) {
+  if (asked.empty()) {
     const bool apart = ToldApart(candidates, matching, {});
     *reason = absl::StrCat(matching.size(), " candidates, ",
                            apart ? "attributes tell them apart" : "attributes cannot tell them apart");
@@ -184,7 +222,7 @@ AmbiguityState DecideState(const std::vector<Attribute>& argument_attributes,
   }
   std::vector<int> agreeing;
   for (int i : matching) {
-    const AttributeCheck check = CheckAttributes(argument_attributes, candidates[i]);
+    const AttributeCheck check = CheckAttributes(asked, candidates[i]);
     if (check.matched && !check.conflict) agreeing.push_back(i);
   }
   if (agreeing.size() == 1) {
@@ -199,6 +237,8 @@ AmbiguityState DecideState(const std::vector<Attribute>& argument_attributes,
                          apart ? "other attributes tell them apart" : "attributes cannot tell them apart");
   return apart ? AmbiguityState::kAA : AmbiguityState::kAOA;
 }
+
+}  // namespace
 
 bool AttributesCompatible(const std::vector<Attribute>& a, const std::vector<Attribute>& b) {
   for (const Attribute& x : a) {

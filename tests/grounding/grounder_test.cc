@@ -118,6 +118,24 @@ TEST(DecideStateTest, SeveralCandidatesWithAskedAttributes) {
   EXPECT_EQ(Decide({kGreen}, {Cand({}), Cand({})}), AmbiguityState::kAOA);
 }
 
+TEST(DecideStateTest, TheAskedTypeChoosesAmongSeveralBeforeTheOtherAttributes) {
+  const Attribute street{"street", AttributeKind::kType};
+  const Attribute desk{"desk", AttributeKind::kType};
+  int g = -2;
+  // One lamp of the asked type: the one-candidate rules on it.
+  EXPECT_EQ(Decide({street}, {Cand({street}), Cand({})}, &g), AmbiguityState::kNQ);
+  EXPECT_EQ(g, 0);
+  EXPECT_EQ(Decide({kRed, street}, {Cand({street}), Cand({kRed})}), AmbiguityState::kANF);
+  EXPECT_EQ(Decide({kRed, street}, {Cand({street, kBlue}), Cand({kRed})}), AmbiguityState::kAM);
+  // Several of the asked type: the asked attributes among those.
+  EXPECT_EQ(Decide({kRed, street}, {Cand({street, kBlue}), Cand({street, kRed}), Cand({kRed, desk})}, &g),
+            AmbiguityState::kNQ);
+  EXPECT_EQ(g, 1);
+  // None seen with the type: every candidate counts.
+  EXPECT_EQ(Decide({kRed, street}, {Cand({kBlue}), Cand({kRed})}, &g), AmbiguityState::kNQ);
+  EXPECT_EQ(g, 1);
+}
+
 // --- The pipeline. ---
 
 TEST_F(GrounderTest, ZeroRegionsIsNotFound) {
