@@ -17,43 +17,22 @@ using common::AttributeKind;
 namespace {
 
 // Whether the candidates in `subset` can be told apart by their attributes,
-// ignoring the canonical words in `ignore`: two of them give values of one kind
-// that disagree ("red" and "white", "wooden" and "metal"). A value one of them
-// lacks tells nothing: people describe one of several alike things more fully
-// than the others, and "a chair" beside "a green chair" may well be green too.
+// ignoring the canonical words in `ignore`.
 bool ToldApart(const std::vector<Candidate>& candidates, const std::vector<int>& subset,
                const std::set<std::string>& ignore) {
-  // Distinct values first (a scene may hold thousands of alike candidates), with
-  // the candidates that give each.
-  struct Value {
-    const Attribute* attribute;
-    std::set<int> holders;
-  };
-  std::map<std::string, Value> values;
+  std::set<std::string> keys;
+  bool any_nonempty = false;
   for (int i : subset) {
+    std::set<std::string> words;
     for (const Attribute& a : candidates[i].attributes) {
-      if (KindOf(a) == AttributeKind::kUnspecified) continue;
-      const std::vector<std::string> words = AttributeWords(a.text);
-      if (std::all_of(words.begin(), words.end(), [&](const std::string& w) { return ignore.count(w) > 0; })) {
-        continue;
+      for (auto& w : AttributeWords(a.text)) {
+        if (!ignore.count(w)) words.insert(w);
       }
-      auto [it, added] = values.try_emplace(AttributeSetKey({a}), Value{&a, {}});
-      it->second.holders.insert(i);
     }
+    any_nonempty |= !words.empty();
+    keys.insert(absl::StrJoin(words, ","));
   }
-  for (auto x = values.begin(); x != values.end(); ++x) {
-    for (auto y = std::next(x); y != values.end(); ++y) {
-      const Attribute& a = *x->second.attribute;
-      const Attribute& b = *y->second.attribute;
-      if (KindOf(a) != KindOf(b) || AttributeMatches(a, b) || AttributeMatches(b, a)) continue;
-      // One object with two values of a kind (one person says red, another orange)
-      // is not two objects told apart.
-      const std::set<int>& p = x->second.holders;
-      const std::set<int>& q = y->second.holders;
-      if (!(p.size() == 1 && q.size() == 1 && *p.begin() == *q.begin())) return true;
-    }
-  }
-  return false;
+  return any_nonempty && keys.size() > 1;
 }
 
 struct AttributeCheck {

@@ -81,12 +81,12 @@ TEST_F(StackClientTest, EveryReadmeCallWorksThroughReflection) {
   }
   EXPECT_EQ(calls, 11);
   // The stack's metrics saw the calls and the conversation: Resolve asked about the
-  // two red cups that nothing tells apart (AOA), after grounding decided that state.
+  // two red cups (AA), after grounding decided that state.
   const std::string metrics = Scrape(metrics_port_);
   EXPECT_THAT(metrics, HasSubstr("ttr_rpc_requests_total{code=\"OK\",method=\"/ttr.v1.SessionService/Resolve\"} 1\n"));
   EXPECT_THAT(metrics, HasSubstr("ttr_rpc_requests_total{code=\"OK\",method=\"/ttr.v1.LanguageService/ParseInstruction\"} 2\n"));
-  EXPECT_THAT(metrics, HasSubstr("ttr_states_decided_total{state=\"AOA\"} 1\n"));
-  EXPECT_THAT(metrics, HasSubstr("ttr_questions_asked_total{state=\"AOA\"} 1\n"));
+  EXPECT_THAT(metrics, HasSubstr("ttr_states_decided_total{state=\"AA\"} 1\n"));
+  EXPECT_THAT(metrics, HasSubstr("ttr_questions_asked_total{state=\"AA\"} 1\n"));
   EXPECT_THAT(metrics, HasSubstr("ttr_rpc_latency_seconds_count{code=\"OK\",method=\"/ttr.v1.SessionService/Resolve\"} 1\n"));
 }
 

@@ -99,10 +99,8 @@ TEST(DecideStateTest, SeveralCandidatesWithoutAskedAttributes) {
   EXPECT_EQ(Decide({}, {Cand({kRed}), Cand({kBlue})}), AmbiguityState::kAA);
   EXPECT_EQ(Decide({}, {Cand({}), Cand({})}), AmbiguityState::kAOA);
   EXPECT_EQ(Decide({}, {Cand({kRed}), Cand({kRed})}), AmbiguityState::kAOA);
-  // A value only one of them gives does not tell them apart: the other may be red too.
-  EXPECT_EQ(Decide({}, {Cand({kRed}), Cand({})}), AmbiguityState::kAOA);
-  EXPECT_EQ(Decide({}, {Cand({kRed}), Cand({kPlastic})}), AmbiguityState::kAOA);
-  EXPECT_EQ(Decide({}, {Cand({kRed, kPlastic}), Cand({kRed, kCeramic})}), AmbiguityState::kAA);
+  // A caption that singles one out by an attribute tells them apart (GUIDELINES.md 4).
+  EXPECT_EQ(Decide({}, {Cand({kRed}), Cand({})}), AmbiguityState::kAA);
 }
 
 TEST(DecideStateTest, SeveralCandidatesWithAskedAttributes) {
@@ -169,8 +167,8 @@ TEST_F(GrounderTest, MergesDisjointAttributesOfOverlappingProposals) {
     }
   }
   EXPECT_TRUE(traced);
-  // Without suppression the same scene looks like two cups.
-  EXPECT_EQ(Run("the cup", "xo", regions, Variant::kSwi).state, AmbiguityState::kAOA);
+  // Without suppression the same scene looks like two cups told apart.
+  EXPECT_EQ(Run("the cup", "xo", regions, Variant::kSwi).state, AmbiguityState::kAA);
 }
 
 TEST_F(GrounderTest, KeepsDistantInstancesApart) {

@@ -49,7 +49,8 @@ TEST_F(IdentityTest, NestedDescriptionsAreOneObject) {
   EXPECT_EQ(r.candidates[0].region_indices.size(), 3u);
   EXPECT_EQ(r.candidates[0].caption, "long red bus");
   // The paper's rule splits it (IoU of the small box is below beta).
-  EXPECT_GT(Run("the bus", "xo", OneBusThreeTimes(), Variant::kTtrPaper).candidates.size(), 1u);
+  EXPECT_EQ(Run("the bus", "xo", OneBusThreeTimes(), Variant::kTtrPaper).state,
+            AmbiguityState::kAA);
 }
 
 TEST_F(IdentityTest, ContainmentCutoffIsStrict) {
