@@ -2,7 +2,8 @@
 # Sets up a fresh Debian 12 machine and builds ttr (Release) into build/.
 #   scripts/setup.sh           install packages (if missing), configure, build
 #   scripts/setup.sh --start   ... then start the embedded stack (scripts/stack.sh start)
-# Every dependency comes from Debian's apt (and npm for the detector model).
+# Every dependency comes from Debian's apt (and npm for the detector model,
+# puppeteer-core for the browser test and buf for the contract checks).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
