@@ -19,6 +19,13 @@ set_tests_properties(deploy_test PROPERTIES LABELS e2e TIMEOUT 300
 add_test(NAME k8s_manifests_test COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/deploy/k8s_manifests_test.py
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(k8s_manifests_test PROPERTIES LABELS unit TIMEOUT 60)
+# deploy/grafana/ttr.json names only metrics a live ttr-stack exports (scraped after
+# the demo conversation; common/metrics.cc for those only a failure bumps).
+add_test(NAME grafana_dashboard_test
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/deploy/grafana_dashboard_test.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(grafana_dashboard_test PROPERTIES LABELS e2e TIMEOUT 120
+  ENVIRONMENT "TTR_BIN_DIR=${PROJECT_BINARY_DIR}/bin;TTR_BUILD_DIR=${PROJECT_BINARY_DIR}")
 # The corpora are well-formed (token/label counts, BIO, legal roles) and the data
 # tools behave (python3 comes from scripts/packages.txt).
 add_test(NAME language_data_test
