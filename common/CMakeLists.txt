@@ -9,14 +9,12 @@ ttr_cc_library(NAME ttr_common_flags SRCS flags.cc
 ttr_cc_library(NAME ttr_common_metrics SRCS metrics.cc
   DEPS prometheus-cpp::core civetweb::civetweb gRPC::grpc++ absl::statusor absl::strings
        absl::synchronization absl::time)
-# Token grants and the checks handlers make with them (common/authorization.h).
+# Tokens files, their grants and the checks handlers (and the console) make with them.
 ttr_cc_library(NAME ttr_common_authorization SRCS authorization.cc
   DEPS gRPC::grpc++ absl::status absl::statusor absl::strings)
 ttr_cc_library(NAME ttr_common_server SRCS server.cc server_flags.cc
   DEPS ttr_common_authorization ttr_common_metrics ttr_common_flags ttr_common_logging ttr_common_status gRPC::grpc++ gRPC::grpc++_reflection
        absl::flags absl::statusor absl::time)
-# Bearer-token files (--auth_tokens_file's format; the console's operator tokens).
-ttr_cc_library(NAME ttr_common_token_file SRCS token_file.cc DEPS absl::statusor absl::strings)
 ttr_cc_library(NAME ttr_common_phrase SRCS phrase.cc phrase_proto.cc DEPS ttr_common_proto)
 # JSON Lines datasets and region/scene JSON for the tools and clients (bad lines reported, skipped).
 ttr_cc_library(NAME ttr_common_json SRCS json_fields.cc jsonl_reader.cc region_json.cc

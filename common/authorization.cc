@@ -1,5 +1,6 @@
 #include "common/authorization.h"
 
+#include <fstream>
 #include <sstream>
 
 #include "absl/strings/match.h"
@@ -55,6 +56,20 @@ absl::StatusOr<std::map<std::string, Grant>> ParseTokensFile(absl::string_view t
     tokens[token] = std::move(grant);
   }
   if (tokens.empty()) return absl::InvalidArgumentError("--auth_tokens_file: has no token");
+  return tokens;
+}
+
+absl::StatusOr<std::map<std::string, Grant>> ReadTokensFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return absl::InvalidArgumentError(absl::StrCat("--auth_tokens_file: cannot read '", path, "'"));
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  absl::StatusOr<std::map<std::string, Grant>> tokens = ParseTokensFile(text.str());
+  if (!tokens.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat(tokens.status().message(), " ('", path, "')"));
+  }
   return tokens;
 }
 

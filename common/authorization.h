@@ -1,4 +1,5 @@
-// Who may call what when bearer tokens are on (--auth_tokens_file, common/server.h).
+// Who may call what when bearer tokens are on (--auth_tokens_file, common/server.h);
+// the operator console (services/session/console/) opens for `operator` tokens only.
 //
 // A tokens file line is `TOKEN NAME [SCOPE ...]`, '#' starts a comment:
 //   robots=ID[,ID...]  the token may touch only these robots' sessions
@@ -43,6 +44,11 @@ struct Grant {
 // Parses a tokens file (format above). INVALID_ARGUMENT naming the line for a
 // token without a name, an unknown scope or an empty robot id; also when no token.
 absl::StatusOr<std::map<std::string, Grant>> ParseTokensFile(absl::string_view text);
+
+// Reads and parses the tokens file at `path` (--auth_tokens_file; the server's token
+// check and the console's operator tokens both read it). INVALID_ARGUMENT when it
+// cannot be read, or as ParseTokensFile with the path appended.
+absl::StatusOr<std::map<std::string, Grant>> ReadTokensFile(const std::string& path);
 
 // The caller of a call, as the token check recorded it.
 struct Caller {

@@ -100,13 +100,8 @@ absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> ServerCredentialsFor(
   ssl.pem_key_cert_pairs.push_back({*key, *cert});
   std::shared_ptr<grpc::ServerCredentials> credentials = grpc::SslServerCredentials(ssl);
   if (!options.auth_tokens_file.empty()) {
-    absl::StatusOr<std::string> text = ReadWholeFile(options.auth_tokens_file, "--auth_tokens_file");
-    if (!text.ok()) return text.status();
-    absl::StatusOr<std::map<std::string, Grant>> tokens = ParseTokensFile(*text);
-    if (!tokens.ok()) {
-      return absl::InvalidArgumentError(
-          absl::StrCat(tokens.status().message(), " ('", options.auth_tokens_file, "')"));
-    }
+    absl::StatusOr<std::map<std::string, Grant>> tokens = ReadTokensFile(options.auth_tokens_file);
+    if (!tokens.ok()) return tokens.status();
     credentials->SetAuthMetadataProcessor(std::make_shared<BearerTokenProcessor>(std::move(*tokens)));
   }
   return credentials;

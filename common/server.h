@@ -43,9 +43,10 @@ struct ServerOptions {
   // PEM files of the server certificate chain and key; both empty (default) = plaintext.
   std::string tls_cert_file;
   std::string tls_key_file;
-  // File of accepted bearer tokens, one "TOKEN [ROBOT_OR_CLIENT_NAME]" per line ('#'
-  // comments). Non-empty requires TLS; every RPC then needs "authorization: Bearer
-  // TOKEN" or fails with UNAUTHENTICATED. Default "" = no token check.
+  // File of accepted bearer tokens, one "TOKEN NAME [SCOPE ...]" per line ('#'
+  // comments; common/authorization.h). Non-empty requires TLS; every RPC then needs
+  // "authorization: Bearer TOKEN" or fails with UNAUTHENTICATED. Its operator tokens
+  // also open the console. Default "" = no token check.
   std::string auth_tokens_file;
 };
 

@@ -19,6 +19,8 @@ ttr_cc_test(NAME session_stack_conversation_test SRCS stack_conversation_test.cc
 add_dependencies(session_stack_conversation_test ttr-stack ttr-captioning ttr-language
   ttr-grounding ttr-dialogue ttr-session)
 ttr_cc_test(NAME session_console_test SRCS console_test.cc DEPS session_console LABELS unit)
+ttr_cc_test(NAME session_console_flags_test SRCS console_flags_test.cc
+  DEPS session_console_flags LABELS unit)
 # Who may touch which session: a real TLS server with bearer tokens (openssl makes the certificate).
 ttr_cc_test(NAME session_authorization_test SRCS authorization_test.cc
   DEPS session_service ttr_common_server ttr_common_authorization grpc_health_client_proto

@@ -52,6 +52,25 @@ TEST(ParseTokensFileTest, RejectsBadLinesNamingTheLine) {
             absl::StatusCode::kInvalidArgument);
 }
 
+TEST(ReadTokensFileTest, ReadsTheFileAndNamesItInErrors) {
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "/read_tokens_ok") << "tok-op console operator\ntok-a robot-a\n";
+  auto tokens = common::ReadTokensFile(dir + "/read_tokens_ok");
+  ASSERT_TRUE(tokens.ok()) << tokens.status();
+  EXPECT_TRUE(tokens->at("tok-op").operator_scope);
+  EXPECT_THAT(tokens->at("tok-a").robots, ::testing::ElementsAre("robot-a"));
+
+  auto missing = common::ReadTokensFile(dir + "/no_such_tokens");
+  EXPECT_EQ(missing.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(missing.status().message()),
+              HasSubstr("--auth_tokens_file: cannot read '" + dir + "/no_such_tokens'"));
+  std::ofstream(dir + "/read_tokens_bad") << "t n admin\n";
+  auto bad = common::ReadTokensFile(dir + "/read_tokens_bad");
+  EXPECT_EQ(bad.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(bad.status().message()), HasSubstr("line 1: unknown scope 'admin'"));
+  EXPECT_THAT(std::string(bad.status().message()), HasSubstr(dir + "/read_tokens_bad"));
+}
+
 TEST(AuthorizeRobotTest, RobotGrantsActOnlyForTheirRobots) {
   common::Caller unchecked;
   EXPECT_TRUE(common::AuthorizeRobot(unchecked, "anyone").ok());

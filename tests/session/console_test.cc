@@ -1,5 +1,6 @@
-// services/session/console: routes, the operator-token check (bearer header,
-// login form and cookie), and the JSON it serves from the Resolver's
+// services/session/console: routes, the operator-token check (operator grants of
+// the tokens file only; bearer header, login form and cookie), and the JSON it
+// serves from the Resolver's
 // ListSessions/GetSession (a session put straight into an in-memory store).
 #include "services/session/console/console.h"
 
@@ -14,6 +15,13 @@ namespace {
 
 using ::testing::Contains;
 using ::testing::HasSubstr;
+
+// Grants as common::ParseTokensFile makes them.
+std::map<std::string, common::Grant> Grants(const std::string& tokens_file) {
+  absl::StatusOr<std::map<std::string, common::Grant>> grants = common::ParseTokensFile(tokens_file);
+  EXPECT_TRUE(grants.ok()) << grants.status();
+  return grants.ok() ? *grants : std::map<std::string, common::Grant>{};
+}
 
 common::HttpRequest Get(const std::string& path, const std::string& query = "") {
   common::HttpRequest request;
@@ -87,7 +95,7 @@ TEST_F(ConsoleTest, AnUnconnectedServiceIsUnavailable) {
 }
 
 TEST_F(ConsoleTest, WithTokensEveryPageButLoginNeedsOne) {
-  Console console = Make({{{"secret", "alice"}}});
+  Console console = Make({Grants("secret alice operator\n")});
   EXPECT_EQ(console.Handle(Get("/console/api/sessions")).status, 401);
   common::HttpResponse page = console.Handle(Get("/console/"));
   EXPECT_EQ(page.status, 303);
@@ -104,8 +112,28 @@ TEST_F(ConsoleTest, WithTokensEveryPageButLoginNeedsOne) {
   EXPECT_EQ(console.Handle(cookie).status, 200);
 }
 
+TEST_F(ConsoleTest, RobotAndServiceTokensDoNotOpenIt) {
+  Console console = Make({Grants("op alice operator\nrob robot-1\nfleet gw robots=*\n"
+                                 "svc session service\n")});
+  for (const std::string token : {"rob", "fleet", "svc"}) {
+    common::HttpRequest bearer = Get("/console/api/sessions");
+    bearer.authorization = "Bearer " + token;
+    EXPECT_EQ(console.Handle(bearer).status, 401) << token;
+    common::HttpRequest cookie = Get("/console/");
+    cookie.cookie = "ttr_console=" + token;
+    EXPECT_EQ(console.Handle(cookie).status, 303) << token;
+    common::HttpRequest login = Get("/console/login");
+    login.method = "POST";
+    login.body = "token=" + token;
+    EXPECT_EQ(console.Handle(login).status, 401) << token;
+  }
+  common::HttpRequest bearer = Get("/console/api/sessions");
+  bearer.authorization = "Bearer op";
+  EXPECT_EQ(console.Handle(bearer).status, 200);
+}
+
 TEST_F(ConsoleTest, TheLoginFormSetsTheCookieOnlyForAnOperatorToken) {
-  Console console = Make({{{"se+cret", "alice"}}});
+  Console console = Make({Grants("se+cret alice operator\nrobot-token robot-1\n")});
   common::HttpRequest login = Get("/console/login");
   login.method = "POST";
   login.body = "token=se%2Bcret";
@@ -117,6 +145,8 @@ TEST_F(ConsoleTest, TheLoginFormSetsTheCookieOnlyForAnOperatorToken) {
   common::HttpResponse refused = console.Handle(login);
   EXPECT_EQ(refused.status, 401);
   EXPECT_THAT(refused.body, HasSubstr("not an operator token"));
+  login.body = "token=robot-token";
+  EXPECT_EQ(console.Handle(login).status, 401);
 }
 
 }  // namespace

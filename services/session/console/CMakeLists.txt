@@ -12,7 +12,8 @@ configure_file(console_assets.cc.in ${CMAKE_CURRENT_BINARY_DIR}/console_assets.c
 
 ttr_cc_library(NAME session_console
   SRCS console.cc ${CMAKE_CURRENT_BINARY_DIR}/console_assets.cc
-  DEPS session_lib ttr_common_metrics protobuf::libprotobuf absl::strings absl::statusor)
+  DEPS session_lib ttr_common_authorization ttr_common_metrics protobuf::libprotobuf absl::strings
+       absl::statusor)
 ttr_cc_library(NAME session_console_flags SRCS console_flags.cc
-  DEPS session_console session_service ttr_common_server ttr_common_token_file absl::flags
+  DEPS session_console session_service ttr_common_server ttr_common_authorization absl::flags
        spdlog::spdlog)

@@ -101,14 +101,17 @@ bool IsRobotIdChar(char c) {
 Console::Console(ConsoleOptions options, std::function<Resolver*()> resolver, common::Clock* clock)
     : options_(std::move(options)), resolver_(std::move(resolver)), clock_(clock) {}
 
+bool Console::IsOperatorToken(const std::string& token) const {
+  auto it = options_.grants.find(token);
+  return it != options_.grants.end() && it->second.operator_scope;
+}
+
 bool Console::Authorized(const common::HttpRequest& request) const {
-  if (options_.tokens.empty()) return true;
+  if (options_.grants.empty()) return true;
   absl::string_view bearer = request.authorization;
-  if (absl::ConsumePrefix(&bearer, "Bearer ") && options_.tokens.count(std::string(bearer)) > 0) {
-    return true;
-  }
+  if (absl::ConsumePrefix(&bearer, "Bearer ") && IsOperatorToken(std::string(bearer))) return true;
   const std::string cookie = CookieValue(request.cookie, kConsoleCookie);
-  return !cookie.empty() && options_.tokens.count(cookie) > 0;
+  return !cookie.empty() && IsOperatorToken(cookie);
 }
 
 common::HttpResponse Console::Handle(const common::HttpRequest& request) const {
@@ -157,7 +160,7 @@ common::HttpResponse Console::Handle(const common::HttpRequest& request) const {
 
 common::HttpResponse Console::Login(const common::HttpRequest& request) const {
   const std::string token = FormValue(request.body, "token");
-  if (options_.tokens.count(token) == 0) {
+  if (!IsOperatorToken(token)) {
     return Text(401, "text/html; charset=utf-8",
                 absl::StrReplaceAll(console_assets::kLoginHtml,
                                     {{"{{error}}", "That token is not an operator token."}}));

@@ -18,6 +18,7 @@
 #include <map>
 #include <string>
 
+#include "common/authorization.h"
 #include "common/clock.h"
 #include "common/metrics.h"
 #include "services/session/resolver.h"
@@ -25,9 +26,10 @@
 namespace session {
 
 struct ConsoleOptions {
-  // Accepted operator tokens (token -> name). Empty (default): no check, for
-  // plaintext deployments; with TLS on, the console's factory requires some.
-  std::map<std::string, std::string> tokens;
+  // The tokens file's grants (token -> grant, common::ReadTokensFile); only grants
+  // with the operator scope open the console. Empty (default): no check, for
+  // plaintext deployments; with TLS on, the console's factory requires an operator.
+  std::map<std::string, common::Grant> grants;
   // Sessions listed at most. Default 1000.
   int max_sessions = 1000;
 };
@@ -45,7 +47,10 @@ class Console {
   common::HttpResponse Handle(const common::HttpRequest& request) const;
 
  private:
-  // True when the request carries an accepted token (bearer header or cookie).
+  // True when `token` is one of an operator grant.
+  bool IsOperatorToken(const std::string& token) const;
+  // True when there is no token check or the request carries an operator token
+  // (bearer header or cookie).
   bool Authorized(const common::HttpRequest& request) const;
   common::HttpResponse Login(const common::HttpRequest& request) const;
   common::HttpResponse Sessions() const;

@@ -1,5 +1,5 @@
-// The console's flags (--console, --console_tokens_file) and its wiring onto a
-// server's metrics listener. Shared by ttr-session and ttr-stack:
+// The console's flag (--console; operator tokens come from --auth_tokens_file) and
+// its wiring onto a server's metrics listener. Shared by ttr-session and ttr-stack:
 //
 //   auto console = session::NewConsoleFromFlags(service.get(), options);  // before Start
 //   ...GrpcServer::Start...
@@ -17,9 +17,10 @@
 namespace session {
 
 // The console as the flags say, reading `service`'s sessions (not owned; must
-// outlive the console); nullptr when --console is off. INVALID_ARGUMENT when
-// --console lacks --metrics_address, or TLS is on without --console_tokens_file,
-// or that file is unreadable or empty.
+// outlive the console; not called before a request for data); nullptr when
+// --console is off. With `server.auth_tokens_file` only its operator tokens open
+// the console. INVALID_ARGUMENT when --console lacks --metrics_address, TLS is on
+// without a tokens file, or that file is unreadable, malformed or has no operator.
 absl::StatusOr<std::unique_ptr<Console>> NewConsoleFromFlags(const SessionServiceImpl* service,
                                                              const common::ServerOptions& server);
 
