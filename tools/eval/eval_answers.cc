@@ -30,6 +30,8 @@
 #include "common/status_macros.h"
 #include "services/dialogue/interpret.h"
 #include "services/dialogue/question.h"
+#include "services/grounding/matching.h"
+#include "services/grounding/wordnet_lexicon.h"
 #include "services/language/analyzer.h"
 #include "tools/eval/eval_flags.h"
 #include "tools/eval/eval_tasks.h"
@@ -97,6 +99,21 @@ absl::StatusOr<AnswerItem> ParseItem(const nlohmann::json& j) {
   return item;
 }
 
+// matches_argument of each candidate as grounding would set it: its caption's
+// object names the argument's object (grounding::NamesObject).
+void MarkArgumentMatches(const language::Analyzer& analyzer, const grounding::Lexicon& lexicon,
+                         AnswerItem* item) {
+  if (item->argument.empty()) return;
+  auto argument = analyzer.Annotate(language::ArgumentDescription(item->argument), false);
+  if (!argument.ok()) return;
+  const grounding::ObjectTerm wanted = grounding::ObjectOf(*argument);
+  if (wanted.empty()) return;
+  for (dialogue::Candidate& c : item->candidates) {
+    auto caption = analyzer.Annotate(c.caption, false);
+    if (caption.ok()) c.matches_argument = grounding::NamesObject(wanted, grounding::ObjectOf(*caption), lexicon);
+  }
+}
+
 // What Interpret gets for `item`: with `analyzer` the deployed path's
 // annotations, without it the raw text. Fails when Ask fails.
 absl::StatusOr<dialogue::InterpretInput> BuildInput(const AnswerItem& item,
@@ -116,6 +133,9 @@ absl::StatusOr<dialogue::InterpretInput> BuildInput(const AnswerItem& item,
   }
   ask.candidates = item.candidates;
   ask.image_width = item.image_width;
+  // What the robot sees is the item's candidates: they are the scene's regions too
+  // (landmarks for "the one by the laptop"), as the session sends them.
+  for (const dialogue::Candidate& c : item.candidates) ask.scene_regions.push_back({c.box, c.caption});
   TTR_ASSIGN_OR_RETURN(dialogue::AskResult asked, dialogue::Ask(ask, dialogue::AskOptions()));
   dialogue::InterpretInput in;
   in.answer = item.answer;
@@ -123,6 +143,7 @@ absl::StatusOr<dialogue::InterpretInput> BuildInput(const AnswerItem& item,
   in.candidates = item.candidates;
   in.argument = ask.argument;
   in.image_width = item.image_width;
+  in.scene_regions = ask.scene_regions;
   if (analyzer != nullptr) {
     // The session's LanguageService.Annotate call (with_vectors unset = false).
     auto annotated = analyzer->Annotate(item.answer, /*with_vectors=*/false);
@@ -160,6 +181,13 @@ int RunAnswers() {
     std::cerr << "ttr-eval answers: the deployed path needs the language models: "
               << analyzer.status() << "\n";
     return 1;
+  }
+  {
+    // The session sends Ask and Interpret every candidate with grounding's
+    // matches_argument flag (the laptop beside two mugs is a landmark, not a mug):
+    // set it the way grounding does, from the annotated captions.
+    grounding::WordNetLexicon lexicon(&(*analyzer)->wordnet());
+    for (AnswerItem& item : items) MarkArgumentMatches(**analyzer, lexicon, &item);
   }
   const std::vector<std::string> acts = {"affirm", "deny", "select", "any",
                                          "rephrase", "abort", "unclear"};
