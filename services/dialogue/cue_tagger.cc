@@ -119,8 +119,11 @@ bool NegatesReference(const std::vector<std::string>& tokens, size_t i, const An
       continue;
     }
     Position p;
+    // Also a word only the captions use ("not the spiral" for a spiral notebook).
+    bool caption_word = false;
+    for (int c : ctx.considered) caption_word |= CandidateHasWord(ctx, c, Singular(t));
     return AttributeKindOf(t) != common::AttributeKind::kUnspecified || cues.PositionOf(t, &p) ||
-           cues.OrdinalOf(t) != -1 || IsObjectWord(ctx, t) || cues.SizeOf(t, &p) ||
+           cues.OrdinalOf(t) != -1 || IsObjectWord(ctx, t) || cues.SizeOf(t, &p) || caption_word ||
            (t == "right" && PositionalRight(ctx, tokens, k));
   }
   return false;

@@ -126,6 +126,16 @@ TEST(InterpretTest, NegatedReferencePicksTheOther) {
   EXPECT_EQ(r.choice, 1);
 }
 
+TEST(InterpretTest, NegatingAWordOnlyTheCaptionsUseExcludesThatCandidate) {
+  const std::vector<dialogue::Candidate> notebooks = {Cand("a spiral notebook", 80),
+                                                      Cand("a black leather notebook", 400)};
+  for (const char* answer : {"the black one, not the spiral", "not the spiral one"}) {
+    Interpretation r = Read(State::kAA, "the notebook", notebooks, answer);
+    EXPECT_EQ(r.act, Act::kSelect) << answer;
+    EXPECT_EQ(r.choice, 1) << answer;
+  }
+}
+
 TEST(InterpretTest, ReadsAny) {
   for (const char* answer : {"any", "doesn't matter", "whichever", "either one is fine",
                              "you choose", "i dont care", "up to you"}) {
