@@ -226,7 +226,12 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   if (novel || relation || (r.refs.clause && !unique && !r.refs.AnyNegated())) {
     return Rephrase(r, ctx, base * 0.9f, unique && !novel ? s[0] : -1);
   }
-  if (r.tags.Has(Cue::kAny) && !unique && !RejectsAll(r)) return Make(Act::kAny, base);
+  if (r.tags.Has(Cue::kAny) && !unique && !RejectsAll(r)) {
+    // "ok whatever, that's fine", "whatever, bring it" answering "should I
+    // continue?": the don't-care goes with a yes to the one offered object.
+    if (ctx.expected == AnswerKind::kYesNo && YesNo(r) == Cue::kYes) return Make(Act::kAffirm, base);
+    return Make(Act::kAny, base);
+  }
   // "just grab one" answering "which one?": any of them.
   if (r.refs.fetch_one && !r.resolution.applied && ctx.expected == AnswerKind::kChoice &&
       r.tags.LastYesNo() == Cue::kNone) {

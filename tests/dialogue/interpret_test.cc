@@ -145,6 +145,16 @@ TEST(InterpretTest, ReadsAny) {
   }
 }
 
+TEST(InterpretTest, ADontCareWithAYesToAYesNoQuestionIsAffirm) {
+  const std::vector<dialogue::Candidate> one = {Cand("a black umbrella", 200)};
+  for (const char* answer : {"ok whatever, thats fine", "whatever, bring it", "sure whatever"}) {
+    EXPECT_EQ(Read(State::kIMA, "the umbrella", one, answer).act, Act::kAffirm) << answer;
+  }
+  // A bare don't-care stays any; to a which-one question a yes does not make it one.
+  EXPECT_EQ(Read(State::kIMA, "the umbrella", one, "whatever").act, Act::kAny);
+  EXPECT_EQ(Read(State::kAOA, "the cup", kRedWhite, "either is fine").act, Act::kAny);
+}
+
 TEST(InterpretTest, NewDescriptionIsRephrase) {
   Interpretation r = Read(State::kAA, "the cup", kRedWhite, "no, the mug next to the laptop");
   EXPECT_EQ(r.act, Act::kRephrase);
