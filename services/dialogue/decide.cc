@@ -171,6 +171,47 @@ bool AsksAboutTheObject(const std::vector<std::string>& tokens) {
 }
 
 
+// "then just bring the frying pan", "bring the power bank instead": the reply
+// names another object of the scene that the question did not offer; its index
+// when exactly one candidate is that object, else -1.
+int OtherObjectNamed(const Reading& r, const AnswerContext& ctx) {
+  int found = -1;
+  for (const std::string& o : r.refs.objects) {
+    if (SameObject(o, ctx.argument.object_head)) continue;
+    for (size_t c = 0; c < ctx.candidates.size(); ++c) {
+      const int ci = static_cast<int>(c);
+      if (std::find(ctx.considered.begin(), ctx.considered.end(), ci) != ctx.considered.end()) continue;
+      if (!SameObject(o, ctx.candidates[c].object_head)) continue;
+      if (found >= 0 && found != ci) return -1;
+      found = ci;
+    }
+  }
+  return found;
+}
+
+// "either, the dog doesnt care", "just grab one, theyre all new": a first
+// clause that is only a don't-care ("either", "whichever one", "just grab one")
+// answers the question; what follows it says why.
+bool OpensWithDontCare(const Reading& r) {
+  const CueLexicon& cues = CueLexicon::Get();
+  bool any = false;
+  size_t i = 0;
+  for (; i < r.tokens.size() && !IsPunct(r.tokens[i]); ++i) {
+    const std::string& t = r.tokens[i];
+    if (r.tags.per_token[i] == Cue::kAny) {
+      any = true;
+      continue;
+    }
+    if (cues.IsGlue(t) || cues.IsFiller(t) || cues.IsIntensifier(t) || cues.IsOneWord(t) ||
+        cues.IsFetchVerb(t) || t == "me" || t == "just") {
+      continue;
+    }
+    return false;
+  }
+  const bool fetch_one = r.refs.fetch_one && r.tags.LastYesNo() == Cue::kNone;
+  return (any || fetch_one) && i < r.tokens.size() && i + 1 < r.tokens.size();
+}
+
 }  // namespace
 
 bool IsCounterQuestion(const std::vector<std::string>& tokens) {
@@ -222,6 +263,9 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
       r.tags.LastYesNo() == Cue::kNone) {
     return Make(Act::kUnclear, 0.4f);
   }
+  if (ctx.expected == AnswerKind::kChoice && OpensWithDontCare(r) && !RejectsAll(r)) {
+    return Make(Act::kAny, base);
+  }
   // A clause that only negates a reference ("the one that isn't red") picks by exclusion.
   if (novel || relation || (r.refs.clause && !unique && !r.refs.AnyNegated())) {
     return Rephrase(r, ctx, base * 0.9f, unique && !novel ? s[0] : -1);
@@ -248,6 +292,8 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   }
   const int other = OtherCandidate(r, ctx);
   if (other >= 0) return Make(Act::kSelect, base * 0.8f, other);
+  const int named = r.refs.AnyNegated() ? -1 : OtherObjectNamed(r, ctx);
+  if (named >= 0) return Rephrase(r, ctx, base * 0.9f, named);
   Interpretation by_reference = DecideByReference(r, ctx, base);
   if (by_reference.act != Act::kUnspecified) return by_reference;
   return DecideByCues(r, ctx, base);

@@ -155,6 +155,26 @@ TEST(InterpretTest, ADontCareWithAYesToAYesNoQuestionIsAffirm) {
   EXPECT_EQ(Read(State::kAOA, "the cup", kRedWhite, "either is fine").act, Act::kAny);
 }
 
+TEST(InterpretTest, ADontCareClauseAnswersWhateverFollowsIt) {
+  for (const char* answer : {"either, the dog doesnt care", "just grab one, theyre all new",
+                             "whichever one, they both work"}) {
+    EXPECT_EQ(Read(State::kAOA, "the cup", kRedWhite, answer).act, Act::kAny) << answer;
+  }
+  // Only when the don't-care is the whole first clause.
+  EXPECT_NE(Read(State::kAOA, "the cup", kRedWhite, "either the red one or nothing").act, Act::kAny);
+}
+
+TEST(InterpretTest, NamingAnotherObjectOfTheSceneIsRephraseWithItsIndex) {
+  const std::vector<dialogue::Candidate> scene = {Cand("a small pot", 300), Cand("a frying pan", 100)};
+  dialogue::Candidate pot = scene[0], pan = scene[1];
+  pan.matches_argument = false;  // Grounding's flag: the pan does not name "the large pot".
+  for (const char* answer : {"then just bring the frying pan", "bring the pan instead"}) {
+    Interpretation r = Read(State::kAM, "the large pot", {pot, pan}, answer);
+    EXPECT_EQ(r.act, Act::kRephrase) << answer;
+    EXPECT_EQ(r.choice, 1) << answer;
+  }
+}
+
 TEST(InterpretTest, NewDescriptionIsRephrase) {
   Interpretation r = Read(State::kAA, "the cup", kRedWhite, "no, the mug next to the laptop");
   EXPECT_EQ(r.act, Act::kRephrase);
