@@ -263,7 +263,7 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
       r.tags.LastYesNo() == Cue::kNone) {
     return Make(Act::kUnclear, 0.4f);
   }
-  if (ctx.expected == AnswerKind::kChoice && OpensWithDontCare(r) && !RejectsAll(r)) {
+  if (ctx.expected == AnswerKind::kChoice && !unique && OpensWithDontCare(r) && !RejectsAll(r)) {
     return Make(Act::kAny, base);
   }
   // A clause that only negates a reference ("the one that isn't red") picks by exclusion.

@@ -269,6 +269,19 @@ void TakeContentWord(Scan* s, size_t i) {
     marked = true;
     --k;
   }
+  // A compound's modifier stands between the determiner and a noun the lists
+  // know: "the allen key", "the power bank" (up to two words). Not for a word
+  // that may be a verb's -s form ("my mom wants it").
+  if (KnownNoun(s_word) && s_word == t) {
+    size_t m = k;
+    auto modifier = [&](const std::string& w) {
+      return !IsPunct(w) && !IsFunctionWord(w) && !s->cues.IsCueWord(w) && !s->cues.IsDeterminer(w) &&
+             !s->cues.IsFiller(w) && !s->cues.IsGlue(w) && !s->cues.IsOneWord(w) &&
+             !s->cues.IsFetchVerb(w) && !std::isdigit(static_cast<unsigned char>(w[0]));
+    };
+    while (m > 0 && k - m < 2 && modifier(s->tokens[m - 1])) --m;
+    if (m < k && m > 0 && s->cues.IsDeterminer(s->tokens[m - 1])) k = m;
+  }
   if (k > 0 && s->cues.IsDeterminer(s->tokens[k - 1]) && s->tokens[k - 1] != "that" &&
       s->tokens[k - 1] != "this" &&
       (KnownNoun(s_word) ||

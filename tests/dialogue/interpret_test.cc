@@ -175,6 +175,18 @@ TEST(InterpretTest, NamingAnotherObjectOfTheSceneIsRephraseWithItsIndex) {
   }
 }
 
+TEST(InterpretTest, ACompoundWithAnUnknownModifierIsANewObject) {
+  const std::vector<dialogue::Candidate> one = {Cand("a red screwdriver", 220)};
+  for (const char* answer : {"actually grab the allen key instead", "bring the allen key"}) {
+    EXPECT_EQ(Read(State::kANF, "the small screwdriver", one, answer).act, Act::kRephrase) << answer;
+  }
+}
+
+TEST(InterpretTest, ContractionsTypedWithoutTheApostropheRead) {
+  const std::vector<dialogue::Candidate> one = {Cand("a wooden tray", 150)};
+  EXPECT_EQ(Read(State::kANF, "the round tray", one, "thatll work").act, Act::kAffirm);
+}
+
 TEST(InterpretTest, NewDescriptionIsRephrase) {
   Interpretation r = Read(State::kAA, "the cup", kRedWhite, "no, the mug next to the laptop");
   EXPECT_EQ(r.act, Act::kRephrase);
