@@ -113,6 +113,14 @@ bool NegatesReference(const std::vector<std::string>& tokens, size_t i, const An
   const CueLexicon& cues = CueLexicon::Get();
   for (size_t k = i + 1; k < tokens.size() && k <= i + 6; ++k) {
     const std::string& t = tokens[k];
+    // "not the one i was thinking of": "one" and a relative clause.
+    if (cues.IsOneWord(t) && k + 1 < tokens.size()) {
+      const std::string& n = tokens[k + 1];
+      if (n == "i" || n == "you" || n == "we" || n == "he" || n == "she" || n == "they" ||
+          n == "that" || n == "which" || n == "who") {
+        return true;
+      }
+    }
     // "not the one on the right": determiners, "one" and the preposition of a position.
     if (cues.IsDeterminer(t) || cues.IsOneWord(t) || t == "on" || t == "in" || t == "at" ||
         t == "to" || t == "far") {

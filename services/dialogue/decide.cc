@@ -138,6 +138,10 @@ Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float ba
   const Cue yes_no = YesNo(r);
   if (yes_no == Cue::kYes && !r.tags.Has(Cue::kUnsure)) return Make(Act::kAffirm, base * weight);
   if (yes_no == Cue::kNo) return Make(Act::kDeny, base * weight);
+  // A "not" that negated no reference after all ("not the one i meant") is a no.
+  if (yes_no == Cue::kNone && r.tags.negated_reference && !r.refs.AnyNegated()) {
+    return Make(Act::kDeny, base * weight * 0.9f);
+  }
   if (IsBareHedge(r.tokens, ctx.expected)) return Make(Act::kAffirm, 0.5f);
   if (IsBareIntensifier(r.tokens, ctx.expected)) return Make(Act::kAffirm, base * 0.8f);
   return Make(Act::kUnclear, 0.3f);
@@ -151,6 +155,27 @@ bool OpensWithQuestionWord(const std::vector<std::string>& tokens) {
   for (const std::string& t : tokens) {
     if (cues.IsGlue(t) || IsPunct(t)) continue;
     return t == "what" || t == "why" || t == "who" || t == "how" || t == "where" || t == "when";
+  }
+  return false;
+}
+
+// "what colour is the cap", "what do you mean you cant find it", "which one
+// is newer": a question word, perhaps a noun ("what colour"), then an
+// auxiliary asks back, whatever it names; "what about the blue one" does not.
+bool AsksWithAuxiliary(const std::vector<std::string>& tokens) {
+  const CueLexicon& cues = CueLexicon::Get();
+  size_t i = 0;
+  while (i < tokens.size() && (cues.IsGlue(tokens[i]) || cues.IsFiller(tokens[i]) || IsPunct(tokens[i]))) ++i;
+  if (i >= tokens.size()) return false;
+  const std::string& w = tokens[i];
+  if (w != "what" && w != "which" && w != "why" && w != "how" && w != "where" && w != "who") return false;
+  for (size_t k = i + 1; k < tokens.size() && k <= i + 3; ++k) {
+    const std::string& t = tokens[k];
+    if (t == "is" || t == "are" || t == "was" || t == "were" || t == "do" || t == "does" ||
+        t == "did" || t == "'s" || t == "'re") {
+      return true;
+    }
+    if (IsPunct(t) || t == "about" || t == "if") return false;
   }
   return false;
 }
@@ -256,7 +281,10 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
                      LandmarkUnmatched(r, ctx);
   const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene;
   if (r.tags.Has(Cue::kAbort)) return Make(Act::kAbort, base);
-  if (IsCounterQuestion(r.tokens) || AsksAboutTheObject(r.tokens)) return Make(Act::kUnclear, 0.5f);
+  if (IsCounterQuestion(r.tokens) || AsksAboutTheObject(r.tokens) ||
+      (AsksWithAuxiliary(r.tokens) && !unique)) {
+    return Make(Act::kUnclear, 0.5f);
+  }
   // Asking back names nothing to fetch: unclear unless it settles a candidate
   // ("what about the blue one") or describes a new object ("how about the mug").
   if (OpensWithQuestionWord(r.tokens) && !unique && !novel && !relation &&
@@ -292,6 +320,7 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   }
   const int other = OtherCandidate(r, ctx);
   if (other >= 0) return Make(Act::kSelect, base * 0.8f, other);
+  if (r.refs.negated_clause && !unique) return Make(Act::kDeny, base * 0.9f);
   const int named = r.refs.AnyNegated() ? -1 : OtherObjectNamed(r, ctx);
   if (named >= 0) return Rephrase(r, ctx, base * 0.9f, named);
   Interpretation by_reference = DecideByReference(r, ctx, base);

@@ -485,8 +485,14 @@ References FindReferences(const std::vector<std::string>& tokens, const CueTags&
     References& out = scan.out;
     const size_t attributes = out.attributes.size(), objects = out.objects.size(),
                  positional = out.positional.size();
+    const bool clause = out.clause;
     i = ScanToken(&scan, i);
     if (!negated) continue;
+    // "that's not the one i was thinking of": a denial, not a description.
+    if (out.clause && !clause) {
+      out.clause = false;
+      out.negated_clause = true;
+    }
     MoveTail(&out.attributes, attributes, &out.negated_attributes);
     MoveTail(&out.objects, objects, &out.negated_objects);
     MoveTail(&out.positional, positional, &out.negated_positional);

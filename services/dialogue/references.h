@@ -42,6 +42,7 @@ struct References {
   std::vector<PositionalRef> positional;
   std::vector<std::string> unknown_words;
   bool clause = false;  // A relative clause after "one" ("the one i use for tea").
+  bool negated_clause = false;  // One inside a negation ("not the one i meant").
   bool fetch_one = false;  // "just grab one", "bring me one": any of them.
   // References inside a negation's scope (from "not" to the next punctuation or
   // "but"): "not the red one" -> negated_attributes {"red"}.

@@ -187,6 +187,22 @@ TEST(InterpretTest, ContractionsTypedWithoutTheApostropheRead) {
   EXPECT_EQ(Read(State::kANF, "the round tray", one, "thatll work").act, Act::kAffirm);
 }
 
+TEST(InterpretTest, AQuestionWordAndAnAuxiliaryAskBack) {
+  const std::vector<dialogue::Candidate> one = {Cand("a plastic bottle", 200)};
+  for (const char* answer : {"eh, what colour is the cap", "what do you mean you cant find it",
+                             "which one is newer"}) {
+    EXPECT_EQ(Read(State::kANF, "the green bottle", one, answer).act, Act::kUnclear) << answer;
+  }
+}
+
+TEST(InterpretTest, NegatingTheOneOfAClauseIsADenial) {
+  const std::vector<dialogue::Candidate> one = {Cand("a black umbrella", 200)};
+  EXPECT_EQ(Read(State::kIMA, "the umbrella", one, "hmm no that's not the one I was thinking of").act,
+            Act::kDeny);
+  EXPECT_EQ(Read(State::kIMA, "the umbrella", one, "the one i was thinking of is red").act,
+            Act::kRephrase);
+}
+
 TEST(InterpretTest, NewDescriptionIsRephrase) {
   Interpretation r = Read(State::kAA, "the cup", kRedWhite, "no, the mug next to the laptop");
   EXPECT_EQ(r.act, Act::kRephrase);
