@@ -6,36 +6,12 @@
 #include "lexicon/lexicon.h"
 #include "lexicon/wordnet.h"
 #include "services/dialogue/text.h"
+#include "services/dialogue/word_classes.h"
 
 namespace dialogue {
 namespace {
 
 using common::AttributeKind;
-
-bool IsAttributeWord(const std::string& t) {
-  return AttributeKindOf(t) != AttributeKind::kUnspecified;
-}
-
-// A noun the shared lexicon or the cue lists know (synonym groups, compounds,
-// everyday words).
-bool KnownNoun(const std::string& w) {
-  const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
-  return lex.SynonymGroup(w) >= 0 || lex.KnowsCompound(w) || CueLexicon::Get().IsKnownWord(w);
-}
-
-// A noun the shared lexicon knows (synonym groups, compounds); unlike
-// KnownNoun not the everyday-word list, which also holds verbs ("know", "keep").
-bool LexiconNoun(const std::string& w) {
-  const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
-  return lex.SynonymGroup(w) >= 0 || lex.KnowsCompound(w);
-}
-
-// A word naming a kind of attribute ("colour doesn't matter", "the size is
-// wrong"): it talks about the objects, it is none.
-bool NamesAttributeKind(const std::string& w) {
-  return w == "colour" || w == "color" || w == "size" || w == "shape" || w == "material" ||
-         w == "pattern" || w == "type" || w == "kind" || w == "brand" || w == "style";
-}
 
 // The scan over the reply's tokens, one token at a time.
 struct Scan {
@@ -263,33 +239,7 @@ void TakeContentWord(Scan* s, size_t i) {
   const bool verb = pronoun == "i" || pronoun == "you" || pronoun == "we" || pronoun == "they";
   const bool no_thing = (!KnownNoun(s_word) && NamesNoThing(s_word)) || SubjectOfAStatement(*s, i) || before == "wrong" ||
                         before == "incorrect" || NamesAttributeKind(s_word) || verb;
-  bool marked = false;
-  size_t k = i;
-  while (k > 0 && IsAttributeWord(s->tokens[k - 1])) {
-    marked = true;
-    --k;
-  }
-  // A compound's modifier stands between the determiner and a noun the lists
-  // know: "the allen key", "the power bank" (up to two words). Not for a word
-  // that may be a verb's -s form ("my mom wants it").
-  if (KnownNoun(s_word) && s_word == t) {
-    size_t m = k;
-    auto modifier = [&](const std::string& w) {
-      return !IsPunct(w) && !IsFunctionWord(w) && !s->cues.IsCueWord(w) && !s->cues.IsDeterminer(w) &&
-             !s->cues.IsFiller(w) && !s->cues.IsGlue(w) && !s->cues.IsOneWord(w) &&
-             !s->cues.IsFetchVerb(w) && !std::isdigit(static_cast<unsigned char>(w[0]));
-    };
-    while (m > 0 && k - m < 2 && modifier(s->tokens[m - 1])) --m;
-    if (m < k && m > 0 && s->cues.IsDeterminer(s->tokens[m - 1])) k = m;
-  }
-  if (k > 0 && s->cues.IsDeterminer(s->tokens[k - 1]) && s->tokens[k - 1] != "that" &&
-      s->tokens[k - 1] != "this" &&
-      (KnownNoun(s_word) ||
-       // Not answering "which one?", where a brand or nickname ("the mac") may name a
-       // candidate: a noun whose first WordNet sense is concrete ("the dishwasher").
-       (s->ctx.expected != AnswerKind::kChoice && WordNetFirstSenseIsThing(s_word)))) {
-    marked = true;
-  }
+  const bool marked = MarkedAsNoun(s->tokens, i, s->ctx.expected);
   // The analyzer's head is a new object only when the word can name a concrete
   // thing: a noun the lists know, one whose first WordNet sense is concrete, or
   // a word WordNet lacks ("no, that's the wrong colour" names none).

@@ -1,0 +1,36 @@
+// Word classes the answer reader asks about: attribute words, nouns the
+// lexicons know, and whether a reply marks a word as a noun. Thread-safe.
+#ifndef TTR_SERVICES_DIALOGUE_WORD_CLASSES_H_
+#define TTR_SERVICES_DIALOGUE_WORD_CLASSES_H_
+
+#include <string>
+#include <vector>
+
+#include "services/dialogue/dialogue_types.h"
+
+namespace dialogue {
+
+// A word of a known attribute kind ("red", "wooden").
+bool IsAttributeWord(const std::string& t);
+
+// A noun the shared lexicon or the cue lists know (synonym groups, compounds,
+// everyday words).
+bool KnownNoun(const std::string& w);
+
+// A noun the shared lexicon knows (synonym groups, compounds); unlike
+// KnownNoun not the everyday-word list, which also holds verbs ("know", "keep").
+bool LexiconNoun(const std::string& w);
+
+// A word naming a kind of attribute ("colour doesn't matter", "the size is
+// wrong"): it talks about the objects, it is none.
+bool NamesAttributeKind(const std::string& w);
+
+// True when the words before tokens[i] mark it as a noun: attribute words ("a
+// green bottle"), or a determiner, perhaps with a compound's modifier between
+// ("the allen key"), before a noun the lists know, or, when not answering
+// "which one?", a noun whose first WordNet sense is concrete ("the dishwasher").
+bool MarkedAsNoun(const std::vector<std::string>& tokens, size_t i, AnswerKind expected);
+
+}  // namespace dialogue
+
+#endif  // TTR_SERVICES_DIALOGUE_WORD_CLASSES_H_
