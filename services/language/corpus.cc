@@ -153,12 +153,13 @@ CrfTrainOptions ArgModelOptions() {
 }
 
 absl::StatusOr<CrfModel> TrainClassModel(const FeatureExtractor& fx,
-                                         const std::vector<LabelledPhrase>& data) {
+                                         const std::vector<LabelledPhrase>& data,
+                                         const CrfTrainOptions& options) {
   std::vector<CrfExample> examples;
   for (const LabelledPhrase& p : data) {
     examples.push_back({fx.TokenFeatures(Analyze(fx, p.tokens)), p.labels});
   }
-  return CrfModel::Train(examples, ClassModelOptions());
+  return CrfModel::Train(examples, options);
 }
 
 absl::StatusOr<CrfModel> TrainTaskModel(const FeatureExtractor& fx,

@@ -51,7 +51,8 @@ CrfTrainOptions TaskModelOptions();
 CrfTrainOptions ArgModelOptions();
 
 absl::StatusOr<CrfModel> TrainClassModel(const FeatureExtractor& fx,
-                                         const std::vector<LabelledPhrase>& data);
+                                         const std::vector<LabelledPhrase>& data,
+                                         const CrfTrainOptions& options = ClassModelOptions());
 absl::StatusOr<CrfModel> TrainTaskModel(const FeatureExtractor& fx,
                                         const std::vector<LabelledInstruction>& data);
 absl::StatusOr<CrfModel> TrainArgModel(const FeatureExtractor& fx,

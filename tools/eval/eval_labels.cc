@@ -10,6 +10,10 @@
 // every fold's training set, leaving out each one whose token sequence is a test
 // item of that fold, or already a training item from F (no double weight: E may
 // contain F, as phrases.jsonl contains vg_phrases.jsonl).
+// --labels_errors prints to stderr the crf system's confusion matrix and every
+// item it gets wrong (in --cv: as predicted by the fold that held it out), one
+// line each: wrong tokens as word/gold>predicted, the rest as word/gold
+// (o object, a attribute, l spatial_landmark, - other).
 #include <iostream>
 
 #include "absl/flags/flag.h"
@@ -30,18 +34,44 @@ ABSL_FLAG(std::string, cv_train_extra, "",
           "labels: with --cv, also train every fold on this file's items, except those whose "
           "token sequence is in the fold's test items or already in its training items");
 
+ABSL_FLAG(bool, cv_parse, true,
+          "labels: with --cv, also train and report the crf+parse system (about half the time)");
+ABSL_FLAG(double, cv_l2, -1,
+          "labels: with --cv, the L2 penalty of the class CRFs (< 0: the shipped value)");
+ABSL_FLAG(bool, labels_errors, false,
+          "labels: print the crf system's confusion matrix and wrong items to stderr");
+
 namespace eval {
 namespace {
 
 const std::vector<std::string> kClasses = {"object", "attribute", "spatial_landmark", "other"};
 
-void Count(ConfusionCounter* counter, const language::CrfModel& model,
-           const language::FeatureExtractor& fx, const std::vector<language::TokenInfo>& info,
-           const language::LabelledPhrase& gold) {
+const char* Short(const std::string& label) {
+  if (label == "object") return "o";
+  if (label == "attribute") return "a";
+  if (label == "spatial_landmark") return "l";
+  return "-";
+}
+
+// Counts the item's tokens; returns the item in the --labels_errors line format
+// when a token is wrong, else "".
+std::string Count(ConfusionCounter* counter, const language::CrfModel& model,
+                  const language::FeatureExtractor& fx,
+                  const std::vector<language::TokenInfo>& info,
+                  const language::LabelledPhrase& gold) {
   const language::CrfDecoding d = language::PredictClasses(fx, model, info);
+  std::string line;
+  bool wrong = false;
   for (size_t i = 0; i < gold.labels.size(); ++i) {
-    counter->Add(gold.labels[i], model.label_name(d.labels[i]));
+    const std::string& predicted = model.label_name(d.labels[i]);
+    counter->Add(gold.labels[i], predicted);
+    line += (i > 0 ? " " : "") + gold.tokens[i] + "/" + Short(gold.labels[i]);
+    if (predicted != gold.labels[i]) {
+      wrong = true;
+      line += std::string(">") + Short(predicted);
+    }
   }
+  return wrong ? line : std::string();
 }
 
 int RunLabels() {
@@ -66,6 +96,7 @@ int RunLabels() {
   std::unique_ptr<language::FeatureExtractor>* plain = &extractors->plain;
   std::unique_ptr<language::FeatureExtractor>* parsed = &extractors->parsed;
   ConfusionCounter crf(kClasses), crf_parse(kClasses), grammar(kClasses);
+  std::vector<std::string> errors(items.size());  // crf system, "" when right.
   bool have_parse_model = false;
   std::vector<std::vector<language::TokenInfo>> info;
   for (const auto& item : items) info.push_back((*parsed)->Analyze(Lowercase(item.tokens)));
@@ -75,7 +106,9 @@ int RunLabels() {
   }
   const int folds = absl::GetFlag(FLAGS_cv);
   if (folds > 1) {
-    have_parse_model = true;
+    have_parse_model = absl::GetFlag(FLAGS_cv_parse);
+    language::CrfTrainOptions options = language::ClassModelOptions();
+    if (absl::GetFlag(FLAGS_cv_l2) >= 0) options.l2 = absl::GetFlag(FLAGS_cv_l2);
     std::vector<language::LabelledPhrase> extra;
     const std::string extra_path = absl::GetFlag(FLAGS_cv_train_extra);
     if (!extra_path.empty()) {
@@ -115,16 +148,19 @@ int RunLabels() {
                   << " already training)";
       }
       std::cerr << "\n";
-      auto m_plain = language::TrainClassModel(**plain, train);
-      auto m_parse = language::TrainClassModel(**parsed, train);
-      if (!m_plain.ok() || !m_parse.ok()) {
-        std::cerr << "ttr-eval labels: training failed\n";
+      auto m_plain = language::TrainClassModel(**plain, train, options);
+      if (!m_plain.ok()) {
+        std::cerr << "ttr-eval labels: training failed: " << m_plain.status() << "\n";
         return 1;
       }
-      for (size_t i : test) {
-        Count(&crf, *m_plain, **plain, info[i], items[i]);
-        Count(&crf_parse, *m_parse, **parsed, info[i], items[i]);
+      for (size_t i : test) errors[i] = Count(&crf, *m_plain, **plain, info[i], items[i]);
+      if (!have_parse_model) continue;
+      auto m_parse = language::TrainClassModel(**parsed, train, options);
+      if (!m_parse.ok()) {
+        std::cerr << "ttr-eval labels: training failed: " << m_parse.status() << "\n";
+        return 1;
       }
+      for (size_t i : test) Count(&crf_parse, *m_parse, **parsed, info[i], items[i]);
     }
   } else {
     const std::string dir = absl::GetFlag(FLAGS_models);
@@ -136,9 +172,19 @@ int RunLabels() {
     auto m_parse = language::CrfModel::Load(dir + "/classes-lg.crf");
     have_parse_model = m_parse.ok();
     for (size_t i = 0; i < items.size(); ++i) {
-      Count(&crf, *m_plain, **plain, info[i], items[i]);
+      errors[i] = Count(&crf, *m_plain, **plain, info[i], items[i]);
       if (have_parse_model) Count(&crf_parse, *m_parse, **parsed, info[i], items[i]);
     }
+  }
+  if (absl::GetFlag(FLAGS_labels_errors)) {
+    crf.PrintConfusion(std::cerr, "crf confusion");
+    int wrong = 0;
+    for (size_t i = 0; i < items.size(); ++i) {
+      if (errors[i].empty()) continue;
+      ++wrong;
+      std::cerr << "error " << i + 1 << " scene " << items[i].scene << ": " << errors[i] << "\n";
+    }
+    std::cerr << wrong << " of " << items.size() << " items have a crf error\n";
   }
   std::vector<SystemReport> systems = {ReportFrom("crf", crf)};
   if (have_parse_model) systems.push_back(ReportFrom("crf+parse", crf_parse));
