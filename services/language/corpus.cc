@@ -157,7 +157,7 @@ absl::StatusOr<CrfModel> TrainClassModel(const FeatureExtractor& fx,
                                          const CrfTrainOptions& options) {
   std::vector<CrfExample> examples;
   for (const LabelledPhrase& p : data) {
-    examples.push_back({fx.TokenFeatures(Analyze(fx, p.tokens)), p.labels});
+    examples.push_back({fx.ClassFeatures(Analyze(fx, p.tokens)), p.labels});
   }
   return CrfModel::Train(examples, options);
 }
@@ -184,7 +184,7 @@ absl::StatusOr<CrfModel> TrainArgModel(const FeatureExtractor& fx,
 
 CrfDecoding PredictClasses(const FeatureExtractor& fx, const CrfModel& classes,
                            const std::vector<TokenInfo>& tokens) {
-  return classes.Decode(fx.TokenFeatures(tokens));
+  return classes.Decode(fx.ClassFeatures(tokens));
 }
 
 InstructionPrediction PredictInstruction(const FeatureExtractor& fx, const CrfModel& task,

@@ -3,6 +3,7 @@
 #include <link-grammar/link-includes.h>
 
 #include <algorithm>
+#include <cstring>
 
 #include "absl/container/flat_hash_set.h"
 #include "absl/strings/ascii.h"
@@ -316,6 +317,70 @@ FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& to
       ++verbs_before;
       last_verb = i;
     }
+  }
+  return seq;
+}
+
+namespace {
+
+bool EndsWith(const std::string& w, const char* suffix) {
+  const size_t n = std::strlen(suffix);
+  return w.size() > n + 1 && w.compare(w.size() - n, n, suffix) == 0;
+}
+
+// A verb form that links what follows to the phrase before it: "wearing",
+// "parked", or a third-person verb right after a noun ("man wears ...").
+bool IsLinkingVerb(const std::vector<TokenInfo>& tokens, int i) {
+  const TokenInfo& t = tokens[i];
+  if (t.pos == "x" || !(t.wn_mask & kWnVerb)) return false;
+  if (EndsWith(t.word, "ing") || EndsWith(t.word, "ed")) return true;
+  return EndsWith(t.word, "s") && i > 0 && tokens[i - 1].pos == "n" &&
+         i + 1 < static_cast<int>(tokens.size());
+}
+
+// Lexicon word classes of one word, prefixed by `tag`.
+void AddLexiconClasses(const std::string& tag, const std::string& word,
+                       std::vector<std::string>* f) {
+  const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
+  if (lex.IsFunctionWord(word)) f->push_back(tag + "fw");
+  if (lex.IsSpatialWord(word)) f->push_back(tag + "sw");
+  if (lex.IsGroupWord(word)) f->push_back(tag + "gw");
+  if (lex.IsColourModifier(word)) f->push_back(tag + "cm");
+}
+
+}  // namespace
+
+FeatureSequence FeatureExtractor::ClassFeatures(const std::vector<TokenInfo>& tokens) const {
+  FeatureSequence seq = TokenFeatures(tokens);
+  const int n = static_cast<int>(tokens.size());
+  std::string link = "^";
+  int groups_before = 0;
+  for (int i = 0; i < n; ++i) {
+    const TokenInfo& t = tokens[i];
+    std::vector<std::string>& f = seq[i];
+    f.push_back("rw=" + link);
+    f.push_back("rwp=" + link + "|" + t.pos);
+    const std::string g = absl::StrCat(std::min(groups_before, 2));
+    f.push_back("ng=" + g);
+    f.push_back("ngrw=" + g + "|" + link);
+    AddLexiconClasses("", t.word, &f);
+    if (i > 0) AddLexiconClasses("[-1]", tokens[i - 1].word, &f);
+    if (i + 1 < n) AddLexiconClasses("[1]", tokens[i + 1].word, &f);
+    if (t.pos != "x") {
+      if (t.wn_mask & kWnNoun) {
+        std::string lemma = wordnet_->Lemma(t.word, 'n');
+        if (lemma.empty()) lemma = t.word;
+        const std::string lex = wordnet_->LexFile(lemma, 'n');
+        if (!lex.empty()) f.push_back("nlex=" + lex);
+      }
+      if (t.wn_mask & kWnAdj) f.push_back("adj");
+    }
+    if (t.word.size() > 4) f.push_back("s4=" + t.word.substr(t.word.size() - 4));
+    if (t.word.size() > 2) f.push_back("s1=" + t.word.substr(t.word.size() - 1));
+    // State for the next token.
+    const bool closed = t.pos == "x" && t.word != "a" && t.word != "an" && t.word != "the";
+    if (closed || IsLinkingVerb(tokens, i)) link = closed ? t.word : t.lemma;
+    if (t.pos == "n" && (i + 1 == n || tokens[i + 1].pos != "n")) ++groups_before;
   }
   return seq;
 }

@@ -50,6 +50,13 @@ class FeatureExtractor {
   std::vector<TokenInfo> Analyze(const std::vector<std::string>& words) const;
   // Per-token features for the semantic-class and argument CRFs.
   FeatureSequence TokenFeatures(const std::vector<TokenInfo>& tokens) const;
+  // TokenFeatures plus caption context, for the semantic-class CRF only (the
+  // argument CRF keeps TokenFeatures): the word that links the token's noun
+  // phrase to the phrase before it (a preposition, or a verb form such as
+  // "wearing", "holds"), how many noun groups precede, lexicon word classes
+  // (function, spatial, group words), WordNet noun/adjective evidence whatever
+  // the POS guess, longer suffixes.
+  FeatureSequence ClassFeatures(const std::vector<TokenInfo>& tokens) const;
   // One position with the bag of sentence features for the task model.
   FeatureSequence SentenceFeatures(const std::vector<TokenInfo>& tokens) const;
   bool use_link_grammar() const { return parser_ != nullptr; }
