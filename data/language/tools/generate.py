@@ -22,6 +22,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
+import captions  # noqa: E402
 import lexicon as L  # noqa: E402
 import markup  # noqa: E402
 from common import sentence_hash, tokenize  # noqa: E402
@@ -1297,6 +1298,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=ROOT)
     ap.add_argument("--phrases", type=int, default=950, help="generated phrases")
+    ap.add_argument("--captions", type=int, default=1000,
+                    help="generated dense-caption style phrases (captions.py)")
     ap.add_argument("--instructions", type=int, default=880,
                     help="generated instructions")
     args = ap.parse_args()
@@ -1342,15 +1345,33 @@ def main():
     rng2 = random.Random(SEED + 1)
     rng2.shuffle(phrases)
     rng2.shuffle(instructions)
+
+    # Caption-style phrases (people, animals, streets, nature) with their own
+    # generator, so that adding them leaves instructions.jsonl unchanged.
+    rng3 = random.Random(SEED + 3)
+    cap_gen = captions.Gen(rng3, tokenize)
+    seen = set(tuple(x["tokens"]) for x in phrases)
+    gen_cap = []
+    while len(gen_cap) < args.captions:
+        item = cap_gen.generate()
+        key = tuple(item["tokens"])
+        if len(item["tokens"]) > 15 or key in seen:
+            continue
+        if sentence_hash(item["tokens"]) in excluded:
+            continue
+        seen.add(key)
+        gen_cap.append(item)
+    phrases = phrases + gen_cap
+    rng3.shuffle(phrases)
     for name, items in (("phrases.jsonl", phrases), ("instructions.jsonl", instructions),
                         ("vg_phrases.jsonl", vg_out)):
         with open(os.path.join(args.out, name), "w", encoding="utf-8") as f:
             for it in items:
                 f.write(json.dumps(it, ensure_ascii=False) + "\n")
-    print("phrases: %d (%d hand-written, %d real vg captions)  instructions: %d (%d "
-          "hand-written)  vg_phrases: %d" % (len(phrases), len(hand_ph),
-                                            sum(1 for x in phrases if "scene" in x),
-                                            len(instructions), len(hand_in), len(vg_out)))
+    print("phrases: %d (%d hand-written, %d real vg captions, %d caption-style)  "
+          "instructions: %d (%d hand-written)  vg_phrases: %d" % (
+              len(phrases), len(hand_ph), sum(1 for x in phrases if "scene" in x),
+              len(gen_cap), len(instructions), len(hand_in), len(vg_out)))
 
 
 if __name__ == "__main__":
