@@ -219,6 +219,34 @@ SIGN_TEXT = ["stop", "one way", "no parking", "exit", "open", "walk", "sale",
              "bus stop", "main st", "5th ave", "speed limit 30", "caution",
              "welcome", "do not enter", "yield", "police", "taxi", "pizza",
              "hotel", "park", "30", "route 66"]
+# Noun compounds (a kind of thing; "the sign is stop" makes no sense).
+COMPOUNDS = ["stop sign", "street sign", "traffic light", "street light", "fire hydrant",
+             "parking meter", "tennis racket", "baseball cap", "cell phone", "license plate",
+             "police car", "school bus", "fire truck", "pickup truck", "bus stop",
+             "tennis court", "baseball field", "palm tree", "light pole", "lamp post",
+             "power lines", "clock tower", "parking lot", "dining table", "coffee cup",
+             "wine glass", "water bottle", "patio umbrella", "patio table", "picnic table",
+             "restaurant sign", "shop window", "store front", "brick wall", "door frame",
+             "window sill", "flower pot", "flower bed", "tree trunk", "tree branch",
+             "traffic cone", "utility pole", "phone booth", "trash bin", "garbage can",
+             "recycling bin", "delivery truck", "box truck", "sports car", "race car",
+             "passenger train", "train station", "train tracks", "railroad tracks",
+             "bike rack", "bike lane", "side mirror", "rear window", "tail light",
+             "steering wheel", "car door", "truck bed", "ski lift", "ski slope",
+             "surf board", "beach umbrella", "shopping cart", "shopping bag",
+             "hand bag", "back pack", "table cloth", "place mat", "paper towel",
+             "cutting board", "coffee table", "book shelf", "computer monitor",
+             "computer screen", "desk lamp", "office chair", "folding chair",
+             "high chair", "bar stool", "pizza box", "pizza slice", "hot dog bun",
+             "ice cream cone", "apple tree", "teddy bear", "toilet seat", "shower curtain",
+             "chalk board", "white board", "name tag", "price tag", "road sign",
+             "speed limit sign", "crosswalk sign", "walk signal", "neon sign",
+             "street corner", "apartment building", "office building", "parking garage",
+             "hotel room", "kitchen counter", "sink faucet", "soap dispenser",
+             "baseball bat", "baseball glove", "soccer ball", "tennis ball",
+             "kite string", "dog collar", "horse saddle", "bird feeder", "cow bell",
+             "station wagon", "motor scooter", "bus driver", "tour bus", "double decker bus"]
+
 PLURAL = {"man": "men", "woman": "women", "person": "people", "child": "children",
           "bus": "buses", "glass": "glasses", "sheep": "sheep", "leaf": "leaves",
           "bench": "benches", "box": "boxes", "knife": "knives", "shelf": "shelves",
@@ -251,6 +279,23 @@ def is_plural(noun):
                                 "shoes", "sneakers", "boots", "gloves", "socks",
                                 "sandals", "goggles", "earrings", "trousers",
                                 "overalls", "ski poles", "flowers", "bangs")
+
+
+def typo(rng, w):
+    """One swap, drop, doubled letter or vowel slip inside the word."""
+    i = rng.randrange(1, len(w) - 1)
+    op = rng.random()
+    if op < 0.3:
+        return w[:i] + w[i + 1] + w[i] + w[i + 2:]
+    if op < 0.55:
+        return w[:i] + w[i + 1:]
+    if op < 0.75:
+        return w[:i] + w[i] + w[i:]
+    vowels = "aeiou"
+    j = next((k for k in range(i, len(w)) if w[k] in vowels), None)
+    if j is None:
+        return w[:i] + w[i] + w[i:]
+    return w[:j] + vowels[(vowels.index(w[j]) + 1) % 5] + w[j + 1:]
 
 
 class Caption:
@@ -648,6 +693,65 @@ class Gen:
         c.add(rng.choice(["water", "road", "fence", "building", "sidewalk", "grass",
                           "wall", "field", "sky", "train", "table", "street"]), O)
 
+    def t_thing_has(self, c):
+        """A thing "with" / "has" a feature: the feature is `attribute`."""
+        rng = self.rng
+        thing, feats = rng.choice([
+            ("chair", ["wheels", "arms", "cushion", "legs"]),
+            ("bus", ["stripe", "windows", "sign", "lights", "doors"]),
+            ("building", ["windows", "balconies", "roof", "columns", "awning", "door"]),
+            ("car", ["lights", "wheels", "roof rack", "dent", "sticker"]),
+            ("truck", ["logo", "ladder", "trailer", "wheels"]),
+            ("house", ["chimney", "porch", "windows", "roof"]),
+            ("tree", ["leaves", "branches", "flowers", "fruit"]),
+            ("shirt", ["buttons", "collar", "logo", "pocket", "stripes"]),
+            ("pizza", ["cheese", "toppings", "pepperoni", "olives", "crust"]),
+            ("plate", ["food", "rim", "design", "crumbs"]),
+            ("giraffe", ["spots", "horns", "mane"]), ("zebra", ["stripes", "mane"]),
+            ("table", ["legs", "tablecloth", "drawer", "top"]),
+            ("clock", ["numbers", "hands", "roman numerals", "face"]),
+            ("laptop", ["keyboard", "screen", "sticker"]),
+            ("boat", ["sail", "motor", "flag", "name"]),
+            ("cake", ["frosting", "candles", "sprinkles"]),
+            ("fence", ["posts", "gate", "wire"])])
+        self.np(c, thing, O, THING_ATTR[:20], A, p_attr=0.35)
+        c.add(rng.choice(["has", "has", "with", "with", "that has", "have"]
+                         if not thing.endswith("s") else ["with", "has"]), OT)
+        d = rng.choice(["a", "", "", "the", "many", "two", "some"])
+        feat = rng.choice(feats)
+        if d in ("a",) and feat.endswith("s"):
+            d = ""
+        if d:
+            c.add(d, OT)
+        if rng.random() < 0.5:
+            c.add(rng.choice(THING_ATTR[:20]), A)
+        c.add(feat, A)
+        if rng.random() < 0.2:
+            c.add(rng.choice(["on it", "on top", "on the side"]), OT)
+
+    def t_state_on(self, c):
+        """Switchable things: "on" / "off" after the copula is a state."""
+        rng = self.rng
+        noun = rng.choice(["light", "lights", "lamp", "tv", "screen", "headlights",
+                           "street light", "computer", "monitor", "sign", "oven"])
+        c.add(rng.choice(["the", "", "a"]) if not noun.endswith("s") else
+              rng.choice(["the", ""]), OT)
+        c.add(noun, O)
+        c.add("are" if noun.endswith("s") else "is", OT)
+        c.add(rng.choice(["on", "off", "on", "turned on", "switched off", "lit"]), A)
+
+    def t_compound(self, c):
+        """Noun compounds: every word `object`."""
+        rng = self.rng
+        comp = rng.choice(COMPOUNDS)
+        pl = rng.random() < 0.25
+        self.np(c, comp, O, THING_ATTR, A, p_attr=0.5, plural_form=pl)
+        if rng.random() < 0.6:
+            if rng.random() < 0.3:
+                c.add(rng.choice(["parked", "sitting", "standing", "hanging", "that is"]), OT)
+            c.add(rng.choice(RELATIONS), OT)
+            self.landmark(c, GROUND + COMPOUNDS[:30])
+
     def t_parked(self, c):
         """A participle before the noun is a state attribute."""
         rng = self.rng
@@ -682,7 +786,8 @@ class Gen:
             (self.t_background, 5), (self.t_nature, 6), (self.t_meta, 4),
             (self.t_sign, 4), (self.t_predicate, 6), (self.t_made, 3),
             (self.t_colour_list, 2), (self.t_several, 3), (self.t_company, 2),
-            (self.t_quantity, 2), (self.t_parked, 3)]
+            (self.t_quantity, 2), (self.t_parked, 3), (self.t_thing_has, 5),
+            (self.t_state_on, 1), (self.t_compound, 8)]
         total = sum(w for _, w in templates)
         x = rng.random() * total
         for fn, w in templates:
@@ -691,4 +796,10 @@ class Gen:
                 break
         c = Caption(self.tokenize)
         fn(c)
+        if rng.random() < 0.06:  # a typing mistake in one content word, same label
+            slots = [i for i, (t, l) in enumerate(zip(c.tokens, c.labels))
+                     if l != OT and len(t) > 3 and t.isalpha()]
+            if slots:
+                i = rng.choice(slots)
+                c.tokens[i] = typo(rng, c.tokens[i])
         return c.item()
