@@ -348,7 +348,38 @@ void AddLexiconClasses(const std::string& tag, const std::string& word,
   if (lex.IsColourModifier(word)) f->push_back(tag + "cm");
 }
 
+// Hypernyms that name a broad kind of thing in captions; a noun gets a
+// feature for each one above it (any sense, up to kCategoryDepth levels).
+constexpr int kCategoryDepth = 10;
+constexpr size_t kMaxCategoryMemo = 200000;
+const absl::flat_hash_set<std::string>& Categories() {
+  static const auto* set = new absl::flat_hash_set<std::string>{
+      "person", "garment", "clothing", "headdress", "footwear", "body part", "hair",
+      "vehicle", "structure", "building", "plant", "animal", "food", "container",
+      "furniture", "device", "covering", "geological formation", "body of water",
+      "land", "location", "region", "sign", "writing", "material", "substance",
+      "color", "atmospheric phenomenon", "natural object", "part", "surface",
+      "way", "area", "equipment", "implement", "decoration", "light", "shape"};
+  return *set;
+}
+
 }  // namespace
+
+std::vector<std::string> FeatureExtractor::NounCategories(const std::string& lemma) const {
+  {
+    absl::MutexLock lock(&categories_mu_);
+    auto it = categories_.find(lemma);
+    if (it != categories_.end()) return it->second;
+  }
+  std::vector<std::string> out;
+  for (const std::string& h : wordnet_->Hypernyms(lemma, 'n', kCategoryDepth)) {
+    if (Categories().contains(h)) out.push_back(h);
+  }
+  std::sort(out.begin(), out.end());
+  absl::MutexLock lock(&categories_mu_);
+  if (categories_.size() < kMaxCategoryMemo) categories_.emplace(lemma, out);
+  return out;
+}
 
 FeatureSequence FeatureExtractor::ClassFeatures(const std::vector<TokenInfo>& tokens) const {
   FeatureSequence seq = TokenFeatures(tokens);
@@ -372,11 +403,19 @@ FeatureSequence FeatureExtractor::ClassFeatures(const std::vector<TokenInfo>& to
         if (lemma.empty()) lemma = t.word;
         const std::string lex = wordnet_->LexFile(lemma, 'n');
         if (!lex.empty()) f.push_back("nlex=" + lex);
+        for (const std::string& c : NounCategories(lemma)) f.push_back("hc=" + c);
       }
       if (t.wn_mask & kWnAdj) f.push_back("adj");
     }
     if (t.word.size() > 4) f.push_back("s4=" + t.word.substr(t.word.size() - 4));
     if (t.word.size() > 2) f.push_back("s1=" + t.word.substr(t.word.size() - 1));
+    // Unknown words (typos, brands, names): the context decides.
+    if (t.pos == "x" && !ClosedClass().contains(t.word) &&
+        lexicon::Lexicon::Get().Find(t.word) == nullptr) {
+      f.push_back("oov");
+      f.push_back("oov|" + (i > 0 ? tokens[i - 1].pos : std::string("^")) + "|" +
+                  (i + 1 < n ? tokens[i + 1].pos : std::string("$")));
+    }
     // State for the next token.
     const bool closed = t.pos == "x" && t.word != "a" && t.word != "an" && t.word != "the";
     if (closed || IsLinkingVerb(tokens, i)) link = closed ? t.word : t.lemma;

@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "absl/container/flat_hash_map.h"
 #include "absl/status/statusor.h"
+#include "absl/synchronization/mutex.h"
 #include "common/phrase.h"
 #include "services/language/crf.h"
 #include "lexicon/wordnet.h"
@@ -55,7 +57,8 @@ class FeatureExtractor {
   // phrase to the phrase before it (a preposition, or a verb form such as
   // "wearing", "holds"), how many noun groups precede, lexicon word classes
   // (function, spatial, group words), WordNet noun/adjective evidence whatever
-  // the POS guess, longer suffixes.
+  // the POS guess, broad WordNet noun categories (person, garment, body part,
+  // vehicle, ...), longer suffixes.
   FeatureSequence ClassFeatures(const std::vector<TokenInfo>& tokens) const;
   // One position with the bag of sentence features for the task model.
   FeatureSequence SentenceFeatures(const std::vector<TokenInfo>& tokens) const;
@@ -63,7 +66,13 @@ class FeatureExtractor {
 
  private:
   FeatureExtractor() = default;
+  // Broad categories among the noun's WordNet hypernyms (memoised, bounded).
+  std::vector<std::string> NounCategories(const std::string& lemma) const;
+
   const WordNet* wordnet_ = nullptr;
+  mutable absl::Mutex categories_mu_;
+  mutable absl::flat_hash_map<std::string, std::vector<std::string>> categories_
+      ABSL_GUARDED_BY(categories_mu_);
   std::unique_ptr<LinkGrammarParser> parser_;
 };
 
