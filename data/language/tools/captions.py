@@ -129,6 +129,8 @@ THING_ATTR = ["red", "white", "black", "blue", "green", "yellow", "gray", "grey"
               "tiled", "paved", "striped", "empty", "lit", "broken", "leafy",
               "bare", "green and white", "yellow and black", "fluffy", "wide",
               "narrow", "huge", "tiny"]
+COLOURS = {"red", "white", "black", "blue", "green", "yellow", "gray", "grey", "brown",
+           "orange", "silver", "pink", "purple"}
 # Predicate adjectives ("the bus is red").
 PRED_ATTR = ["red", "white", "black", "blue", "green", "yellow", "gray", "grey",
              "brown", "orange", "silver", "pink", "purple", "tall", "large", "small",
@@ -627,8 +629,10 @@ class Gen:
             c.add(rng.choice(["color", "colored", "colour"]), OT)
         c.add(a1, A)
         if rng.random() < 0.25:
-            c.add("and", OT)
-            c.add(rng.choice(PRED_ATTR), A)
+            a2 = rng.choice(PRED_ATTR)
+            # Two colours are one attribute ("red and white", GUIDELINES.md).
+            c.add("and", A if a1 in COLOURS and a2 in COLOURS else OT)
+            c.add(a2, A)
         elif rng.random() < 0.1:
             c.add(rng.choice(["in color", "in colour"]), OT)
 

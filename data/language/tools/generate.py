@@ -304,7 +304,9 @@ def gen_phrase(rng):
         if rng.random() < 0.3:
             a2 = attrs_for(rng, kind, 1)[0]
             if a2 != a1:
-                p.add("and", OT)
+                # Two colours are one attribute ("red and white", GUIDELINES.md).
+                both_colours = a1 in L.COLOURS and a2 in L.COLOURS
+                p.add("and", A if both_colours else OT)
                 p.add(a2, A)
     elif r < 0.63:  # the X is on the Y
         noun, kind = rng.choice(SMALL_ALL)
