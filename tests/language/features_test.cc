@@ -47,5 +47,41 @@ TEST_F(FeaturesTest, CountsVerbsBeforeEachTokenForClausePosition) {
   EXPECT_TRUE(has(5, "lv=put"));
 }
 
+TEST_F(FeaturesTest, ClassFeaturesCarryTheLinkingWordAndNounGroupsBefore) {
+  // "a man wearing a red shirt on the street": "shirt" follows the verb form
+  // "wearing" and one noun group; "street" follows "on" and two.
+  const FeatureSequence f = fx_->ClassFeatures(fx_->Analyze(
+      {"a", "man", "wearing", "a", "red", "shirt", "on", "the", "street"}));
+  auto has = [&](int i, const std::string& feature) {
+    return std::find(f[i].begin(), f[i].end(), feature) != f[i].end();
+  };
+  EXPECT_TRUE(has(1, "rw=^"));
+  EXPECT_TRUE(has(1, "ng=0"));
+  EXPECT_TRUE(has(1, "hc=person"));
+  EXPECT_TRUE(has(5, "ng=1"));
+  EXPECT_TRUE(has(5, "hc=garment"));
+  EXPECT_FALSE(has(5, "rw=^"));
+  EXPECT_TRUE(has(8, "rw=on"));
+  EXPECT_TRUE(has(8, "ng=2"));
+  EXPECT_TRUE(has(6, "sw"));  // "on" is a spatial word of the lexicon.
+}
+
+TEST_F(FeaturesTest, ClassFeaturesExtendTokenFeaturesOnly) {
+  const std::vector<TokenInfo> info = fx_->Analyze({"a", "blue", "cup"});
+  const FeatureSequence base = fx_->TokenFeatures(info);
+  const FeatureSequence with_class = fx_->ClassFeatures(info);
+  ASSERT_EQ(base.size(), with_class.size());
+  for (size_t i = 0; i < base.size(); ++i) {
+    ASSERT_GT(with_class[i].size(), base[i].size());
+    EXPECT_TRUE(std::equal(base[i].begin(), base[i].end(), with_class[i].begin()));
+  }
+}
+
+TEST_F(FeaturesTest, UnknownWordsGetAnUnknownWordFeature) {
+  const FeatureSequence f = fx_->ClassFeatures(fx_->Analyze({"a", "whute", "cup"}));
+  EXPECT_NE(std::find(f[1].begin(), f[1].end(), "oov"), f[1].end());
+  EXPECT_EQ(std::find(f[2].begin(), f[2].end(), "oov"), f[2].end());
+}
+
 }  // namespace
 }  // namespace language

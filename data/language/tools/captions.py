@@ -228,7 +228,7 @@ COMPOUNDS = ["stop sign", "street sign", "traffic light", "street light", "fire 
              "tennis court", "baseball field", "palm tree", "light pole", "lamp post",
              "power lines", "clock tower", "parking lot", "dining table", "coffee cup",
              "wine glass", "water bottle", "patio umbrella", "patio table", "picnic table",
-             "restaurant sign", "shop window", "store front", "brick wall", "door frame",
+             "restaurant sign", "shop window", "store front", "door frame",
              "window sill", "flower pot", "flower bed", "tree trunk", "tree branch",
              "traffic cone", "utility pole", "phone booth", "trash bin", "garbage can",
              "recycling bin", "delivery truck", "box truck", "sports car", "race car",
@@ -756,6 +756,75 @@ class Gen:
             c.add(rng.choice(RELATIONS), OT)
             self.landmark(c, GROUND + COMPOUNDS[:30])
 
+    def t_is_action(self, c):
+        """A passive or progressive after the copula is an action: `other`."""
+        rng = self.rng
+        noun = rng.choice(THINGS[:60] + ANIMALS[:10])
+        self.np(c, noun, O, THING_ATTR, A, p_attr=0.4)
+        c.add(rng.choice(["is", "is", "has been", "was"]), OT)
+        c.add(rng.choice(["parked", "placed", "mounted", "hanging", "leaning", "hung",
+                          "sitting", "standing", "lying", "stopped", "attached",
+                          "displayed", "shown", "located", "seen", "reflected",
+                          "driving", "moving", "resting", "waiting", "floating"]), OT)
+        if rng.random() < 0.8:
+            c.add(rng.choice(RELATIONS), OT)
+            self.landmark(c)
+
+    def t_colored(self, c):
+        """ "<colour> colored <thing>": both words `attribute`; adjectives in a
+        list joined by a comma keep the comma `other` unless they are colours."""
+        rng = self.rng
+        c.add(rng.choice(["a", "the", ""]), OT)
+        if rng.random() < 0.5:
+            c.add(rng.choice(sorted(COLOURS)), A)
+            c.add(rng.choice(["colored", "coloured", "colored", "-colored"]).lstrip("-"), A)
+        else:
+            c.add(rng.choice(["colorful", "large", "small", "old", "tall", "long", "shiny",
+                              "round", "wooden"]), A)
+            c.add(",", OT)
+            c.add(rng.choice(["rectangular", "square", "round", "metal", "old", "white",
+                              "modern", "flat"]), A)
+        c.add(rng.choice(THINGS), O)
+        if rng.random() < 0.4:
+            c.add(rng.choice(RELATIONS[:12]), OT)
+            self.landmark(c)
+
+    def t_in_vessel(self, c):
+        """Contents in a vessel whose name is also a material ("water in a glass"):
+        the vessel is the landmark noun."""
+        rng = self.rng
+        if rng.random() < 0.4:
+            c.add(rng.choice(["red", "clear", "white", "brown", "cold", "hot", "dark"]), A)
+        c.add(rng.choice(["water", "wine", "liquid", "ice", "juice", "milk", "beer",
+                          "coffee", "soda", "flowers", "straw", "spoon", "sauce"]), O)
+        c.add(rng.choice(["in", "in", "inside", "on top of", "next to", "behind"]), OT)
+        c.add(rng.choice(["a", "the", ""]), OT)
+        if rng.random() < 0.2:
+            c.add(rng.choice(["clear", "tall", "small", "empty"]), LM)
+        c.add(rng.choice(["glass", "glass", "cup", "paper cup", "jar", "plastic cup",
+                          "bowl", "metal bowl", "wooden box", "tin", "paper bag"]), LM)
+
+    def t_material(self, c):
+        """A material noun before the head is a property ("the wall is brick"):
+        `attribute` (GUIDELINES.md, material noun modifiers)."""
+        rng = self.rng
+        mat = rng.choice(["brick", "stone", "concrete", "wood", "metal", "glass", "marble",
+                          "granite", "steel", "iron", "wicker", "leather", "plastic",
+                          "paper", "tile", "bamboo", "clay", "ceramic", "rubber", "canvas",
+                          "cotton", "wool", "denim", "gravel", "aluminum", "chrome",
+                          "tin", "cardboard", "straw", "rope", "wire", "copper"])
+        c.add(rng.choice(["a", "the", "", ""]), OT)
+        if rng.random() < 0.3:
+            c.add(rng.choice(THING_ATTR[:24]), A)
+        c.add(mat, A)
+        c.add(rng.choice(["wall", "building", "fence", "bench", "table", "chair", "path",
+                          "road", "floor", "steps", "pole", "bridge", "column", "bowl",
+                          "vase", "basket", "bag", "box", "roof", "sign", "railing",
+                          "pot", "cup", "plate", "tower", "house", "chimney", "door"]), O)
+        if rng.random() < 0.5:
+            c.add(rng.choice(RELATIONS), OT)
+            self.landmark(c)
+
     def t_parked(self, c):
         """A participle before the noun is a state attribute."""
         rng = self.rng
@@ -791,7 +860,8 @@ class Gen:
             (self.t_sign, 4), (self.t_predicate, 6), (self.t_made, 3),
             (self.t_colour_list, 2), (self.t_several, 3), (self.t_company, 2),
             (self.t_quantity, 2), (self.t_parked, 3), (self.t_thing_has, 5),
-            (self.t_state_on, 1), (self.t_compound, 8)]
+            (self.t_state_on, 1), (self.t_compound, 8), (self.t_is_action, 4),
+            (self.t_colored, 3), (self.t_in_vessel, 2), (self.t_material, 4)]
         total = sum(w for _, w in templates)
         x = rng.random() * total
         for fn, w in templates:
