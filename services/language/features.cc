@@ -372,6 +372,7 @@ std::vector<std::string> FeatureExtractor::NounCategories(const std::string& lem
     if (it != categories_.end()) return it->second;
   }
   std::vector<std::string> out;
+  if (Categories().contains(lemma)) out.push_back(lemma);  // "person" is a person.
   for (const std::string& h : wordnet_->Hypernyms(lemma, 'n', kCategoryDepth)) {
     if (Categories().contains(h)) out.push_back(h);
   }
@@ -386,6 +387,18 @@ FeatureSequence FeatureExtractor::ClassFeatures(const std::vector<TokenInfo>& to
   const int n = static_cast<int>(tokens.size());
   std::string link = "^";
   int groups_before = 0;
+  // Kind of the described thing (the first noun group's head): after a
+  // person, "in" / "with" introduce what they wear or hold; after a thing, a
+  // container or a feature.
+  std::string subject = "none";
+  for (int j = 0; j < n; ++j) {
+    if (tokens[j].pos != "n" || (j + 1 < n && tokens[j + 1].pos == "n")) continue;
+    subject = "thing";
+    for (const std::string& c : NounCategories(tokens[j].lemma)) {
+      if (c == "person" || c == "animal") subject = c;
+    }
+    break;
+  }
   for (int i = 0; i < n; ++i) {
     const TokenInfo& t = tokens[i];
     std::vector<std::string>& f = seq[i];
@@ -394,6 +407,7 @@ FeatureSequence FeatureExtractor::ClassFeatures(const std::vector<TokenInfo>& to
     const std::string g = absl::StrCat(std::min(groups_before, 2));
     f.push_back("ng=" + g);
     f.push_back("ngrw=" + g + "|" + link);
+    if (groups_before > 0) f.push_back("subj=" + subject + "|" + link);
     AddLexiconClasses("", t.word, &f);
     if (i > 0) AddLexiconClasses("[-1]", tokens[i - 1].word, &f);
     if (i + 1 < n) AddLexiconClasses("[1]", tokens[i + 1].word, &f);

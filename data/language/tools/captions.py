@@ -48,8 +48,8 @@ HELD = ["umbrella", "bag", "phone", "cell phone", "racket", "tennis racket",
         "ski poles", "remote", "controller", "glove", "baseball glove",
         "suitcase", "shopping bag", "flowers", "sign", "towel", "paddle",
         "drink", "coffee cup", "plate", "box", "newspaper", "map"]
-WEAR_LINKS = ["wearing", "wearing", "wearing", "in", "in", "wears", "with", "with",
-              "has", "dressed in", "has on"]
+WEAR_LINKS = ["wearing", "wearing", "wearing", "in", "in", "in", "in", "wears", "with",
+              "with", "has", "dressed in", "has on"]
 CLOTHES_ATTR = ["red", "white", "black", "blue", "green", "yellow", "gray", "grey",
                 "brown", "orange", "pink", "purple", "dark", "light blue", "dark blue",
                 "striped", "plaid", "floral", "long sleeved", "short sleeved", "denim",
@@ -853,7 +853,7 @@ class Gen:
     def generate(self):
         rng = self.rng
         templates = [
-            (self.t_person_wearing, 14), (self.t_person_holding, 6),
+            (self.t_person_wearing, 18), (self.t_person_holding, 6),
             (self.t_person_act, 9), (self.t_worn_region, 6), (self.t_part, 9),
             (self.t_group, 5), (self.t_count, 5), (self.t_thing_rel, 16),
             (self.t_background, 5), (self.t_nature, 6), (self.t_meta, 4),
