@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "absl/container/flat_hash_map.h"
 #include "absl/status/statusor.h"
+#include "absl/synchronization/mutex.h"
 #include "common/phrase.h"
 #include "services/language/crf.h"
 #include "lexicon/wordnet.h"
@@ -50,13 +52,27 @@ class FeatureExtractor {
   std::vector<TokenInfo> Analyze(const std::vector<std::string>& words) const;
   // Per-token features for the semantic-class and argument CRFs.
   FeatureSequence TokenFeatures(const std::vector<TokenInfo>& tokens) const;
+  // TokenFeatures plus caption context, for the semantic-class CRF only (the
+  // argument CRF keeps TokenFeatures): the word that links the token's noun
+  // phrase to the phrase before it (a preposition, or a verb form such as
+  // "wearing", "holds"), how many noun groups precede, lexicon word classes
+  // (function, spatial, group words), WordNet noun/adjective evidence whatever
+  // the POS guess, broad WordNet noun categories (person, garment, body part,
+  // vehicle, ...), longer suffixes.
+  FeatureSequence ClassFeatures(const std::vector<TokenInfo>& tokens) const;
   // One position with the bag of sentence features for the task model.
   FeatureSequence SentenceFeatures(const std::vector<TokenInfo>& tokens) const;
   bool use_link_grammar() const { return parser_ != nullptr; }
 
  private:
   FeatureExtractor() = default;
+  // Broad categories among the noun's WordNet hypernyms (memoised, bounded).
+  std::vector<std::string> NounCategories(const std::string& lemma) const;
+
   const WordNet* wordnet_ = nullptr;
+  mutable absl::Mutex categories_mu_;
+  mutable absl::flat_hash_map<std::string, std::vector<std::string>> categories_
+      ABSL_GUARDED_BY(categories_mu_);
   std::unique_ptr<LinkGrammarParser> parser_;
 };
 
