@@ -1,7 +1,13 @@
 #include "services/dialogue/option_labels.h"
 
+#include <algorithm>
+#include <array>
 #include <map>
 #include <set>
+#include <utility>
+
+#include "absl/container/flat_hash_map.h"
+#include "absl/container/flat_hash_set.h"
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_join.h"
@@ -91,26 +97,70 @@ std::vector<std::vector<Landmark>> SetLandmarks(const std::vector<Candidate>& ca
   return out;
 }
 
-std::string UniqueLandmarkPhrase(const std::vector<std::vector<Landmark>>& landmarks, size_t k) {
-  auto has = [&](size_t member, Relation r, const std::string& head) {
-    for (const Landmark& l : landmarks[member]) {
-      if (!SameObject(l.head, head)) continue;
-      for (Relation x : l.relations) {
-        if (x == r) return true;
+namespace {
+
+// UniqueLandmarkPhrase over a whole set at once. has(member, r, head) reads only
+// the member's landmarks that carry r (a few near ones, while a member has a
+// landmark for every unmerged region of the scene), and SameObject is asked once
+// per pair of heads: the plain loops cost members^2 x landmarks^2 lexicon calls,
+// minutes on a scene of thousands of regions.
+class LandmarkIndex {
+ public:
+  explicit LandmarkIndex(const std::vector<std::vector<Landmark>>& landmarks)
+      : landmarks_(landmarks), with_(landmarks.size()) {
+    for (size_t m = 0; m < landmarks.size(); ++m) {
+      for (const Landmark& l : landmarks[m]) {
+        for (Relation x : l.relations) {
+          std::vector<const std::string*>& heads = with_[m][static_cast<int>(x)];
+          if (std::none_of(heads.begin(), heads.end(),
+                           [&](const std::string* h) { return *h == l.head; })) {
+            heads.push_back(&l.head);
+          }
+        }
       }
     }
-    return false;
-  };
-  for (Relation r : {Relation::kNextTo, Relation::kOn, Relation::kUnder, Relation::kInFrontOf,
-                     Relation::kBehind, Relation::kLeftOf, Relation::kRightOf}) {
-    for (const Landmark& l : landmarks[k]) {
-      if (!has(k, r, l.head)) continue;
-      bool unique = true;
-      for (size_t j = 0; j < landmarks.size() && unique; ++j) unique = j == k || !has(j, r, l.head);
-      if (unique) return std::string(RelationPhrase(r)) + " the " + l.head;
-    }
   }
-  return "";
+
+  std::string Phrase(size_t k) {
+    for (Relation r : {Relation::kNextTo, Relation::kOn, Relation::kUnder, Relation::kInFrontOf,
+                       Relation::kBehind, Relation::kLeftOf, Relation::kRightOf}) {
+      absl::flat_hash_set<absl::string_view> tried;  // has() depends on the head only.
+      for (const Landmark& l : landmarks_[k]) {
+        if (!tried.insert(l.head).second || !Has(k, r, l.head)) continue;
+        bool unique = true;
+        for (size_t j = 0; j < landmarks_.size() && unique; ++j) unique = j == k || !Has(j, r, l.head);
+        if (unique) return std::string(RelationPhrase(r)) + " the " + l.head;
+      }
+    }
+    return "";
+  }
+
+ private:
+  static constexpr int kRelations = static_cast<int>(Relation::kBetween) + 1;
+
+  // Some landmark of `member` with a head naming the same object as `head` carries r.
+  bool Has(size_t member, Relation r, const std::string& head) {
+    for (const std::string* h : with_[member][static_cast<int>(r)]) {
+      if (Same(*h, head)) return true;
+    }
+    return false;
+  }
+  bool Same(const std::string& a, const std::string& b) {
+    auto [it, inserted] = same_.try_emplace(std::make_pair(a, b), false);
+    if (inserted) it->second = SameObject(a, b);
+    return it->second;
+  }
+
+  const std::vector<std::vector<Landmark>>& landmarks_;
+  // Per member and relation: the distinct heads of its landmarks carrying it.
+  std::vector<std::array<std::vector<const std::string*>, kRelations>> with_;
+  absl::flat_hash_map<std::pair<std::string, std::string>, bool> same_;
+};
+
+}  // namespace
+
+std::string UniqueLandmarkPhrase(const std::vector<std::vector<Landmark>>& landmarks, size_t k) {
+  return LandmarkIndex(landmarks).Phrase(k);
 }
 
 OptionNames NameOptions(const std::vector<Candidate>& candidates, const std::vector<int>& set,
@@ -158,8 +208,9 @@ OptionNames NameOptions(const std::vector<Candidate>& candidates, const std::vec
     }
   }
   const std::vector<std::vector<Landmark>> landmarks = SetLandmarks(candidates, set, scene, options);
+  LandmarkIndex index(landmarks);
   for (size_t k = 0; k < set.size(); ++k) {
-    const std::string phrase = UniqueLandmarkPhrase(landmarks, k);
+    const std::string phrase = index.Phrase(k);
     names.landmark_labels.push_back(
         phrase.empty() ? "" : HeadOf(candidates[set[k]], head) + " " + phrase);
   }

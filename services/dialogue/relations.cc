@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "absl/container/flat_hash_map.h"
 #include "services/dialogue/text.h"
 
 namespace dialogue {
@@ -136,17 +137,27 @@ std::vector<Landmark> FindLandmarks(const std::vector<Candidate>& candidates, in
                                     const std::vector<Region>& scene,
                                     const std::vector<std::string>& heads,
                                     const RelationOptions& options) {
-  std::set<int> merged;
-  for (const Candidate& k : candidates) merged.insert(k.region_indices.begin(), k.region_indices.end());
+  std::vector<bool> merged(scene.size(), false);
+  for (const Candidate& k : candidates) {
+    for (int i : k.region_indices) {
+      if (i >= 0 && static_cast<size_t>(i) < merged.size()) merged[i] = true;
+    }
+  }
   const Candidate& subject = candidates[c];
+  // SameObject with the subject's head, once per distinct head (a scene of
+  // thousands of regions names a few dozen kinds of object).
+  absl::flat_hash_map<std::string, bool> same_as_subject;
   std::vector<Landmark> out;
   for (size_t r = 0; r < scene.size(); ++r) {
-    if (merged.count(static_cast<int>(r))) continue;
+    if (merged[r]) continue;
     Landmark l;
     l.region = static_cast<int>(r);
     l.head = r < heads.size() ? heads[r] : "";
-    if (l.head.empty() || (!subject.object_head.empty() && SameObject(l.head, subject.object_head))) {
-      continue;
+    if (l.head.empty()) continue;
+    if (!subject.object_head.empty()) {
+      auto [it, inserted] = same_as_subject.try_emplace(l.head, false);
+      if (inserted) it->second = SameObject(l.head, subject.object_head);
+      if (it->second) continue;
     }
     for (Relation rel : {Relation::kNextTo, Relation::kLeftOf, Relation::kRightOf, Relation::kOn,
                          Relation::kUnder, Relation::kInFrontOf, Relation::kBehind,
