@@ -1,5 +1,7 @@
 #include "common/grpc_status.h"
 
+#include <chrono>
+
 #include <string>
 
 namespace common {
@@ -21,6 +23,18 @@ grpc::ServerUnaryReactor* FinishUnary(grpc::CallbackServerContext* context,
   grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
   reactor->Finish(status);
   return reactor;
+}
+
+Stop StopOfCall(const grpc::ServerContextBase* context, std::string what) {
+  return Stop([context, what = std::move(what)]() -> absl::Status {
+    if (context->IsCancelled()) {
+      return absl::CancelledError(what + ": cancelled by the caller");
+    }
+    if (std::chrono::system_clock::now() > context->deadline()) {
+      return absl::DeadlineExceededError(what + ": the caller's deadline passed");
+    }
+    return absl::OkStatus();
+  });
 }
 
 }  // namespace common

@@ -5,7 +5,11 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include <string>
+
 #include "absl/status/status.h"
+#include "absl/strings/string_view.h"
+#include "common/stop.h"
 
 namespace common {
 
@@ -20,6 +24,11 @@ inline grpc::ServerUnaryReactor* FinishUnary(grpc::CallbackServerContext* contex
                                              const absl::Status& status) {
   return FinishUnary(context, ToGrpcStatus(status));
 }
+
+// A Stop (stop.h) for the call of `context`, which must outlive it: CANCELLED
+// when the caller cancelled, DEADLINE_EXCEEDED once its deadline passed, each
+// message starting with `what` ("Ground").
+Stop StopOfCall(const grpc::ServerContextBase* context, std::string what);
 
 }  // namespace common
 

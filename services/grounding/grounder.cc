@@ -160,20 +160,29 @@ std::vector<Candidate> SuppressRedundancy(absl::Span<const Region> regions,
 
 // When no relevant caption's head names the argument's object, the captions
 // that mention it elsewhere ("a man wearing a silver backpack") stand in.
-void AddMentions(absl::Span<const Region> regions, const std::vector<int>& order,
-                 const std::vector<bool>& usable, const ObjectTerm& arg_object,
-                 const Lexicon& lexicon, std::vector<ObjectDescription>* described,
-                 std::vector<int>* relevant) {
+absl::Status AddMentions(absl::Span<const Region> regions, const std::vector<int>& order,
+                         const std::vector<bool>& usable, const ObjectTerm& arg_object,
+                         const Lexicon& lexicon, const common::Stop& stop,
+                         std::vector<ObjectDescription>* described, std::vector<int>* relevant) {
   for (int i : *relevant) {
-    if (NamesObject(arg_object, (*described)[i].object, lexicon)) return;
+    if (NamesObject(arg_object, (*described)[i].object, lexicon)) return absl::OkStatus();
   }
-  for (int i : order) {
+  // Membership of `relevant`, for the regions added below.
+  std::vector<bool> in_relevant(regions.size(), false);
+  for (int i : *relevant) in_relevant[i] = true;
+  for (size_t k = 0; k < order.size(); ++k) {
+    if (k % kRegionsPerStopCheck == 0) TTR_RETURN_IF_ERROR(stop.Check());
+    const int i = order[k];
     if (!usable[i]) continue;
     ObjectDescription m = DescribeMention(regions[i].caption, arg_object, lexicon);
     if (m.object.empty()) continue;
     (*described)[i] = std::move(m);
-    if (std::find(relevant->begin(), relevant->end(), i) == relevant->end()) relevant->push_back(i);
+    if (!in_relevant[i]) {
+      in_relevant[i] = true;
+      relevant->push_back(i);
+    }
   }
+  return absl::OkStatus();
 }
 
 }  // namespace
@@ -281,12 +290,14 @@ Ranking Rank(const AnnotatedPhrase& argument, const ObjectTerm& arg_object,
 
 }  // namespace
 
-std::vector<int> Grounder::SelectRelevant(absl::Span<const Region> regions, const Ranking& ranking,
-                                          const ObjectTerm& arg_object, const GroundingParams& p,
-                                          Variant variant, std::vector<ObjectDescription>* described,
-                                          GroundResult* result) const {
+absl::StatusOr<std::vector<int>> Grounder::SelectRelevant(
+    absl::Span<const Region> regions, const Ranking& ranking, const ObjectTerm& arg_object,
+    const GroundingParams& p, Variant variant, const common::Stop& stop,
+    std::vector<ObjectDescription>* described, GroundResult* result) const {
   std::vector<int> relevant;
-  for (int i : ranking.order) {
+  for (size_t k = 0; k < ranking.order.size(); ++k) {
+    if (k % kRegionsPerStopCheck == 0) TTR_RETURN_IF_ERROR(stop.Check());
+    const int i = ranking.order[k];
     if (!ranking.usable[i]) {
       result->trace.push_back({i, "pruned", -1, 0, 0, 0, "empty caption"});
       continue;
@@ -305,7 +316,9 @@ std::vector<int> Grounder::SelectRelevant(absl::Span<const Region> regions, cons
       result->trace.push_back({i, "pruned", -1, ranking.sim[i], 0, 0, PrunedNote(ranking.sim[i], p.alpha)});
     }
   }
-  for (int i : relevant) {
+  for (size_t k = 0; k < relevant.size(); ++k) {
+    if (k % kRegionsPerStopCheck == 0) TTR_RETURN_IF_ERROR(stop.Check());
+    const int i = relevant[k];
     bool memoized = false;
     (*described)[i] = Describe(regions[i].caption, &memoized);
     ++(memoized ? result->descriptions_memoized : result->descriptions_computed);
@@ -315,7 +328,8 @@ std::vector<int> Grounder::SelectRelevant(absl::Span<const Region> regions, cons
 
 absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& given_argument,
                                               absl::Span<const Region> regions, Variant variant,
-                                              const GroundingParams* override_params) const {
+                                              const GroundingParams* override_params,
+                                              const common::Stop& stop) const {
   const AnnotatedPhrase argument = ArgumentForGrounding(given_argument);
   const GroundingParams& p = override_params ? *override_params : params(variant);
   ObjectDescription arg_description = DescribeObject(argument, *lexicon_);
@@ -329,18 +343,23 @@ absl::StatusOr<GroundResult> Grounder::Ground(const AnnotatedPhrase& given_argum
 
   GroundResult result;
   result.variant = variant;
+  TTR_RETURN_IF_ERROR(stop.Check());
   const Ranking ranking = Rank(argument, arg_object, regions, p, variant, *lexicon_);
   std::vector<ObjectDescription> described(regions.size());
-  std::vector<int> relevant =
-      SelectRelevant(regions, ranking, arg_object, p, variant, &described, &result);
+  TTR_ASSIGN_OR_RETURN(std::vector<int> relevant,
+                       SelectRelevant(regions, ranking, arg_object, p, variant, stop, &described,
+                                      &result));
   std::vector<int> matching;
   if (variant == Variant::kTtr) {
-    AddMentions(regions, ranking.order, ranking.usable, arg_object, *lexicon_, &described, &relevant);
-    ObjectsResult objects = IdentifyObjects(regions, relevant, described, ranking.sim, arg_object,
-                                            p, *lexicon_, &result.trace);
+    TTR_RETURN_IF_ERROR(AddMentions(regions, ranking.order, ranking.usable, arg_object, *lexicon_,
+                                    stop, &described, &relevant));
+    TTR_ASSIGN_OR_RETURN(ObjectsResult objects,
+                         IdentifyObjects(regions, relevant, described, ranking.sim, arg_object, p,
+                                         *lexicon_, &result.trace, stop));
     result.candidates = std::move(objects.candidates);
     matching = std::move(objects.matching);
   } else {
+    TTR_RETURN_IF_ERROR(stop.Check());
     result.candidates = SuppressRedundancy(regions, relevant, described, ranking.sim, ranking.vecs,
                                            p, /*suppress=*/variant == Variant::kTtrPaper,
                                            *lexicon_, &result.trace);

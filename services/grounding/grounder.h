@@ -23,6 +23,7 @@
 #include "absl/status/statusor.h"
 #include "absl/synchronization/mutex.h"
 #include "absl/types/span.h"
+#include "common/stop.h"
 #include "services/grounding/describe.h"
 #include "services/grounding/lexicon.h"
 #include "services/grounding/matching.h"
@@ -33,6 +34,9 @@ namespace grounding {
 
 // Tuned parameters of every variant, indexed by Variant.
 using ParamsByVariant = std::array<GroundingParams, kAllVariants.size()>;
+
+// Regions a stage of Ground handles between two looks at its Stop.
+inline constexpr size_t kRegionsPerStopCheck = 256;
 
 struct GrounderOptions {
   size_t max_regions = 10000;  // More regions -> INVALID_ARGUMENT naming "regions".
@@ -49,9 +53,12 @@ class Grounder {
   // non-finite score, class vectors of mismatching size or with NaN/inf, an
   // argument naming no object. Zero regions -> NF. Empty captions are skipped
   // (traced). The `params` override the constructor's for this call when given.
+  // `stop` is checked every kRegionsPerStopCheck regions inside each stage; when
+  // it says stop, Ground returns its status (DEADLINE_EXCEEDED, CANCELLED).
   absl::StatusOr<GroundResult> Ground(const common::AnnotatedPhrase& argument,
                                       absl::Span<const Region> regions, Variant variant,
-                                      const GroundingParams* params = nullptr) const;
+                                      const GroundingParams* params = nullptr,
+                                      const common::Stop& stop = common::Stop::Never()) const;
 
   const GroundingParams& params(Variant v) const { return params_[static_cast<int>(v)]; }
   const Lexicon& lexicon() const { return *lexicon_; }
@@ -63,10 +70,13 @@ class Grounder {
   // `memoized` says whether the memo had it.
   ObjectDescription Describe(const common::AnnotatedPhrase& phrase, bool* memoized) const;
   // The regions kept after pruning, best first, with their descriptions.
-  std::vector<int> SelectRelevant(absl::Span<const Region> regions, const Ranking& ranking,
-                                  const ObjectTerm& arg_object, const GroundingParams& p,
-                                  Variant variant, std::vector<ObjectDescription>* described,
-                                  GroundResult* result) const;
+  absl::StatusOr<std::vector<int>> SelectRelevant(absl::Span<const Region> regions,
+                                                  const Ranking& ranking,
+                                                  const ObjectTerm& arg_object,
+                                                  const GroundingParams& p, Variant variant,
+                                                  const common::Stop& stop,
+                                                  std::vector<ObjectDescription>* described,
+                                                  GroundResult* result) const;
 
   struct DescriptionMemo {
     absl::Mutex mu;

@@ -1,12 +1,15 @@
 #include "services/grounding/grounding_service.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "absl/functional/function_ref.h"
 #include "absl/strings/str_cat.h"
 #include "common/grpc_status.h"
 #include "common/metrics.h"
 #include "common/phrase_proto.h"
+#include "common/status_macros.h"
 #include "common/validation.h"
 #include "services/grounding/proto_convert.h"
 
@@ -83,30 +86,52 @@ absl::Status ValidateGroundRequest(const ttr::v1::GroundRequest& request, size_t
 
 GroundingServiceImpl::GroundingServiceImpl(std::unique_ptr<Lexicon> lexicon,
                                            const ParamsByVariant& params, GrounderOptions options,
-                                           common::MetricRegistry* metrics)
+                                           common::MetricRegistry* metrics, GroundLimits limits)
     : lexicon_(std::move(lexicon)),
       options_(options),
       grounder_(lexicon_.get(), params, options),
-      description_cache_("description", metrics) {
+      description_cache_("description", metrics),
+      limits_(limits),
+      large_pool_(std::max(1, limits.large_threads), std::max(0, limits.max_queued_large)) {
   SetMessageAllocatorFor_Ground(&ground_allocator_);
+}
+
+absl::Status GroundingServiceImpl::GroundNow(grpc::CallbackServerContext* context,
+                                             const ttr::v1::GroundRequest& request,
+                                             ttr::v1::GroundResponse* response) {
+  TTR_RETURN_IF_ERROR(ValidateGroundRequest(request, options_.max_regions));
+  Variant variant;
+  ParseVariant(request.variant(), &variant);  // Checked above.
+  // Stops within a few hundred regions once the caller's deadline passes or it cancels.
+  const common::Stop stop = common::StopOfCall(context, "Ground");
+  TTR_RETURN_IF_ERROR(stop.Check());  // A large request may have waited for its thread.
+  const std::vector<Region> regions = RegionsFromProto(request);
+  auto result = grounder_.Ground(common::FromProto(request.argument()), regions, variant,
+                                 /*params=*/nullptr, stop);
+  if (!result.ok()) return result.status();
+  ToProto(*result, response);
+  for (int i = 0; i < result->descriptions_memoized; ++i) description_cache_.Record(true);
+  for (int i = 0; i < result->descriptions_computed; ++i) description_cache_.Record(false);
+  return absl::OkStatus();
 }
 
 grpc::ServerUnaryReactor* GroundingServiceImpl::Ground(grpc::CallbackServerContext* context,
                                                        const ttr::v1::GroundRequest* request,
                                                        ttr::v1::GroundResponse* response) {
-  if (auto s = ValidateGroundRequest(*request, options_.max_regions); !s.ok()) {
-    return common::FinishUnary(context, s);
+  if (request->regions_size() <= limits_.inline_regions) {
+    return common::FinishUnary(context, GroundNow(context, *request, response));
   }
-  Variant variant;
-  ParseVariant(request->variant(), &variant);  // Checked above.
-  const std::vector<Region> regions = RegionsFromProto(*request);
-  auto result = grounder_.Ground(common::FromProto(request->argument()), regions, variant);
-  if (result.ok()) {
-    ToProto(*result, response);
-    for (int i = 0; i < result->descriptions_memoized; ++i) description_cache_.Record(true);
-    for (int i = 0; i < result->descriptions_computed; ++i) description_cache_.Record(false);
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  if (!large_pool_.Submit([this, context, request, response, reactor] {
+        reactor->Finish(common::ToGrpcStatus(GroundNow(context, *request, response)));
+      })) {
+    context->AddTrailingMetadata("retry-after-ms", std::to_string(limits_.retry_after_ms));
+    reactor->Finish(common::ToGrpcStatus(absl::ResourceExhaustedError(absl::StrCat(
+        "Ground: busy: ", limits_.max_queued_large, " requests of more than ",
+        limits_.inline_regions, " regions are already waiting; retry after ",
+        limits_.retry_after_ms, " ms"))));
   }
-  return common::FinishUnary(context, result.status());
+  return reactor;
 }
 
 }  // namespace grounding

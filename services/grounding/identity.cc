@@ -1,6 +1,10 @@
 #include "services/grounding/identity.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <string>
+
+#include "absl/container/flat_hash_map.h"
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
@@ -47,42 +51,102 @@ bool HasType(const std::vector<common::Attribute>& attributes) {
   return false;
 }
 
-// Index of the cluster region `i` belongs to; -1 for a new object.
-int FindCluster(const std::vector<Cluster>& clusters, const Region& region,
-                const ObjectDescription& d, const GroundingParams& p, const Lexicon& lexicon,
+// The clusters by what they name, so that a region is compared only with the
+// clusters of objects its own names: a scene of thousands of distinct captions
+// names a few dozen kinds of object, and comparing every region with every
+// cluster (NamesObject and AttributesCompatible are string work) took tens of
+// seconds at 10,000 regions. NamesObject is asked once per pair of object terms.
+class ClusterIndex {
+ public:
+  explicit ClusterIndex(const Lexicon& lexicon) : lexicon_(lexicon) {}
+
+  // Id of the (object term, group flag) of `d`, which must outlive the index.
+  int IdOf(const ObjectDescription& d) {
+    std::string key = absl::StrCat(d.group ? "g" : "s", d.object.head, "\x1f", d.object.modifier);
+    auto [it, inserted] = ids_.try_emplace(std::move(key), static_cast<int>(terms_.size()));
+    if (inserted) {
+      terms_.push_back({&d.object, d.group, {}});
+    }
+    return it->second;
+  }
+  void Add(int term, int cluster) { terms_[term].clusters.push_back(cluster); }
+
+  // The clusters, in creation order, whose description has the group flag of
+  // `term` and an object naming it (NamesObject(cluster's object, term's object)).
+  void Candidates(int term, std::vector<int>* out) {
+    out->clear();
+    for (size_t t = 0; t < terms_.size(); ++t) {
+      const Term& other = terms_[t];
+      if (other.clusters.empty() || other.group != terms_[term].group) continue;
+      const uint64_t pair = (static_cast<uint64_t>(t) << 32) | static_cast<uint32_t>(term);
+      auto [it, inserted] = names_.try_emplace(pair, false);
+      if (inserted) it->second = NamesObject(*other.object, *terms_[term].object, lexicon_);
+      if (it->second) out->insert(out->end(), other.clusters.begin(), other.clusters.end());
+    }
+    std::sort(out->begin(), out->end());
+  }
+
+ private:
+  struct Term {
+    const ObjectTerm* object;
+    bool group;
+    std::vector<int> clusters;  // Clusters whose description has this term.
+  };
+  const Lexicon& lexicon_;
+  absl::flat_hash_map<std::string, int> ids_;
+  std::vector<Term> terms_;                    // By id.
+  absl::flat_hash_map<uint64_t, bool> names_;  // (cluster's term, region's term) -> NamesObject.
+};
+
+// Index of the cluster region `i` belongs to; -1 for a new object. `candidates`:
+// ClusterIndex::Candidates for the region (the clusters that could take it).
+// The checks are the identity rule's, cheapest first: the boxes overlap, then
+// the attributes do not contradict.
+int FindCluster(const std::vector<Cluster>& clusters, const std::vector<int>& candidates,
+                const Region& region, const ObjectDescription& d, const GroundingParams& p,
                 float* overlap) {
   int best = -1;
   *overlap = 0;
-  for (size_t c = 0; c < clusters.size(); ++c) {
-    const ObjectDescription& cd = clusters[c].description;
-    if (cd.group != d.group || !NamesObject(cd.object, d.object, lexicon)) continue;
-    if (!AttributesCompatible(cd.attributes, d.attributes)) continue;
+  for (int c : candidates) {
+    const Cluster& cluster = clusters[c];
     float inside = 0;
-    for (const Box& b : clusters[c].boxes) inside = std::max(inside, Containment(b, region.box));
-    const float iou = IoU(clusters[c].box, region.box);
+    for (const Box& b : cluster.boxes) inside = std::max(inside, Containment(b, region.box));
+    const float iou = IoU(cluster.box, region.box);
     if (!(inside > p.containment) && !(iou > p.beta)) continue;
     const float score = std::max(inside, iou);
-    if (score > *overlap) {
-      *overlap = score;
-      best = static_cast<int>(c);
-    }
+    if (!(score > *overlap)) continue;
+    if (!AttributesCompatible(cluster.description.attributes, d.attributes)) continue;
+    *overlap = score;
+    best = c;
   }
   return best;
 }
 
-std::vector<Cluster> BuildClusters(absl::Span<const Region> regions, absl::Span<const int> order,
-                             absl::Span<const ObjectDescription> described,
-                             absl::Span<const float> sim, const GroundingParams& p,
-                             const Lexicon& lexicon, std::vector<TraceEntry>* trace) {
+// Regions between two looks at the Stop (each may be compared with hundreds of clusters).
+constexpr size_t kRegionsPerCheck = 128;
+
+absl::StatusOr<std::vector<Cluster>> BuildClusters(
+    absl::Span<const Region> regions, absl::Span<const int> order,
+    absl::Span<const ObjectDescription> described, absl::Span<const float> sim,
+    const GroundingParams& p, const Lexicon& lexicon, const common::Stop& stop,
+    std::vector<TraceEntry>* trace) {
   std::vector<Cluster> clusters;
-  for (int i : order) {
+  ClusterIndex index(lexicon);
+  std::vector<int> candidates;
+  for (size_t k = 0; k < order.size(); ++k) {
+    if (k % kRegionsPerCheck == 0) {
+      if (absl::Status s = stop.Check(); !s.ok()) return s;
+    }
+    const int i = order[k];
     const ObjectDescription& d = described[i];
     if (d.object.empty()) {
       trace->push_back({i, "pruned", -1, sim[i], 0, 0, "names no object"});
       continue;
     }
+    const int term = index.IdOf(d);
+    index.Candidates(term, &candidates);
     float overlap = 0;
-    const int c = FindCluster(clusters, regions[i], d, p, lexicon, &overlap);
+    const int c = FindCluster(clusters, candidates, regions[i], d, p, &overlap);
     if (c < 0) {
       Cluster nc;
       nc.members = {i};
@@ -91,6 +155,7 @@ std::vector<Cluster> BuildClusters(absl::Span<const Region> regions, absl::Span<
       nc.description = d;
       nc.description.attributes = UsefulTypes(d.attributes, d.object, false, lexicon);
       nc.best_score = regions[i].score;
+      index.Add(term, static_cast<int>(clusters.size()));
       clusters.push_back(std::move(nc));
       continue;
     }
@@ -122,19 +187,31 @@ Candidate ToCandidate(const Cluster& c, absl::Span<const Region> regions,
   return cand;
 }
 
+// Region index -> the trace's "merged" entries for it.
+using MergedEntries = absl::flat_hash_map<int, std::vector<size_t>>;
+
+MergedEntries FindMergedEntries(const std::vector<TraceEntry>& trace) {
+  MergedEntries out;
+  for (size_t e = 0; e < trace.size(); ++e) {
+    if (trace[e].action == "merged") out[trace[e].region_index].push_back(e);
+  }
+  return out;
+}
+
+// `merged`: FindMergedEntries of `trace`, whose "merged" entries of c's members
+// get the new candidate's index.
 void AddCandidate(const Cluster& c, absl::Span<const Region> regions, absl::Span<const float> sim,
-                  bool names, const char* action, ObjectsResult* out,
+                  bool names, const char* action, const MergedEntries& merged, ObjectsResult* out,
                   std::vector<TraceEntry>* trace) {
   const int index = static_cast<int>(out->candidates.size());
   const int first = c.members[0];
   out->candidates.push_back(ToCandidate(c, regions, sim));
   out->candidates.back().matches_argument = names;
   if (names) out->matching.push_back(index);
-  for (TraceEntry& e : *trace) {
-    if (e.action == "merged" &&
-        std::find(c.members.begin(), c.members.end(), e.region_index) != c.members.end()) {
-      e.into_candidate = index;
-    }
+  for (int m : c.members) {
+    auto it = merged.find(m);
+    if (it == merged.end()) continue;
+    for (size_t e : it->second) (*trace)[e].into_candidate = index;
   }
   trace->push_back({first, action, index, sim[first], 0, 0,
                     absl::StrCat("'", regions[first].caption.text, "' (", c.members.size(),
@@ -154,20 +231,32 @@ int NameLevel(const ObjectTerm& arg, const ObjectTerm& cap, const Lexicon& lexic
 
 }  // namespace
 
-ObjectsResult IdentifyObjects(absl::Span<const Region> regions, absl::Span<const int> order,
-                              absl::Span<const ObjectDescription> described,
-                              absl::Span<const float> sim, const ObjectTerm& arg_object,
-                              const GroundingParams& params, const Lexicon& lexicon,
-                              std::vector<TraceEntry>* trace) {
-  const std::vector<Cluster> clusters =
-      BuildClusters(regions, order, described, sim, params, lexicon, trace);
+absl::StatusOr<ObjectsResult> IdentifyObjects(absl::Span<const Region> regions,
+                                              absl::Span<const int> order,
+                                              absl::Span<const ObjectDescription> described,
+                                              absl::Span<const float> sim,
+                                              const ObjectTerm& arg_object,
+                                              const GroundingParams& params,
+                                              const Lexicon& lexicon,
+                                              std::vector<TraceEntry>* trace,
+                                              const common::Stop& stop) {
+  absl::StatusOr<std::vector<Cluster>> built =
+      BuildClusters(regions, order, described, sim, params, lexicon, stop, trace);
+  if (!built.ok()) return built.status();
+  const std::vector<Cluster>& clusters = *built;
   // The closest name wins: when some object is called what the argument says
   // (or a listed synonym), objects only related to it (a purse for "the bag")
   // are other objects.
+  // NameLevel once per object term (it stems both heads through the lexicon).
+  absl::flat_hash_map<std::string, int> levels;
+  auto level = [&](const ObjectTerm& o) {
+    auto [it, inserted] = levels.try_emplace(absl::StrCat(o.head, "\x1f", o.modifier), 0);
+    if (inserted) it->second = NameLevel(arg_object, o, lexicon);
+    return it->second;
+  };
   int best_level = 1;
-  for (const Cluster& c : clusters) {
-    best_level = std::max(best_level, NameLevel(arg_object, c.description.object, lexicon));
-  }
+  for (const Cluster& c : clusters) best_level = std::max(best_level, level(c.description.object));
+  const MergedEntries merged = FindMergedEntries(*trace);
   ObjectsResult out;
   // Singles first; a group naming the argument is added only when it says
   // more than they do.
@@ -180,18 +269,18 @@ ObjectsResult IdentifyObjects(absl::Span<const Region> regions, absl::Span<const
                                      " < min_score ", params.min_score)});
       continue;
     }
-    const bool names = NameLevel(arg_object, c.description.object, lexicon) == best_level;
+    const bool names = level(c.description.object) == best_level;
     if (c.description.group) {
       if (names) groups.push_back(&c);
       continue;  // Groups are evidence, not objects.
     }
-    AddCandidate(c, regions, sim, names, "kept", &out, trace);
+    AddCandidate(c, regions, sim, names, "kept", merged, &out, trace);
   }
   // "Two chairs" when one chair or none is described on its own: there are
   // several, and nothing tells the undescribed ones apart.
   if (out.matching.size() < 2 && !groups.empty()) {
     const bool none = out.matching.empty();
-    AddCandidate(*groups[0], regions, sim, true, "group", &out, trace);
+    AddCandidate(*groups[0], regions, sim, true, "group", merged, &out, trace);
     // The group's other members are undescribed: as far as the captions say they
     // look like the one described alone, unless the group contradicts it.
     Candidate& group = out.candidates.back();

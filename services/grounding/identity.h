@@ -14,7 +14,9 @@
 
 #include <vector>
 
+#include "absl/status/statusor.h"
 #include "absl/types/span.h"
+#include "common/stop.h"
 #include "services/grounding/describe.h"
 #include "services/grounding/lexicon.h"
 #include "services/grounding/types.h"
@@ -30,12 +32,17 @@ struct ObjectsResult {
 
 // `order`: the relevant region indices, best f(A, c) first; `described[i]` and
 // `sim[i]` are indexed by region. Appends "kept", "merged", "group" and
-// "pruned" entries to `trace`.
-ObjectsResult IdentifyObjects(absl::Span<const Region> regions, absl::Span<const int> order,
-                              absl::Span<const ObjectDescription> described,
-                              absl::Span<const float> sim, const ObjectTerm& arg_object,
-                              const GroundingParams& params, const Lexicon& lexicon,
-                              std::vector<TraceEntry>* trace);
+// "pruned" entries to `trace`. Returns the status of `stop` (checked every few
+// hundred regions) when it says stop.
+absl::StatusOr<ObjectsResult> IdentifyObjects(absl::Span<const Region> regions,
+                                              absl::Span<const int> order,
+                                              absl::Span<const ObjectDescription> described,
+                                              absl::Span<const float> sim,
+                                              const ObjectTerm& arg_object,
+                                              const GroundingParams& params,
+                                              const Lexicon& lexicon,
+                                              std::vector<TraceEntry>* trace,
+                                              const common::Stop& stop = common::Stop::Never());
 
 }  // namespace grounding
 
