@@ -25,5 +25,5 @@ ttr_cc_library(NAME dialogue_lib
        absl::flat_hash_map absl::flat_hash_set)
 ttr_cc_library(NAME dialogue_service SRCS dialogue_service.cc proto_convert.cc service_factory.cc
   DEPS dialogue_lib ttr_dialogue_proto ttr_common_status ttr_common_validation ttr_common_phrase
-       absl::flags)
+       ttr_common_worker_pool absl::flags)
 ttr_cc_binary(NAME ttr-dialogue SRCS main.cc DEPS dialogue_service ttr_common_server)

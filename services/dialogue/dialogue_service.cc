@@ -1,5 +1,8 @@
 #include "services/dialogue/dialogue_service.h"
 
+#include <chrono>
+
+#include "absl/strings/str_cat.h"
 #include "common/grpc_status.h"
 #include "common/status_macros.h"
 #include "common/validation.h"
@@ -8,14 +11,37 @@
 
 namespace dialogue {
 
+absl::Status DialogueServiceImpl::AskNow(const ttr::v1::AskRequest& request,
+                                         ttr::v1::AskResponse* response) {
+  absl::StatusOr<AskInput> input = AskInputFromProto(request, options_.ask);
+  if (!input.ok()) return input.status();
+  absl::StatusOr<AskResult> result = dialogue::Ask(*input, options_.ask);
+  if (result.ok()) ToProto(*result, response);
+  return result.status();
+}
+
 grpc::ServerUnaryReactor* DialogueServiceImpl::Ask(grpc::CallbackServerContext* context,
                                                    const ttr::v1::AskRequest* request,
                                                    ttr::v1::AskResponse* response) {
-  absl::StatusOr<AskInput> input = AskInputFromProto(*request, options_.ask);
-  if (!input.ok()) return common::FinishUnary(context, input.status());
-  absl::StatusOr<AskResult> result = dialogue::Ask(*input, options_.ask);
-  if (result.ok()) ToProto(*result, response);
-  return common::FinishUnary(context, result.status());
+  if (request->scene_regions_size() <= options_.inline_scene_regions) {
+    return common::FinishUnary(context, AskNow(*request, response));
+  }
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  if (!large_pool_.Submit([this, context, request, response, reactor] {
+        // The caller may have given up while this waited for the thread.
+        if (context->IsCancelled() || std::chrono::system_clock::now() > context->deadline()) {
+          reactor->Finish(common::ToGrpcStatus(
+              absl::DeadlineExceededError("Ask: the caller's deadline passed before it started")));
+          return;
+        }
+        reactor->Finish(common::ToGrpcStatus(AskNow(*request, response)));
+      })) {
+    context->AddTrailingMetadata("retry-after-ms", "200");
+    reactor->Finish(common::ToGrpcStatus(absl::ResourceExhaustedError(absl::StrCat(
+        "Ask: busy: ", options_.max_queued_large, " requests of more than ",
+        options_.inline_scene_regions, " scene regions are already waiting; retry after 200 ms"))));
+  }
+  return reactor;
 }
 
 grpc::ServerUnaryReactor* DialogueServiceImpl::Interpret(

@@ -8,6 +8,7 @@
 #include "services/dialogue/interpret.h"
 #include "services/dialogue/question.h"
 #include "common/arena_allocator.h"
+#include "common/worker_pool.h"
 #include "ttr/v1/dialogue.grpc.pb.h"
 
 namespace dialogue {
@@ -15,11 +16,23 @@ namespace dialogue {
 struct DialogueOptions {
   AskOptions ask;              // Question rendering (candidate limit 64, 4 listed).
   InterpretOptions interpret;  // Answer reading (typo correction on).
+  // Ask requests with more scene regions than this are large: they run on their
+  // own thread, not on one of gRPC's few callback threads (naming options over
+  // a scene of thousands of regions takes a core for a long moment; see
+  // grounding_service.h GroundLimits). Default 256.
+  int inline_scene_regions = 256;
+  // Threads that run large Ask requests. Default 1.
+  int large_threads = 1;
+  // Large Ask requests waiting; past this, RESOURCE_EXHAUSTED "Ask: busy ...". Default 32.
+  int max_queued_large = 32;
 };
 
 class DialogueServiceImpl final : public ttr::v1::DialogueService::CallbackService {
  public:
-  explicit DialogueServiceImpl(DialogueOptions options = {}) : options_(options) {
+  explicit DialogueServiceImpl(DialogueOptions options = {})
+      : options_(options),
+        large_pool_(options.large_threads < 1 ? 1 : options.large_threads,
+                    options.max_queued_large < 0 ? 0 : options.max_queued_large) {
     SetMessageAllocatorFor_Ask(&ask_allocator_);
     SetMessageAllocatorFor_Interpret(&interpret_allocator_);
   }
@@ -40,6 +53,8 @@ class DialogueServiceImpl final : public ttr::v1::DialogueService::CallbackServi
   common::ArenaMessageAllocator<ttr::v1::AskRequest, ttr::v1::AskResponse> ask_allocator_;
   common::ArenaMessageAllocator<ttr::v1::InterpretRequest, ttr::v1::InterpretResponse> interpret_allocator_;
   const DialogueOptions options_;
+  common::WorkerPool large_pool_;
+  absl::Status AskNow(const ttr::v1::AskRequest& request, ttr::v1::AskResponse* response);
 };
 
 }  // namespace dialogue
