@@ -70,27 +70,33 @@ void SceneAnnotator::Start(const ttr::v1::Scene& scene, Turn& t) {
   if (scene.regions().regions_size() == 0) return;
   // The captions as sent, each distinct one once; FillGroundRequest annotates
   // whatever this misses (captions past the batch limit, a rephrased description).
-  t.scene->annotation = std::make_unique<PendingAnnotate>("language.Annotate", t.deadline, &t.arena);
-  ttr::v1::AnnotateRequest& annotate = t.scene->annotation->request();
-  annotate.set_with_vectors(true);
+  std::vector<absl::string_view> texts;
   absl::flat_hash_set<absl::string_view> seen;
   auto want = [&](absl::string_view text) {
     if (text.empty() || !seen.insert(text).second) return;
     std::shared_ptr<const ttr::v1::AnnotatedPhrase> hit = Cached(text);
     if (hit != nullptr) {
       t.scene->cached.emplace(std::string(text), std::move(hit));
-    } else if (annotate.phrases_size() < kMaxPhrasesPerAnnotate) {
-      annotate.add_phrases(text.data(), text.size());
+    } else if (texts.size() < static_cast<size_t>(kMaxPhrasesPerAnnotate)) {
+      texts.push_back(text);
     }
   };
   // An Observe already knows the description (an Instruct learns it from the parse).
   want(t.s.description());
   for (const ttr::v1::Region& r : scene.regions().regions()) want(r.caption());
-  if (annotate.phrases_size() == 0) {  // Everything was cached.
-    t.scene->annotation.reset();
-    return;
+  if (texts.empty()) return;  // Everything was cached.
+  const size_t calls = texts.size() > static_cast<size_t>(kSplitAnnotateOver) ? kEarlyAnnotateCalls : 1;
+  const size_t per_call = (texts.size() + calls - 1) / calls;
+  for (size_t from = 0; from < texts.size(); from += per_call) {
+    auto call = std::make_unique<PendingAnnotate>("language.Annotate", t.deadline, &t.arena);
+    ttr::v1::AnnotateRequest& annotate = call->request();
+    annotate.set_with_vectors(true);
+    for (size_t i = from; i < std::min(texts.size(), from + per_call); ++i) {
+      annotate.add_phrases(texts[i].data(), texts[i].size());
+    }
+    StartAnnotate(backends_, call.get());
+    t.scene->annotations.push_back(std::move(call));
   }
-  StartAnnotate(backends_, t.scene->annotation.get());
 }
 
 absl::Status SceneAnnotator::TakeRegions(const ttr::v1::Scene& scene, Turn& t) {
@@ -127,14 +133,14 @@ absl::Status SceneAnnotator::Collect(Turn& t, Annotations* a) {
   // and whatever those miss, in batches of at most kMaxPhrasesPerAnnotate. The
   // missing batches go out before the early one is waited for, so the
   // description (known only after the parse) overlaps the captions' annotation.
-  PendingAnnotate* early =
-      t.scene != nullptr && t.scene->annotation != nullptr ? t.scene->annotation.get() : nullptr;
+  std::vector<std::unique_ptr<PendingAnnotate>> early;
+  if (t.scene != nullptr) early = std::move(t.scene->annotations);
   if (t.description != nullptr && t.description->text() == s.description()) {
     a->by_text.emplace(s.description(), t.description);
   }
   if (t.scene != nullptr) a->cached.insert(t.scene->cached.begin(), t.scene->cached.end());
-  if (early != nullptr) {
-    for (const std::string& text : early->request().phrases()) a->by_text.emplace(text, nullptr);
+  for (const auto& call : early) {
+    for (const std::string& text : call->request().phrases()) a->by_text.emplace(text, nullptr);
   }
   std::vector<absl::string_view> missing;
   auto need = [&](absl::string_view text) {
@@ -159,7 +165,7 @@ absl::Status SceneAnnotator::Collect(Turn& t, Annotations* a) {
     }
     StartAnnotate(backends_, batches.back().get());
   }
-  if (early != nullptr) batches.push_back(std::move(t.scene->annotation));
+  for (auto& call : early) batches.push_back(std::move(call));
   for (const auto& batch : batches) {
     TTR_RETURN_IF_ERROR(batch->Wait());
     TTR_RETURN_IF_ERROR(CollectAnnotations(batch->request(), batch->response(), &a->by_text));

@@ -13,6 +13,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "absl/container/flat_hash_map.h"
 #include "absl/status/status.h"
@@ -31,6 +32,12 @@ struct Turn;
 
 // Phrases per Annotate call (the language service takes at most 1024).
 inline constexpr int kMaxPhrasesPerAnnotate = 1000;
+// The scene's captions annotated as it arrives (the rest after the parse) go
+// out in this many calls when there are more than kSplitAnnotateOver: the
+// language service runs each large call on one of its 2 large-batch threads, so
+// one call would leave the second core idle (1,000 cold captions: ~2x faster).
+inline constexpr int kEarlyAnnotateCalls = 2;
+inline constexpr int kSplitAnnotateOver = 64;
 
 using PendingCaption = PendingCall<ttr::v1::CaptionRequest, ttr::v1::CaptionResponse>;
 using PendingAnnotate = PendingCall<ttr::v1::AnnotateRequest, ttr::v1::AnnotateResponse>;
@@ -40,7 +47,7 @@ using PendingAnnotate = PendingCall<ttr::v1::AnnotateRequest, ttr::v1::AnnotateR
 // captions (nothing to caption).
 struct SceneWork {
   std::unique_ptr<PendingCaption> caption;
-  std::unique_ptr<PendingAnnotate> annotation;
+  std::vector<std::unique_ptr<PendingAnnotate>> annotations;
   // Captions the session's annotation cache already had (held for the turn).
   absl::flat_hash_map<std::string, std::shared_ptr<const ttr::v1::AnnotatedPhrase>> cached;
 };

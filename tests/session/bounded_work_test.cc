@@ -48,7 +48,9 @@ class BoundedWorkTest : public ::testing::Test {
     task.add_arguments()->set_role(ROLE_OBJECT);
     task.mutable_arguments(0)->set_text("the cup");
     h_.language.tasks[kBring] = task;
-    h_.language.hold_phrases_over = 100;  // Large scenes' Annotate calls wait for us.
+    // Large scenes' Annotate calls wait for us (a 200-region scene's captions go
+    // out in two calls of 100).
+    h_.language.hold_phrases_over = 50;
   }
   grpc::Status Resolve(const ResolveRequest& request, absl::Duration deadline,
                        std::multimap<std::string, std::string>* trailers = nullptr) {
@@ -79,7 +81,7 @@ class BoundedWorkTest : public ::testing::Test {
 TEST_F(BoundedWorkTest, SmallTurnsCompleteWhileALargeTurnIsInFlightAndMoreLargeOnesAreRefused) {
   auto large = std::async(std::launch::async,
                           [&] { return Resolve(Instruct("big-1", 200), absl::Seconds(30)); });
-  ASSERT_TRUE(WaitForHeld(1));
+  ASSERT_TRUE(WaitForHeld(2));
 
   std::multimap<std::string, std::string> trailers;
   const grpc::Status refused = Resolve(Instruct("big-2", 200), absl::Seconds(30), &trailers);
@@ -95,7 +97,7 @@ TEST_F(BoundedWorkTest, SmallTurnsCompleteWhileALargeTurnIsInFlightAndMoreLargeO
     const grpc::Status small = Resolve(Instruct("small-" + std::to_string(i), 2), absl::Seconds(30));
     EXPECT_TRUE(small.ok()) << small.error_message();
   }
-  EXPECT_EQ(h_.language.held_calls(), 1);
+  EXPECT_EQ(h_.language.held_calls(), 2);
   h_.language.ReleaseHeld();
   const grpc::Status done = large.get();
   EXPECT_TRUE(done.ok()) << done.error_message();
