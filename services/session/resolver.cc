@@ -52,14 +52,28 @@ Resolver::Resolver(const ResolverOptions& options, const Backends* backends, Ses
       clock_(clock),
       runner_(options, backends, map, random != nullptr ? random : SystemRandom::Get(), clock) {}
 
-absl::Mutex& Resolver::RobotMutex(const std::string& robot_id) {
-  return robot_mutexes_[TurnSeed(robot_id, 0) % robot_mutexes_.size()];
+Resolver::RobotLock::RobotLock(Resolver* resolver, const std::string& robot_id)
+    : resolver_(resolver), robot_id_(robot_id) {
+  {
+    absl::MutexLock lock(&resolver_->robots_mu_);
+    std::unique_ptr<RobotMutex>& m = resolver_->robot_mutexes_[robot_id_];
+    if (m == nullptr) m = std::make_unique<RobotMutex>();
+    ++m->users;
+    mutex_ = m.get();
+  }
+  mutex_->mu.Lock();
+}
+
+Resolver::RobotLock::~RobotLock() {
+  mutex_->mu.Unlock();
+  absl::MutexLock lock(&resolver_->robots_mu_);
+  if (--mutex_->users == 0) resolver_->robot_mutexes_.erase(robot_id_);
 }
 
 absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::ResolveRequest& request,
                                                            absl::Time deadline) {
   const std::string& robot = request.robot_id();
-  absl::MutexLock lock(&RobotMutex(robot));
+  RobotLock lock(this, robot);
   // Real time (the deadline is the gRPC one). Waited for a worker or this robot's previous turn.
   if (absl::Now() >= deadline) {
     return absl::DeadlineExceededError(absl::StrCat(
@@ -117,7 +131,7 @@ absl::StatusOr<ttr::v1::SessionInfo> Resolver::GetSession(const std::string& rob
 }
 
 absl::StatusOr<bool> Resolver::EndSession(const std::string& robot_id) {
-  absl::MutexLock lock(&RobotMutex(robot_id));
+  RobotLock lock(this, robot_id);
   return store_->Delete(robot_id);
 }
 

@@ -12,8 +12,10 @@
 #define TTR_SERVICES_SESSION_RESOLVER_H_
 
 #include <array>
+#include <memory>
 #include <string>
 
+#include "absl/container/flat_hash_map.h"
 #include "absl/status/statusor.h"
 #include "absl/synchronization/mutex.h"
 #include "absl/time/time.h"
@@ -52,12 +54,33 @@ class Resolver {
                                                              const std::string& page_token);
 
  private:
-  absl::Mutex& RobotMutex(const std::string& robot_id);
+  // One mutex per robot with a turn in progress (made on first use, dropped by
+  // the last holder), so that turns of one robot run one at a time and turns of
+  // different robots never wait for each other: a fixed set of striped mutexes
+  // made a small turn wait for a 10,000-region turn of a robot on its stripe.
+  struct RobotMutex {
+    absl::Mutex mu;
+    int users = 0;  // Holders and waiters; guarded by robots_mu_.
+  };
+  class RobotLock {
+   public:
+    RobotLock(Resolver* resolver, const std::string& robot_id);
+    ~RobotLock();
+    RobotLock(const RobotLock&) = delete;
+    RobotLock& operator=(const RobotLock&) = delete;
+
+   private:
+    Resolver* resolver_;
+    std::string robot_id_;
+    RobotMutex* mutex_;
+  };
 
   const ResolverOptions options_;
   SessionStore* const store_;
   common::Clock* const clock_;
-  std::array<absl::Mutex, 64> robot_mutexes_;
+  absl::Mutex robots_mu_;
+  absl::flat_hash_map<std::string, std::unique_ptr<RobotMutex>> robot_mutexes_
+      ABSL_GUARDED_BY(robots_mu_);
   TurnRunner runner_;
 };
 
