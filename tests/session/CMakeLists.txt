@@ -25,3 +25,11 @@ ttr_cc_test(NAME session_authorization_test SRCS authorization_test.cc
        language_lib dialogue_service LABELS unit)
 ttr_cc_test(NAME session_bounded_work_test SRCS bounded_work_test.cc
   DEPS session_service ttr_common_server language_lib dialogue_service LABELS unit)
+# One cold Resolve over 100 ... 10,000 regions of distinct captions against a real ttr-stack.
+ttr_cc_benchmark(NAME large_scene_benchmark SRCS large_scene_benchmark.cc
+  DEPS ttr_test_util ttr_grpc_tools ttr_protos)
+# Large scenes and the 10,000-region attack against a real ttr-stack (loopback, free port).
+ttr_cc_test(NAME session_large_scene_test SRCS large_scene_test.cc
+  DEPS ttr_test_util ttr_grpc_tools ttr_protos LABELS e2e)
+add_dependencies(session_large_scene_test ttr-stack)
+set_tests_properties(session_large_scene_test PROPERTIES TIMEOUT 240)

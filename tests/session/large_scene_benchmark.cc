@@ -1,0 +1,90 @@
+// One cold Resolve (an Instruct whose scene's captions were never seen before)
+// against a real ttr-stack started as a child process on a free loopback port,
+// over 100 ... 10,000 regions of distinct captions (tests/session/distinct_scene.h).
+// Reports wall time per turn, client side (what a robot waits), and the state.
+//   build/bench/large_scene_benchmark      (TTR_BIN_DIR, default build/bin)
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "benchmark/benchmark.h"
+#include "clients/grpc_tools.h"
+#include "tests/common/subprocess.h"
+#include "tests/session/distinct_scene.h"
+#include "ttr/v1/session.grpc.pb.h"
+
+namespace {
+
+struct Stack {
+  testing_util::StartedServer server;
+  std::unique_ptr<ttr::v1::SessionService::Stub> stub;
+  std::string error;
+};
+
+std::unique_ptr<Stack> stack_holder;  // Reset at exit: stops the child (SIGKILL by its PID).
+
+Stack& GetStack() {
+  static Stack* s = [] {
+    stack_holder = std::make_unique<Stack>();
+    Stack* s = stack_holder.get();
+    auto started = testing_util::StartServer("ttr-stack");
+    if (!started.ok()) {
+      s->error = std::string(started.status().message());
+      return s;
+    }
+    s->server = std::move(*started);
+    auto channel = clients::InsecureChannel(s->server.address());
+    if (!clients::WaitUntilServing(*channel, {"ttr.v1.SessionService"}, absl::Seconds(60)).ok()) {
+      s->error = "ttr-stack did not become SERVING";
+    }
+    s->stub = ttr::v1::SessionService::NewStub(channel);
+    return s;
+  }();
+  return *s;
+}
+
+void BM_ColdInstructDistinctCaptions(benchmark::State& state) {
+  Stack& stack = GetStack();
+  if (!stack.error.empty()) {
+    state.SkipWithError(stack.error.c_str());
+    return;
+  }
+  const int regions = static_cast<int>(state.range(0));
+  static uint64_t seed = 1000;
+  int errors = 0, questions = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    ttr::v1::ResolveRequest request;
+    request.set_robot_id("bench-" + std::to_string(seed));
+    request.mutable_instruct()->set_instruction("bring me the red cup");
+    *request.mutable_instruct()->mutable_scene() = testing_util::DistinctCaptionScene(regions, ++seed);
+    ttr::v1::ResolveResponse response;
+    grpc::ClientContext context;
+    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
+    state.ResumeTiming();
+    const grpc::Status status = stack.stub->Resolve(&context, request, &response);
+    if (!status.ok()) ++errors;
+    if (response.has_question()) ++questions;
+  }
+  state.counters["errors"] = errors;
+  state.counters["questions"] = questions;
+}
+
+// Few iterations for the big scenes: a turn there takes hundreds of milliseconds.
+BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(100)->Iterations(30)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(200)->Iterations(20)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(500)->Iterations(10)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(1000)->Iterations(10)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(2000)->Iterations(5)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(5000)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(10000)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  stack_holder.reset();
+  return 0;
+}
