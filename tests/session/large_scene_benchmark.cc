@@ -1,9 +1,15 @@
 // One cold Resolve (an Instruct whose scene's captions were never seen before)
 // against a real ttr-stack started as a child process on a free loopback port,
 // over 100 ... 10,000 regions of distinct captions (tests/session/distinct_scene.h).
-// Reports wall time per turn, client side (what a robot waits), and the state.
+// Reports wall time per turn, client side (what a robot waits), the server's
+// CPU time per turn (all threads, from /proc), errors and questions asked.
 //   build/bench/large_scene_benchmark      (TTR_BIN_DIR, default build/bin)
+#include <unistd.h>
+
 #include <chrono>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <memory>
 #include <string>
 
@@ -14,6 +20,21 @@
 #include "ttr/v1/session.grpc.pb.h"
 
 namespace {
+
+// CPU seconds (user + system) the process `pid` has used, from /proc.
+double ProcessCpuSeconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Fields after the ")" that ends the command name: state is field 3, utime 14, stime 15.
+  std::istringstream rest(stat.substr(stat.rfind(')') + 2));
+  std::string field;
+  double utime = 0, stime = 0;
+  for (int i = 3; i <= 15 && rest >> field; ++i) {
+    if (i == 14) utime = std::stod(field);
+    if (i == 15) stime = std::stod(field);
+  }
+  return (utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
 
 struct Stack {
   testing_util::StartedServer server;
@@ -52,6 +73,7 @@ void BM_ColdInstructDistinctCaptions(benchmark::State& state) {
   const int regions = static_cast<int>(state.range(0));
   static uint64_t seed = 1000;
   int errors = 0, questions = 0;
+  const double cpu_before = ProcessCpuSeconds(stack.server.process->pid());
   for (auto _ : state) {
     state.PauseTiming();
     ttr::v1::ResolveRequest request;
@@ -66,6 +88,11 @@ void BM_ColdInstructDistinctCaptions(benchmark::State& state) {
     if (!status.ok()) ++errors;
     if (response.has_question()) ++questions;
   }
+  // What the server spent per turn on all its threads (the machine is shared:
+  // wall time includes waiting for other processes' work).
+  state.counters["server_cpu_ms"] =
+      1000 * (ProcessCpuSeconds(stack.server.process->pid()) - cpu_before) /
+      static_cast<double>(state.iterations());
   state.counters["errors"] = errors;
   state.counters["questions"] = questions;
 }
