@@ -81,9 +81,12 @@ class ClusterIndex {
       const uint64_t pair = (static_cast<uint64_t>(t) << 32) | static_cast<uint32_t>(term);
       auto [it, inserted] = names_.try_emplace(pair, false);
       if (inserted) it->second = NamesObject(*other.object, *terms_[term].object, lexicon_);
-      if (it->second) out->insert(out->end(), other.clusters.begin(), other.clusters.end());
+      if (!it->second) continue;
+      // Each term's clusters are in creation order: merge, do not sort.
+      const size_t before = out->size();
+      out->insert(out->end(), other.clusters.begin(), other.clusters.end());
+      std::inplace_merge(out->begin(), out->begin() + before, out->end());
     }
-    std::sort(out->begin(), out->end());
   }
 
  private:
@@ -107,8 +110,19 @@ int FindCluster(const std::vector<Cluster>& clusters, const std::vector<int>& ca
                 float* overlap) {
   int best = -1;
   *overlap = 0;
+  // A box that does not overlap a cluster's union box overlaps none of its
+  // members: IoU is 0 and containment at most a rounding error of the union
+  // (so the test needs containment >= 0.001), which passes neither threshold.
+  // Scenes of thousands of look-alikes side by side need it.
+  const bool disjoint_fails = p.containment >= 1e-3f && p.beta >= 0;
+  const Box& r = region.box;
   for (int c : candidates) {
     const Cluster& cluster = clusters[c];
+    const Box& u = cluster.box;
+    if (disjoint_fails && !(std::min(r.x + r.w, u.x + u.w) > std::max(r.x, u.x) &&
+                            std::min(r.y + r.h, u.y + u.h) > std::max(r.y, u.y))) {
+      continue;
+    }
     float inside = 0;
     for (const Box& b : cluster.boxes) inside = std::max(inside, Containment(b, region.box));
     const float iou = IoU(cluster.box, region.box);

@@ -299,6 +299,50 @@ TEST_F(GrounderTest, RejectsNanAndInfiniteScores) {
                                Variant::kTtr).ok());
 }
 
+// 10,000 cups with boxes side by side: every stage loops over all of them.
+std::vector<Region> ManyCups() {
+  std::vector<Region> regions;
+  for (int i = 0; i < 10000; ++i) {
+    regions.push_back(MakeRegion(static_cast<float>((i % 100) * 12),
+                                 static_cast<float>((i / 100) * 12), 10, 10, "a red cup", "xao"));
+  }
+  return regions;
+}
+
+TEST_F(GrounderTest, StopsWithTheStatusItsStopGivesWithinAFewHundredRegions) {
+  const std::vector<Region> regions = ManyCups();
+  int checks = 0;
+  const common::Stop stop([&checks]() -> absl::Status {
+    return ++checks > 3 ? absl::DeadlineExceededError("Ground: the caller's deadline passed")
+                        : absl::OkStatus();
+  });
+  auto r = grounder_.Ground(Phrase("the red cup", "xao"), regions, Variant::kTtr, nullptr, stop);
+  EXPECT_EQ(r.status().code(), absl::StatusCode::kDeadlineExceeded);
+  EXPECT_EQ(r.status().message(), "Ground: the caller's deadline passed");
+  EXPECT_EQ(checks, 4);  // It stopped at the first check that said so.
+
+  const common::Stop cancelled([] { return absl::CancelledError("Ground: cancelled by the caller"); });
+  EXPECT_EQ(grounder_.Ground(Phrase("the red cup", "xao"), regions, Variant::kTtr, nullptr, cancelled)
+                .status()
+                .code(),
+            absl::StatusCode::kCancelled);
+}
+
+TEST_F(GrounderTest, AStopThatNeverSaysStopChangesNothing) {
+  const std::vector<Region> regions = ManyCups();
+  int checks = 0;
+  const common::Stop stop([&checks] {
+    ++checks;
+    return absl::OkStatus();
+  });
+  auto with = grounder_.Ground(Phrase("the red cup", "xao"), regions, Variant::kTtr, nullptr, stop);
+  auto without = grounder_.Ground(Phrase("the red cup", "xao"), regions, Variant::kTtr);
+  ASSERT_TRUE(with.ok() && without.ok());
+  EXPECT_EQ(with->state, without->state);
+  EXPECT_EQ(with->candidates.size(), without->candidates.size());
+  EXPECT_GE(checks, 10000 / 256);  // Looked at least once per 256 regions of a stage.
+}
+
 TEST_F(GrounderTest, AcceptsTenThousandRegionsAndRejectsMore) {
   std::vector<Region> regions;
   const Region proto = MakeRegion(0, 0, 10, 10, "a white plate", "xao");
