@@ -1,12 +1,27 @@
 #include "common/worker_pool.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 
 namespace common {
 
-WorkerPool::WorkerPool(int threads, int max_queued)
+WorkerPool::WorkerPool(int threads, int max_queued, int nice)
     : max_queued_(static_cast<size_t>(std::max(1, max_queued))) {
-  for (int i = 0; i < std::max(1, threads); ++i) threads_.emplace_back([this] { Run(); });
+  for (int i = 0; i < std::max(1, threads); ++i) {
+    threads_.emplace_back([this, nice] {
+      if (nice > 0) {  // Best effort: a failure leaves the thread at its priority.
+        const id_t tid = static_cast<id_t>(syscall(SYS_gettid));
+        errno = 0;
+        const int now = getpriority(PRIO_PROCESS, tid);
+        if (errno == 0) setpriority(PRIO_PROCESS, tid, std::min(19, now + nice));
+      }
+      Run();
+    });
+  }
 }
 
 WorkerPool::~WorkerPool() {

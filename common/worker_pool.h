@@ -18,8 +18,10 @@ namespace common {
 
 class WorkerPool {
  public:
-  // Starts `threads` (>= 1) workers; at most `max_queued` tasks wait.
-  WorkerPool(int threads, int max_queued);
+  // Starts `threads` (>= 1) workers; at most `max_queued` tasks wait. `nice` > 0
+  // lowers the workers' scheduling priority by that much (Linux per-thread nice),
+  // for pools of large work that must not crowd out small calls.
+  WorkerPool(int threads, int max_queued, int nice = 0);
   // Runs the tasks already queued, then joins the workers.
   ~WorkerPool();
 

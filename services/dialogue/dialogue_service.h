@@ -23,6 +23,8 @@ struct DialogueOptions {
   int inline_scene_regions = 256;
   // Threads that run large Ask requests. Default 1.
   int large_threads = 1;
+  // Niceness added to those threads, so small calls win the CPU. Default 5.
+  int large_nice = 5;
   // Large Ask requests waiting; past this, RESOURCE_EXHAUSTED "Ask: busy ...". Default 32.
   int max_queued_large = 32;
 };
@@ -32,7 +34,8 @@ class DialogueServiceImpl final : public ttr::v1::DialogueService::CallbackServi
   explicit DialogueServiceImpl(DialogueOptions options = {})
       : options_(options),
         large_pool_(options.large_threads < 1 ? 1 : options.large_threads,
-                    options.max_queued_large < 0 ? 0 : options.max_queued_large) {
+                    options.max_queued_large < 0 ? 0 : options.max_queued_large,
+                    options.large_nice) {
     SetMessageAllocatorFor_Ask(&ask_allocator_);
     SetMessageAllocatorFor_Interpret(&interpret_allocator_);
   }

@@ -92,7 +92,8 @@ GroundingServiceImpl::GroundingServiceImpl(std::unique_ptr<Lexicon> lexicon,
       grounder_(lexicon_.get(), params, options),
       description_cache_("description", metrics),
       limits_(limits),
-      large_pool_(std::max(1, limits.large_threads), std::max(0, limits.max_queued_large)) {
+      large_pool_(std::max(1, limits.large_threads), std::max(0, limits.max_queued_large),
+                  limits.large_nice) {
   SetMessageAllocatorFor_Ground(&ground_allocator_);
 }
 

@@ -29,6 +29,8 @@ struct GroundLimits {
   int inline_regions = 256;
   // Threads that run large requests. Default 1.
   int large_threads = 1;
+  // Niceness added to those threads, so small calls win the CPU. Default 5.
+  int large_nice = 5;
   // Large requests waiting for a thread; past this, RESOURCE_EXHAUSTED "Ground:
   // busy ... retry after N ms" (trailer retry-after-ms). Default 32.
   int max_queued_large = 32;

@@ -69,7 +69,8 @@ LanguageServiceImpl::LanguageServiceImpl(std::unique_ptr<Analyzer> analyzer, Cla
       own_pool_(large_batch_pool != nullptr
                     ? nullptr
                     : std::make_unique<common::WorkerPool>(limits.large_batch_threads,
-                                                           limits.max_queued_large_batches)),
+                                                           limits.max_queued_large_batches,
+                                                           limits.large_batch_nice)),
       large_batches_(large_batch_pool != nullptr ? large_batch_pool : own_pool_.get()) {
   SetMessageAllocatorFor_ParseInstruction(&parse_instruction_allocator_);
   SetMessageAllocatorFor_Annotate(&annotate_allocator_);

@@ -25,6 +25,8 @@ struct AnnotateLimits {
   int inline_phrases = 32;
   // Threads that run large batches (each batch on one thread). Default 2.
   int large_batch_threads = 2;
+  // Niceness added to those threads, so small calls win the CPU. Default 5.
+  int large_batch_nice = 5;
   // Large batches waiting for a thread; past this, RESOURCE_EXHAUSTED "busy ...
   // retry after N ms" (trailer retry-after-ms). Default 32.
   int max_queued_large_batches = 32;
