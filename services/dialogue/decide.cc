@@ -93,7 +93,31 @@ bool StrongNo(const Reading& r) {
   return false;
 }
 
-Cue YesNo(const Reading& r) { return StrongNo(r) ? Cue::kNo : r.tags.LastYesNo(); }
+// "that's the ...", "that's my ...", "it's the ..." (not "that's the one"):
+// a yes only by naming the offered object. After a no it says what the offered
+// object is ("no, that's my dad's", "no, that's the polyester one").
+bool NamingYes(const Reading& r, size_t pos) {
+  auto at = [&](size_t k) -> const std::string& {
+    static const std::string* empty = new std::string();
+    return k < r.tokens.size() ? r.tokens[k] : *empty;
+  };
+  const std::string& verb = at(pos + 1);
+  const std::string& det = at(pos + 2);
+  return (at(pos) == "that" || at(pos) == "it") && (verb == "'s" || verb == "is") &&
+         (det == "the" || det == "my") && at(pos + 3) != "one" && !at(pos + 3).empty();
+}
+
+Cue YesNo(const Reading& r) {
+  if (StrongNo(r)) return Cue::kNo;
+  Cue last = Cue::kNone;
+  bool saw_no = false;
+  for (const auto& [pos, cue] : r.tags.cues) {
+    if (cue == Cue::kNo) saw_no = true;
+    if (cue == Cue::kYes && saw_no && NamingYes(r, pos)) continue;
+    if (cue == Cue::kYes || cue == Cue::kNo) last = cue;
+  }
+  return last;
+}
 
 // "neither, they're both wrong", "none of them, any other cup": a no that
 // rejects every offered candidate outweighs a don't-care word, unless a yes follows.

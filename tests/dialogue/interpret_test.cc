@@ -203,6 +203,15 @@ TEST(InterpretTest, NegatingTheOneOfAClauseIsADenial) {
             Act::kRephrase);
 }
 
+TEST(InterpretTest, AfterANoSayingWhatTheOfferedObjectIsDenies) {
+  const std::vector<dialogue::Candidate> one = {Cand("a jacket", 200)};
+  for (const char* answer : {"no, that's the polyester one", "nah, that's my dad's"}) {
+    EXPECT_EQ(Read(State::kANF, "the wool jacket", one, answer).act, Act::kDeny) << answer;
+  }
+  EXPECT_EQ(Read(State::kANF, "the wool jacket", one, "no wait, that's the one").act, Act::kAffirm);
+  EXPECT_EQ(Read(State::kANF, "the wool jacket", one, "that's my jacket").act, Act::kAffirm);
+}
+
 TEST(InterpretTest, NewDescriptionIsRephrase) {
   Interpretation r = Read(State::kAA, "the cup", kRedWhite, "no, the mug next to the laptop");
   EXPECT_EQ(r.act, Act::kRephrase);
