@@ -24,6 +24,7 @@ struct Scan {
   bool after_preposition = false;
   bool in_goal = false;  // "bring it to the kitchen": words that say where, not which.
   bool in_predicate = false;  // After "it's", "that one is": a comment on the offered object.
+  bool about_offer = false;   // The comment's subject is the offered object ("that one's got").
 
   const std::string& At(size_t i) const {
     static const std::string* empty = new std::string();
@@ -199,6 +200,12 @@ bool SubjectOfAStatement(const Scan& s, size_t i) {
 // word, new object or unknown word.
 void TakeContentWord(Scan* s, size_t i) {
   const std::string& t = s->tokens[i];
+  // "that one's got a flat tyre": a comment, not a description; where it is
+  // ("it's beside the table") still says which.
+  if (s->about_offer && !s->after_preposition) {
+    s->out.unknown_words.push_back(t);
+    return;
+  }
   const std::string s_word = Singular(t);
   if (!s->after_preposition && s->cues.IsOneWord(s->At(i + 1)) && !IsObjectWord(s->ctx, t)) {
     s->out.attributes.push_back(t);  // "the mauve one".
@@ -344,16 +351,37 @@ bool OpensPredicate(const Scan& s, size_t i) {
   return !s.cues.IsFiller(prev);
 }
 
+// True when tokens[i] opens a comment whose subject is the offered object:
+// "that one's got a flat tyre", "it's for the meeting", "that won't cut the
+// loaf", "that's the corded one" (it, that, this, they, those, these, "that
+// one", then a verb). Its nouns are not what the person wants.
+bool OpensCommentOnOffer(const Scan& s, size_t i) {
+  const std::string& t = s.tokens[i];
+  if (t != "'s" && t != "is" && t != "are" && t != "'re" && t != "was" && t != "has" &&
+      t != "have" && t != "'ve" && t != "got" && t != "wo" && t != "will" && t != "'ll" &&
+      t != "ca" && t != "can" && t != "does" && t != "doesn" && t != "did" && t != "would") {
+    return false;
+  }
+  const std::string& prev = i > 0 ? s.tokens[i - 1] : "";
+  const std::string& prev2 = i > 1 ? s.tokens[i - 2] : "";
+  if (prev == "it" || prev == "they" || prev == "those" || prev == "these" || prev == "that" ||
+      prev == "this") {
+    return true;
+  }
+  return s.cues.IsOneWord(prev) && (prev2 == "that" || prev2 == "this");
+}
+
 // One token of the scan; returns the index of the last token it used.
 size_t ScanToken(Scan* s, size_t i) {
   const std::string& t = s->tokens[i];
-  if (t == "but" || t == "and") s->in_predicate = false;
+  if (t == "but" || t == "and") s->in_predicate = s->about_offer = false;
   if (OpensPredicate(*s, i)) s->in_predicate = true;  // Also inside a cue ("that's my").
+  if (OpensCommentOnOffer(*s, i)) s->in_predicate = s->about_offer = true;
   if (s->tags.per_token[i] != Cue::kNone && !s->SideRight(i)) return i;
   if (IsPunct(t)) {
     s->after_preposition = false;
     s->in_goal = false;
-    s->in_predicate = false;
+    s->in_predicate = s->about_offer = false;
     return i;
   }
   if (s->in_predicate && OpensPredicate(*s, i)) return i;

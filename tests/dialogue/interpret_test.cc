@@ -212,6 +212,13 @@ TEST(InterpretTest, AfterANoSayingWhatTheOfferedObjectIsDenies) {
   EXPECT_EQ(Read(State::kANF, "the wool jacket", one, "that's my jacket").act, Act::kAffirm);
 }
 
+TEST(InterpretTest, ACommentOnTheOfferedObjectIsNoDescription) {
+  const std::vector<dialogue::Candidate> one = {Cand("a blue bicycle", 200)};
+  EXPECT_EQ(Read(State::kIMA, "the bike", one, "no, that one's got a flat tyre").act, Act::kDeny);
+  // Where "it" is still says which one is wanted.
+  EXPECT_EQ(Read(State::kIMA, "the bike", one, "not quite, it's beside the shed").act, Act::kRephrase);
+}
+
 TEST(InterpretTest, NewDescriptionIsRephrase) {
   Interpretation r = Read(State::kAA, "the cup", kRedWhite, "no, the mug next to the laptop");
   EXPECT_EQ(r.act, Act::kRephrase);
