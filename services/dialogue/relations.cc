@@ -59,10 +59,19 @@ bool SideOf(const Box& s, const Box& l, bool left) {
   return beyond && dx >= dy;
 }
 
+// A flat support seen from above or at an angle (a tray, a clipboard, a
+// board): the thing lying on it shows inside its box, wholly, and is much
+// smaller than it.
+bool LiesOn(const Box& s, const Box& l) {
+  const float inside = OverlapX(s, l) * OverlapY(s, l);
+  return inside + kSlack >= 0.9f * s.w * s.h && s.w * s.h <= 0.25f * l.w * l.h;
+}
+
 bool On(const Box& s, const Box& l, const RelationOptions& o) {
-  return OverlapX(s, l) + kSlack >= o.min_stack_overlap * s.w && CenterY(s) < CenterY(l) &&
-         s.bottom() + kSlack >= l.y - o.on_bottom_tolerance * s.h &&
-         s.bottom() <= l.y + o.on_max_sink * l.h + kSlack;
+  return (OverlapX(s, l) + kSlack >= o.min_stack_overlap * s.w && CenterY(s) < CenterY(l) &&
+          s.bottom() + kSlack >= l.y - o.on_bottom_tolerance * s.h &&
+          s.bottom() <= l.y + o.on_max_sink * l.h + kSlack) ||
+         LiesOn(s, l);
 }
 
 }  // namespace
@@ -105,7 +114,8 @@ bool HasRelation(const Box& s, const Box& l, Relation relation, const RelationOp
              s.bottom() > l.bottom() && GapY(s, l) == 0;
     case Relation::kBehind:
       return OverlapX(s, l) + kSlack >= o.min_depth_overlap * std::min(s.w, l.w) &&
-             s.bottom() < l.bottom() && OverlapY(s, l) > 0 && !On(s, l, o);
+             s.bottom() < l.bottom() && (OverlapY(s, l) > 0 || GapY(s, l) <= 0.5f * s.h) &&
+             !On(s, l, o);  // Farther back shows higher up, perhaps a little apart.
     case Relation::kNear: {
       const float gap = std::hypot(GapX(s, l), GapY(s, l));
       return gap <= o.near_max_gap * (s.w + s.h + l.w + l.h) / 4 + kSlack;

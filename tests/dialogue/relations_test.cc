@@ -17,6 +17,19 @@ const RelationOptions kOptions;
 bool Rel(const Box& s, const Box& l, Relation r) { return HasRelation(s, l, r, kOptions); }
 
 // Two 100x100 boxes side by side: the gap limit is 0.5 x mean width = 50.
+TEST(RelationsTest, AThingWhollyInsideAMuchLargerFlatBoxLiesOnIt) {
+  const Box clipboard{380, 200, 150, 120};
+  EXPECT_TRUE(Rel({400, 255, 90, 25}, clipboard, Relation::kOn));   // A thermometer on it.
+  EXPECT_FALSE(Rel({120, 250, 90, 25}, clipboard, Relation::kOn));  // Beside it.
+  EXPECT_FALSE(Rel({390, 210, 130, 100}, clipboard, Relation::kOn)); // Nearly as large: not lying on it.
+}
+
+TEST(RelationsTest, BehindAllowsASmallGapAbove) {
+  const Box board{250, 280, 200, 60};
+  EXPECT_TRUE(Rel({300, 150, 70, 100}, board, Relation::kBehind));   // 30 px above it.
+  EXPECT_FALSE(Rel({300, 40, 70, 100}, board, Relation::kBehind));   // Far above: not behind.
+}
+
 TEST(RelationsTest, NextToAllowsAGapOfHalfTheMeanWidth) {
   const Box subject{0, 0, 100, 100};
   EXPECT_TRUE(Rel(subject, {150, 0, 100, 100}, Relation::kNextTo));   // gap 50
