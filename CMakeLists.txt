@@ -35,6 +35,7 @@ option(TTR_JEMALLOC "Link the binaries against jemalloc" ON)
 option(TTR_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang 14 and libfuzzer-14-dev)" OFF)
 if(TTR_JEMALLOC)
   pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
+  add_library(ttr_jemalloc_conf OBJECT common/jemalloc_conf.cc)  # Linked by ttr_cc_binary.
 endif()
 find_library(WORDNET_LIBRARY NAMES wordnet REQUIRED)
 find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)

@@ -26,3 +26,10 @@ add_test(NAME python_client_test
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(python_client_test PROPERTIES LABELS e2e TIMEOUT 300
   ENVIRONMENT "TTR_BIN_DIR=${PROJECT_BINARY_DIR}/bin;TTR_BUILD_DIR=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
+
+# Session memory probe (issue 14): 100 x 2,500-region sessions on a real ttr-stack.
+add_test(NAME session_memory_probe
+  COMMAND sh -c "${gen_shell} && ${TTR_PYTHON3} -m pytest -q -s -p no:cacheprovider tests/probes/session_memory_probe.py"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(session_memory_probe PROPERTIES LABELS e2e TIMEOUT 300
+  ENVIRONMENT "TTR_BIN_DIR=${PROJECT_BINARY_DIR}/bin;TTR_BUILD_DIR=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
