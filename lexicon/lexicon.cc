@@ -295,7 +295,10 @@ std::vector<std::string> Lexicon::AttributeWordList() const {
 // --- Nouns --------------------------------------------------------------------
 
 std::string Lexicon::Singular(absl::string_view noun) const {
-  auto [prefix, w] = SplitLastWord(absl::AsciiStrToLower(noun));
+  // Not a structured binding: C++17 lambdas cannot capture those (clang rejects it).
+  const std::pair<std::string, std::string> split = SplitLastWord(absl::AsciiStrToLower(noun));
+  const std::string& prefix = split.first;
+  const std::string& w = split.second;
   auto single = [&](std::string s) { return prefix + s; };
   if (auto it = singular_of_.find(w); it != singular_of_.end()) return single(it->second);
   if (w.size() <= 3 || plural_of_.contains(w) || synonym_group_.contains(w) ||
@@ -312,7 +315,9 @@ std::string Lexicon::Singular(absl::string_view noun) const {
 }
 
 std::string Lexicon::Plural(absl::string_view noun) const {
-  auto [prefix, w] = SplitLastWord(absl::AsciiStrToLower(noun));
+  const std::pair<std::string, std::string> split = SplitLastWord(absl::AsciiStrToLower(noun));
+  const std::string& prefix = split.first;
+  const std::string& w = split.second;
   if (w.empty()) return prefix;
   if (auto it = plural_of_.find(w); it != plural_of_.end()) return prefix + it->second;
   auto ends = [&](absl::string_view suffix) { return absl::EndsWith(w, suffix); };
