@@ -33,6 +33,15 @@ pkg_check_modules(LINKGRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
 # of the server's CPU (docs/performance.md). -DTTR_JEMALLOC=OFF links glibc's.
 option(TTR_JEMALLOC "Link the binaries against jemalloc" ON)
 option(TTR_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang 14 and libfuzzer-14-dev)" OFF)
+if(TTR_FUZZ)
+  # A fuzz build instruments every project source (coverage for libFuzzer, ASan and
+  # UBSan, a UBSan report aborts) and links ASan's allocator instead of jemalloc.
+  # Only tests/fuzz targets link libFuzzer's main (-fsanitize=fuzzer).
+  set(TTR_JEMALLOC OFF)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g -O1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(TTR_JEMALLOC)
   pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
 endif()
