@@ -23,7 +23,10 @@ ttr_cc_library(NAME dialogue_lib
        cue_tagger.cc references.cc resolve.cc decide.cc rewrite.cc interpret.cc sayings.cc
   DEPS ttr_common_phrase ttr_lexicon ttr_wordnet absl::status absl::statusor absl::strings
        absl::flat_hash_map absl::flat_hash_set)
-ttr_cc_library(NAME dialogue_service SRCS dialogue_service.cc proto_convert.cc service_factory.cc
-  DEPS dialogue_lib ttr_dialogue_proto ttr_common_status ttr_common_validation ttr_common_phrase
+ttr_cc_library(NAME dialogue_proto_convert SRCS proto_convert.cc
+  DEPS dialogue_lib ttr_dialogue_proto ttr_common_validation ttr_common_phrase absl::statusor
+       absl::strings)
+ttr_cc_library(NAME dialogue_service SRCS dialogue_service.cc service_factory.cc
+  DEPS dialogue_lib dialogue_proto_convert ttr_dialogue_proto ttr_common_status ttr_common_validation ttr_common_phrase
        absl::flags)
 ttr_cc_binary(NAME ttr-dialogue SRCS main.cc DEPS dialogue_service ttr_common_server)

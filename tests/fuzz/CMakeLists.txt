@@ -39,10 +39,10 @@ ttr_fuzz_target(NAME scene_input_fuzzer SRCS scene_input_fuzzer.cc CORPUS scene_
 ttr_fuzz_target(NAME tokenizer_fuzzer SRCS tokenizer_fuzzer.cc CORPUS tokenizer MAX_LEN 1024
   DEPS dialogue_lib ttr_lexicon)
 ttr_fuzz_target(NAME instruction_fuzzer SRCS instruction_fuzzer.cc CORPUS instruction MAX_LEN 1024
-  DEPS language_service language_lib ENV TTR_MODELS=${TTR_FUZZ_MODELS})
+  DEPS language_proto_convert language_lib ENV TTR_MODELS=${TTR_FUZZ_MODELS})
 ttr_fuzz_target(NAME answer_fuzzer SRCS answer_fuzzer.cc CORPUS answer MAX_LEN 1024
   DEPS dialogue_lib)
 ttr_fuzz_target(NAME image_decode_fuzzer SRCS image_decode_fuzzer.cc CORPUS image_decode
   MAX_LEN 65536 DEPS captioning_lib)
 ttr_fuzz_target(NAME proto_convert_fuzzer SRCS proto_convert_fuzzer.cc CORPUS proto_convert
-  DEPS grounding_proto_convert dialogue_service ttr_common_phrase)
+  DEPS grounding_proto_convert dialogue_proto_convert ttr_common_phrase)
