@@ -10,9 +10,9 @@ cd "$(dirname "$0")/.."
 launcher=()
 if command -v ccache >/dev/null 2>&1; then
   export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
-  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 \
   -DTTR_FUZZ=ON -DTTR_FUZZ_SECONDS="${TTR_FUZZ_SECONDS:-30}" "${launcher[@]}" >/dev/null
 t0=$SECONDS
 ninja -C build-fuzz -j "${TTR_JOBS:-2}" ttr_fuzzers   # Only the fuzz targets and what they link.

@@ -61,7 +61,8 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const absl::string_view text(reinterpret_cast<const char*>(data), size);
-  absl::StatusOr<common::AnnotatedPhrase> phrase = analyzer->Annotate(text, false);
+  absl::StatusOr<common::AnnotatedPhrase> phrase =
+      analyzer->Annotate(text, /*with_vectors=*/false);
   CheckStatus(phrase.status());
   absl::StatusOr<language::ParsedInstruction> parsed = analyzer->ParseInstruction(text);
   CheckStatus(parsed.status());
