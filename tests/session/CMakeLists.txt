@@ -34,4 +34,5 @@ ttr_cc_benchmark(NAME large_scene_benchmark SRCS large_scene_benchmark.cc
 ttr_cc_test(NAME session_large_scene_test SRCS large_scene_test.cc
   DEPS ttr_test_util ttr_grpc_tools ttr_protos LABELS e2e)
 add_dependencies(session_large_scene_test ttr-stack)
-set_tests_properties(session_large_scene_test PROPERTIES TIMEOUT 240)
+# Timing assertions (5 s turns, 100 ms p99): run alone, not beside other tests (ctest -j).
+set_tests_properties(session_large_scene_test PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
