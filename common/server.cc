@@ -225,6 +225,10 @@ void GrpcServer::SetServing(bool serving) {
   health->SetServingStatus("", serving);
 }
 
+void GrpcServer::SetServing(const std::string& name, bool serving) {
+  if (server_ != nullptr) server_->GetHealthCheckService()->SetServingStatus(name, serving);
+}
+
 void GrpcServer::Wait() {
   if (server_ != nullptr) server_->Wait();
 }

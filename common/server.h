@@ -79,6 +79,8 @@ class GrpcServer {
   void Wait();
   // Sets every health name (and "") SERVING or NOT_SERVING.
   void SetServing(bool serving);
+  // Sets one health name SERVING or NOT_SERVING.
+  void SetServing(const std::string& name, bool serving);
 
  private:
   GrpcServer(ServerOptions options, std::unique_ptr<grpc::Server> server, int port,

@@ -3,6 +3,7 @@
 #include "common/server_flags.h"
 #include "services/session/console/console_flags.h"
 #include "services/session/service_factory.h"
+#include "services/session/store_health.h"
 #include "spdlog/spdlog.h"
 
 int main(int argc, char** argv) {
@@ -32,6 +33,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (*console != nullptr) session::AttachConsole(console->get(), **server);
+  // NOT_SERVING while the session store does not answer (Redis down), SERVING again after.
+  auto watch = session::WatchStoreHealth(
+      [&] { return (*service)->StoreHealth(); },
+      [&](bool ok) {
+        (*server)->SetServing("ttr.v1.SessionService", ok);
+        (*server)->SetServing("", ok);
+      },
+      absl::Seconds(1));
   spdlog::info("ttr.v1.SessionService listening on {}", (*server)->bound_address());
   return common::ServeUntilSignal(**server);
 }

@@ -156,6 +156,13 @@ absl::StatusOr<bool> RedisSessionStore::CompareAndSet(const std::string& robot_i
   return (*reply)->type == REDIS_REPLY_INTEGER && (*reply)->integer == 1;
 }
 
+absl::Status RedisSessionStore::Ping() {
+  auto connection = Borrow();
+  if (!connection.ok()) return connection.status();
+  auto reply = connection->Command({"PING"});
+  return reply.ok() ? absl::OkStatus() : reply.status();
+}
+
 absl::StatusOr<bool> RedisSessionStore::Delete(const std::string& robot_id) {
   auto connection = Borrow();
   if (!connection.ok()) return connection.status();

@@ -27,6 +27,7 @@ class RedisSessionStore final : public SessionStore {
                                      const ttr::v1::StoredSession& session) override;
   absl::StatusOr<bool> Delete(const std::string& robot_id) override;
   absl::StatusOr<SessionPage> List(int page_size, const std::string& page_token) override;
+  absl::Status Ping() override;
 
  private:
   class Connection;  // A borrowed redisContext, returned to the pool on destruction.

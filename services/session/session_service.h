@@ -51,6 +51,8 @@ class SessionServiceImpl final : public ttr::v1::SessionService::CallbackService
   // The conversation library behind the RPCs (the operator console reads sessions
   // through it); nullptr until Connect().
   Resolver* resolver() const { return resolver_.get(); }
+  // Whether the session store answers (SessionStore::Ping); health follows it.
+  absl::Status StoreHealth() const { return store_->Ping(); }
 
   grpc::ServerUnaryReactor* Resolve(grpc::CallbackServerContext* context,
                                     const ttr::v1::ResolveRequest* request,

@@ -76,6 +76,10 @@ class SessionStore {
   // Up to `page_size` live sessions, continuing after `page_token` ("" = start).
   // INVALID_ARGUMENT for a token this store did not hand out.
   virtual absl::StatusOr<SessionPage> List(int page_size, const std::string& page_token) = 0;
+
+  // OK when the backend answers; UNAVAILABLE naming the store (never its
+  // address) when it does not. The memory store is always reachable.
+  virtual absl::Status Ping() { return absl::OkStatus(); }
 };
 
 // Builds the store that options.backend names. INVALID_ARGUMENT for an unknown

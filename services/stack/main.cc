@@ -8,6 +8,7 @@
 #include "services/language/service_factory.h"
 #include "services/session/console/console_flags.h"
 #include "services/session/service_factory.h"
+#include "services/session/store_health.h"
 #include "spdlog/spdlog.h"
 
 namespace {
@@ -47,6 +48,10 @@ int main(int argc, char** argv) {
   session->Connect(session::BackendsOverChannel((*server)->InProcessChannel()));
   if (console != nullptr) session::AttachConsole(console.get(), **server);
   (*server)->SetServing(true);
+  // The session service's health follows its store (Redis down -> NOT_SERVING).
+  auto watch = session::WatchStoreHealth(
+      [&] { return session->StoreHealth(); },
+      [&](bool ok) { (*server)->SetServing("ttr.v1.SessionService", ok); }, absl::Seconds(1));
   spdlog::info("ttr-stack listening on {} (5 services); stop with SIGTERM or Ctrl-C",
                (*server)->bound_address());
   return common::ServeUntilSignal(**server);

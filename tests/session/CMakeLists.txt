@@ -5,6 +5,7 @@ ttr_cc_test(NAME session_store_test SRCS session_store_test.cc DEPS session_lib 
 ttr_cc_test(NAME session_annotation_cache_test SRCS annotation_cache_test.cc DEPS session_lib LABELS unit)
 ttr_cc_test(NAME session_conversation_rules_test SRCS conversation_rules_test.cc DEPS session_lib LABELS unit)
 ttr_cc_test(NAME session_ids_test SRCS session_ids_test.cc DEPS session_lib LABELS unit)
+ttr_cc_test(NAME session_store_health_test SRCS store_health_test.cc DEPS session_lib LABELS unit)
 ttr_cc_test(NAME session_conversation_test SRCS conversation_test.cc
   DEPS session_service ttr_common_server language_lib dialogue_service LABELS unit)
 ttr_cc_test(NAME session_redis_test SRCS redis_session_test.cc

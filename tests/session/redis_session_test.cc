@@ -233,6 +233,18 @@ TEST_F(RedisSessionTest, TwoSessionServersContinueEachOthersConversationsWithout
   EXPECT_EQ(a->Resolve(stale, &unused).error_code(), grpc::StatusCode::FAILED_PRECONDITION);
 }
 
+TEST_F(RedisSessionTest, PingFollowsRedisDownAndBack) {
+  auto store = RedisStore(redis_);
+  EXPECT_TRUE(store->Ping().ok());
+  redis_.Stop();
+  const absl::Status down = store->Ping();
+  EXPECT_EQ(down.code(), absl::StatusCode::kUnavailable);
+  EXPECT_THAT(std::string(down.message()), HasSubstr("session store: redis"));
+  EXPECT_THAT(std::string(down.message()), Not(HasSubstr(redis_.address())));
+  ASSERT_TRUE(redis_.Start().ok());
+  EXPECT_TRUE(store->Ping().ok()) << store->Ping();
+}
+
 TEST_F(RedisSessionTest, RedisDownGivesUnavailableAndTheSessionIsIntactWhenItIsBack) {
   auto server = SessionServer();
   ResolveResponse q;
