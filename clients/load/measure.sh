@@ -30,22 +30,7 @@ assert keep, "data/load/scenarios.json has no 60-region scenario"
 json.dump({"scenarios": keep}, open(sys.argv[1], "w"))
 PY
 
-free_base() {  # a base port with 8 free consecutive ports
-  python3 - <<'PY'
-import socket, random
-for _ in range(200):
-    base = random.randint(20000, 60000)
-    socks = []
-    try:
-        for p in range(base, base + 8):
-            s = socket.socket(); s.bind(("127.0.0.1", p)); socks.append(s)
-        print(base); break
-    except OSError:
-        pass
-    finally:
-        for s in socks: s.close()
-PY
-}
+free_base() { python3 scripts/free_ports.py 8; }  # a base port with 8 free consecutive ports
 
 # Sum of ttr_cache_lookups_total per cache and result over the /metrics endpoints given.
 scrape() {

@@ -15,17 +15,7 @@ OUT="${1:-/tmp/ttr-soak}"
 MINUTES="${MINUTES:-30}" ROBOTS="${ROBOTS:-20}"
 mkdir -p "$OUT"
 export TTR_CAPTIONING_MODELS_DIR="$MODELS" TTR_LANGUAGE_MODELS_DIR="$MODELS"
-export TTR_BASE_PORT=$(python3 -c '
-import socket, random
-for _ in range(200):
-    base = random.randint(20000, 60000); socks = []
-    try:
-        for p in range(base, base + 8):
-            s = socket.socket(); s.bind(("127.0.0.1", p)); socks.append(s)
-        print(base); break
-    except OSError: pass
-    finally:
-        for s in socks: s.close()')
+export TTR_BASE_PORT=$(python3 scripts/free_ports.py 8)
 export TTR_RUN_DIR="$OUT/run" TTR_BIN_DIR="$BIN" TTR_LOG_LEVEL=warn
 trap 'deploy/local/stack.sh stop >/dev/null 2>&1 || true' EXIT
 deploy/local/stack.sh start --redis >/dev/null

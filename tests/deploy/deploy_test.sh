@@ -6,21 +6,7 @@ cd "$(dirname "$0")/../.."
 docker-compose -f deploy/docker-compose.yml config -q
 echo "compose: valid"
 
-free_base() {  # a base port with 6 free consecutive ports
-  python3 - <<'PY'
-import socket, random
-for _ in range(200):
-    base = random.randint(20000, 60000)
-    try:
-        socks = []
-        for p in range(base, base + 6):
-            s = socket.socket(); s.bind(("127.0.0.1", p)); socks.append(s)
-        for s in socks: s.close()
-        print(base); break
-    except OSError:
-        for s in socks: s.close()
-PY
-}
+free_base() { python3 scripts/free_ports.py 6; }  # a base port with 6 free consecutive ports
 export TTR_BASE_PORT=$(free_base)
 export TTR_RUN_DIR=$(mktemp -d)
 trap 'deploy/local/stack.sh stop >/dev/null 2>&1 || true; rm -rf "$TTR_RUN_DIR"' EXIT
