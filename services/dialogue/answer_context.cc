@@ -34,6 +34,11 @@ AnswerContext MakeContext(const InterpretInput& in) {
   return ctx;
 }
 
+const std::string& TokenAt(const std::vector<std::string>& tokens, size_t i) {
+  static const std::string* empty = new std::string();
+  return i < tokens.size() ? tokens[i] : *empty;
+}
+
 bool IsPunct(const std::string& t) {
   return t.size() == 1 && std::ispunct(static_cast<unsigned char>(t[0]));
 }

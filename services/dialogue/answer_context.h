@@ -31,6 +31,8 @@ AnswerContext MakeContext(const InterpretInput& input);
 
 // One-character punctuation token.
 bool IsPunct(const std::string& token);
+// tokens[i], or "" past the end.
+const std::string& TokenAt(const std::vector<std::string>& tokens, size_t i);
 // A word naming the argument's or a candidate's object (singular or plural).
 bool IsObjectWord(const AnswerContext& ctx, const std::string& token);
 // True when candidate c's caption or attributes contain the word (singularised).

@@ -97,10 +97,7 @@ bool StrongNo(const Reading& r) {
 // a yes only by naming the offered object. After a no it says what the offered
 // object is ("no, that's my dad's", "no, that's the polyester one").
 bool NamingYes(const Reading& r, size_t pos) {
-  auto at = [&](size_t k) -> const std::string& {
-    static const std::string* empty = new std::string();
-    return k < r.tokens.size() ? r.tokens[k] : *empty;
-  };
+  auto at = [&](size_t k) -> const std::string& { return TokenAt(r.tokens, k); };
   const std::string& verb = at(pos + 1);
   const std::string& det = at(pos + 2);
   return (at(pos) == "that" || at(pos) == "it") && (verb == "'s" || verb == "is") &&

@@ -26,10 +26,7 @@ struct Scan {
   bool in_predicate = false;  // After "it's", "that one is": a comment on the offered object.
   bool about_offer = false;   // The comment's subject is the offered object ("that one's got").
 
-  const std::string& At(size_t i) const {
-    static const std::string* empty = new std::string();
-    return i < tokens.size() ? tokens[i] : *empty;
-  }
+  const std::string& At(size_t i) const { return TokenAt(tokens, i); }
   bool SideRight(size_t i) const { return tokens[i] == "right" && PositionalRight(ctx, tokens, i); }
 };
 
