@@ -1,4 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
+include(${CMAKE_CURRENT_LIST_DIR}/cmake/ttr_compiler.cmake)
 project(ttr VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -12,6 +13,7 @@ set(TTR_WARNINGS -Wall -Wextra)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(ttr_helpers)
+include(ttr_build_speed)
 
 # All dependencies come from Debian bookworm packages (scripts/setup.sh).
 find_package(Threads REQUIRED)
@@ -55,6 +57,7 @@ find_program(GRPC_CPP_PLUGIN grpc_cpp_plugin REQUIRED)
 
 enable_testing()
 
+ttr_define_pch_targets()
 add_subdirectory(proto)
 add_subdirectory(common)
 add_subdirectory(lexicon)

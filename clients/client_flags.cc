@@ -58,6 +58,12 @@ std::shared_ptr<grpc::Channel> ChannelFromFlagsOrExit() {
   return *channel;
 }
 
+int FailWithStatus(const char* command, const absl::Status& status) {
+  std::fprintf(stderr, "%s: %s: %s\n", command, absl::StatusCodeToString(status.code()).c_str(),
+               std::string(status.message()).c_str());
+  return 1;
+}
+
 std::string ToJson(const google::protobuf::Message& message) {
   std::string json;
   google::protobuf::util::JsonPrintOptions options;

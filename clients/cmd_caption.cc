@@ -121,6 +121,6 @@ int Caption(const std::vector<char*>&) {
   return 0;
 }
 
-const bool kRegistered = clients::RegisterCommand("caption", &Caption);
+const bool kCaptionRegistered = clients::RegisterCommand("caption", &Caption);
 
 }  // namespace

@@ -31,12 +31,6 @@ ABSL_DECLARE_FLAG(bool, json);  // clients/cmd_caption.cc: print JSON instead of
 
 namespace {
 
-int Fail(const absl::Status& status) {
-  std::fprintf(stderr, "converse: %s: %s\n", absl::StatusCodeToString(status.code()).c_str(),
-               std::string(status.message()).c_str());
-  return 1;
-}
-
 std::string Short(const std::string& name, const std::string& prefix) {
   return name.rfind(prefix, 0) == 0 ? name.substr(prefix.size()) : name;
 }
@@ -121,20 +115,20 @@ int Converse(const std::vector<char*>&) {
     return 2;
   }
   std::ifstream in(path);
-  if (!in) return Fail(absl::NotFoundError(absl::StrCat(path, ": cannot be read")));
+  if (!in) return clients::FailWithStatus("converse", absl::NotFoundError(absl::StrCat(path, ": cannot be read")));
   std::stringstream text;
   text << in.rdbuf();
   nlohmann::json script = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
   if (script.is_discarded() || !script.is_object() || !script.contains("turns") ||
       !script["turns"].is_array()) {
-    return Fail(absl::InvalidArgumentError(absl::StrCat(path, ": expected {\"robot_id\", \"turns\": [...]}")));
+    return clients::FailWithStatus("converse", absl::InvalidArgumentError(absl::StrCat(path, ": expected {\"robot_id\", \"turns\": [...]}")));
   }
   const std::string dir = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/'));
   const std::string robot_id = script.value("robot_id", absl::GetFlag(FLAGS_robot_id));
   clients::RobotClientOptions options;
   options.deadline = absl::GetFlag(FLAGS_deadline);
   auto robot = clients::RobotClient::Create(robot_id, clients::ChannelFromFlagsOrExit(), options);
-  if (!robot.ok()) return Fail(robot.status());
+  if (!robot.ok()) return clients::FailWithStatus("converse", robot.status());
   if (auto info = (*robot)->GetSession(); info.ok()) (*robot)->SetTurn(info->turn());
   const bool json = absl::GetFlag(FLAGS_json);
   for (size_t i = 0; i < script["turns"].size(); ++i) {
@@ -146,7 +140,7 @@ int Converse(const std::vector<char*>&) {
       const std::string instruction =
           t.is_string() ? t.get<std::string>() : t.is_object() ? t.value("instruction", "") : "";
       auto scene = t.is_object() ? SceneOf(t, dir) : std::optional<ttr::v1::Scene>();
-      if (!scene.ok()) return Fail(absl::InvalidArgumentError(absl::StrCat(where, ": ", scene.status().message())));
+      if (!scene.ok()) return clients::FailWithStatus("converse", absl::InvalidArgumentError(absl::StrCat(where, ": ", scene.status().message())));
       if (!json) {
         std::printf("person: %s%s\n", instruction.c_str(),
                     *scene ? absl::StrCat("  ", SceneNote(**scene)).c_str() : "");
@@ -155,7 +149,7 @@ int Converse(const std::vector<char*>&) {
     } else if (turn.contains("observe")) {
       auto scene = SceneOf(turn["observe"], dir);
       if (!scene.ok() || !*scene) {
-        return Fail(absl::InvalidArgumentError(absl::StrCat(where, ": observe needs regions, regions_file or image_file")));
+        return clients::FailWithStatus("converse", absl::InvalidArgumentError(absl::StrCat(where, ": observe needs regions, regions_file or image_file")));
       }
       if (!json) std::printf("robot looks around %s\n", SceneNote(**scene).c_str());
       response = (*robot)->Observe(**scene);
@@ -167,10 +161,10 @@ int Converse(const std::vector<char*>&) {
       if (!json) std::printf("person: (cancels%s)\n", reason.empty() ? "" : (": " + reason).c_str());
       response = (*robot)->Cancel(reason);
     } else {
-      return Fail(absl::InvalidArgumentError(
+      return clients::FailWithStatus("converse", absl::InvalidArgumentError(
           absl::StrCat(where, ": needs one of instruct, observe, answer (a string), cancel")));
     }
-    if (!response.ok()) return Fail(response.status());
+    if (!response.ok()) return clients::FailWithStatus("converse", response.status());
     if (json) {
       std::printf("%s\n", clients::ToJson(*response).c_str());
     } else {
@@ -181,6 +175,6 @@ int Converse(const std::vector<char*>&) {
   return 0;
 }
 
-const bool kRegistered = clients::RegisterCommand("converse", &Converse);
+const bool kConverseRegistered = clients::RegisterCommand("converse", &Converse);
 
 }  // namespace

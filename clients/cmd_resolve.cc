@@ -26,19 +26,13 @@ ABSL_FLAG(int64_t, turn, -1, "resolve: turn number to send; -1 = ask GetSession 
 
 namespace {
 
-int Fail(const absl::Status& status) {
-  std::fprintf(stderr, "%s: %s\n", absl::StatusCodeToString(status.code()).c_str(),
-               std::string(status.message()).c_str());
-  return 1;
-}
-
 int Resolve(const std::vector<char*>&) {
   ttr::v1::ResolveRequest request;
   ttr::v1::Scene scene;
   const std::string scene_path = absl::GetFlag(FLAGS_scene);
   if (!scene_path.empty()) {
     absl::StatusOr<ttr::v1::Scene> loaded = clients::LoadSceneFile(scene_path);
-    if (!loaded.ok()) return Fail(loaded.status());
+    if (!loaded.ok()) return clients::FailWithStatus("resolve", loaded.status());
     scene = *std::move(loaded);
   }
   const int kinds = !absl::GetFlag(FLAGS_instruction).empty() + absl::GetFlag(FLAGS_observe) +
@@ -51,7 +45,7 @@ int Resolve(const std::vector<char*>&) {
   }
   if (!absl::GetFlag(FLAGS_request).empty()) {
     if (absl::Status s = clients::FromJsonArgument(absl::GetFlag(FLAGS_request), &request); !s.ok()) {
-      return Fail(s);
+      return clients::FailWithStatus("resolve", s);
     }
     if (request.has_robot_id()) absl::SetFlag(&FLAGS_robot_id, request.robot_id());
   } else if (!absl::GetFlag(FLAGS_instruction).empty()) {
@@ -72,23 +66,23 @@ int Resolve(const std::vector<char*>&) {
   options.deadline = absl::GetFlag(FLAGS_deadline);
   auto robot = clients::RobotClient::Create(absl::GetFlag(FLAGS_robot_id),
                                             clients::ChannelFromFlagsOrExit(), options);
-  if (!robot.ok()) return Fail(robot.status());
+  if (!robot.ok()) return clients::FailWithStatus("resolve", robot.status());
   int64_t turn = absl::GetFlag(FLAGS_turn);
   if (turn < 0 && request.has_turn()) turn = request.turn();
   if (turn < 0) {
     absl::StatusOr<ttr::v1::SessionInfo> info = (*robot)->GetSession();
     if (info.ok()) turn = info->turn();
     else if (info.status().code() == absl::StatusCode::kNotFound) turn = 0;
-    else return Fail(info.status());
+    else return clients::FailWithStatus("resolve", info.status());
   }
   (*robot)->SetTurn(turn);
   absl::StatusOr<ttr::v1::ResolveResponse> response = (*robot)->Send(request);
-  if (!response.ok()) return Fail(response.status());
+  if (!response.ok()) return clients::FailWithStatus("resolve", response.status());
   std::printf("%s\n", clients::ToJson(*response).c_str());
   if (!absl::GetFlag(FLAGS_annotate).empty()) {
     if (absl::Status s = clients::WriteAnnotation(scene, *response, absl::GetFlag(FLAGS_annotate));
         !s.ok()) {
-      return Fail(s);
+      return clients::FailWithStatus("resolve", s);
     }
     std::fprintf(stderr, "annotated scene written to %s\n", absl::GetFlag(FLAGS_annotate).c_str());
   }
@@ -107,7 +101,7 @@ int Parse(const std::vector<char*>& args) {
   request.set_text(args[2]);
   ttr::v1::ParseInstructionResponse response;
   grpc::Status status = stub->ParseInstruction(&context, request, &response);
-  if (!status.ok()) return Fail(common::FromGrpcStatus(status));
+  if (!status.ok()) return clients::FailWithStatus("resolve", common::FromGrpcStatus(status));
   std::printf("%s\n", clients::ToJson(response).c_str());
   return 0;
 }
@@ -118,13 +112,13 @@ int Ground(const std::vector<char*>& args) {
     return 2;
   }
   ttr::v1::GroundRequest request;
-  if (absl::Status s = clients::FromJsonArgument(args[2], &request); !s.ok()) return Fail(s);
+  if (absl::Status s = clients::FromJsonArgument(args[2], &request); !s.ok()) return clients::FailWithStatus("resolve", s);
   auto stub = ttr::v1::GroundingService::NewStub(clients::ChannelFromFlagsOrExit());
   grpc::ClientContext context;
   context.set_deadline(absl::ToChronoTime(absl::Now() + absl::GetFlag(FLAGS_deadline)));
   ttr::v1::GroundResponse response;
   grpc::Status status = stub->Ground(&context, request, &response);
-  if (!status.ok()) return Fail(common::FromGrpcStatus(status));
+  if (!status.ok()) return clients::FailWithStatus("resolve", common::FromGrpcStatus(status));
   std::printf("%s\n", clients::ToJson(response).c_str());
   return 0;
 }
@@ -137,13 +131,13 @@ int Call(const std::vector<char*>& args) {
   std::string json = args.size() == 4 ? args[3] : "{}";
   if (!json.empty() && json[0] == '@') {
     absl::StatusOr<std::string> bytes = clients::ReadFileBytes(json.substr(1));
-    if (!bytes.ok()) return Fail(bytes.status());
+    if (!bytes.ok()) return clients::FailWithStatus("resolve", bytes.status());
     json = *bytes;
   }
   auto channel = clients::ChannelFromFlagsOrExit();
   absl::StatusOr<std::string> response =
       clients::CallByReflection(*channel, args[2], json, absl::GetFlag(FLAGS_deadline));
-  if (!response.ok()) return Fail(response.status());
+  if (!response.ok()) return clients::FailWithStatus("resolve", response.status());
   std::printf("%s\n", response->c_str());
   return 0;
 }

@@ -1,6 +1,7 @@
 // Subcommands of ttr-client beyond health/services/wait. Each lives in its own
 // clients/cmd_<name>.cc, listed in the ttr-client SRCS, and registers itself:
-//   static const bool kRegistered = clients::RegisterCommand("caption", &RunCaption);
+//   const bool kCaptionRegistered = clients::RegisterCommand("caption", &RunCaption);
+// (a name of its own: ttr-client compiles as one unity translation unit)
 // The function gets the positional arguments (args[0] = program, args[1] = command);
 // flags (--address and the command's own) are parsed already. Shared flags below
 // live in clients/client_flags.cc; reuse them rather than defining a duplicate.
@@ -38,6 +39,9 @@ const std::map<std::string, CommandFn>& Commands();
 absl::StatusOr<ChannelOptions> ChannelOptionsFromFlags();
 // Same, built; prints the problem and exits with status 2 on bad flags.
 std::shared_ptr<grpc::Channel> ChannelFromFlagsOrExit();
+
+// Prints "<command>: CODE: message" to stderr and returns 1 (the command's exit status).
+int FailWithStatus(const char* command, const absl::Status& status);
 
 // Protobuf JSON (lowerCamel field names) of `message`, one line.
 std::string ToJson(const google::protobuf::Message& message);

@@ -18,10 +18,12 @@ function(ttr_proto_library)
     COMMAND protobuf::protoc ARGS ${args} -I ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${A_PROTO}
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${A_PROTO}
     COMMENT "protoc ${A_PROTO}")
+  set_property(DIRECTORY APPEND PROPERTY TTR_GENERATED ${out})
   list(FILTER out INCLUDE REGEX "\\.cc$")
   add_library(${A_NAME} STATIC ${out})
   target_include_directories(${A_NAME} PUBLIC ${TTR_GEN_DIR})
   target_link_libraries(${A_NAME} PUBLIC protobuf::libprotobuf gRPC::grpc++ ${A_DEPS})
+  ttr_use_pch(${A_NAME} base)  # The generated code: third-party headers only.
 endfunction()
 
 ttr_proto_library(NAME ttr_common_proto PROTO ttr/v1/common.proto)
@@ -34,6 +36,11 @@ ttr_proto_library(NAME ttr_session_proto PROTO ttr/v1/session.proto GRPC DEPS tt
 # Client-only copies of the standard gRPC contracts (never linked into servers).
 ttr_proto_library(NAME grpc_health_client_proto PROTO grpc/health/v1/health.proto GRPC)
 ttr_proto_library(NAME grpc_reflection_client_proto PROTO grpc/reflection/v1alpha/reflection.proto GRPC)
+
+# Every generated header and source: the precompiled headers of cmake/ttr_build_speed.cmake
+# include the generated headers, so they are generated before anything compiles.
+get_property(generated DIRECTORY PROPERTY TTR_GENERATED)
+add_custom_target(ttr_proto_gen DEPENDS ${generated})
 
 add_library(ttr_protos INTERFACE)
 target_link_libraries(ttr_protos INTERFACE ttr_common_proto ttr_captioning_proto

@@ -11,6 +11,7 @@ ttr_cc_test(NAME load_runner_test SRCS load_runner_test.cc
 add_executable(ttr-fake-session fake_session_server.cc)
 target_link_libraries(ttr-fake-session PRIVATE ttr_common_server ttr_session_proto)
 target_compile_options(ttr-fake-session PRIVATE ${TTR_WARNINGS})
+ttr_use_pch(ttr-fake-session)
 set_target_properties(ttr-fake-session PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 ttr_cc_test(NAME ttr_client_test SRCS ttr_client_test.cc
   DEPS ttr_grpc_tools ttr_test_util opencv_imgcodecs LABELS e2e)

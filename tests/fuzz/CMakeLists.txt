@@ -24,6 +24,7 @@ function(ttr_fuzz_target)
   target_link_libraries(${A_NAME} PRIVATE ${A_DEPS})
   target_link_options(${A_NAME} PRIVATE -fsanitize=fuzzer)
   target_compile_options(${A_NAME} PRIVATE ${TTR_WARNINGS})
+  ttr_use_pch(${A_NAME})
   set_target_properties(${A_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   # libFuzzer adds new inputs to its corpus directory: run on a copy in the build tree.
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/${A_NAME}.corpus)

@@ -9,6 +9,7 @@ add_custom_command(
 add_library(ttr_onnx_subset_proto STATIC ${ONNX_SUBSET_GEN}/onnx_subset.pb.cc)
 target_include_directories(ttr_onnx_subset_proto PUBLIC ${PROJECT_BINARY_DIR}/gen)
 target_link_libraries(ttr_onnx_subset_proto PUBLIC protobuf::libprotobuf)
+ttr_use_pch(ttr_onnx_subset_proto base)
 
 ttr_cc_library(NAME ttr_detector_converter SRCS tfjs_graph.cc tfjs_to_onnx.cc
   DEPS ttr_onnx_subset_proto nlohmann_json::nlohmann_json absl::statusor absl::strings)

@@ -115,7 +115,7 @@ int RunAmbiguity() {
   return 0;
 }
 
-const bool kRegistered = RegisterTask("ambiguity", &RunAmbiguity);
+const bool kAmbiguityRegistered = RegisterTask("ambiguity", &RunAmbiguity);
 
 }  // namespace
 }  // namespace eval

@@ -250,7 +250,7 @@ int RunAnswers() {
   return 0;
 }
 
-const bool kRegistered = RegisterTask("answers", &RunAnswers);
+const bool kAnswersRegistered = RegisterTask("answers", &RunAnswers);
 
 }  // namespace
 }  // namespace eval

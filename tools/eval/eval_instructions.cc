@@ -205,7 +205,7 @@ int RunInstructions() {
   return 0;
 }
 
-const bool kRegistered = RegisterTask("instructions", &RunInstructions);
+const bool kInstructionsRegistered = RegisterTask("instructions", &RunInstructions);
 
 }  // namespace
 }  // namespace eval

@@ -213,7 +213,7 @@ int RunLabels() {
   return 0;
 }
 
-const bool kRegistered = RegisterTask("labels", &RunLabels);
+const bool kLabelsRegistered = RegisterTask("labels", &RunLabels);
 
 }  // namespace
 }  // namespace eval

@@ -167,7 +167,7 @@ int RunQuestions() {
   return absl::GetFlag(FLAGS_questions_check) && with_problems > 0 ? 1 : 0;
 }
 
-const bool kRegistered = RegisterTask("questions", &RunQuestions);
+const bool kQuestionsRegistered = RegisterTask("questions", &RunQuestions);
 
 }  // namespace
 }  // namespace eval

@@ -13,7 +13,8 @@ namespace eval {
 using TaskFn = std::function<int()>;
 
 // Tasks register themselves here from their own .cc file:
-//   static const bool kRegistered = eval::RegisterTask("labels", &RunLabels);
+//   const bool kLabelsRegistered = eval::RegisterTask("labels", &RunLabels);
+// (a name of its own: ttr-eval compiles as one unity translation unit)
 bool RegisterTask(const std::string& name, TaskFn fn);
 const std::map<std::string, TaskFn>& Tasks();
 

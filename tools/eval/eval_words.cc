@@ -134,7 +134,7 @@ int RunWords() {
   return 0;
 }
 
-const bool kRegistered = RegisterTask("words", &RunWords);
+const bool kWordsRegistered = RegisterTask("words", &RunWords);
 
 }  // namespace
 }  // namespace eval
