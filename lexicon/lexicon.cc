@@ -108,6 +108,7 @@ absl::StatusOr<std::unique_ptr<Lexicon>> Lexicon::Parse(const LexiconSources& s)
   for (const auto& [n, line] : ListLines(s.function_words)) lex->function_words_.insert(line);
   for (const auto& [n, line] : ListLines(s.spatial_words)) lex->spatial_words_.insert(line);
   for (const auto& [n, line] : ListLines(s.group_words)) lex->group_words_.insert(line);
+  for (const auto& [n, line] : ListLines(s.determiners)) lex->determiners_.insert(line);
   for (const auto& [n, line] : ListLines(s.synonyms)) {
     std::vector<std::string> group;
     for (absl::string_view w : absl::StrSplit(line, ' ', absl::SkipWhitespace())) {
@@ -386,6 +387,8 @@ bool Lexicon::KnowsCompound(absl::string_view compound) const {
 bool Lexicon::IsFunctionWord(absl::string_view word) const { return function_words_.contains(word); }
 
 bool Lexicon::IsSpatialWord(absl::string_view word) const { return spatial_words_.contains(word); }
+
+bool Lexicon::IsDeterminer(absl::string_view word) const { return determiners_.contains(word); }
 
 bool Lexicon::IsGroupWord(absl::string_view word) const {
   if (group_words_.contains(word)) return true;

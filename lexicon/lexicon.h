@@ -42,6 +42,7 @@ struct LexiconSources {
   std::string function_words;    // function_words.txt
   std::string spatial_words;     // spatial_words.txt
   std::string group_words;       // group_words.txt
+  std::string determiners;       // determiners.txt
 };
 
 // The lists compiled in from data/lexicon/ at build time.
@@ -125,6 +126,8 @@ class Lexicon {
   // A count or collective word that makes a caption about several objects
   // ("two", "several", "row"); digits from 2 up count too.
   bool IsGroupWord(absl::string_view word) const;
+  // A word that opens a noun phrase ("a", "the", "his").
+  bool IsDeterminer(absl::string_view word) const;
   // PTB tokens of an apostrophe-less contraction ("dont" -> {"do", "n't"});
   // nullptr when `word` is not one.
   const std::vector<std::string>* BareContraction(absl::string_view word) const;
@@ -149,6 +152,7 @@ class Lexicon {
   absl::flat_hash_set<std::string> function_words_;
   absl::flat_hash_set<std::string> spatial_words_;
   absl::flat_hash_set<std::string> group_words_;
+  absl::flat_hash_set<std::string> determiners_;
 };
 
 // The lines of a word list (the data/lexicon/ and data/dialogue/cues/ format):

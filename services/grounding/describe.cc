@@ -47,6 +47,35 @@ std::vector<Attribute> KnownKinds(std::vector<Attribute> attributes, const std::
   return out;
 }
 
+// The known-kind words right before token `index`: "silver" in "a silver backpack".
+std::vector<Attribute> AttributesBefore(const AnnotatedPhrase& phrase, int index) {
+  std::vector<Attribute> before;
+  for (int j = index; j-- > 0;) {
+    Attribute a{phrase.tokens[j].text, AttributeKind::kUnspecified};
+    if (KindOf(a) == AttributeKind::kUnspecified) break;
+    before.insert(before.begin(), a);
+  }
+  return KnownKinds(std::move(before), "");
+}
+
+// "orange on plate" with orange labelled an attribute and plate the object: an
+// attribute-labelled content word right before a spatial word that comes
+// before the labelled head is what the caption is about; the head is its
+// landmark. -1 when none.
+int ThingBeforeLandmark(const AnnotatedPhrase& phrase, int head) {
+  const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
+  for (int i = 1; i < head; ++i) {
+    const auto& t = phrase.tokens[i - 1];
+    if (!lex.IsSpatialWord(phrase.tokens[i].text) || t.semantic_class != SemanticClass::kAttribute ||
+        lex.IsFunctionWord(t.text) ||
+        lex.IsSpatialWord(t.text) || lex.IsGroupWord(t.text) || t.pos == "v" || t.pos == "r") {
+      continue;
+    }
+    return i - 1;
+  }
+  return -1;
+}
+
 }  // namespace
 
 std::vector<Attribute> ObjectAttributes(const AnnotatedPhrase& phrase) {
@@ -74,10 +103,13 @@ std::vector<Attribute> ObjectAttributes(const AnnotatedPhrase& phrase) {
              (t.semantic_class == SemanticClass::kAttribute && t.pos == "n" &&
               KindOf({t.text, AttributeKind::kUnspecified}) == AttributeKind::kUnspecified);
     };
+    // And one after a determiner that follows the head opens another noun
+    // phrase: "the table has a white cloth".
     if (pos >= 0) {
       used[pos] = true;
       for (size_t j = head + 1; head >= 0 && pos > head && j < phrase.tokens.size(); ++j) {
-        if (j != static_cast<size_t>(pos) && is_noun(j)) {
+        if ((j != static_cast<size_t>(pos) && is_noun(j)) ||
+            (j < static_cast<size_t>(pos) && lexicon::Lexicon::Get().IsDeterminer(phrase.tokens[j].text))) {
           other_noun_attribute = true;
           break;
         }
@@ -92,6 +124,12 @@ ObjectDescription DescribeObject(const AnnotatedPhrase& phrase, const Lexicon& l
   ObjectDescription d;
   d.object = ObjectOf(phrase);
   const int head = HeadIndex(phrase, d.object);
+  if (const int thing = ThingBeforeLandmark(phrase, head); thing >= 0) {
+    d.object = ObjectTerm{NormaliseCompound(LemmaOf(phrase.tokens[thing])), ""};
+    d.attributes = AttributesBefore(phrase, thing);
+    d.group = IsPlural(phrase.tokens[thing]);
+    return d;
+  }
   std::string folded;
   if (head > 0 && d.object.modifier.empty()) {
     const auto& m = phrase.tokens[head - 1];
@@ -150,13 +188,7 @@ ObjectDescription DescribeMention(const AnnotatedPhrase& phrase, const ObjectTer
     d.mention = true;
     d.group = IsPlural(t);
     // Known-kind words right before it: "silver" in "wearing a silver backpack".
-    std::vector<Attribute> before;
-    for (size_t j = i; j-- > 0;) {
-      Attribute a{phrase.tokens[j].text, AttributeKind::kUnspecified};
-      if (KindOf(a) == AttributeKind::kUnspecified) break;
-      before.insert(before.begin(), a);
-    }
-    d.attributes = KnownKinds(std::move(before), "");
+    d.attributes = AttributesBefore(phrase, static_cast<int>(i));
     return d;
   }
   return d;

@@ -54,10 +54,11 @@ const WordNetLexicon::NounSenses& WordNetLexicon::SensesOf(const std::string& no
     std::vector<char> buf(noun.begin(), noun.end());
     buf.push_back('\0');
     if (IndexPtr idx = index_lookup(buf.data(), NOUN); idx != nullptr) {
-      for (int k = 0; k < idx->off_cnt && k < max_senses_; ++k) {
+      for (int k = 0; k < idx->off_cnt && k < max_senses_ + 1; ++k) {
+        senses->offsets.push_back(static_cast<long>(idx->offset[k]));
+        if (k >= max_senses_) continue;  // A shared synset only (washer ~ washing machine).
         SynsetPtr ss = read_synset(NOUN, static_cast<long>(idx->offset[k]), buf.data());
         if (ss == nullptr) continue;
-        AddWords(ss, &senses->synonyms);
         if (k == 0) AddWords(ss, &senses->first);
         // Breadth-first up the hypernym pointers.
         std::vector<long> frontier;
@@ -108,7 +109,11 @@ bool WordNetLexicon::Uncached(const std::string& a, const std::string& b, bool n
     if (la == lb) return true;
     const NounSenses& sa = SensesOf(la);
     const NounSenses& sb = SensesOf(lb);
-    if (Contains(sa.synonyms, lb) || Contains(sb.synonyms, la)) return true;
+    // A synset both words are commonly read in: "behind" is first a buttocks,
+    // which is only the fourth sense of "can".
+    for (long off : sa.offsets) {
+      if (std::find(sb.offsets.begin(), sb.offsets.end(), off) != sb.offsets.end()) return true;
+    }
     // Hypernymy only where the name says so: "armchair" ends with "chair".
     auto head_of = [](const std::string& hypo, const std::string& hyper) {
       return hypo.size() > hyper.size() &&

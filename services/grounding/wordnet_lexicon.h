@@ -1,6 +1,8 @@
 // Lexicon backed by WordNet on top of the hand-written BuiltinLexicon. Nouns are
-// the same object when one is in a synset of the other's first `max_senses`
-// senses (tv ~ television, couch ~ sofa), or when one is a hypernym of the
+// the same object when they share a synset among the first `max_senses` + 1
+// senses of both (tv ~ television, couch ~ sofa, washer ~ washing machine; not
+// wheel ~ bicycle, the seventh sense of "wheel", nor behind ~ can, the fourth of
+// "can"), or when one is a hypernym of the
 // other within `hypernym_depth` levels of those senses AND the hyponym's name
 // ends with the hypernym's (armchair ~ chair, teacup ~ cup). Rare senses and
 // bare hypernymy are left out on purpose: WordNet makes a candle a lamp and,
@@ -40,7 +42,7 @@ class WordNetLexicon : public Lexicon {
  private:
   struct NounSenses {
     std::vector<std::string> first;      // Words of the first sense's synset ('_'-joined).
-    std::vector<std::string> synonyms;   // Words of the first senses' synsets ('_'-joined).
+    std::vector<long> offsets;           // Offsets of the first max_senses + 1 synsets.
     std::vector<std::string> hypernyms;  // Words of their hypernyms up to the depth.
   };
   bool Uncached(const std::string& a, const std::string& b, bool nouns_only) const;

@@ -456,6 +456,37 @@ TEST(DescribeObjectTest, DropsModifiersOfNoKnownKind) {
   EXPECT_EQ(d.attributes[0].text, "green");
 }
 
+TEST(DescribeObjectTest, AnAttributeAfterADeterminerDescribesAnotherThing) {
+  const BuiltinLexicon lexicon;
+  // "white" and "cloth" (a material word) are the cloth's, not the table's.
+  ObjectDescription d =
+      DescribeObject(grounding_test::Phrase("the table has a white cloth", "xoxxaa"), lexicon);
+  EXPECT_EQ(d.object.head, "table");
+  EXPECT_TRUE(d.attributes.empty()) << AttributeSetKey(d.attributes);
+  // Without a determiner the words after the head are the object's.
+  d = DescribeObject(grounding_test::Phrase("the table is round and white", "xoxaxa"), lexicon);
+  EXPECT_EQ(AttributeSetKey(d.attributes), "round,white");
+}
+
+TEST(DescribeObjectTest, AThingBeforeAPrepositionIsWhatTheCaptionIsAbout) {
+  const BuiltinLexicon lexicon;
+  // The labeller took the fruit for a colour and the plate for the object.
+  ObjectDescription d = DescribeObject(grounding_test::Phrase("orange on plate", "aao"), lexicon);
+  EXPECT_EQ(d.object.head, "orange");
+  EXPECT_TRUE(d.attributes.empty());
+  EXPECT_FALSE(NamesObject({"plate", ""}, d.object, lexicon));
+  d = DescribeObject(grounding_test::Phrase("a small orange on the plate", "xaaxxo"), lexicon);
+  EXPECT_EQ(d.object.head, "orange");
+  ASSERT_EQ(d.attributes.size(), 1u);
+  EXPECT_EQ(d.attributes[0].text, "small");
+  // A landmark-labelled word is not read so ("red buses right headlight").
+  d = DescribeObject(grounding_test::Phrase("red buses right headlight", "llxo"), lexicon);
+  EXPECT_EQ(d.object.head, "headlight");
+  // Nor a spatial word after the head.
+  d = DescribeObject(grounding_test::Phrase("a red plate on the table", "xaoxxl"), lexicon);
+  EXPECT_EQ(d.object.head, "plate");
+}
+
 TEST(ArgumentForGroundingTest, LandmarkLabelledGoalBecomesTheObject) {
   const common::AnnotatedPhrase goal = grounding_test::Phrase("to the blue chair", "xxll");
   const common::AnnotatedPhrase p = ArgumentForGrounding(goal);

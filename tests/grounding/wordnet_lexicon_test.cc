@@ -51,6 +51,10 @@ TEST_F(WordNetLexiconTest, DifferentObjectsDoNotMatch) {
   EXPECT_FALSE(lexicon_->SameObject("lamp", "candle"));   // candle IS-A lamp in WordNet.
   EXPECT_FALSE(lexicon_->SameObject("jacket", "cap"));    // Through a dental sense of both.
   EXPECT_FALSE(lexicon_->SameObject("table", "desk"));
+  // A synset must be among the first three senses of both words: a bicycle is the
+  // seventh sense of "wheel", a behind the fourth of "can".
+  EXPECT_FALSE(lexicon_->SameObject("bicycle", "wheel"));
+  EXPECT_FALSE(lexicon_->SameObject("can", "behind"));
 }
 
 TEST_F(WordNetLexiconTest, KnowsCompoundsAndStems) {

@@ -85,9 +85,21 @@ int RunAmbiguity() {
       auto r = grounder.Ground(item.annotated_argument, item.regions, shown);
       if (!r.ok()) continue;
       if (absl::c_linear_search(absl::GetFlag(FLAGS_ambiguity_trace), item.id)) {
+        std::cerr << "    argument [";
+        for (const auto& tok : item.annotated_argument.tokens) {
+          std::cerr << " " << tok.text << "/" << common::SemanticClassName(tok.semantic_class)[0];
+        }
+        std::cerr << " ]\n";
         for (const auto& t : r->trace) {
           std::cerr << "    trace " << t.action << " region " << t.region_index;
-          if (t.region_index >= 0) std::cerr << " '" << item.regions[t.region_index].caption.text << "'";
+          if (t.region_index >= 0) {
+            const auto& cap = item.regions[t.region_index].caption;
+            std::cerr << " '" << cap.text << "' [";
+            for (const auto& tok : cap.tokens) {
+              std::cerr << " " << tok.text << "/" << common::SemanticClassName(tok.semantic_class)[0];
+            }
+            std::cerr << " ]";
+          }
           std::cerr << " -> " << t.into_candidate << " f=" << t.similarity << " iou=" << t.iou << " " << t.note
                     << "\n";
         }
