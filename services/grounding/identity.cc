@@ -8,6 +8,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "absl/strings/str_replace.h"
 #include "absl/strings/str_split.h"
 #include "lexicon/lexicon.h"
 #include "services/grounding/state.h"
@@ -245,6 +246,56 @@ int NameLevel(const ObjectTerm& arg, const ObjectTerm& cap, const Lexicon& lexic
   return 1;
 }
 
+// What a group caption says of its members ("the stoplights are all red", "the
+// pots are white") is said of each object inside its box: a value of a kind
+// the object's own captions leave unsaid is added (traced), so that one member
+// described as red and one described bare are not "told apart" by silence.
+void ApplyGroupAttributes(const std::vector<const Cluster*>& groups, absl::Span<const Region> regions,
+                          const GroundingParams& p, ObjectsResult* out,
+                          std::vector<TraceEntry>* trace) {
+  for (int index : out->matching) {
+    Candidate& cand = out->candidates[index];
+    for (const Cluster* g : groups) {
+      if (!(Containment(g->box, cand.box) > p.containment)) continue;
+      if (!AttributesCompatible(cand.attributes, g->description.attributes)) continue;
+      for (const common::Attribute& a : g->description.attributes) {
+        const common::AttributeKind kind = KindOf(a);
+        if (kind == common::AttributeKind::kType) continue;
+        bool said = false;
+        for (const common::Attribute& b : cand.attributes) said |= KindOf(b) == kind;
+        if (said) continue;
+        cand.attributes.push_back(a);
+        trace->push_back({g->members[0], "group", index, 0, 0, 0,
+                          absl::StrCat("'", a.text, "' said of the group '",
+                                       regions[g->members[0]].caption.text, "' it is in")});
+      }
+    }
+  }
+}
+
+// A candidate whose whole name is another name of the argument's ("street
+// lamp" for "the lamp post", one synonym group of the shared lexicon) has the
+// argument's type: its own modifier does not contradict the asked one.
+void TakeArgumentType(const ObjectTerm& arg, const std::vector<const Cluster*>& by_candidate,
+                      const Lexicon& lexicon, ObjectsResult* out) {
+  if (arg.modifier.empty()) return;
+  const std::string arg_full = arg.modifier + "_" + arg.head;
+  for (int index : out->matching) {
+    const ObjectTerm& o = by_candidate[index]->description.object;
+    if (o.modifier.empty()) continue;
+    const std::string full = o.modifier + "_" + o.head;
+    if (full == arg_full || !lexicon.SameName(arg_full, full)) continue;
+    std::vector<common::Attribute>& attributes = out->candidates[index].attributes;
+    attributes.erase(std::remove_if(attributes.begin(), attributes.end(),
+                                    [](const common::Attribute& a) {
+                                      return KindOf(a) == common::AttributeKind::kType;
+                                    }),
+                     attributes.end());
+    attributes.insert(attributes.begin(), {absl::StrReplaceAll(arg.modifier, {{"_", " "}}),
+                                           common::AttributeKind::kType});
+  }
+}
+
 }  // namespace
 
 absl::StatusOr<ObjectsResult> IdentifyObjects(absl::Span<const Region> regions,
@@ -277,6 +328,7 @@ absl::StatusOr<ObjectsResult> IdentifyObjects(absl::Span<const Region> regions,
   // Singles first; a group naming the argument is added only when it says
   // more than they do.
   std::vector<const Cluster*> groups;
+  std::vector<const Cluster*> by_candidate;  // The cluster of each candidate.
   for (const Cluster& c : clusters) {
     const int first = c.members[0];
     if (c.members.size() == 1 && c.best_score < params.min_score) {
@@ -291,12 +343,15 @@ absl::StatusOr<ObjectsResult> IdentifyObjects(absl::Span<const Region> regions,
       continue;  // Groups are evidence, not objects.
     }
     AddCandidate(c, regions, sim, names, "kept", merged, &out, trace);
+    by_candidate.push_back(&c);
   }
+  ApplyGroupAttributes(groups, regions, params, &out, trace);
   // "Two chairs" when one chair or none is described on its own: there are
   // several, and nothing tells the undescribed ones apart.
   if (out.matching.size() < 2 && !groups.empty()) {
     const bool none = out.matching.empty();
     AddCandidate(*groups[0], regions, sim, true, "group", merged, &out, trace);
+    by_candidate.push_back(groups[0]);
     // The group's other members are undescribed: as far as the captions say they
     // look like the one described alone, unless the group contradicts it.
     Candidate& group = out.candidates.back();
@@ -305,6 +360,7 @@ absl::StatusOr<ObjectsResult> IdentifyObjects(absl::Span<const Region> regions,
     }
     if (none) out.matching.push_back(out.matching.back());
   }
+  TakeArgumentType(arg_object, by_candidate, lexicon, &out);
   return out;
 }
 

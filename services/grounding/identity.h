@@ -31,7 +31,8 @@ struct ObjectsResult {
 };
 
 // `order`: the relevant region indices, best f(A, c) first; `described[i]` and
-// `sim[i]` are indexed by region. Appends "kept", "merged", "group" and
+// `sim[i]` are indexed by region. Appends "kept", "merged", "group" (a group
+// candidate, or a group caption's attribute given to an object inside it) and
 // "pruned" entries to `trace`. Returns the status of `stop` (checked every few
 // hundred regions) when it says stop.
 absl::StatusOr<ObjectsResult> IdentifyObjects(absl::Span<const Region> regions,

@@ -110,6 +110,34 @@ TEST_F(IdentityTest, AGroupCaptionMeansSeveral) {
   EXPECT_EQ(two.state, AmbiguityState::kAA);
 }
 
+TEST_F(IdentityTest, AGroupCaptionsAttributesAreSaidOfItsMembers) {
+  // One light said red, one said bare, and "the stoplights are all red" around both.
+  const std::vector<Region> lights = {MakeRegion(0, 0, 50, 100, "a red traffic_light", "xao"),
+                                      MakeRegion(200, 0, 50, 100, "a traffic_light", "xo"),
+                                      MakeRegion(0, 0, 260, 110, "traffic_lights all red", "oxa")};
+  const GroundResult r = Run("the traffic_light", "xo", lights);
+  EXPECT_EQ(r.state, AmbiguityState::kAOA);
+  ASSERT_EQ(r.candidates.size(), 2u);
+  EXPECT_EQ(AttributeSetKey(r.candidates[1].attributes), "red");
+  // Without the group the first one is singled out by its colour.
+  EXPECT_EQ(Run("the traffic_light", "xo", {lights[0], lights[1]}).state, AmbiguityState::kAA);
+  // A group elsewhere says nothing of them.
+  EXPECT_EQ(Run("the traffic_light", "xo",
+                {lights[0], lights[1], MakeRegion(600, 0, 260, 110, "traffic_lights all red", "oxa")})
+                .state,
+            AmbiguityState::kAA);
+}
+
+TEST_F(IdentityTest, AnotherNameOfTheArgumentHasItsType) {
+  // lamp_post and street_lamp are one synonym group of the shared lexicon.
+  const std::vector<Region> lamp = {MakeRegion(0, 0, 40, 200, "a tall street lamp", "xaoo")};
+  EXPECT_EQ(Run("the lamp post", "xoo", lamp).state, AmbiguityState::kIMA);
+  EXPECT_EQ(Run("the short lamp post", "xaoo", lamp).state, AmbiguityState::kAM);
+  // A plain "lamp" is not named so: the asked type is not seen.
+  EXPECT_EQ(Run("the street lamp", "xoo", {MakeRegion(0, 0, 40, 200, "a lamp", "xo")}).state,
+            AmbiguityState::kANF);
+}
+
 TEST_F(IdentityTest, TypeModifiersTellObjectsApart) {
   const std::vector<Region> knives = {MakeRegion(0, 0, 100, 30, "a steak knife", "xoo"),
                                       MakeRegion(300, 0, 100, 30, "a carving knife", "xoo")};
