@@ -102,6 +102,10 @@ class ClusterIndex {
   absl::flat_hash_map<uint64_t, bool> names_;  // (cluster's term, region's term) -> NamesObject.
 };
 
+// IoU with a box already described as the object at which a description is the
+// same object whatever its colour or material words say.
+constexpr float kSamePlace = 0.7f;
+
 // Index of the cluster region `i` belongs to; -1 for a new object. `candidates`:
 // ClusterIndex::Candidates for the region (the clusters that could take it).
 // The checks are the identity rule's, cheapest first: the boxes overlap, then
@@ -124,13 +128,21 @@ int FindCluster(const std::vector<Cluster>& clusters, const std::vector<int>& ca
                             std::min(r.y + r.h, u.y + u.h) > std::max(r.y, u.y))) {
       continue;
     }
-    float inside = 0;
-    for (const Box& b : cluster.boxes) inside = std::max(inside, Containment(b, region.box));
+    float inside = 0, same_place = 0;
+    for (const Box& b : cluster.boxes) {
+      inside = std::max(inside, Containment(b, region.box));
+      same_place = std::max(same_place, IoU(b, region.box));
+    }
     const float iou = IoU(cluster.box, region.box);
     if (!(inside > p.containment) && !(iou > p.beta)) continue;
     const float score = std::max(inside, iou);
     if (!(score > *overlap)) continue;
-    if (!AttributesCompatible(cluster.description.attributes, d.attributes)) continue;
+    // Two things of one name cannot fill the same box: there people gave one
+    // object two colours ("grey car", "silver car"), and it keeps both.
+    if (!(same_place >= kSamePlace) &&
+        !AttributesCompatible(cluster.description.attributes, d.attributes)) {
+      continue;
+    }
     *overlap = score;
     best = c;
   }
