@@ -287,7 +287,7 @@ void ApplyGroupAttributes(const std::vector<const Cluster*>& groups, absl::Span<
 
 // A candidate whose whole name is another name of the argument's ("street
 // lamp" for "the lamp post", one synonym group of the shared lexicon) has the
-// argument's type: its own modifier does not contradict the asked one.
+// argument's type and name: its own modifier does not contradict the asked one.
 void TakeArgumentType(const ObjectTerm& arg, const std::vector<const Cluster*>& by_candidate,
                       const Lexicon& lexicon, ObjectsResult* out) {
   if (arg.modifier.empty()) return;
@@ -297,7 +297,8 @@ void TakeArgumentType(const ObjectTerm& arg, const std::vector<const Cluster*>& 
     if (o.modifier.empty()) continue;
     const std::string full = o.modifier + "_" + o.head;
     if (full == arg_full || !lexicon.SameName(arg_full, full)) continue;
-    std::vector<common::Attribute>& attributes = out->candidates[index].attributes;
+    Candidate& cand = out->candidates[index];
+    std::vector<common::Attribute>& attributes = cand.attributes;
     attributes.erase(std::remove_if(attributes.begin(), attributes.end(),
                                     [](const common::Attribute& a) {
                                       return KindOf(a) == common::AttributeKind::kType;
@@ -305,6 +306,9 @@ void TakeArgumentType(const ObjectTerm& arg, const std::vector<const Cluster*>& 
                      attributes.end());
     attributes.insert(attributes.begin(), {absl::StrReplaceAll(arg.modifier, {{"_", " "}}),
                                            common::AttributeKind::kType});
+    // Called by the argument's name: "a tall lamp post", not "a tall lamp lamp".
+    cand.object_head = arg.head;
+    if (cand.region_indices.size() > 1) cand.caption = CandidateCaption(attributes, arg);
   }
 }
 

@@ -143,7 +143,10 @@ TEST_F(IdentityTest, AGroupCaptionsAttributesAreSaidOfItsMembers) {
 TEST_F(IdentityTest, AnotherNameOfTheArgumentHasItsType) {
   // lamp_post and street_lamp are one synonym group of the shared lexicon.
   const std::vector<Region> lamp = {MakeRegion(0, 0, 40, 200, "a tall street lamp", "xaoo")};
-  EXPECT_EQ(Run("the lamp post", "xoo", lamp).state, AmbiguityState::kIMA);
+  const GroundResult r = Run("the lamp post", "xoo", lamp);
+  EXPECT_EQ(r.state, AmbiguityState::kIMA);
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_EQ(r.candidates[0].object_head, "post");  // Named as asked, not "lamp lamp".
   EXPECT_EQ(Run("the short lamp post", "xaoo", lamp).state, AmbiguityState::kAM);
   // A plain "lamp" is not named so: the asked type is not seen.
   EXPECT_EQ(Run("the street lamp", "xoo", {MakeRegion(0, 0, 40, 200, "a lamp", "xo")}).state,

@@ -72,7 +72,8 @@ int RunAmbiguity() {
   if (absl::GetFlag(FLAGS_ambiguity_errors)) {
     for (const auto& item : *items) {
       const std::string predicted = grounding_tools::Predict(grounder, item, shown);
-      if (predicted == item.gold) continue;
+      const bool traced = absl::c_linear_search(absl::GetFlag(FLAGS_ambiguity_trace), item.id);
+      if (predicted == item.gold && !traced) continue;
       std::string reason;
       if (item.has_argument) {
         auto r = grounder.Ground(item.annotated_argument, item.regions, shown);
@@ -84,7 +85,7 @@ int RunAmbiguity() {
       if (!item.has_argument) continue;
       auto r = grounder.Ground(item.annotated_argument, item.regions, shown);
       if (!r.ok()) continue;
-      if (absl::c_linear_search(absl::GetFlag(FLAGS_ambiguity_trace), item.id)) {
+      if (traced) {
         std::cerr << "    argument [";
         for (const auto& tok : item.annotated_argument.tokens) {
           std::cerr << " " << tok.text << "/" << common::SemanticClassName(tok.semantic_class)[0];
