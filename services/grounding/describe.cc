@@ -76,6 +76,25 @@ int ThingBeforeLandmark(const AnnotatedPhrase& phrase, int head) {
   return -1;
 }
 
+// "a bowl of soup", "a glass of water": what the object holds, right after
+// "of", names its type as "soup bowl" and "water glass" do. -1 when none: a
+// landmark ("window of a building"), a word of an attribute kind or a group
+// word ("a pile of") is not a type.
+int ContentsAfterOf(const AnnotatedPhrase& phrase, int head) {
+  const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
+  size_t j = static_cast<size_t>(head) + 1;
+  if (head < 0 || j >= phrase.tokens.size() || phrase.tokens[j].text != "of") return -1;
+  if (++j < phrase.tokens.size() && lex.IsDeterminer(phrase.tokens[j].text)) ++j;
+  if (j >= phrase.tokens.size()) return -1;
+  const auto& t = phrase.tokens[j];
+  const bool named = t.semantic_class == SemanticClass::kAttribute || t.semantic_class == SemanticClass::kObject;
+  if (!named || t.pos == "v" || lex.IsFunctionWord(t.text) || lex.IsGroupWord(t.text) ||
+      KindOf({t.text, AttributeKind::kUnspecified}) != AttributeKind::kUnspecified) {
+    return -1;
+  }
+  return static_cast<int>(j);
+}
+
 }  // namespace
 
 std::vector<Attribute> ObjectAttributes(const AnnotatedPhrase& phrase) {
@@ -131,7 +150,9 @@ ObjectDescription DescribeObject(const AnnotatedPhrase& phrase, const Lexicon& l
     return d;
   }
   std::string folded;
-  if (head > 0 && d.object.modifier.empty()) {
+  if (const int contents = ContentsAfterOf(phrase, head); contents >= 0 && d.object.modifier.empty()) {
+    d.object.modifier = NormaliseCompound(LemmaOf(phrase.tokens[contents]));
+  } else if (head > 0 && d.object.modifier.empty()) {
     const auto& m = phrase.tokens[head - 1];
     const std::string mod = NormaliseCompound(LemmaOf(m));
     // A modifier of a known attribute kind stays an attribute ("plastic bag",

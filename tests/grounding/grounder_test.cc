@@ -487,6 +487,20 @@ TEST(DescribeObjectTest, AThingBeforeAPrepositionIsWhatTheCaptionIsAbout) {
   EXPECT_EQ(d.object.head, "plate");
 }
 
+TEST(DescribeObjectTest, WhatAnObjectHoldsNamesItsType) {
+  const BuiltinLexicon lexicon;
+  ObjectDescription d = DescribeObject(grounding_test::Phrase("a bowl of soup", "xoxa"), lexicon);
+  EXPECT_EQ(d.object.head, "bowl");
+  EXPECT_EQ(d.object.modifier, "soup");
+  ASSERT_EQ(d.attributes.size(), 1u);
+  EXPECT_EQ(d.attributes[0].kind, AttributeKind::kType);
+  d = DescribeObject(grounding_test::Phrase("a glass of the water", "xoxxo"), lexicon);
+  EXPECT_EQ(d.object.modifier, "water");
+  // Not a landmark, a colour or a group word.
+  EXPECT_EQ(DescribeObject(grounding_test::Phrase("window of a building", "oxxl"), lexicon).object.modifier, "");
+  EXPECT_EQ(DescribeObject(grounding_test::Phrase("a cup of red", "xoxa"), lexicon).object.modifier, "");
+}
+
 TEST(ArgumentForGroundingTest, LandmarkLabelledGoalBecomesTheObject) {
   const common::AnnotatedPhrase goal = grounding_test::Phrase("to the blue chair", "xxll");
   const common::AnnotatedPhrase p = ArgumentForGrounding(goal);

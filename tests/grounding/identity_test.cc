@@ -153,6 +153,16 @@ TEST_F(IdentityTest, AnotherNameOfTheArgumentHasItsType) {
             AmbiguityState::kANF);
 }
 
+TEST_F(IdentityTest, ContentsTellObjectsApartAsTypesDo) {
+  const std::vector<Region> bowls = {MakeRegion(0, 0, 80, 60, "a bowl of soup", "xoxa"),
+                                     MakeRegion(300, 0, 80, 60, "a bowl of cereal", "xoxa")};
+  const GroundResult soup = Run("the soup bowl", "xoo", bowls);
+  EXPECT_EQ(soup.state, AmbiguityState::kNQ);
+  ASSERT_GE(soup.grounded_index, 0);
+  EXPECT_EQ(soup.candidates[soup.grounded_index].caption, "a bowl of soup");
+  EXPECT_EQ(Run("the bowl", "xo", bowls).state, AmbiguityState::kAA);
+}
+
 TEST_F(IdentityTest, TypeModifiersTellObjectsApart) {
   const std::vector<Region> knives = {MakeRegion(0, 0, 100, 30, "a steak knife", "xoo"),
                                       MakeRegion(300, 0, 100, 30, "a carving knife", "xoo")};
