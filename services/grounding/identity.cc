@@ -128,19 +128,17 @@ int FindCluster(const std::vector<Cluster>& clusters, const std::vector<int>& ca
                             std::min(r.y + r.h, u.y + u.h) > std::max(r.y, u.y))) {
       continue;
     }
-    float inside = 0, same_place = 0;
-    for (const Box& b : cluster.boxes) {
-      inside = std::max(inside, Containment(b, region.box));
-      same_place = std::max(same_place, IoU(b, region.box));
-    }
+    float inside = 0;
+    for (const Box& b : cluster.boxes) inside = std::max(inside, Containment(b, region.box));
     const float iou = IoU(cluster.box, region.box);
     if (!(inside > p.containment) && !(iou > p.beta)) continue;
     const float score = std::max(inside, iou);
     if (!(score > *overlap)) continue;
     // Two things of one name cannot fill the same box: there people gave one
     // object two colours ("grey car", "silver car"), and it keeps both.
-    if (!(same_place >= kSamePlace) &&
-        !AttributesCompatible(cluster.description.attributes, d.attributes)) {
+    if (!AttributesCompatible(cluster.description.attributes, d.attributes) &&
+        std::none_of(cluster.boxes.begin(), cluster.boxes.end(),
+                     [&](const Box& b) { return IoU(b, region.box) >= kSamePlace; })) {
       continue;
     }
     *overlap = score;

@@ -76,12 +76,12 @@ TEST_F(IdentityTest, TwoColoursInTheSameBoxAreOneObjectWithBoth) {
   // IoU 0.86: two people gave one car two colours; it matches either.
   const std::vector<Region> car = {MakeRegion(0, 0, 100, 60, "a grey car", "xao"),
                                    MakeRegion(2, 2, 96, 54, "a silver car", "xao")};
-  const GroundResult r = Run("the car", "xo", car);
-  ASSERT_EQ(r.candidates.size(), 1u);
-  EXPECT_EQ(r.state, AmbiguityState::kIMA);
-  EXPECT_EQ(AttributeSetKey(r.candidates[0].attributes), "gray,silver");
   EXPECT_EQ(Run("the silver car", "xao", car).state, AmbiguityState::kNQ);
   EXPECT_EQ(Run("the red car", "xao", car).state, AmbiguityState::kAM);
+  const GroundResult r = Run("the car", "xo", car);
+  EXPECT_EQ(r.state, AmbiguityState::kIMA);
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_EQ(AttributeSetKey(r.candidates[0].attributes), "gray,silver");
 }
 
 TEST_F(IdentityTest, MergedAttributesAreNotRepeated) {
