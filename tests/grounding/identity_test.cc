@@ -72,6 +72,18 @@ TEST_F(IdentityTest, ContradictingColoursAreTwoObjects) {
   EXPECT_EQ(r.state, AmbiguityState::kAA);
 }
 
+TEST_F(IdentityTest, TwoColoursInTheSameBoxAreOneObjectWithBoth) {
+  // IoU 0.86: two people gave one car two colours; it matches either.
+  const std::vector<Region> car = {MakeRegion(0, 0, 100, 60, "a grey car", "xao"),
+                                   MakeRegion(2, 2, 96, 54, "a silver car", "xao")};
+  EXPECT_EQ(Run("the silver car", "xao", car).state, AmbiguityState::kNQ);
+  EXPECT_EQ(Run("the red car", "xao", car).state, AmbiguityState::kAM);
+  const GroundResult r = Run("the car", "xo", car);
+  EXPECT_EQ(r.state, AmbiguityState::kIMA);
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_EQ(AttributeSetKey(r.candidates[0].attributes), "gray,silver");
+}
+
 TEST_F(IdentityTest, MergedAttributesAreNotRepeated) {
   const GroundResult r = Run("the chair", "xo",
                              {MakeRegion(0, 0, 100, 100, "a red and white chair", "xaxao"),
@@ -108,6 +120,47 @@ TEST_F(IdentityTest, AGroupCaptionMeansSeveral) {
                                 MakeRegion(0, 0, 400, 100, "two chairs", "xo")});
   EXPECT_EQ(two.candidates.size(), 2u);
   EXPECT_EQ(two.state, AmbiguityState::kAA);
+}
+
+TEST_F(IdentityTest, AGroupCaptionsAttributesAreSaidOfItsMembers) {
+  // One light said red, one said bare, and "the stoplights are all red" around both.
+  const std::vector<Region> lights = {MakeRegion(0, 0, 50, 100, "a red traffic_light", "xao"),
+                                      MakeRegion(200, 0, 50, 100, "a traffic_light", "xo"),
+                                      MakeRegion(0, 0, 260, 110, "traffic_lights all red", "oxa")};
+  const GroundResult r = Run("the traffic_light", "xo", lights);
+  EXPECT_EQ(r.state, AmbiguityState::kAOA);
+  ASSERT_EQ(r.candidates.size(), 2u);
+  EXPECT_EQ(AttributeSetKey(r.candidates[1].attributes), "red");
+  // Without the group the first one is singled out by its colour.
+  EXPECT_EQ(Run("the traffic_light", "xo", {lights[0], lights[1]}).state, AmbiguityState::kAA);
+  // A group elsewhere says nothing of them.
+  EXPECT_EQ(Run("the traffic_light", "xo",
+                {lights[0], lights[1], MakeRegion(600, 0, 260, 110, "traffic_lights all red", "oxa")})
+                .state,
+            AmbiguityState::kAA);
+}
+
+TEST_F(IdentityTest, AnotherNameOfTheArgumentHasItsType) {
+  // lamp_post and street_lamp are one synonym group of the shared lexicon.
+  const std::vector<Region> lamp = {MakeRegion(0, 0, 40, 200, "a tall street lamp", "xaoo")};
+  const GroundResult r = Run("the lamp post", "xoo", lamp);
+  EXPECT_EQ(r.state, AmbiguityState::kIMA);
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_EQ(r.candidates[0].object_head, "post");  // Named as asked, not "lamp lamp".
+  EXPECT_EQ(Run("the short lamp post", "xaoo", lamp).state, AmbiguityState::kAM);
+  // A plain "lamp" is not named so: the asked type is not seen.
+  EXPECT_EQ(Run("the street lamp", "xoo", {MakeRegion(0, 0, 40, 200, "a lamp", "xo")}).state,
+            AmbiguityState::kANF);
+}
+
+TEST_F(IdentityTest, ContentsTellObjectsApartAsTypesDo) {
+  const std::vector<Region> bowls = {MakeRegion(0, 0, 80, 60, "a bowl of soup", "xoxa"),
+                                     MakeRegion(300, 0, 80, 60, "a bowl of cereal", "xoxa")};
+  const GroundResult soup = Run("the soup bowl", "xoo", bowls);
+  EXPECT_EQ(soup.state, AmbiguityState::kNQ);
+  ASSERT_GE(soup.grounded_index, 0);
+  EXPECT_EQ(soup.candidates[soup.grounded_index].caption, "a bowl of soup");
+  EXPECT_EQ(Run("the bowl", "xo", bowls).state, AmbiguityState::kAA);
 }
 
 TEST_F(IdentityTest, TypeModifiersTellObjectsApart) {
