@@ -22,7 +22,7 @@ S = {
             c("a red apple", [520, 300, 60, 60]), c("a knife", [360, 320, 90, 20])],
             "I see 3 red apples. Which one do you want?"),
  # AA: black pen (0), blue pen (1), a notebook right beside the black pen.
- "pens": ("AA", "the pen", [c("a black pen", [200, 300, 100, 15]), c("a blue pen", [480, 300, 100, 15]),
+ "pens": ("AA", "the pen", [c("a black pen", [200, 300, 100, 15]), c("a blue pen", [520, 300, 100, 15]),
           c("a notebook", [310, 260, 120, 90])], "There's a black pen and a blue pen here. Which one do you want?"),
  "scissors": ("IMA", "the scissors", [c("a pair of black scissors", [250, 250, 120, 60])],
               "I see a pair of black scissors. Should I continue?"),
