@@ -5,6 +5,7 @@
 
 #include "lexicon/lexicon.h"
 #include "lexicon/wordnet.h"
+#include "services/dialogue/clauses.h"
 #include "services/dialogue/text.h"
 #include "services/dialogue/word_classes.h"
 
@@ -25,6 +26,7 @@ struct Scan {
   bool in_goal = false;  // "bring it to the kitchen": words that say where, not which.
   bool in_predicate = false;  // After "it's", "that one is": a comment on the offered object.
   bool about_offer = false;   // The comment's subject is the offered object ("that one's got").
+  ClauseMarks clauses;        // Statements about something else ("i was on the phone").
 
   const std::string& At(size_t i) const { return TokenAt(tokens, i); }
   bool SideRight(size_t i) const { return tokens[i] == "right" && PositionalRight(ctx, tokens, i); }
@@ -170,29 +172,6 @@ bool RelativeClauseAfter(const Scan& s, size_t i) {
   return false;
 }
 
-// "my hands are full", "the coffee's getting cold", "the kids broke one": a
-// noun followed by a verb is what a statement is about, not an object to fetch.
-bool SubjectOfAStatement(const Scan& s, size_t i) {
-  const std::string& next = s.At(i + 1);
-  const std::string& next2 = s.At(i + 2);
-  if (next == "is" || next == "are" || next == "was" || next == "were" || next == "'re" ||
-      next == "has" || next == "have" || next == "had" || next == "got" || next == "will" ||
-      next == "wo" || next == "ca" || next == "can" || next == "should" || next == "would") {
-    return true;
-  }
-  if (next == "'s") {  // "the coffee's getting cold", not "the dog's bowl".
-    return next2.empty() || IsPunct(next2) || next2 == "not" || next2 == "n't" ||
-           s.cues.IsDeterminer(next2) || s.cues.IsIntensifier(next2) ||
-           (next2.size() > 4 && next2.compare(next2.size() - 3, 3, "ing") == 0) ||
-           (IsAttributeWord(next2) && !s.cues.IsOneWord(s.At(i + 3)) && !IsObjectWord(s.ctx, s.At(i + 3)));
-  }
-  // A word WordNet knows only as a verb ("broke" aside, "left" is a position).
-  const int mask = WordNetPosMask(next);
-  return mask != 0 && (mask & lexicon::kWnVerb) != 0 && (mask & lexicon::kWnNoun) == 0 &&
-         !IsAttributeWord(next) && s.cues.RelationOf(next) == nullptr && !s.cues.IsCueWord(next) &&
-         !s.cues.IsFiller(next) && !s.cues.IsOneWord(next);
-}
-
 // A content word: attribute-like modifier of "one", landmark, object, caption
 // word, new object or unknown word.
 void TakeContentWord(Scan* s, size_t i) {
@@ -200,6 +179,11 @@ void TakeContentWord(Scan* s, size_t i) {
   // "that one's got a flat tyre": a comment, not a description; where it is
   // ("it's beside the table") still says which.
   if (s->about_offer && !s->after_preposition) {
+    s->out.unknown_words.push_back(t);
+    return;
+  }
+  // "i was on the phone", "someone spilled juice": a statement names nothing to fetch.
+  if (s->clauses.statement[i] && !IsObjectWord(s->ctx, t)) {
     s->out.unknown_words.push_back(t);
     return;
   }
@@ -241,7 +225,7 @@ void TakeContentWord(Scan* s, size_t i) {
   }
   const std::string& pronoun = subject > 0 ? s->tokens[subject - 1] : "";
   const bool verb = pronoun == "i" || pronoun == "you" || pronoun == "we" || pronoun == "they";
-  const bool no_thing = (!KnownNoun(s_word) && NamesNoThing(s_word)) || SubjectOfAStatement(*s, i) || before == "wrong" ||
+  const bool no_thing = (!KnownNoun(s_word) && NamesNoThing(s_word)) || NounThenVerb(s->tokens, i, s->ctx) || before == "wrong" ||
                         before == "incorrect" || NamesAttributeKind(s_word) || verb;
   const bool marked = MarkedAsNoun(s->tokens, i, s->ctx.expected);
   // The analyzer's head is a new object only when the word can name a concrete
@@ -388,7 +372,7 @@ size_t ScanToken(Scan* s, size_t i) {
   }
   if (TakeOrdinal(s, &i)) return i;
   const RelationWord* relation = s->cues.RelationOf(t);
-  if (relation != nullptr && IsRelation(s->tokens, i)) {
+  if (relation != nullptr && !s->clauses.statement[i] && IsRelation(s->tokens, i)) {
     s->after_preposition = true;
     LandmarkRef ref;
     ref.relation = relation->relation;
@@ -447,6 +431,7 @@ void MoveTail(std::vector<T>* from, size_t keep, std::vector<T>* to) {
 References FindReferences(const std::vector<std::string>& tokens, const CueTags& tags,
                           const AnswerContext& ctx) {
   Scan scan{tokens, tags, ctx};
+  scan.clauses = MarkClauses(tokens, tags, ctx);
   TakeAnnotatedAttributes(&scan);
   bool negated = false;
   size_t next_negation = 0;
@@ -461,6 +446,7 @@ References FindReferences(const std::vector<std::string>& tokens, const CueTags&
     const size_t attributes = out.attributes.size(), objects = out.objects.size(),
                  positional = out.positional.size();
     const bool clause = out.clause;
+    if (scan.clauses.reason[i]) continue;  // "no, the blue one's broken": why, not which.
     i = ScanToken(&scan, i);
     if (!negated) continue;
     // "that's not the one i was thinking of": a denial, not a description.

@@ -1,0 +1,142 @@
+#include "services/dialogue/clauses.h"
+
+#include "lexicon/wordnet.h"
+#include "services/dialogue/text.h"
+#include "services/dialogue/word_classes.h"
+
+namespace dialogue {
+namespace {
+
+bool IsPossessivePronoun(const std::string& t) {
+  return t == "mine" || t == "yours" || t == "his" || t == "hers" || t == "ours" || t == "theirs";
+}
+
+bool Breaks(const CueLexicon& cues, const std::string& t) { return IsPunct(t) || cues.IsClauseBreak(t); }
+
+// A token that answers a question by itself: a cue, or a reference to one of
+// the offered objects (an attribute, object, "one", position or ordinal word).
+bool Answers(const std::vector<std::string>& tokens, size_t i, const CueTags& tags,
+             const AnswerContext& ctx, bool cue_counts) {
+  const CueLexicon& cues = CueLexicon::Get();
+  const std::string& t = tokens[i];
+  Position p;
+  if (tags.per_token[i] != Cue::kNone) return cue_counts || cues.PositionOf(t, &p);
+  return IsAttributeWord(t) || IsObjectWord(ctx, t) || cues.IsOneWord(t) ||
+         cues.PositionOf(t, &p) || cues.OrdinalOf(t) != -1;
+}
+
+// "i was on the phone", "someone's at the door": a subject at tokens[k], then
+// (past auxiliaries and adverbs) a verb that is neither an answer verb, a
+// fetch verb nor part of a cue ("i want", "i'll take", "i don't care").
+bool PronounStatement(const std::vector<std::string>& tokens, size_t k, size_t end,
+                      const CueTags& tags) {
+  const CueLexicon& cues = CueLexicon::Get();
+  if (!cues.IsSubject(tokens[k])) return false;
+  size_t v = k + 1;
+  while (v < end && cues.IsVerbAdverb(tokens[v]) && tags.per_token[v] == Cue::kNone) ++v;
+  if (v >= end) return false;
+  const std::string& verb = tokens[v];
+  return tags.per_token[v] == Cue::kNone && !cues.IsAnswerVerb(verb) && !cues.IsFetchVerb(verb);
+}
+
+// A noun phrase ("the blue one", "the knife", "wood") whose last word is
+// followed by a verb; *start is where the phrase begins.
+bool NounStatement(const std::vector<std::string>& tokens, size_t k, const AnswerContext& ctx,
+                   size_t begin, size_t* start) {
+  const CueLexicon& cues = CueLexicon::Get();
+  const std::string& t = tokens[k];
+  if (!(cues.IsOneWord(t) || IsObjectWord(ctx, t) || KnownNoun(t) || IsAttributeWord(t)) ||
+      IsPossessivePronoun(t)) {
+    return false;  // "no, mine is red" describes the one wanted.
+  }
+  if (!NounThenVerb(tokens, k, ctx)) return false;
+  size_t s = k;
+  while (s > begin && (cues.IsDeterminer(tokens[s - 1]) || IsAttributeWord(tokens[s - 1]))) --s;
+  // "no, the green one is glass" answering about a blue bottle: a copula after
+  // an attribute no offered candidate has describes the one wanted.
+  const std::string& verb = TokenAt(tokens, k + 1);
+  if (verb == "is" || verb == "are" || verb == "'s" || verb == "was" || verb == "were" ||
+      verb == "'re") {
+    for (size_t j = s; j <= k; ++j) {
+      if (!IsAttributeWord(tokens[j])) continue;
+      bool offered = false;
+      for (int c : ctx.considered) offered |= CandidateMatchesAttribute(ctx, c, tokens[j]);
+      if (!offered) return false;
+    }
+  }
+  *start = s;
+  return true;
+}
+
+}  // namespace
+
+bool NounThenVerb(const std::vector<std::string>& tokens, size_t i, const AnswerContext& ctx) {
+  const CueLexicon& cues = CueLexicon::Get();
+  const std::string& next = TokenAt(tokens, i + 1);
+  const std::string& next2 = TokenAt(tokens, i + 2);
+  if (next == "is" || next == "are" || next == "was" || next == "were" || next == "'re" ||
+      next == "has" || next == "have" || next == "had" || next == "got" || next == "will" ||
+      next == "'ll" || next == "wo" || next == "ca" || next == "can" || next == "should" ||
+      next == "would") {
+    return true;
+  }
+  if (next == "'s") {  // "the coffee's getting cold", not "the dog's bowl".
+    return next2.empty() || IsPunct(next2) || next2 == "not" || next2 == "n't" || next2 == "got" ||
+           next2 == "been" || next2 == "gone" || cues.IsDeterminer(next2) ||
+           cues.IsIntensifier(next2) ||
+           (next2.size() > 4 && next2.compare(next2.size() - 3, 3, "ing") == 0) ||
+           (IsAttributeWord(next2) && !cues.IsOneWord(TokenAt(tokens, i + 3)) &&
+            !IsObjectWord(ctx, TokenAt(tokens, i + 3)));
+  }
+  // A word WordNet knows only as a verb ("broke" aside, "left" is a position).
+  const int mask = WordNetPosMask(next);
+  return mask != 0 && (mask & lexicon::kWnVerb) != 0 && (mask & lexicon::kWnNoun) == 0 &&
+         !IsAttributeWord(next) && cues.RelationOf(next) == nullptr && !cues.IsCueWord(next) &&
+         !cues.IsFiller(next) && !cues.IsOneWord(next);
+}
+
+ClauseMarks MarkClauses(const std::vector<std::string>& tokens, const CueTags& tags,
+                        const AnswerContext& ctx) {
+  const CueLexicon& cues = CueLexicon::Get();
+  ClauseMarks marks;
+  marks.statement.assign(tokens.size(), false);
+  marks.reason.assign(tokens.size(), false);
+  // On "which one?" only a reference answers; on a yes/no question a cue does.
+  const bool cue_counts = ctx.expected != AnswerKind::kChoice;
+  bool answered = false;  // Some earlier token answers the question.
+  size_t begin = 0;
+  while (begin < tokens.size()) {
+    size_t end = begin;
+    while (end < tokens.size() && !Breaks(cues, tokens[end])) ++end;
+    bool lead_in = true;  // Only glue, intensifiers and cues so far in this clause.
+    for (size_t k = begin; k < end; ++k) {
+      size_t start = k;
+      const bool pronoun = lead_in && PronounStatement(tokens, k, end, tags);
+      const bool noun = !pronoun && answered && NounStatement(tokens, k, ctx, begin, &start);
+      if (pronoun || noun) {
+        const bool reason = answered || (start > begin && [&] {
+          for (size_t j = begin; j < start; ++j) {
+            if (Answers(tokens, j, tags, ctx, cue_counts)) return true;
+          }
+          return false;
+        }());
+        for (size_t j = start; j < end; ++j) {
+          marks.statement[j] = true;
+          marks.reason[j] = reason;
+        }
+        break;
+      }
+      const std::string& t = tokens[k];
+      if (!(cues.IsGlue(t) || cues.IsIntensifier(t) || tags.per_token[k] != Cue::kNone)) {
+        lead_in = false;
+      }
+    }
+    for (size_t k = begin; k < end; ++k) {
+      if (!marks.statement[k] && Answers(tokens, k, tags, ctx, cue_counts)) answered = true;
+    }
+    begin = end + 1;
+  }
+  return marks;
+}
+
+}  // namespace dialogue
