@@ -104,13 +104,24 @@ bool NamingYes(const Reading& r, size_t pos) {
          (det == "the" || det == "my") && at(pos + 3) != "one" && !at(pos + 3).empty();
 }
 
+// "no, that's the one for the bins", "no that's for the air con": after a no,
+// a yes phrase on "that" / "it" that the clause goes on past says what the
+// offered object is; "no wait, that's the one" ends there and is a yes.
+bool CommentAfterNo(const Reading& r, size_t pos) {
+  const std::string& first = r.tokens[pos];
+  if (first != "that" && first != "it" && first != "this") return false;
+  size_t k = pos;
+  while (k < r.tokens.size() && r.tags.per_token[k] == Cue::kYes) ++k;
+  return k < r.tokens.size() && !IsPunct(r.tokens[k]);
+}
+
 Cue YesNo(const Reading& r) {
   if (StrongNo(r)) return Cue::kNo;
   Cue last = Cue::kNone;
   bool saw_no = false;
   for (const auto& [pos, cue] : r.tags.cues) {
     if (cue == Cue::kNo) saw_no = true;
-    if (cue == Cue::kYes && saw_no && NamingYes(r, pos)) continue;
+    if (cue == Cue::kYes && saw_no && (NamingYes(r, pos) || CommentAfterNo(r, pos))) continue;
     if (cue == Cue::kYes || cue == Cue::kNo) last = cue;
   }
   return last;
@@ -153,11 +164,25 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
   return Make(Act::kSelect, base, s[0]);
 }
 
+// An unsure phrase at or after the last yes ("yes, i'm not sure", "sure? no
+// idea") holds the yes back; one before it ("let me think... please do",
+// "hang on, yes that's it") was a pause before the answer.
+bool UnsureAfterYes(const Reading& r) {
+  size_t last_yes = 0;
+  for (const auto& [pos, cue] : r.tags.cues) {
+    if (cue == Cue::kYes) last_yes = pos;
+  }
+  for (const auto& [pos, cue] : r.tags.cues) {
+    if (cue == Cue::kUnsure && pos >= last_yes) return true;
+  }
+  return false;
+}
+
 // Yes, no, hedge or unclear once no reference settled the answer.
 Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float base) {
   const float weight = r.resolution.applied ? 0.7f : 1.0f;
   const Cue yes_no = YesNo(r);
-  if (yes_no == Cue::kYes && !r.tags.Has(Cue::kUnsure)) return Make(Act::kAffirm, base * weight);
+  if (yes_no == Cue::kYes && !UnsureAfterYes(r)) return Make(Act::kAffirm, base * weight);
   if (yes_no == Cue::kNo) return Make(Act::kDeny, base * weight);
   // A "not" that negated no reference after all ("not the one i meant") is a no.
   if (yes_no == Cue::kNone && r.tags.negated_reference && !r.refs.AnyNegated()) {
@@ -165,6 +190,7 @@ Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float ba
   }
   if (IsBareHedge(r.tokens, ctx.expected)) return Make(Act::kAffirm, 0.5f);
   if (IsBareIntensifier(r.tokens, ctx.expected)) return Make(Act::kAffirm, base * 0.8f);
+  if (IsBareThanks(r.tokens, ctx.expected)) return Make(Act::kAffirm, base * 0.8f);
   return Make(Act::kUnclear, 0.3f);
 }
 
@@ -292,6 +318,19 @@ bool IsBareIntensifier(const std::vector<std::string>& tokens, AnswerKind expect
     emphatic = true;
   }
   return emphatic;
+}
+
+bool IsBareThanks(const std::vector<std::string>& tokens, AnswerKind expected) {
+  if (expected != AnswerKind::kYesNo && expected != AnswerKind::kUnspecified) return false;
+  if (tokens.empty() || tokens.back() == "?") return false;
+  const CueLexicon& cues = CueLexicon::Get();
+  bool thanked = false;
+  for (const std::string& t : tokens) {
+    if (IsPunct(t) || cues.IsGlue(t) || cues.IsIntensifier(t)) continue;
+    if (!cues.IsThanks(t)) return false;
+    thanked = true;
+  }
+  return thanked;
 }
 
 Interpretation Decide(const Reading& r, const AnswerContext& ctx) {

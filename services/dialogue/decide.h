@@ -40,6 +40,10 @@ bool IsBareHedge(const std::vector<std::string>& tokens, AnswerKind expected);
 // answering a yes/no question and not asked back ("really?"): an emphatic yes.
 bool IsBareIntensifier(const std::vector<std::string>& tokens, AnswerKind expected);
 
+// The whole reply is thanks or praise ("lovely, thank you", "cheers") to a
+// yes/no question or an acknowledgement: it accepts.
+bool IsBareThanks(const std::vector<std::string>& tokens, AnswerKind expected);
+
 }  // namespace dialogue
 
 #endif  // TTR_SERVICES_DIALOGUE_DECIDE_H_
