@@ -39,6 +39,31 @@ bool PronounStatement(const std::vector<std::string>& tokens, size_t k, size_t e
   return tags.per_token[v] == Cue::kNone && !cues.IsAnswerVerb(verb) && !cues.IsFetchVerb(verb);
 }
 
+// "the green one, it matches the sofa", "whichever, they both work": after the
+// answer, it / they / that / this / those / these and a verb that is no copula
+// say why. (Before an answer, "it's the one by the door" is the answer.)
+bool OfferStatement(const std::vector<std::string>& tokens, size_t k, size_t end,
+                    const CueTags& tags) {
+  const CueLexicon& cues = CueLexicon::Get();
+  const std::string& t = tokens[k];
+  if (t != "it" && t != "they" && t != "that" && t != "this" && t != "those" && t != "these") {
+    return false;
+  }
+  size_t v = k + 1;
+  while (v < end && (cues.IsIntensifier(tokens[v]) || tokens[v] == "both" || tokens[v] == "all" ||
+                     tokens[v] == "'ll" || tokens[v] == "will" || tokens[v] == "'d" ||
+                     tokens[v] == "would" || tokens[v] == "'s" || tokens[v] == "has" ||
+                     tokens[v] == "n't" || tokens[v] == "does" || tokens[v] == "do")) {
+    ++v;
+  }
+  if (v >= end || tags.per_token[v] != Cue::kNone) return false;
+  const std::string& verb = tokens[v];
+  const int mask = WordNetPosMask(verb);
+  return (mask & lexicon::kWnVerb) != 0 && !IsAttributeWord(verb) && !cues.IsDeterminer(verb) &&
+         cues.RelationOf(verb) == nullptr && !cues.IsOneWord(verb) && !IsSpatialPreposition(verb) &&
+         !cues.IsAnswerVerb(verb) && !cues.IsFetchVerb(verb);
+}
+
 // A noun phrase ("the blue one", "the knife", "wood") whose last word is
 // followed by a verb; *start is where the phrase begins.
 bool NounStatement(const std::vector<std::string>& tokens, size_t k, const AnswerContext& ctx,
@@ -80,6 +105,7 @@ bool NounThenVerb(const std::vector<std::string>& tokens, size_t i, const Answer
       next == "would") {
     return true;
   }
+  if (next == "'s" && cues.IsOneWord(tokens[i])) return true;  // "the black one's run out".
   if (next == "'s") {  // "the coffee's getting cold", not "the dog's bowl".
     return next2.empty() || IsPunct(next2) || next2 == "not" || next2 == "n't" || next2 == "got" ||
            next2 == "been" || next2 == "gone" || cues.IsDeterminer(next2) ||
@@ -112,7 +138,9 @@ ClauseMarks MarkClauses(const std::vector<std::string>& tokens, const CueTags& t
     for (size_t k = begin; k < end; ++k) {
       size_t start = k;
       const bool pronoun = lead_in && PronounStatement(tokens, k, end, tags);
-      const bool noun = !pronoun && answered && NounStatement(tokens, k, ctx, begin, &start);
+      const bool noun = !pronoun && answered &&
+                        ((lead_in && OfferStatement(tokens, k, end, tags)) ||
+                         NounStatement(tokens, k, ctx, begin, &start));
       if (pronoun || noun) {
         const bool reason = answered || (start > begin && [&] {
           for (size_t j = begin; j < start; ++j) {

@@ -11,12 +11,28 @@ namespace {
 using common::Attribute;
 using common::AttributeKind;
 
+// True when some candidate's caption names an attribute of that kind.
+bool SomeCandidateHasKind(const AnswerContext& ctx, AttributeKind kind) {
+  for (const Candidate& c : ctx.candidates) {
+    for (const Attribute& a : c.attributes) {
+      if (a.kind == kind) return true;
+    }
+  }
+  return false;
+}
+
 // An attribute no candidate has, other than one the argument already named.
-bool NovelAttribute(const References& refs, const AnswerContext& ctx) {
+// When the other words already settle one candidate, an attribute of a kind
+// no caption mentions ("the shiny metal one": no caption says how shiny) is a
+// detail the captions left out, not a new description; so is a modifier the
+// lexicon does not know.
+bool NovelAttribute(const References& refs, const AnswerContext& ctx, bool unique) {
   for (const std::string& a : refs.attributes) {
     bool in_argument = false;
     for (const Attribute& w : ctx.argument.attributes) in_argument |= AttributeMatches(a, w.text);
     if (in_argument) continue;
+    const AttributeKind kind = AttributeKindOf(a);
+    if (unique && (kind == AttributeKind::kUnspecified || !SomeCandidateHasKind(ctx, kind))) continue;
     bool anywhere = false;
     for (size_t c = 0; c < ctx.candidates.size(); ++c) {
       anywhere |= CandidateMatchesAttribute(ctx, static_cast<int>(c), a);
@@ -337,7 +353,7 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   const float base = std::max(0.3f, 0.95f - 0.1f * r.corrections);
   const std::vector<int>& s = r.resolution.remaining;
   const bool unique = r.resolution.applied && s.size() == 1;
-  const bool novel = !r.refs.novel_objects.empty() || NovelAttribute(r.refs, ctx) ||
+  const bool novel = !r.refs.novel_objects.empty() || NovelAttribute(r.refs, ctx, unique) ||
                      LandmarkUnmatched(r, ctx);
   const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene;
   if (r.tags.Has(Cue::kAbort)) return Make(Act::kAbort, base);

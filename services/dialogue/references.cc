@@ -188,8 +188,11 @@ void TakeContentWord(Scan* s, size_t i) {
     return;
   }
   const std::string s_word = Singular(t);
-  if (!s->after_preposition && s->cues.IsOneWord(s->At(i + 1)) && !IsObjectWord(s->ctx, t)) {
-    s->out.attributes.push_back(t);  // "the mauve one".
+  // "the mauve one", "the shiny metal one" (stacked before an attribute and "one").
+  const bool before_one = s->cues.IsOneWord(s->At(i + 1)) ||
+                          (IsAttributeWord(s->At(i + 1)) && s->cues.IsOneWord(s->At(i + 2)));
+  if (!s->after_preposition && before_one && !IsObjectWord(s->ctx, t)) {
+    s->out.attributes.push_back(t);
     return;
   }
   if (s->after_preposition) {
