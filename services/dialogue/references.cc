@@ -64,6 +64,18 @@ bool ModifiesSomething(const Scan& s, const std::string& word) {
   return alone;
 }
 
+// True when every occurrence of the word is inside a statement clause
+// ("someone spilled juice everywhere": "spilled" describes nothing to fetch).
+bool OnlyInStatements(const Scan& s, const std::string& word) {
+  bool seen = false;
+  for (size_t i = 0; i < s.tokens.size(); ++i) {
+    if (s.tokens[i] != word) continue;
+    if (!s.clauses.statement[i]) return false;
+    seen = true;
+  }
+  return seen;
+}
+
 // The annotation supplements the lists: only attribute words they do not know
 // are taken from it, so "big", "left" or "last" keep their geometric reading.
 void TakeAnnotatedAttributes(Scan* s) {
@@ -73,7 +85,8 @@ void TakeAnnotatedAttributes(Scan* s) {
     bool unknown = !words.empty();
     for (const std::string& w : words) unknown &= !KnownToLists(w);
     // A kind the analyzer knows (colour, material, ...) is an attribute wherever it stands.
-    if (!unknown || (a.kind == AttributeKind::kUnspecified && !ModifiesSomething(*s, words.back()))) {
+    if (!unknown || (a.kind == AttributeKind::kUnspecified && !ModifiesSomething(*s, words.back())) ||
+        OnlyInStatements(*s, words.back())) {
       continue;
     }
     s->out.attributes.push_back(a.text);
