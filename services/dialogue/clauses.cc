@@ -64,6 +64,16 @@ bool OfferStatement(const std::vector<std::string>& tokens, size_t k, size_t end
          !cues.IsAnswerVerb(verb) && !cues.IsFetchVerb(verb);
 }
 
+// Answering "should I continue?" about one object: "it's for the meeting",
+// "(no,) that's the corded one" say what the offered object is or is for: a
+// comment, not a description of another one.
+bool CommentOnOffer(const std::vector<std::string>& tokens, size_t k) {
+  const std::string& t = tokens[k];
+  const std::string& verb = TokenAt(tokens, k + 1);
+  return (t == "it" || t == "that" || t == "this") &&
+         (verb == "'s" || verb == "is" || verb == "was");
+}
+
 // A noun phrase ("the blue one", "the knife", "wood") whose last word is
 // followed by a verb; *start is where the phrase begins.
 bool NounStatement(const std::vector<std::string>& tokens, size_t k, const AnswerContext& ctx,
@@ -137,7 +147,8 @@ ClauseMarks MarkClauses(const std::vector<std::string>& tokens, const CueTags& t
     bool lead_in = true;  // Only glue, intensifiers and cues so far in this clause.
     for (size_t k = begin; k < end; ++k) {
       size_t start = k;
-      const bool pronoun = lead_in && PronounStatement(tokens, k, end, tags);
+      const bool pronoun = lead_in && (PronounStatement(tokens, k, end, tags) ||
+                                       (ctx.expected == AnswerKind::kYesNo && CommentOnOffer(tokens, k)));
       const bool noun = !pronoun && answered &&
                         ((lead_in && OfferStatement(tokens, k, end, tags)) ||
                          NounStatement(tokens, k, ctx, begin, &start));
