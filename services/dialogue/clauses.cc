@@ -137,6 +137,7 @@ ClauseMarks MarkClauses(const std::vector<std::string>& tokens, const CueTags& t
   ClauseMarks marks;
   marks.statement.assign(tokens.size(), false);
   marks.reason.assign(tokens.size(), false);
+  marks.on_offer.assign(tokens.size(), false);
   // On "which one?" only a reference answers; on a yes/no question a cue does.
   const bool cue_counts = ctx.expected != AnswerKind::kChoice;
   bool answered = false;  // Some earlier token answers the question.
@@ -147,21 +148,23 @@ ClauseMarks MarkClauses(const std::vector<std::string>& tokens, const CueTags& t
     bool lead_in = true;  // Only glue, intensifiers and cues so far in this clause.
     for (size_t k = begin; k < end; ++k) {
       size_t start = k;
-      const bool pronoun = lead_in && (PronounStatement(tokens, k, end, tags) ||
-                                       (ctx.expected == AnswerKind::kYesNo && CommentOnOffer(tokens, k)));
+      const bool on_offer = lead_in && ctx.expected == AnswerKind::kYesNo && CommentOnOffer(tokens, k);
+      const bool pronoun = on_offer || (lead_in && PronounStatement(tokens, k, end, tags));
       const bool noun = !pronoun && answered &&
                         ((lead_in && OfferStatement(tokens, k, end, tags)) ||
                          NounStatement(tokens, k, ctx, begin, &start));
       if (pronoun || noun) {
-        const bool reason = answered || (start > begin && [&] {
+        // A comment on the offered object is never skipped: where it is still counts.
+        const bool reason = !on_offer && (answered || (start > begin && [&] {
           for (size_t j = begin; j < start; ++j) {
             if (Answers(tokens, j, tags, ctx, cue_counts)) return true;
           }
           return false;
-        }());
+        }()));
         for (size_t j = start; j < end; ++j) {
           marks.statement[j] = true;
           marks.reason[j] = reason;
+          marks.on_offer[j] = on_offer;
         }
         break;
       }

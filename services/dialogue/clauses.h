@@ -22,6 +22,9 @@ namespace dialogue {
 struct ClauseMarks {
   std::vector<bool> statement;  // Token inside a statement clause.
   std::vector<bool> reason;     // Token inside a statement after the answering clause.
+  // Token inside a comment on the offered object ("it's beside the shed"):
+  // where it is still says which one.
+  std::vector<bool> on_offer;
 };
 
 ClauseMarks MarkClauses(const std::vector<std::string>& tokens, const CueTags& tags,

@@ -105,6 +105,9 @@ absl::Status CueLexicon::AddList(const std::string& name, const std::string& tex
         r.relation = rel;
       }
       r.needs_of = cols.size() > 2 && cols[2] == "of";
+      if (cols.size() > 2 && cols[2] == "nearest") r.extreme = 1;
+      if (cols.size() > 2 && cols[2] == "farthest") r.extreme = -1;
+      if (cols.size() > 2 && !r.needs_of && r.extreme == 0) return bad("third column is not of / nearest / farthest");
       relations_[word] = r;
     } else {
       return bad("unknown list");

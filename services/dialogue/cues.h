@@ -38,6 +38,7 @@ struct CuePhrase {
 struct RelationWord {
   std::optional<Relation> relation;  // Empty for "in", "with": no box test.
   bool needs_of = false;             // "left", "front", "top": only as "left of".
+  int extreme = 0;                   // +1 "closest to", -1 "furthest from": the one nearest / farthest.
 };
 
 class CueLexicon {

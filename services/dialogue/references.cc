@@ -196,7 +196,8 @@ void TakeContentWord(Scan* s, size_t i) {
     return;
   }
   // "i was on the phone", "someone spilled juice": a statement names nothing to fetch.
-  if (s->clauses.statement[i] && !IsObjectWord(s->ctx, t)) {
+  if (s->clauses.statement[i] && !IsObjectWord(s->ctx, t) &&
+      !(s->clauses.on_offer[i] && s->after_preposition)) {
     s->out.unknown_words.push_back(t);
     return;
   }
@@ -388,10 +389,16 @@ size_t ScanToken(Scan* s, size_t i) {
   }
   if (TakeOrdinal(s, &i)) return i;
   const RelationWord* relation = s->cues.RelationOf(t);
-  if (relation != nullptr && !s->clauses.statement[i] && IsRelation(s->tokens, i)) {
+  if (t == "from" && s->after_preposition && !s->out.landmarks.empty() &&
+      s->out.landmarks.back().extreme != 0 && s->out.landmarks.back().words.empty()) {
+    return i;  // "furthest from the bottle": one relation.
+  }
+  if (relation != nullptr && (!s->clauses.statement[i] || s->clauses.on_offer[i]) &&
+      IsRelation(s->tokens, i)) {
     s->after_preposition = true;
     LandmarkRef ref;
     ref.relation = relation->relation;
+    ref.extreme = relation->extreme;
     s->out.landmarks.push_back(ref);
     return i;
   }
@@ -422,6 +429,7 @@ bool IsRelation(const std::vector<std::string>& tokens, size_t i) {
   if (relation->needs_of && (k >= tokens.size() || tokens[k] != "of")) return false;
   bool saw_link = false;
   while (k < tokens.size() && (tokens[k] == "to" || tokens[k] == "of" ||
+                               (relation->extreme != 0 && tokens[k] == "from") ||
                                cues.IsDeterminer(tokens[k]) || IsAttributeWord(tokens[k]))) {
     saw_link = true;
     ++k;

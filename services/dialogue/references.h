@@ -32,6 +32,7 @@ struct PositionalRef {
 struct LandmarkRef {
   std::optional<Relation> relation;  // Empty for "in the kitchen", "with a lid".
   std::vector<std::string> words;    // Content words after the preposition (singular).
+  int extreme = 0;  // +1 "closest to the door": the candidate nearest it; -1 "furthest from".
 };
 
 struct References {

@@ -125,6 +125,11 @@ bool HasRelation(const Box& s, const Box& l, Relation relation, const RelationOp
   return false;
 }
 
+float BoxDistance(const Box& a, const Box& b) {
+  return std::hypot(GapX(a, b), GapY(a, b)) +
+         0.01f * std::hypot(a.center_x() - b.center_x(), CenterY(a) - CenterY(b));
+}
+
 bool IsBetween(const Box& s, const Box& a, const Box& b) {
   const float cx = s.center_x(), cy = CenterY(s);
   const bool along_x = std::min(a.center_x(), b.center_x()) < cx &&

@@ -71,6 +71,11 @@ bool HasRelation(const Box& subject, const Box& landmark, Relation relation,
 // horizontally).
 bool IsBetween(const Box& subject, const Box& a, const Box& b);
 
+// How far apart two boxes are: the gap between their edges (0 when they
+// touch or overlap) plus a hundredth of the distance between their centres,
+// so that of two touching boxes the more central one is nearer.
+float BoxDistance(const Box& a, const Box& b);
+
 // A region of the scene that is a possible landmark for a candidate.
 struct Landmark {
   int region = -1;          // Index into the scene regions.

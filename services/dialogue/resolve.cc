@@ -1,6 +1,8 @@
 #include "services/dialogue/resolve.h"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
 #include "services/dialogue/text.h"
 
@@ -143,6 +145,45 @@ std::vector<int> Excluded(const References& refs, const AnswerContext& ctx) {
   return out;
 }
 
+// Relations one 2-D view cannot tell from the one named, tried in order when
+// it holds for no candidate: next to falls back to near; a thing wholly inside
+// the landmark's box may lie on it or stand behind it ("the one behind the
+// monitor" where the boxes say "on").
+std::vector<Relation> LookAlikes(Relation relation) {
+  switch (relation) {
+    case Relation::kNextTo: return {Relation::kNear};
+    case Relation::kBehind: return {Relation::kOn};
+    case Relation::kOn: return {Relation::kBehind};
+    default: return {};
+  }
+}
+
+// "closest to the door", "furthest from the bottle": the one candidate whose
+// box is nearest to (farthest from) a region of that object, when it is
+// clearly so (the runner-up at least a quarter again as far, or a quarter
+// nearer); otherwise every candidate stays.
+std::vector<int> ByExtreme(const std::vector<int>& set, const std::string& noun,
+                           const AnswerContext& ctx, const std::vector<std::string>& heads,
+                           const RelationOptions& options, int extreme, bool* in_scene) {
+  std::vector<std::pair<float, int>> by_distance;
+  for (int c : set) {
+    float best = -1;
+    for (const Landmark& l : FindLandmarks(ctx.candidates, c, ctx.scene, heads, options)) {
+      if (!SameObject(noun, l.head)) continue;
+      const float d = BoxDistance(ctx.candidates[c].box, ctx.scene[l.region].box);
+      if (best < 0 || d < best) best = d;
+    }
+    if (best >= 0) by_distance.push_back({extreme > 0 ? best : -best, c});
+  }
+  if (by_distance.empty()) return {};
+  *in_scene = true;
+  std::sort(by_distance.begin(), by_distance.end());
+  if (by_distance.size() == 1) return {by_distance[0].second};
+  const float first = std::fabs(by_distance[0].first), second = std::fabs(by_distance[1].first);
+  const bool clear = extreme > 0 ? second >= 1.25f * first + 1.0f : first >= 1.25f * second + 1.0f;
+  return clear ? std::vector<int>{by_distance[0].second} : set;
+}
+
 }  // namespace
 
 std::vector<int> ByLandmark(const std::vector<int>& set, const LandmarkRef& ref,
@@ -158,11 +199,14 @@ std::vector<int> ByLandmark(const std::vector<int>& set, const LandmarkRef& ref,
     return keep;
   }
   const std::string noun = LandmarkNoun(ref.words);
-  for (Relation relation : {*ref.relation, Relation::kNear}) {
+  if (ref.extreme != 0) return ByExtreme(set, noun, ctx, heads, options, ref.extreme, in_scene);
+  std::vector<Relation> tried = {*ref.relation};
+  for (Relation r : LookAlikes(*ref.relation)) tried.push_back(r);
+  for (Relation relation : tried) {
     for (int c : set) {
       if (!RegionsNamed(ctx, c, noun, heads, options, relation, in_scene).empty()) keep.push_back(c);
     }
-    if (!keep.empty() || *ref.relation != Relation::kNextTo) break;
+    if (!keep.empty()) break;
   }
   return keep;
 }

@@ -300,5 +300,40 @@ TEST(DecideTest, ANoThatRejectsEveryCandidateOutweighsDontCare) {
   EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "nah, whichever").act, Act::kAny);
 }
 
+TEST(DecideTest, AStatementAboutSomethingElseIsNoDescription) {
+  for (const char* a : {"sorry, i was on the phone", "someone spilled juice everywhere",
+                        "i'm in the middle of something, give me a minute"}) {
+    EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, a).act, Act::kUnclear) << a;
+  }
+  // A wish or a request is still one.
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "neither, i want the green one").act,
+            Act::kRephrase);
+}
+
+TEST(DecideTest, TheReasonAfterAnAnswerDecidesNothing) {
+  Interpretation r = Read(State::kAA, "the cup", kRedWhite, "the white one, the red one's chipped");
+  EXPECT_EQ(r.act, Act::kSelect);
+  EXPECT_EQ(r.choice, 1);
+  r = Read(State::kAA, "the cup", kRedWhite, "the red, obviously, it matches the teapot");
+  EXPECT_EQ(r.act, Act::kSelect);
+  EXPECT_EQ(r.choice, 0);
+  EXPECT_EQ(YesNo("no, the handle'll snap off"), Act::kDeny);
+  EXPECT_EQ(YesNo("not that one, i'm still drinking from it"), Act::kDeny);
+}
+
+TEST(DecideTest, AfterANoSayingWhatTheOfferIsIsNoYes) {
+  EXPECT_EQ(YesNo("ugh no, that's the one for the bins"), Act::kDeny);
+  EXPECT_EQ(YesNo("no that's for the plants"), Act::kDeny);
+  EXPECT_EQ(YesNo("no wait, that's the one"), Act::kAffirm);
+}
+
+TEST(DecideTest, BareThanksAcceptAndAPauseBeforeAYesIsNoDoubt) {
+  EXPECT_EQ(YesNo("lovely, thank you"), Act::kAffirm);
+  EXPECT_EQ(YesNo("cheers"), Act::kAffirm);
+  EXPECT_EQ(YesNo("no thanks"), Act::kDeny);
+  EXPECT_EQ(YesNo("hang on... yes, that's it"), Act::kAffirm);
+  EXPECT_EQ(YesNo("yes? hard to say"), Act::kUnclear);
+}
+
 }  // namespace
 }  // namespace dialogue

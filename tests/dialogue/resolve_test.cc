@@ -49,6 +49,33 @@ TEST(ResolveTest, RelationsToSceneRegions) {
   EXPECT_THAT(Res("the one by the computer").remaining, ElementsAre(2));  // laptop ~ computer
 }
 
+TEST(ResolveTest, ClosestToAndFurthestFromPickByDistance) {
+  // A door between two jackets, nearer the right one; both are "near" it.
+  std::vector<Candidate> jackets = {StageCand("a leather jacket", 20, 60, 160, 260),
+                                    StageCand("a denim jacket", 410, 70, 160, 250)};
+  std::vector<Region> scene = {{{230, 0, 150, 470}, "a door"}};
+  const AnswerContext ctx = StageContext("the jacket", jackets, AnswerKind::kChoice, scene);
+  EXPECT_THAT(Res("the one closest to the door", ctx).remaining, ElementsAre(1));
+  EXPECT_THAT(Res("nearest the door", ctx).remaining, ElementsAre(1));
+  EXPECT_THAT(Res("the one furthest from the door", ctx).remaining, ElementsAre(0));
+  // Equally far: nothing is settled.
+  std::vector<Candidate> even = {StageCand("a jacket", 20, 60, 160, 260),
+                                 StageCand("a jacket", 430, 60, 160, 260)};
+  const AnswerContext tie = StageContext("the jacket", even, AnswerKind::kChoice, scene);
+  EXPECT_THAT(Res("the one closest to the door", tie).remaining, ElementsAre(0, 1));
+}
+
+TEST(ResolveTest, BehindAndOnAreOneLookInTwoDimensions) {
+  // The right stapler's box lies wholly inside the monitor's: the boxes say
+  // "on", the person says "behind".
+  std::vector<Candidate> staplers = {StageCand("a stapler", 150, 280, 100, 50),
+                                     StageCand("a stapler", 460, 170, 90, 45)};
+  std::vector<Region> scene = {{{380, 60, 230, 180}, "a monitor"}};
+  const AnswerContext ctx = StageContext("the stapler", staplers, AnswerKind::kChoice, scene);
+  EXPECT_THAT(Res("the one behind the monitor", ctx).remaining, ElementsAre(1));
+  EXPECT_THAT(Res("the one on the monitor", ctx).remaining, ElementsAre(1));
+}
+
 TEST(ResolveTest, BetweenTwoLandmarks) {
   std::vector<Candidate> cups = {StageCand("a cup", 100), StageCand("a cup", 300),
                                  StageCand("a cup", 500)};
