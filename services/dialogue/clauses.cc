@@ -131,6 +131,17 @@ bool NounThenVerb(const std::vector<std::string>& tokens, size_t i, const Answer
          !cues.IsFiller(next) && !cues.IsOneWord(next);
 }
 
+bool OnlyInStatements(const std::vector<std::string>& tokens, const ClauseMarks& marks,
+                      const std::string& word) {
+  bool seen = false;
+  for (size_t i = 0; i < tokens.size(); ++i) {
+    if (tokens[i] != word) continue;
+    if (!marks.statement[i]) return false;
+    seen = true;
+  }
+  return seen;
+}
+
 ClauseMarks MarkClauses(const std::vector<std::string>& tokens, const CueTags& tags,
                         const AnswerContext& ctx) {
   const CueLexicon& cues = CueLexicon::Get();

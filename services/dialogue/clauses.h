@@ -30,6 +30,11 @@ struct ClauseMarks {
 ClauseMarks MarkClauses(const std::vector<std::string>& tokens, const CueTags& tags,
                         const AnswerContext& ctx);
 
+// True when every occurrence of the word is inside a statement clause
+// ("someone spilled juice everywhere": "spilled" describes nothing to fetch).
+bool OnlyInStatements(const std::vector<std::string>& tokens, const ClauseMarks& marks,
+                      const std::string& word);
+
 // "my hands are full", "the coffee's getting cold", "the kids broke one": the
 // noun tokens[i] is followed by a verb, so it is what a statement is about.
 bool NounThenVerb(const std::vector<std::string>& tokens, size_t i, const AnswerContext& ctx);

@@ -1,5 +1,6 @@
 #include "services/dialogue/cue_tagger.h"
 
+#include "services/dialogue/references.h"
 #include "services/dialogue/text.h"
 
 namespace dialogue {
@@ -121,6 +122,7 @@ bool NegatesReference(const std::vector<std::string>& tokens, size_t i, const An
         return true;
       }
     }
+    if (IsRelation(tokens, k)) return true;  // "not the one by the lamp", "isn't on the plate".
     // "not the one on the right": determiners, "one" and the preposition of a position.
     if (cues.IsDeterminer(t) || cues.IsOneWord(t) || t == "on" || t == "in" || t == "at" ||
         t == "to" || t == "far") {

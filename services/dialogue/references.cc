@@ -64,18 +64,6 @@ bool ModifiesSomething(const Scan& s, const std::string& word) {
   return alone;
 }
 
-// True when every occurrence of the word is inside a statement clause
-// ("someone spilled juice everywhere": "spilled" describes nothing to fetch).
-bool OnlyInStatements(const Scan& s, const std::string& word) {
-  bool seen = false;
-  for (size_t i = 0; i < s.tokens.size(); ++i) {
-    if (s.tokens[i] != word) continue;
-    if (!s.clauses.statement[i]) return false;
-    seen = true;
-  }
-  return seen;
-}
-
 // The annotation supplements the lists: only attribute words they do not know
 // are taken from it, so "big", "left" or "last" keep their geometric reading.
 void TakeAnnotatedAttributes(Scan* s) {
@@ -86,7 +74,7 @@ void TakeAnnotatedAttributes(Scan* s) {
     for (const std::string& w : words) unknown &= !KnownToLists(w);
     // A kind the analyzer knows (colour, material, ...) is an attribute wherever it stands.
     if (!unknown || (a.kind == AttributeKind::kUnspecified && !ModifiesSomething(*s, words.back())) ||
-        OnlyInStatements(*s, words.back())) {
+        OnlyInStatements(s->tokens, s->clauses, words.back())) {
       continue;
     }
     s->out.attributes.push_back(a.text);
@@ -470,6 +458,7 @@ References FindReferences(const std::vector<std::string>& tokens, const CueTags&
     const size_t attributes = out.attributes.size(), objects = out.objects.size(),
                  positional = out.positional.size();
     const bool clause = out.clause;
+    const size_t landmarks = out.landmarks.size();
     if (scan.clauses.reason[i]) continue;  // "no, the blue one's broken": why, not which.
     i = ScanToken(&scan, i);
     if (!negated) continue;
@@ -481,6 +470,7 @@ References FindReferences(const std::vector<std::string>& tokens, const CueTags&
     MoveTail(&out.attributes, attributes, &out.negated_attributes);
     MoveTail(&out.objects, objects, &out.negated_objects);
     MoveTail(&out.positional, positional, &out.negated_positional);
+    if (out.landmarks.size() > landmarks) out.landmarks.back().negated = true;
   }
   // A relation phrase with no content word after it names no landmark.
   std::vector<LandmarkRef> kept;

@@ -33,6 +33,7 @@ struct LandmarkRef {
   std::optional<Relation> relation;  // Empty for "in the kitchen", "with a lid".
   std::vector<std::string> words;    // Content words after the preposition (singular).
   int extreme = 0;  // +1 "closest to the door": the candidate nearest it; -1 "furthest from".
+  bool negated = false;  // "not the one by the lamp", "the one that isn't beside the bottle".
 };
 
 struct References {
@@ -51,6 +52,9 @@ struct References {
   std::vector<PositionalRef> negated_positional;
 
   bool AnyNegated() const {
+    for (const LandmarkRef& l : landmarks) {
+      if (l.negated) return true;
+    }
     return !negated_attributes.empty() || !negated_objects.empty() || !negated_positional.empty();
   }
 

@@ -222,6 +222,7 @@ Resolution Resolve(const References& refs, const AnswerContext& ctx,
   const std::vector<std::string> heads =
       refs.landmarks.empty() ? std::vector<std::string>() : RegionHeads(ctx.scene);
   for (const LandmarkRef& ref : refs.landmarks) {
+    if (ref.negated) continue;  // Read by Excluded.
     bool in_scene = false;
     std::vector<int> keep = ByLandmark(r.remaining, ref, ctx, heads, options, &in_scene);
     // The scene settles the landmark only when the relation narrows the set.
@@ -239,6 +240,16 @@ Resolution Resolve(const References& refs, const AnswerContext& ctx,
     r.applied = true;
   }
   r.excluded = Excluded(refs, ctx);
+  // "not the one by the lamp": the offered candidates the scene shows in that relation.
+  for (const LandmarkRef& ref : refs.landmarks) {
+    if (!ref.negated) continue;
+    bool in_scene = false;
+    for (int c : ByLandmark(ctx.considered, ref, ctx, heads, options, &in_scene)) {
+      if (std::find(r.excluded.begin(), r.excluded.end(), c) == r.excluded.end()) {
+        r.excluded.push_back(c);
+      }
+    }
+  }
   return r;
 }
 

@@ -335,5 +335,24 @@ TEST(DecideTest, BareThanksAcceptAndAPauseBeforeAYesIsNoDoubt) {
   EXPECT_EQ(YesNo("yes? hard to say"), Act::kUnclear);
 }
 
+TEST(DecideTest, ANegatedLandmarkSelectsTheOtherOfTwo) {
+  InterpretInput in;
+  in.argument.text = "the glass";
+  in.candidates = {Cand("a glass", 80), Cand("a glass", 420)};
+  in.scene_regions = {{{80, 200, 50, 60}, "a glass"}, {{420, 200, 50, 60}, "a glass"},
+                      {{480, 190, 50, 80}, "a bottle"}};
+  in.candidates[0].region_indices = {0};
+  in.candidates[1].region_indices = {1};
+  in.image_width = 640;
+  in.question.expected_answer = AnswerKind::kChoice;
+  in.question.options = {{0, ""}, {1, ""}};
+  for (const char* a : {"grab the one that isn't beside the bottle", "not the one by the bottle"}) {
+    in.answer = a;
+    Interpretation r = Interpret(in, InterpretOptions());
+    EXPECT_EQ(r.act, Act::kSelect) << a;
+    EXPECT_EQ(r.choice, 0) << a;
+  }
+}
+
 }  // namespace
 }  // namespace dialogue

@@ -76,6 +76,12 @@ TEST(ResolveTest, BehindAndOnAreOneLookInTwoDimensions) {
   EXPECT_THAT(Res("the one on the monitor", ctx).remaining, ElementsAre(1));
 }
 
+TEST(ResolveTest, ANegatedLandmarkExcludesWhatTheBoxesShowThere) {
+  Resolution r = Res("not the one next to the laptop");
+  EXPECT_THAT(r.excluded, ElementsAre(2));
+  EXPECT_THAT(Res("the one that isn't on the plate").excluded, ElementsAre(0));
+}
+
 TEST(ResolveTest, BetweenTwoLandmarks) {
   std::vector<Candidate> cups = {StageCand("a cup", 100), StageCand("a cup", 300),
                                  StageCand("a cup", 500)};
