@@ -58,7 +58,10 @@ absl::Status CueLexicon::AddList(const std::string& name, const std::string& tex
       {"known_words.txt", &known_},       {"short_words.txt", &short_words_},
       {"one_words.txt", &one_words_},     {"determiners.txt", &determiners_},
       {"clause_openers.txt", &clause_openers_}, {"question_openers.txt", &question_openers_},
-      {"trailers.txt", &trailers_},       {"fetch_verbs.txt", &fetch_verbs_},       {"typo_targets.txt", nullptr}};
+      {"trailers.txt", &trailers_},       {"fetch_verbs.txt", &fetch_verbs_},       {"typo_targets.txt", nullptr},
+      {"subjects.txt", &subjects_},       {"answer_verbs.txt", &answer_verbs_},
+      {"clause_breaks.txt", &clause_breaks_}, {"verb_adverbs.txt", &verb_adverbs_},
+      {"thanks.txt", &thanks_}};
   const Cue cue = PhraseCue(name);
   for (const auto& [n, line] : ListLines(text)) {
     auto bad = [&, n = n](absl::string_view why) {
@@ -102,6 +105,9 @@ absl::Status CueLexicon::AddList(const std::string& name, const std::string& tex
         r.relation = rel;
       }
       r.needs_of = cols.size() > 2 && cols[2] == "of";
+      if (cols.size() > 2 && cols[2] == "nearest") r.extreme = 1;
+      if (cols.size() > 2 && cols[2] == "farthest") r.extreme = -1;
+      if (cols.size() > 2 && !r.needs_of && r.extreme == 0) return bad("third column is not of / nearest / farthest");
       relations_[word] = r;
     } else {
       return bad("unknown list");

@@ -11,12 +11,28 @@ namespace {
 using common::Attribute;
 using common::AttributeKind;
 
+// True when some candidate's caption names an attribute of that kind.
+bool SomeCandidateHasKind(const AnswerContext& ctx, AttributeKind kind) {
+  for (const Candidate& c : ctx.candidates) {
+    for (const Attribute& a : c.attributes) {
+      if (a.kind == kind) return true;
+    }
+  }
+  return false;
+}
+
 // An attribute no candidate has, other than one the argument already named.
-bool NovelAttribute(const References& refs, const AnswerContext& ctx) {
+// When the other words already settle one candidate, an attribute of a kind
+// no caption mentions ("the shiny metal one": no caption says how shiny) is a
+// detail the captions left out, not a new description; so is a modifier the
+// lexicon does not know.
+bool NovelAttribute(const References& refs, const AnswerContext& ctx, bool unique) {
   for (const std::string& a : refs.attributes) {
     bool in_argument = false;
     for (const Attribute& w : ctx.argument.attributes) in_argument |= AttributeMatches(a, w.text);
     if (in_argument) continue;
+    const AttributeKind kind = AttributeKindOf(a);
+    if (unique && (kind == AttributeKind::kUnspecified || !SomeCandidateHasKind(ctx, kind))) continue;
     bool anywhere = false;
     for (size_t c = 0; c < ctx.candidates.size(); ++c) {
       anywhere |= CandidateMatchesAttribute(ctx, static_cast<int>(c), a);
@@ -104,13 +120,24 @@ bool NamingYes(const Reading& r, size_t pos) {
          (det == "the" || det == "my") && at(pos + 3) != "one" && !at(pos + 3).empty();
 }
 
+// "no, that's the one for the bins", "no that's for the air con": after a no,
+// a yes phrase on "that" / "it" that the clause goes on past says what the
+// offered object is; "no wait, that's the one" ends there and is a yes.
+bool CommentAfterNo(const Reading& r, size_t pos) {
+  const std::string& first = r.tokens[pos];
+  if (first != "that" && first != "it" && first != "this") return false;
+  size_t k = pos;
+  while (k < r.tokens.size() && r.tags.per_token[k] == Cue::kYes) ++k;
+  return k < r.tokens.size() && !IsPunct(r.tokens[k]);
+}
+
 Cue YesNo(const Reading& r) {
   if (StrongNo(r)) return Cue::kNo;
   Cue last = Cue::kNone;
   bool saw_no = false;
   for (const auto& [pos, cue] : r.tags.cues) {
     if (cue == Cue::kNo) saw_no = true;
-    if (cue == Cue::kYes && saw_no && NamingYes(r, pos)) continue;
+    if (cue == Cue::kYes && saw_no && (NamingYes(r, pos) || CommentAfterNo(r, pos))) continue;
     if (cue == Cue::kYes || cue == Cue::kNo) last = cue;
   }
   return last;
@@ -153,11 +180,25 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
   return Make(Act::kSelect, base, s[0]);
 }
 
+// An unsure phrase at or after the last yes ("yes, i'm not sure", "sure? no
+// idea") holds the yes back; one before it ("let me think... please do",
+// "hang on, yes that's it") was a pause before the answer.
+bool UnsureAfterYes(const Reading& r) {
+  size_t last_yes = 0;
+  for (const auto& [pos, cue] : r.tags.cues) {
+    if (cue == Cue::kYes) last_yes = pos;
+  }
+  for (const auto& [pos, cue] : r.tags.cues) {
+    if (cue == Cue::kUnsure && pos >= last_yes) return true;
+  }
+  return false;
+}
+
 // Yes, no, hedge or unclear once no reference settled the answer.
 Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float base) {
   const float weight = r.resolution.applied ? 0.7f : 1.0f;
   const Cue yes_no = YesNo(r);
-  if (yes_no == Cue::kYes && !r.tags.Has(Cue::kUnsure)) return Make(Act::kAffirm, base * weight);
+  if (yes_no == Cue::kYes && !UnsureAfterYes(r)) return Make(Act::kAffirm, base * weight);
   if (yes_no == Cue::kNo) return Make(Act::kDeny, base * weight);
   // A "not" that negated no reference after all ("not the one i meant") is a no.
   if (yes_no == Cue::kNone && r.tags.negated_reference && !r.refs.AnyNegated()) {
@@ -165,6 +206,7 @@ Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float ba
   }
   if (IsBareHedge(r.tokens, ctx.expected)) return Make(Act::kAffirm, 0.5f);
   if (IsBareIntensifier(r.tokens, ctx.expected)) return Make(Act::kAffirm, base * 0.8f);
+  if (IsBareThanks(r.tokens, ctx.expected)) return Make(Act::kAffirm, base * 0.8f);
   return Make(Act::kUnclear, 0.3f);
 }
 
@@ -294,11 +336,24 @@ bool IsBareIntensifier(const std::vector<std::string>& tokens, AnswerKind expect
   return emphatic;
 }
 
+bool IsBareThanks(const std::vector<std::string>& tokens, AnswerKind expected) {
+  if (expected != AnswerKind::kYesNo && expected != AnswerKind::kUnspecified) return false;
+  if (tokens.empty() || tokens.back() == "?") return false;
+  const CueLexicon& cues = CueLexicon::Get();
+  bool thanked = false;
+  for (const std::string& t : tokens) {
+    if (IsPunct(t) || cues.IsGlue(t) || cues.IsIntensifier(t)) continue;
+    if (!cues.IsThanks(t)) return false;
+    thanked = true;
+  }
+  return thanked;
+}
+
 Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   const float base = std::max(0.3f, 0.95f - 0.1f * r.corrections);
   const std::vector<int>& s = r.resolution.remaining;
   const bool unique = r.resolution.applied && s.size() == 1;
-  const bool novel = !r.refs.novel_objects.empty() || NovelAttribute(r.refs, ctx) ||
+  const bool novel = !r.refs.novel_objects.empty() || NovelAttribute(r.refs, ctx, unique) ||
                      LandmarkUnmatched(r, ctx);
   const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene;
   if (r.tags.Has(Cue::kAbort)) return Make(Act::kAbort, base);

@@ -300,5 +300,59 @@ TEST(DecideTest, ANoThatRejectsEveryCandidateOutweighsDontCare) {
   EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "nah, whichever").act, Act::kAny);
 }
 
+TEST(DecideTest, AStatementAboutSomethingElseIsNoDescription) {
+  for (const char* a : {"sorry, i was on the phone", "someone spilled juice everywhere",
+                        "i'm in the middle of something, give me a minute"}) {
+    EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, a).act, Act::kUnclear) << a;
+  }
+  // A wish or a request is still one.
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "neither, i want the green one").act,
+            Act::kRephrase);
+}
+
+TEST(DecideTest, TheReasonAfterAnAnswerDecidesNothing) {
+  Interpretation r = Read(State::kAA, "the cup", kRedWhite, "the white one, the red one's chipped");
+  EXPECT_EQ(r.act, Act::kSelect);
+  EXPECT_EQ(r.choice, 1);
+  r = Read(State::kAA, "the cup", kRedWhite, "the red, obviously, it matches the teapot");
+  EXPECT_EQ(r.act, Act::kSelect);
+  EXPECT_EQ(r.choice, 0);
+  EXPECT_EQ(YesNo("no, the handle'll snap off"), Act::kDeny);
+  EXPECT_EQ(YesNo("not that one, i'm still drinking from it"), Act::kDeny);
+}
+
+TEST(DecideTest, AfterANoSayingWhatTheOfferIsIsNoYes) {
+  EXPECT_EQ(YesNo("ugh no, that's the one for the bins"), Act::kDeny);
+  EXPECT_EQ(YesNo("no that's for the plants"), Act::kDeny);
+  EXPECT_EQ(YesNo("no wait, that's the one"), Act::kAffirm);
+}
+
+TEST(DecideTest, BareThanksAcceptAndAPauseBeforeAYesIsNoDoubt) {
+  EXPECT_EQ(YesNo("lovely, thank you"), Act::kAffirm);
+  EXPECT_EQ(YesNo("cheers"), Act::kAffirm);
+  EXPECT_EQ(YesNo("no thanks"), Act::kDeny);
+  EXPECT_EQ(YesNo("hang on... yes, that's it"), Act::kAffirm);
+  EXPECT_EQ(YesNo("yes? hard to say"), Act::kUnclear);
+}
+
+TEST(DecideTest, ANegatedLandmarkSelectsTheOtherOfTwo) {
+  InterpretInput in;
+  in.argument.text = "the glass";
+  in.candidates = {Cand("a glass", 80), Cand("a glass", 420)};
+  in.scene_regions = {{{80, 200, 50, 60}, "a glass"}, {{420, 200, 50, 60}, "a glass"},
+                      {{480, 190, 50, 80}, "a bottle"}};
+  in.candidates[0].region_indices = {0};
+  in.candidates[1].region_indices = {1};
+  in.image_width = 640;
+  in.question.expected_answer = AnswerKind::kChoice;
+  in.question.options = {{0, ""}, {1, ""}};
+  for (const char* a : {"grab the one that isn't beside the bottle", "not the one by the bottle"}) {
+    in.answer = a;
+    Interpretation r = Interpret(in, InterpretOptions());
+    EXPECT_EQ(r.act, Act::kSelect) << a;
+    EXPECT_EQ(r.choice, 0) << a;
+  }
+}
+
 }  // namespace
 }  // namespace dialogue
