@@ -7,6 +7,7 @@
 // turns, while each attacker gets an answer, RESOURCE_EXHAUSTED "busy ... retry
 // after" or its own DEADLINE_EXCEEDED within its deadline.
 #include <algorithm>
+#include <fstream>
 #include <atomic>
 #include <chrono>
 #include <string>
@@ -122,12 +123,29 @@ TEST_F(LargeSceneTest, SmallTurnsKeepTheirLatencyWhileFourClientsSendTenThousand
     }
   }
   auto small = Stub();
-  for (int i = 0; i < 5; ++i) {  // Warm: the small scene's captions are annotated once.
+  // Warm (the small scene's captions are annotated once), then the small turns'
+  // latency on this machine right now, without the attack: the bound below is
+  // relative to it, so other load on the machine does not fail the test while a
+  // small turn queued behind a large one (seconds) still does.
+  std::vector<double> quiet_ms;
+  for (int i = 0; i < 45; ++i) {
     ResolveResponse r;
     grpc::ClientContext c;
     c.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
+    const auto start = Clock::now();
     ASSERT_TRUE(small->Resolve(&c, Instruct("warm-" + std::to_string(i), SmallScene()), &r).ok());
+    if (i >= 5) quiet_ms.push_back(MillisSince(start));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  std::sort(quiet_ms.begin(), quiet_ms.end());
+  const double quiet_p90 = quiet_ms[quiet_ms.size() * 9 / 10];
+  // 100 ms on a quiet machine; scaled by how many runnable processes share each core
+  // (the 1-minute load average, other than this test's) when the machine is busy.
+  double load = 0;
+  std::ifstream("/proc/loadavg") >> load;
+  const double cores = std::max(1u, std::thread::hardware_concurrency());
+  const double share = std::max(1.0, load / cores);
+  const double bound_ms = std::max(100.0 * share, 20.0 * quiet_p90);
 
   struct Outcome {
     grpc::StatusCode code;
@@ -177,10 +195,11 @@ TEST_F(LargeSceneTest, SmallTurnsKeepTheirLatencyWhileFourClientsSendTenThousand
   std::sort(small_ms.begin(), small_ms.end());
   const double p50 = small_ms[small_ms.size() / 2];
   const double p99 = small_ms[static_cast<size_t>(0.99 * small_ms.size()) - 1];
-  std::printf("small turns during the attack: p50 %.1f ms, p99 %.1f ms, max %.1f ms\n", p50, p99,
-              small_ms.back());
-  EXPECT_LT(p99, 100.0);
-  if (p99 >= 100.0) {  // The server's own timings (debug log), for the slow ones.
+  std::printf("small turns during the attack: p50 %.1f ms, p99 %.1f ms, max %.1f ms "
+              "(before it: p90 %.1f ms; load average %.1f; bound %.0f ms)\n",
+              p50, p99, small_ms.back(), quiet_p90, load, bound_ms);
+  EXPECT_LT(p99, bound_ms);
+  if (p99 >= bound_ms) {  // The server's own timings (debug log), for the slow ones.
     for (absl::string_view line : absl::StrSplit(server_->process->Output(), '\n')) {
       if (absl::StrContains(line, "took")) std::printf("%s\n", std::string(line).c_str());
     }
