@@ -1,7 +1,7 @@
 # Pure library: tokenizer, WordNet wrapper, attribute lexicon, CRF, features,
 # embeddings, corpora and the analyzer (no gRPC).
 ttr_cc_library(NAME language_lib
-  SRCS embeddings.cc crf.cc features.cc analyzer.cc
+  SRCS embeddings.cc crf.cc features.cc class_features.cc analyzer.cc
        corpus.cc swi_params.cc
   DEPS ttr_common_phrase ttr_common_status ttr_lexicon ttr_wordnet PkgConfig::LINKGRAMMAR Eigen3::Eigen
        absl::status absl::statusor absl::strings absl::synchronization absl::flat_hash_map

@@ -31,6 +31,12 @@ const absl::flat_hash_set<std::string>& ClosedClass() {
   return *set;
 }
 
+}  // namespace
+
+bool IsClosedClass(const std::string& word) { return ClosedClass().contains(word); }
+
+namespace {
+
 std::string Shape(const std::string& w) {
   std::string s;
   for (char c : w) {
@@ -317,123 +323,6 @@ FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& to
       ++verbs_before;
       last_verb = i;
     }
-  }
-  return seq;
-}
-
-namespace {
-
-bool EndsWith(const std::string& w, const char* suffix) {
-  const size_t n = std::strlen(suffix);
-  return w.size() > n + 1 && w.compare(w.size() - n, n, suffix) == 0;
-}
-
-// A verb form that links what follows to the phrase before it: "wearing",
-// "parked", or a third-person verb right after a noun ("man wears ...").
-bool IsLinkingVerb(const std::vector<TokenInfo>& tokens, int i) {
-  const TokenInfo& t = tokens[i];
-  if (t.pos == "x" || !(t.wn_mask & kWnVerb)) return false;
-  if (EndsWith(t.word, "ing") || EndsWith(t.word, "ed")) return true;
-  return EndsWith(t.word, "s") && i > 0 && tokens[i - 1].pos == "n" &&
-         i + 1 < static_cast<int>(tokens.size());
-}
-
-// Lexicon word classes of one word, prefixed by `tag`.
-void AddLexiconClasses(const std::string& tag, const std::string& word,
-                       std::vector<std::string>* f) {
-  const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
-  if (lex.IsFunctionWord(word)) f->push_back(tag + "fw");
-  if (lex.IsSpatialWord(word)) f->push_back(tag + "sw");
-  if (lex.IsGroupWord(word)) f->push_back(tag + "gw");
-  if (lex.IsColourModifier(word)) f->push_back(tag + "cm");
-}
-
-// Hypernyms that name a broad kind of thing in captions; a noun gets a
-// feature for each one above it (any sense, up to kCategoryDepth levels).
-constexpr int kCategoryDepth = 10;
-constexpr size_t kMaxCategoryMemo = 200000;
-const absl::flat_hash_set<std::string>& Categories() {
-  static const auto* set = new absl::flat_hash_set<std::string>{
-      "person", "garment", "clothing", "headdress", "footwear", "body part", "hair",
-      "vehicle", "structure", "building", "plant", "animal", "food", "container",
-      "furniture", "device", "covering", "geological formation", "body of water",
-      "land", "location", "region", "sign", "writing", "material", "substance",
-      "color", "atmospheric phenomenon", "natural object", "part", "surface",
-      "way", "area", "equipment", "implement", "decoration", "light", "shape"};
-  return *set;
-}
-
-}  // namespace
-
-std::vector<std::string> FeatureExtractor::NounCategories(const std::string& lemma) const {
-  {
-    absl::MutexLock lock(&categories_mu_);
-    auto it = categories_.find(lemma);
-    if (it != categories_.end()) return it->second;
-  }
-  std::vector<std::string> out;
-  if (Categories().contains(lemma)) out.push_back(lemma);  // "person" is a person.
-  for (const std::string& h : wordnet_->Hypernyms(lemma, 'n', kCategoryDepth)) {
-    if (Categories().contains(h)) out.push_back(h);
-  }
-  std::sort(out.begin(), out.end());
-  absl::MutexLock lock(&categories_mu_);
-  if (categories_.size() < kMaxCategoryMemo) categories_.emplace(lemma, out);
-  return out;
-}
-
-FeatureSequence FeatureExtractor::ClassFeatures(const std::vector<TokenInfo>& tokens) const {
-  FeatureSequence seq = TokenFeatures(tokens);
-  const int n = static_cast<int>(tokens.size());
-  std::string link = "^";
-  int groups_before = 0;
-  // Kind of the described thing (the first noun group's head): after a
-  // person, "in" / "with" introduce what they wear or hold; after a thing, a
-  // container or a feature.
-  std::string subject = "none";
-  for (int j = 0; j < n; ++j) {
-    if (tokens[j].pos != "n" || (j + 1 < n && tokens[j + 1].pos == "n")) continue;
-    subject = "thing";
-    for (const std::string& c : NounCategories(tokens[j].lemma)) {
-      if (c == "person" || c == "animal") subject = c;
-    }
-    break;
-  }
-  for (int i = 0; i < n; ++i) {
-    const TokenInfo& t = tokens[i];
-    std::vector<std::string>& f = seq[i];
-    f.push_back("rw=" + link);
-    f.push_back("rwp=" + link + "|" + t.pos);
-    const std::string g = absl::StrCat(std::min(groups_before, 2));
-    f.push_back("ng=" + g);
-    f.push_back("ngrw=" + g + "|" + link);
-    if (groups_before > 0) f.push_back("subj=" + subject + "|" + link);
-    AddLexiconClasses("", t.word, &f);
-    if (i > 0) AddLexiconClasses("[-1]", tokens[i - 1].word, &f);
-    if (i + 1 < n) AddLexiconClasses("[1]", tokens[i + 1].word, &f);
-    if (t.pos != "x") {
-      if (t.wn_mask & kWnNoun) {
-        std::string lemma = wordnet_->Lemma(t.word, 'n');
-        if (lemma.empty()) lemma = t.word;
-        const std::string lex = wordnet_->LexFile(lemma, 'n');
-        if (!lex.empty()) f.push_back("nlex=" + lex);
-        for (const std::string& c : NounCategories(lemma)) f.push_back("hc=" + c);
-      }
-      if (t.wn_mask & kWnAdj) f.push_back("adj");
-    }
-    if (t.word.size() > 4) f.push_back("s4=" + t.word.substr(t.word.size() - 4));
-    if (t.word.size() > 2) f.push_back("s1=" + t.word.substr(t.word.size() - 1));
-    // Unknown words (typos, brands, names): the context decides.
-    if (t.pos == "x" && !ClosedClass().contains(t.word) &&
-        lexicon::Lexicon::Get().Find(t.word) == nullptr) {
-      f.push_back("oov");
-      f.push_back("oov|" + (i > 0 ? tokens[i - 1].pos : std::string("^")) + "|" +
-                  (i + 1 < n ? tokens[i + 1].pos : std::string("$")));
-    }
-    // State for the next token.
-    const bool closed = t.pos == "x" && t.word != "a" && t.word != "an" && t.word != "the";
-    if (closed || IsLinkingVerb(tokens, i)) link = closed ? t.word : t.lemma;
-    if (t.pos == "n" && (i + 1 == n || tokens[i + 1].pos != "n")) ++groups_before;
   }
   return seq;
 }

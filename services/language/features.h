@@ -39,6 +39,10 @@ struct TokenInfo {
   std::vector<std::pair<std::string, int>> links;
 };
 
+// Closed-class words (determiners, prepositions, pronouns, auxiliaries,
+// punctuation): their POS guess is "x" whatever WordNet says.
+bool IsClosedClass(const std::string& word);
+
 class LinkGrammarParser;  // features.cc
 
 class FeatureExtractor {
