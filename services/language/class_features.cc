@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "absl/container/flat_hash_set.h"
+#include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/synchronization/mutex.h"
 #include "lexicon/lexicon.h"
@@ -72,11 +73,80 @@ std::vector<std::string> FeatureExtractor::NounCategories(const std::string& lem
   return out;
 }
 
+// Where the token stands in the caption's chain of noun groups.
+struct LinkState {
+  std::string link = "^";       // Word linking the token's group to what precedes it.
+  std::string prev_link = "^";  // The link before that one.
+  int head_before = -1;         // Head noun of the last group before `link`.
+  int last_head = -1;           // Head noun of the last complete group.
+  int groups_before = 0;        // Complete noun groups before the token.
+};
+
+namespace {
+
+// Last token that is not punctuation (a closed-class word that does not start
+// with a letter or digit).
+int LastContent(const std::vector<TokenInfo>& tokens) {
+  int last = static_cast<int>(tokens.size()) - 1;
+  while (last > 0 && IsClosedClass(tokens[last].word) &&
+         !absl::ascii_isalnum(static_cast<unsigned char>(tokens[last].word[0]))) {
+    --last;
+  }
+  return last;
+}
+
+void Advance(const std::vector<TokenInfo>& tokens, int i, LinkState* s) {
+  const TokenInfo& t = tokens[i];
+  const int n = static_cast<int>(tokens.size());
+  // Articles, numbers and unknown words do not link ("has 5 wheels" links by "has").
+  const bool closed = t.pos == "x" && t.word != "a" && t.word != "an" && t.word != "the" &&
+                      IsClosedClass(t.word);
+  if (closed || IsLinkingVerb(tokens, i)) {
+    s->prev_link = s->link;
+    s->link = closed ? t.word : t.lemma;
+    s->head_before = s->last_head;
+  }
+  if (t.pos == "n" && (i + 1 == n || tokens[i + 1].pos != "n")) {
+    ++s->groups_before;
+    s->last_head = i;
+  }
+}
+
+}  // namespace
+
+// What the link word attaches the token to: the head noun before the link, its
+// lexicographer file and categories with the link ("roof of" a part, "cup of" a
+// container, "pair of" a group word); for "and" / "," / "or" the link before
+// the conjunction (a second landmark or a second feature).
+void FeatureExtractor::AddLinkFeatures(const std::vector<TokenInfo>& tokens, int i,
+                                       const LinkState& s, std::vector<std::string>* f) const {
+  const TokenInfo& t = tokens[i];
+  if (s.head_before >= 0 && s.link != "^") {
+    const TokenInfo& h = tokens[s.head_before];
+    if (!h.lexfile.empty()) f->push_back("ph=" + h.lexfile + "|" + s.link);
+    for (const std::string& c : NounCategories(h.lemma)) f->push_back("phc=" + c + "|" + s.link);
+    const bool group = lexicon::Lexicon::Get().IsGroupWord(h.word);
+    f->push_back(std::string(group ? "phg=g|" : "phg=n|") + s.link + "|" + t.pos);
+  }
+  if (s.link == "and" || s.link == "," || s.link == "or") f->push_back("co=" + s.prev_link);
+}
+
+// WordNet noun and adjective evidence whatever the POS guess.
+void FeatureExtractor::AddNounEvidence(const TokenInfo& t, std::vector<std::string>* f) const {
+  if (t.pos == "x") return;
+  if (t.wn_mask & kWnNoun) {
+    std::string lemma = wordnet_->Lemma(t.word, 'n');
+    if (lemma.empty()) lemma = t.word;
+    const std::string lex = wordnet_->LexFile(lemma, 'n');
+    if (!lex.empty()) f->push_back("nlex=" + lex);
+    for (const std::string& c : NounCategories(lemma)) f->push_back("hc=" + c);
+  }
+  if (t.wn_mask & kWnAdj) f->push_back("adj");
+}
+
 FeatureSequence FeatureExtractor::ClassFeatures(const std::vector<TokenInfo>& tokens) const {
   FeatureSequence seq = TokenFeatures(tokens);
   const int n = static_cast<int>(tokens.size());
-  std::string link = "^";
-  int groups_before = 0;
   // Kind of the described thing (the first noun group's head): after a
   // person, "in" / "with" introduce what they wear or hold; after a thing, a
   // container or a feature.
@@ -89,28 +159,24 @@ FeatureSequence FeatureExtractor::ClassFeatures(const std::vector<TokenInfo>& to
     }
     break;
   }
+  const int last_content = LastContent(tokens);
+  LinkState s;
   for (int i = 0; i < n; ++i) {
     const TokenInfo& t = tokens[i];
     std::vector<std::string>& f = seq[i];
-    f.push_back("rw=" + link);
-    f.push_back("rwp=" + link + "|" + t.pos);
-    const std::string g = absl::StrCat(std::min(groups_before, 2));
+    f.push_back("rw=" + s.link);
+    f.push_back("rwp=" + s.link + "|" + t.pos);
+    const std::string g = absl::StrCat(std::min(s.groups_before, 2));
     f.push_back("ng=" + g);
-    f.push_back("ngrw=" + g + "|" + link);
-    if (groups_before > 0) f.push_back("subj=" + subject + "|" + link);
+    f.push_back("ngrw=" + g + "|" + s.link);
+    if (s.groups_before > 0) f.push_back("subj=" + subject + "|" + s.link);
+    AddLinkFeatures(tokens, i, s, &f);
+    // The last word ("lights on", "windows rolled up", "in color").
+    if (i == last_content) f.push_back("endw=" + t.word);
     AddLexiconClasses("", t.word, &f);
     if (i > 0) AddLexiconClasses("[-1]", tokens[i - 1].word, &f);
     if (i + 1 < n) AddLexiconClasses("[1]", tokens[i + 1].word, &f);
-    if (t.pos != "x") {
-      if (t.wn_mask & kWnNoun) {
-        std::string lemma = wordnet_->Lemma(t.word, 'n');
-        if (lemma.empty()) lemma = t.word;
-        const std::string lex = wordnet_->LexFile(lemma, 'n');
-        if (!lex.empty()) f.push_back("nlex=" + lex);
-        for (const std::string& c : NounCategories(lemma)) f.push_back("hc=" + c);
-      }
-      if (t.wn_mask & kWnAdj) f.push_back("adj");
-    }
+    AddNounEvidence(t, &f);
     if (t.word.size() > 4) f.push_back("s4=" + t.word.substr(t.word.size() - 4));
     if (t.word.size() > 2) f.push_back("s1=" + t.word.substr(t.word.size() - 1));
     // Unknown words (typos, brands, names): the context decides.
@@ -120,10 +186,7 @@ FeatureSequence FeatureExtractor::ClassFeatures(const std::vector<TokenInfo>& to
       f.push_back("oov|" + (i > 0 ? tokens[i - 1].pos : std::string("^")) + "|" +
                   (i + 1 < n ? tokens[i + 1].pos : std::string("$")));
     }
-    // State for the next token.
-    const bool closed = t.pos == "x" && t.word != "a" && t.word != "an" && t.word != "the";
-    if (closed || IsLinkingVerb(tokens, i)) link = closed ? t.word : t.lemma;
-    if (t.pos == "n" && (i + 1 == n || tokens[i + 1].pos != "n")) ++groups_before;
+    Advance(tokens, i, &s);
   }
   return seq;
 }

@@ -44,6 +44,7 @@ struct TokenInfo {
 bool IsClosedClass(const std::string& word);
 
 class LinkGrammarParser;  // features.cc
+struct LinkState;         // class_features.cc
 
 class FeatureExtractor {
  public:
@@ -72,6 +73,10 @@ class FeatureExtractor {
   FeatureExtractor() = default;
   // Broad categories among the noun's WordNet hypernyms (memoised, bounded).
   std::vector<std::string> NounCategories(const std::string& lemma) const;
+  // Parts of ClassFeatures (class_features.cc).
+  void AddLinkFeatures(const std::vector<TokenInfo>& tokens, int i, const LinkState& s,
+                       std::vector<std::string>* f) const;
+  void AddNounEvidence(const TokenInfo& t, std::vector<std::string>* f) const;
 
   const WordNet* wordnet_ = nullptr;
   mutable absl::Mutex categories_mu_;
