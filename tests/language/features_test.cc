@@ -77,6 +77,33 @@ TEST_F(FeaturesTest, ClassFeaturesExtendTokenFeaturesOnly) {
   }
 }
 
+TEST_F(FeaturesTest, ClassFeaturesSeeTheHeadBeforeTheLinkAndSkipNumbers) {
+  // "the roof of the house": "house" is linked by "of" to the head "roof" (not
+  // a group word); "a pair of shoes": to the group word "pair".
+  const FeatureSequence roof =
+      fx_->ClassFeatures(fx_->Analyze({"the", "roof", "of", "the", "house"}));
+  auto has = [](const FeatureSequence& f, int i, const std::string& feature) {
+    return std::find(f[i].begin(), f[i].end(), feature) != f[i].end();
+  };
+  EXPECT_TRUE(has(roof, 4, "rw=of"));
+  EXPECT_TRUE(has(roof, 4, "phg=n|of|n"));
+  EXPECT_TRUE(has(roof, 4, "endw=house"));
+  EXPECT_FALSE(has(roof, 1, "endw=roof"));
+  const FeatureSequence pair = fx_->ClassFeatures(fx_->Analyze({"a", "pair", "of", "shoes"}));
+  EXPECT_TRUE(has(pair, 3, "phg=g|of|n"));
+  // An unknown word (a typo) does not replace the linking word: "shirt" is
+  // still after "with"; the final "." is not the last word.
+  const FeatureSequence man = fx_->ClassFeatures(
+      fx_->Analyze({"a", "man", "with", "a", "whute", "shirt", "."}));
+  EXPECT_TRUE(has(man, 5, "rw=with"));
+  EXPECT_TRUE(has(man, 5, "endw=shirt"));
+  // After "and", the link before it: a second landmark ("on a desk and chair").
+  const FeatureSequence desk = fx_->ClassFeatures(
+      fx_->Analyze({"computer", "on", "a", "desk", "and", "chair"}));
+  EXPECT_TRUE(has(desk, 5, "rw=and"));
+  EXPECT_TRUE(has(desk, 5, "co=on"));
+}
+
 TEST_F(FeaturesTest, UnknownWordsGetAnUnknownWordFeature) {
   const FeatureSequence f = fx_->ClassFeatures(fx_->Analyze({"a", "whute", "cup"}));
   EXPECT_NE(std::find(f[1].begin(), f[1].end(), "oov"), f[1].end());
