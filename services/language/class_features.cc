@@ -123,10 +123,10 @@ void FeatureExtractor::AddLinkFeatures(const std::vector<TokenInfo>& tokens, int
   const TokenInfo& t = tokens[i];
   if (s.head_before >= 0 && s.link != "^") {
     const TokenInfo& h = tokens[s.head_before];
-    if (!h.lexfile.empty()) f->push_back("ph=" + h.lexfile + "|" + s.link);
-    for (const std::string& c : NounCategories(h.lemma)) f->push_back("phc=" + c + "|" + s.link);
+    if (!h.lexfile.empty()) f->push_back(absl::StrCat("ph=", h.lexfile, "|", s.link));
+    for (const std::string& c : NounCategories(h.lemma)) f->push_back(absl::StrCat("phc=", c, "|", s.link));
     const bool group = lexicon::Lexicon::Get().IsGroupWord(h.word);
-    f->push_back(std::string(group ? "phg=g|" : "phg=n|") + s.link + "|" + t.pos);
+    f->push_back(absl::StrCat(group ? "phg=g|" : "phg=n|", s.link, "|", t.pos));
   }
   if (s.link == "and" || s.link == "," || s.link == "or") f->push_back("co=" + s.prev_link);
 }
@@ -165,11 +165,11 @@ FeatureSequence FeatureExtractor::ClassFeatures(const std::vector<TokenInfo>& to
     const TokenInfo& t = tokens[i];
     std::vector<std::string>& f = seq[i];
     f.push_back("rw=" + s.link);
-    f.push_back("rwp=" + s.link + "|" + t.pos);
+    f.push_back(absl::StrCat("rwp=", s.link, "|", t.pos));
     const std::string g = absl::StrCat(std::min(s.groups_before, 2));
-    f.push_back("ng=" + g);
-    f.push_back("ngrw=" + g + "|" + s.link);
-    if (s.groups_before > 0) f.push_back("subj=" + subject + "|" + s.link);
+    f.push_back(absl::StrCat("ng=", g));
+    f.push_back(absl::StrCat("ngrw=", g, "|", s.link));
+    if (s.groups_before > 0) f.push_back(absl::StrCat("subj=", subject, "|", s.link));
     AddLinkFeatures(tokens, i, s, &f);
     // The last word ("lights on", "windows rolled up", "in color").
     if (i == last_content) f.push_back("endw=" + t.word);

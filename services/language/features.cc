@@ -9,6 +9,7 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "absl/strings/string_view.h"
 #include "absl/synchronization/mutex.h"
 #include "lexicon/lexicon.h"
 
@@ -224,44 +225,48 @@ std::vector<TokenInfo> FeatureExtractor::Analyze(const std::vector<std::string>&
 namespace {
 
 // The token's own word: form, lemma, POS guesses, lexicon kind, suffixes, shape.
-void AddWordFeatures(const TokenInfo& t, std::vector<std::string>* f) {
+void AddWordFeatures(const TokenInfo& t, common::AttributeKind kind,
+                     std::vector<std::string>* f) {
   f->push_back("b");
-  f->push_back("w=" + t.word);
-  f->push_back("l=" + t.lemma);
-  f->push_back("p=" + t.pos);
+  f->push_back(absl::StrCat("w=", t.word));
+  f->push_back(absl::StrCat("l=", t.lemma));
+  f->push_back(absl::StrCat("p=", t.pos));
   f->push_back(absl::StrCat("m=", t.wn_mask));
-  if (!t.lexfile.empty()) f->push_back("lex=" + t.lexfile);
-  const common::AttributeKind kind = lexicon::Lexicon::Get().KindOf(t.word);
+  if (!t.lexfile.empty()) f->push_back(absl::StrCat("lex=", t.lexfile));
   if (kind != common::AttributeKind::kUnspecified) {
-    f->push_back(std::string("k=") + common::AttributeKindName(kind));
+    f->push_back(absl::StrCat("k=", common::AttributeKindName(kind)));
   }
-  if (t.word.size() > 3) {
-    f->push_back("s3=" + t.word.substr(t.word.size() - 3));
-    f->push_back("s2=" + t.word.substr(t.word.size() - 2));
+  const absl::string_view w = t.word;
+  if (w.size() > 3) {
+    f->push_back(absl::StrCat("s3=", w.substr(w.size() - 3)));
+    f->push_back(absl::StrCat("s2=", w.substr(w.size() - 2)));
   }
-  f->push_back("sh=" + Shape(t.word));
+  f->push_back(absl::StrCat("sh=", Shape(t.word)));
 }
 
-// The neighbours two either side: lemma, POS, lexicographer file, kind.
-void AddWindowFeatures(const std::vector<TokenInfo>& tokens, int i, bool link_grammar,
-                       std::vector<std::string>* f) {
+// The neighbours two either side: lemma, POS, lexicographer file, kind
+// (`kinds`: the lexicon kind of every token, looked up once).
+void AddWindowFeatures(const std::vector<TokenInfo>& tokens,
+                       const std::vector<common::AttributeKind>& kinds, int i,
+                       bool link_grammar, std::vector<std::string>* f) {
+  static constexpr int kOffsets[] = {-2, -1, 1, 2};
+  static constexpr const char* kTags[] = {"[-2]", "[-1]", "[1]", "[2]"};
   const int n = static_cast<int>(tokens.size());
-  for (int d : {-2, -1, 1, 2}) {
-    const int j = i + d;
-    const std::string tag = absl::StrCat("[", d, "]");
+  for (int k = 0; k < 4; ++k) {
+    const int j = i + kOffsets[k];
+    const char* tag = kTags[k];
     if (j < 0 || j >= n) {
-      f->push_back(tag + (j < 0 ? "BOS" : "EOS"));
+      f->push_back(absl::StrCat(tag, j < 0 ? "BOS" : "EOS"));
       continue;
     }
     const TokenInfo& u = tokens[j];
-    f->push_back(tag + "l=" + u.lemma);
-    f->push_back(tag + "p=" + u.pos);
-    if (!u.lexfile.empty()) f->push_back(tag + "lex=" + u.lexfile);
-    const common::AttributeKind k = lexicon::Lexicon::Get().KindOf(u.word);
-    if (k != common::AttributeKind::kUnspecified) {
-      f->push_back(tag + "k=" + common::AttributeKindName(k));
+    f->push_back(absl::StrCat(tag, "l=", u.lemma));
+    f->push_back(absl::StrCat(tag, "p=", u.pos));
+    if (!u.lexfile.empty()) f->push_back(absl::StrCat(tag, "lex=", u.lexfile));
+    if (kinds[j] != common::AttributeKind::kUnspecified) {
+      f->push_back(absl::StrCat(tag, "k=", common::AttributeKindName(kinds[j])));
     }
-    if (link_grammar && !u.lg_pos.empty()) f->push_back(tag + "lg=" + u.lg_pos);
+    if (link_grammar && !u.lg_pos.empty()) f->push_back(absl::StrCat(tag, "lg=", u.lg_pos));
   }
 }
 
@@ -279,19 +284,21 @@ FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& to
       break;
     }
   }
+  std::vector<common::AttributeKind> kinds(n);
+  for (int i = 0; i < n; ++i) kinds[i] = lexicon::Lexicon::Get().KindOf(tokens[i].word);
   std::string last_closed = "^";
   int verbs_before = 0, last_verb = -1;
   for (int i = 0; i < n; ++i) {
     const TokenInfo& t = tokens[i];
     std::vector<std::string>& f = seq[i];
     f.reserve(48);
-    AddWordFeatures(t, &f);
-    AddWindowFeatures(tokens, i, use_link_grammar(), &f);
-    const std::string prev_pos = i > 0 ? tokens[i - 1].pos : "^";
-    const std::string next_pos = i + 1 < n ? tokens[i + 1].pos : "$";
-    f.push_back("pp=" + prev_pos + t.pos);
-    f.push_back("pn=" + t.pos + next_pos);
-    f.push_back("ppn=" + prev_pos + t.pos + next_pos);
+    AddWordFeatures(t, kinds[i], &f);
+    AddWindowFeatures(tokens, kinds, i, use_link_grammar(), &f);
+    const absl::string_view prev_pos = i > 0 ? absl::string_view(tokens[i - 1].pos) : "^";
+    const absl::string_view next_pos = i + 1 < n ? absl::string_view(tokens[i + 1].pos) : "$";
+    f.push_back(absl::StrCat("pp=", prev_pos, t.pos));
+    f.push_back(absl::StrCat("pn=", t.pos, next_pos));
+    f.push_back(absl::StrCat("ppn=", prev_pos, t.pos, next_pos));
     // Is there a noun later in the phrase before the next closed word (heads
     // come last in English noun phrases)?
     bool noun_follows = false;
@@ -299,8 +306,8 @@ FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& to
       if (tokens[j].pos == "n") noun_follows = true;
     }
     f.push_back(noun_follows ? "nf=1" : "nf=0");
-    f.push_back("lc=" + last_closed);
-    if (!first_verb.empty()) f.push_back("v0=" + first_verb);
+    f.push_back(absl::StrCat("lc=", last_closed));
+    if (!first_verb.empty()) f.push_back(absl::StrCat("v0=", first_verb));
     if (i == 0) f.push_back("first");
     if (i == n - 1) f.push_back("last");
     if (use_link_grammar()) {
@@ -314,7 +321,7 @@ FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& to
     f.push_back(absl::StrCat("nv=", std::min(verbs_before, 3)));
     if (last_verb >= 0) {
       f.push_back(absl::StrCat("dv=", std::min(i - last_verb, 6)));
-      f.push_back("lv=" + tokens[last_verb].lemma);
+      f.push_back(absl::StrCat("lv=", tokens[last_verb].lemma));
     } else {
       f.push_back("dv=none");
     }
