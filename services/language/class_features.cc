@@ -98,7 +98,8 @@ int LastContent(const std::vector<TokenInfo>& tokens) {
 void Advance(const std::vector<TokenInfo>& tokens, int i, LinkState* s) {
   const TokenInfo& t = tokens[i];
   const int n = static_cast<int>(tokens.size());
-  // Articles, numbers and unknown words do not link ("has 5 wheels" links by "has").
+  // Articles and unknown words (typos, brands: POS "x" but not closed-class)
+  // do not link: "with a whute shirt" links "shirt" by "with".
   const bool closed = t.pos == "x" && t.word != "a" && t.word != "an" && t.word != "the" &&
                       IsClosedClass(t.word);
   if (closed || IsLinkingVerb(tokens, i)) {
@@ -124,7 +125,9 @@ void FeatureExtractor::AddLinkFeatures(const std::vector<TokenInfo>& tokens, int
   if (s.head_before >= 0 && s.link != "^") {
     const TokenInfo& h = tokens[s.head_before];
     if (!h.lexfile.empty()) f->push_back(absl::StrCat("ph=", h.lexfile, "|", s.link));
-    for (const std::string& c : NounCategories(h.lemma)) f->push_back(absl::StrCat("phc=", c, "|", s.link));
+    for (const std::string& c : NounCategories(h.lemma)) {
+      f->push_back(absl::StrCat("phc=", c, "|", s.link));
+    }
     const bool group = lexicon::Lexicon::Get().IsGroupWord(h.word);
     f->push_back(absl::StrCat(group ? "phg=g|" : "phg=n|", s.link, "|", t.pos));
   }
