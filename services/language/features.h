@@ -63,7 +63,9 @@ class FeatureExtractor {
   // "wearing", "holds"), how many noun groups precede, lexicon word classes
   // (function, spatial, group words), WordNet noun/adjective evidence whatever
   // the POS guess, broad WordNet noun categories (person, garment, body part,
-  // vehicle, ...), longer suffixes.
+  // vehicle, ...), longer suffixes; the head noun before the linking word with
+  // the link ("roof of", "pair of"), the link before a conjunction, the last
+  // word (class_features.cc).
   FeatureSequence ClassFeatures(const std::vector<TokenInfo>& tokens) const;
   // One position with the bag of sentence features for the task model.
   FeatureSequence SentenceFeatures(const std::vector<TokenInfo>& tokens) const;
