@@ -9,6 +9,7 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "absl/strings/string_view.h"
 #include "absl/synchronization/mutex.h"
 #include "lexicon/lexicon.h"
 
@@ -30,6 +31,12 @@ const absl::flat_hash_set<std::string>& ClosedClass() {
       "along", "beneath", "underneath", "atop", "upon", "within", "via", "'ll", "'d", "'ve"};
   return *set;
 }
+
+}  // namespace
+
+bool IsClosedClass(const std::string& word) { return ClosedClass().contains(word); }
+
+namespace {
 
 std::string Shape(const std::string& w) {
   std::string s;
@@ -218,44 +225,48 @@ std::vector<TokenInfo> FeatureExtractor::Analyze(const std::vector<std::string>&
 namespace {
 
 // The token's own word: form, lemma, POS guesses, lexicon kind, suffixes, shape.
-void AddWordFeatures(const TokenInfo& t, std::vector<std::string>* f) {
+void AddWordFeatures(const TokenInfo& t, common::AttributeKind kind,
+                     std::vector<std::string>* f) {
   f->push_back("b");
-  f->push_back("w=" + t.word);
-  f->push_back("l=" + t.lemma);
-  f->push_back("p=" + t.pos);
+  f->push_back(absl::StrCat("w=", t.word));
+  f->push_back(absl::StrCat("l=", t.lemma));
+  f->push_back(absl::StrCat("p=", t.pos));
   f->push_back(absl::StrCat("m=", t.wn_mask));
-  if (!t.lexfile.empty()) f->push_back("lex=" + t.lexfile);
-  const common::AttributeKind kind = lexicon::Lexicon::Get().KindOf(t.word);
+  if (!t.lexfile.empty()) f->push_back(absl::StrCat("lex=", t.lexfile));
   if (kind != common::AttributeKind::kUnspecified) {
-    f->push_back(std::string("k=") + common::AttributeKindName(kind));
+    f->push_back(absl::StrCat("k=", common::AttributeKindName(kind)));
   }
-  if (t.word.size() > 3) {
-    f->push_back("s3=" + t.word.substr(t.word.size() - 3));
-    f->push_back("s2=" + t.word.substr(t.word.size() - 2));
+  const absl::string_view w = t.word;
+  if (w.size() > 3) {
+    f->push_back(absl::StrCat("s3=", w.substr(w.size() - 3)));
+    f->push_back(absl::StrCat("s2=", w.substr(w.size() - 2)));
   }
-  f->push_back("sh=" + Shape(t.word));
+  f->push_back(absl::StrCat("sh=", Shape(t.word)));
 }
 
-// The neighbours two either side: lemma, POS, lexicographer file, kind.
-void AddWindowFeatures(const std::vector<TokenInfo>& tokens, int i, bool link_grammar,
-                       std::vector<std::string>* f) {
+// The neighbours two either side: lemma, POS, lexicographer file, kind
+// (`kinds`: the lexicon kind of every token, looked up once).
+void AddWindowFeatures(const std::vector<TokenInfo>& tokens,
+                       const std::vector<common::AttributeKind>& kinds, int i,
+                       bool link_grammar, std::vector<std::string>* f) {
+  static constexpr int kOffsets[] = {-2, -1, 1, 2};
+  static constexpr const char* kTags[] = {"[-2]", "[-1]", "[1]", "[2]"};
   const int n = static_cast<int>(tokens.size());
-  for (int d : {-2, -1, 1, 2}) {
-    const int j = i + d;
-    const std::string tag = absl::StrCat("[", d, "]");
+  for (int k = 0; k < 4; ++k) {
+    const int j = i + kOffsets[k];
+    const char* tag = kTags[k];
     if (j < 0 || j >= n) {
-      f->push_back(tag + (j < 0 ? "BOS" : "EOS"));
+      f->push_back(absl::StrCat(tag, j < 0 ? "BOS" : "EOS"));
       continue;
     }
     const TokenInfo& u = tokens[j];
-    f->push_back(tag + "l=" + u.lemma);
-    f->push_back(tag + "p=" + u.pos);
-    if (!u.lexfile.empty()) f->push_back(tag + "lex=" + u.lexfile);
-    const common::AttributeKind k = lexicon::Lexicon::Get().KindOf(u.word);
-    if (k != common::AttributeKind::kUnspecified) {
-      f->push_back(tag + "k=" + common::AttributeKindName(k));
+    f->push_back(absl::StrCat(tag, "l=", u.lemma));
+    f->push_back(absl::StrCat(tag, "p=", u.pos));
+    if (!u.lexfile.empty()) f->push_back(absl::StrCat(tag, "lex=", u.lexfile));
+    if (kinds[j] != common::AttributeKind::kUnspecified) {
+      f->push_back(absl::StrCat(tag, "k=", common::AttributeKindName(kinds[j])));
     }
-    if (link_grammar && !u.lg_pos.empty()) f->push_back(tag + "lg=" + u.lg_pos);
+    if (link_grammar && !u.lg_pos.empty()) f->push_back(absl::StrCat(tag, "lg=", u.lg_pos));
   }
 }
 
@@ -273,19 +284,21 @@ FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& to
       break;
     }
   }
+  std::vector<common::AttributeKind> kinds(n);
+  for (int i = 0; i < n; ++i) kinds[i] = lexicon::Lexicon::Get().KindOf(tokens[i].word);
   std::string last_closed = "^";
   int verbs_before = 0, last_verb = -1;
   for (int i = 0; i < n; ++i) {
     const TokenInfo& t = tokens[i];
     std::vector<std::string>& f = seq[i];
     f.reserve(48);
-    AddWordFeatures(t, &f);
-    AddWindowFeatures(tokens, i, use_link_grammar(), &f);
-    const std::string prev_pos = i > 0 ? tokens[i - 1].pos : "^";
-    const std::string next_pos = i + 1 < n ? tokens[i + 1].pos : "$";
-    f.push_back("pp=" + prev_pos + t.pos);
-    f.push_back("pn=" + t.pos + next_pos);
-    f.push_back("ppn=" + prev_pos + t.pos + next_pos);
+    AddWordFeatures(t, kinds[i], &f);
+    AddWindowFeatures(tokens, kinds, i, use_link_grammar(), &f);
+    const absl::string_view prev_pos = i > 0 ? absl::string_view(tokens[i - 1].pos) : "^";
+    const absl::string_view next_pos = i + 1 < n ? absl::string_view(tokens[i + 1].pos) : "$";
+    f.push_back(absl::StrCat("pp=", prev_pos, t.pos));
+    f.push_back(absl::StrCat("pn=", t.pos, next_pos));
+    f.push_back(absl::StrCat("ppn=", prev_pos, t.pos, next_pos));
     // Is there a noun later in the phrase before the next closed word (heads
     // come last in English noun phrases)?
     bool noun_follows = false;
@@ -293,8 +306,8 @@ FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& to
       if (tokens[j].pos == "n") noun_follows = true;
     }
     f.push_back(noun_follows ? "nf=1" : "nf=0");
-    f.push_back("lc=" + last_closed);
-    if (!first_verb.empty()) f.push_back("v0=" + first_verb);
+    f.push_back(absl::StrCat("lc=", last_closed));
+    if (!first_verb.empty()) f.push_back(absl::StrCat("v0=", first_verb));
     if (i == 0) f.push_back("first");
     if (i == n - 1) f.push_back("last");
     if (use_link_grammar()) {
@@ -308,7 +321,7 @@ FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& to
     f.push_back(absl::StrCat("nv=", std::min(verbs_before, 3)));
     if (last_verb >= 0) {
       f.push_back(absl::StrCat("dv=", std::min(i - last_verb, 6)));
-      f.push_back("lv=" + tokens[last_verb].lemma);
+      f.push_back(absl::StrCat("lv=", tokens[last_verb].lemma));
     } else {
       f.push_back("dv=none");
     }
@@ -317,123 +330,6 @@ FeatureSequence FeatureExtractor::TokenFeatures(const std::vector<TokenInfo>& to
       ++verbs_before;
       last_verb = i;
     }
-  }
-  return seq;
-}
-
-namespace {
-
-bool EndsWith(const std::string& w, const char* suffix) {
-  const size_t n = std::strlen(suffix);
-  return w.size() > n + 1 && w.compare(w.size() - n, n, suffix) == 0;
-}
-
-// A verb form that links what follows to the phrase before it: "wearing",
-// "parked", or a third-person verb right after a noun ("man wears ...").
-bool IsLinkingVerb(const std::vector<TokenInfo>& tokens, int i) {
-  const TokenInfo& t = tokens[i];
-  if (t.pos == "x" || !(t.wn_mask & kWnVerb)) return false;
-  if (EndsWith(t.word, "ing") || EndsWith(t.word, "ed")) return true;
-  return EndsWith(t.word, "s") && i > 0 && tokens[i - 1].pos == "n" &&
-         i + 1 < static_cast<int>(tokens.size());
-}
-
-// Lexicon word classes of one word, prefixed by `tag`.
-void AddLexiconClasses(const std::string& tag, const std::string& word,
-                       std::vector<std::string>* f) {
-  const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
-  if (lex.IsFunctionWord(word)) f->push_back(tag + "fw");
-  if (lex.IsSpatialWord(word)) f->push_back(tag + "sw");
-  if (lex.IsGroupWord(word)) f->push_back(tag + "gw");
-  if (lex.IsColourModifier(word)) f->push_back(tag + "cm");
-}
-
-// Hypernyms that name a broad kind of thing in captions; a noun gets a
-// feature for each one above it (any sense, up to kCategoryDepth levels).
-constexpr int kCategoryDepth = 10;
-constexpr size_t kMaxCategoryMemo = 200000;
-const absl::flat_hash_set<std::string>& Categories() {
-  static const auto* set = new absl::flat_hash_set<std::string>{
-      "person", "garment", "clothing", "headdress", "footwear", "body part", "hair",
-      "vehicle", "structure", "building", "plant", "animal", "food", "container",
-      "furniture", "device", "covering", "geological formation", "body of water",
-      "land", "location", "region", "sign", "writing", "material", "substance",
-      "color", "atmospheric phenomenon", "natural object", "part", "surface",
-      "way", "area", "equipment", "implement", "decoration", "light", "shape"};
-  return *set;
-}
-
-}  // namespace
-
-std::vector<std::string> FeatureExtractor::NounCategories(const std::string& lemma) const {
-  {
-    absl::MutexLock lock(&categories_mu_);
-    auto it = categories_.find(lemma);
-    if (it != categories_.end()) return it->second;
-  }
-  std::vector<std::string> out;
-  if (Categories().contains(lemma)) out.push_back(lemma);  // "person" is a person.
-  for (const std::string& h : wordnet_->Hypernyms(lemma, 'n', kCategoryDepth)) {
-    if (Categories().contains(h)) out.push_back(h);
-  }
-  std::sort(out.begin(), out.end());
-  absl::MutexLock lock(&categories_mu_);
-  if (categories_.size() < kMaxCategoryMemo) categories_.emplace(lemma, out);
-  return out;
-}
-
-FeatureSequence FeatureExtractor::ClassFeatures(const std::vector<TokenInfo>& tokens) const {
-  FeatureSequence seq = TokenFeatures(tokens);
-  const int n = static_cast<int>(tokens.size());
-  std::string link = "^";
-  int groups_before = 0;
-  // Kind of the described thing (the first noun group's head): after a
-  // person, "in" / "with" introduce what they wear or hold; after a thing, a
-  // container or a feature.
-  std::string subject = "none";
-  for (int j = 0; j < n; ++j) {
-    if (tokens[j].pos != "n" || (j + 1 < n && tokens[j + 1].pos == "n")) continue;
-    subject = "thing";
-    for (const std::string& c : NounCategories(tokens[j].lemma)) {
-      if (c == "person" || c == "animal") subject = c;
-    }
-    break;
-  }
-  for (int i = 0; i < n; ++i) {
-    const TokenInfo& t = tokens[i];
-    std::vector<std::string>& f = seq[i];
-    f.push_back("rw=" + link);
-    f.push_back("rwp=" + link + "|" + t.pos);
-    const std::string g = absl::StrCat(std::min(groups_before, 2));
-    f.push_back("ng=" + g);
-    f.push_back("ngrw=" + g + "|" + link);
-    if (groups_before > 0) f.push_back("subj=" + subject + "|" + link);
-    AddLexiconClasses("", t.word, &f);
-    if (i > 0) AddLexiconClasses("[-1]", tokens[i - 1].word, &f);
-    if (i + 1 < n) AddLexiconClasses("[1]", tokens[i + 1].word, &f);
-    if (t.pos != "x") {
-      if (t.wn_mask & kWnNoun) {
-        std::string lemma = wordnet_->Lemma(t.word, 'n');
-        if (lemma.empty()) lemma = t.word;
-        const std::string lex = wordnet_->LexFile(lemma, 'n');
-        if (!lex.empty()) f.push_back("nlex=" + lex);
-        for (const std::string& c : NounCategories(lemma)) f.push_back("hc=" + c);
-      }
-      if (t.wn_mask & kWnAdj) f.push_back("adj");
-    }
-    if (t.word.size() > 4) f.push_back("s4=" + t.word.substr(t.word.size() - 4));
-    if (t.word.size() > 2) f.push_back("s1=" + t.word.substr(t.word.size() - 1));
-    // Unknown words (typos, brands, names): the context decides.
-    if (t.pos == "x" && !ClosedClass().contains(t.word) &&
-        lexicon::Lexicon::Get().Find(t.word) == nullptr) {
-      f.push_back("oov");
-      f.push_back("oov|" + (i > 0 ? tokens[i - 1].pos : std::string("^")) + "|" +
-                  (i + 1 < n ? tokens[i + 1].pos : std::string("$")));
-    }
-    // State for the next token.
-    const bool closed = t.pos == "x" && t.word != "a" && t.word != "an" && t.word != "the";
-    if (closed || IsLinkingVerb(tokens, i)) link = closed ? t.word : t.lemma;
-    if (t.pos == "n" && (i + 1 == n || tokens[i + 1].pos != "n")) ++groups_before;
   }
   return seq;
 }

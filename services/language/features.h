@@ -39,7 +39,12 @@ struct TokenInfo {
   std::vector<std::pair<std::string, int>> links;
 };
 
+// Closed-class words (determiners, prepositions, pronouns, auxiliaries,
+// punctuation): their POS guess is "x" whatever WordNet says.
+bool IsClosedClass(const std::string& word);
+
 class LinkGrammarParser;  // features.cc
+struct LinkState;         // class_features.cc
 
 class FeatureExtractor {
  public:
@@ -58,7 +63,9 @@ class FeatureExtractor {
   // "wearing", "holds"), how many noun groups precede, lexicon word classes
   // (function, spatial, group words), WordNet noun/adjective evidence whatever
   // the POS guess, broad WordNet noun categories (person, garment, body part,
-  // vehicle, ...), longer suffixes.
+  // vehicle, ...), longer suffixes; the head noun before the linking word with
+  // the link ("roof of", "pair of"), the link before a conjunction, the last
+  // word (class_features.cc).
   FeatureSequence ClassFeatures(const std::vector<TokenInfo>& tokens) const;
   // One position with the bag of sentence features for the task model.
   FeatureSequence SentenceFeatures(const std::vector<TokenInfo>& tokens) const;
@@ -68,6 +75,10 @@ class FeatureExtractor {
   FeatureExtractor() = default;
   // Broad categories among the noun's WordNet hypernyms (memoised, bounded).
   std::vector<std::string> NounCategories(const std::string& lemma) const;
+  // Parts of ClassFeatures (class_features.cc).
+  void AddLinkFeatures(const std::vector<TokenInfo>& tokens, int i, const LinkState& s,
+                       std::vector<std::string>* f) const;
+  void AddNounEvidence(const TokenInfo& t, std::vector<std::string>* f) const;
 
   const WordNet* wordnet_ = nullptr;
   mutable absl::Mutex categories_mu_;
