@@ -4,7 +4,9 @@
 # kept), converted once by the project's own ttr-convert-detector into
 # <build>/models/nanodet.onnx for OpenCV DNN. Also extracts Debian's darknet sample
 # photos (dog, horses, person; eagle, giraffe, kite for validation) into
-# <build>/testdata/darknet for the captioning tests.
+# <build>/testdata/darknet for the captioning tests, and photographs from Debian's
+# opencv-doc examples (the installed package's, else apt-get download + dpkg -x) into
+# <build>/testdata/opencv (data/captioning/photo_*.jsonl label them; never committed).
 # Honours TTR_BUILD_DIR (default build). Skips whatever is already cached.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -64,4 +66,28 @@ if [ ! -s "$PHOTOS/person.jpg" ] || [ ! -s "$PHOTOS/kite.jpg" ]; then
     echo "20-detector: WARNING: apt-get download darknet failed; captioning photo tests will fail" >&2
   fi
   rm -rf "$tmp2"
+fi
+
+OPENCV_PHOTOS="$BUILD_DIR/testdata/opencv"
+OPENCV_NAMES="apple.jpg orange.jpg fruits.jpg messi5.jpg basketball1.png chicky_512.png left.jpg
+  stuff.jpg home.jpg baboon.jpg squirrel_cls.jpg butterfly.jpg building.jpg"
+if [ ! -s "$OPENCV_PHOTOS/building.jpg" ]; then
+  src=/usr/share/doc/opencv-doc/examples/data
+  tmp3=""
+  if [ ! -s "$src/building.jpg" ]; then
+    tmp3="$(mktemp -d)"
+    if (cd "$tmp3" && apt-get download opencv-doc >/dev/null 2>&1); then
+      dpkg -x "$tmp3"/opencv-doc_*.deb "$tmp3/x"
+      src="$tmp3/x/usr/share/doc/opencv-doc/examples/data"
+    fi
+  fi
+  if [ -s "$src/building.jpg" ]; then
+    mkdir -p "$OPENCV_PHOTOS"
+    for f in $OPENCV_NAMES; do cp "$src/$f" "$OPENCV_PHOTOS/"; done
+    echo "20-detector: opencv-doc example photos in $OPENCV_PHOTOS"
+  else
+    echo "20-detector: WARNING: no opencv-doc examples (apt-get download opencv-doc failed);" \
+         "captioning photo tests will fail" >&2
+  fi
+  [ -n "$tmp3" ] && rm -rf "$tmp3"
 fi

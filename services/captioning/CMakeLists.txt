@@ -1,7 +1,7 @@
 # Captioning: detector (interface + OpenCV DNN NanoDet), colour/size/relation
 # attributes, dense captions (library); the gRPC adapter and factory; main.
 ttr_cc_library(NAME captioning_lib
-  SRCS coco_classes.cc opencv_dnn_detector.cc colour.cc image_decode.cc captioner.cc
+  SRCS coco_classes.cc detections.cc opencv_dnn_detector.cc colour.cc image_decode.cc captioner.cc
   DEPS ${OpenCV_LIBS} absl::statusor absl::strings absl::span)
 ttr_cc_library(NAME captioning_service
   SRCS captioning_service.cc proto_convert.cc service_factory.cc

@@ -72,6 +72,19 @@ const char* Article(absl::string_view next_word) {
   }
 }
 
+std::vector<LikelyName> LikelyOtherNames(const Detection& d, const CaptionerOptions& options) {
+  const float ratio = d.score < options.uncertain_score ? options.low_score_ratio
+                                                        : options.close_ratio;
+  std::vector<LikelyName> out;
+  for (const ClassScore& a : d.alternatives) {
+    if (static_cast<int>(out.size()) >= options.max_alternatives) break;
+    if (a.class_id == d.class_id || a.class_id < 0 || a.class_id >= kNumCocoClasses) continue;
+    if (a.score < ratio * d.score) continue;
+    out.push_back({CocoClassAt(a.class_id).name, a.score});
+  }
+  return out;
+}
+
 std::vector<ObjectDescription> DescribeObjects(const cv::Mat& bgr,
                                                absl::Span<const Detection> detections,
                                                const CaptionerOptions& options) {
@@ -84,6 +97,7 @@ std::vector<ObjectDescription> DescribeObjects(const cv::Mat& bgr,
     ObjectDescription o;
     o.detection = d;
     o.name = cls.name;
+    o.other_names = LikelyOtherNames(d, options);
     if (cls.describe_colour) o.colour = DescribeColour(bgr, d.box, options.colour, gain).text;
     // Size: against the other objects of the class when there are several, else
     // against the class's usual share of the image.
@@ -170,6 +184,15 @@ std::vector<DenseRegion> ComposeCaptions(const ObjectDescription& o, const cv::S
     r.score = o.detection.score * (1.0f - 0.06f * static_cast<float>(k));
     out.push_back(std::move(r));
   }
+  // The other likely names: the full description and the noun phrase, on the same box.
+  for (const LikelyName& other : o.other_names) {
+    const std::string coloured = o.colour.empty() ? other.name : o.colour + " " + other.name;
+    const std::string phrase = o.size.empty() ? coloured : o.size + " " + coloured;
+    const std::string full =
+        absl::StrCat(Article(phrase), " ", phrase, where.empty() ? "" : " ", where);
+    out.push_back({o.detection.box, full, other.score});
+    if (coloured != full) out.push_back({o.detection.box, coloured, other.score * 0.94f});
+  }
   return out;
 }
 
@@ -216,6 +239,11 @@ absl::StatusOr<CaptionResult> Captioner::CaptionDecoded(const cv::Mat& bgr,
   }
   absl::StatusOr<std::vector<Detection>> detections = detector_->Detect(bgr);
   if (!detections.ok()) return detections.status();
+  detections->erase(std::remove_if(detections->begin(), detections->end(),
+                                   [this](const Detection& d) {
+                                     return d.score < options_.min_caption_score;
+                                   }),
+                    detections->end());
   CaptionResult result;
   result.width = bgr.cols;
   result.height = bgr.rows;

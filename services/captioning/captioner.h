@@ -34,14 +34,32 @@ struct CaptionerOptions {
   float small_ratio = 0.1f;
   float large_ratio = 4.0f;
   float relative_size_factor = 2.0f;
+  // Honest labels. No caption for a detection scoring below min_caption_score
+  // (calibrated on the labelled photos: docs/captioning.md). A runner-up class is a
+  // likely name too when its score is at least close_ratio of the top class's, or
+  // low_score_ratio of it when the top class scores below uncertain_score; each likely
+  // name gets its own captions on the detection's box (a dense captioner's
+  // alternatives), at most max_alternatives of them.
+  float min_caption_score = 0.40f;
+  float close_ratio = 0.6f;
+  float uncertain_score = 0.45f;
+  float low_score_ratio = 0.35f;
+  int max_alternatives = 2;
   ImageLimits limits;             // Encoded/decoded image limits.
   ColourOptions colour;           // Colour measurement.
+};
+
+// Another name an object may have, and the detector's score for it.
+struct LikelyName {
+  std::string name;
+  float score = 0;
 };
 
 // What was measured about one detected object.
 struct ObjectDescription {
   Detection detection;
   std::string name;      // Everyday class name, e.g. "dining table".
+  std::vector<LikelyName> other_names;  // Likely runner-up names, best first (uncertain label).
   std::string colour;    // "red", "red and white" or "".
   std::string size;      // "small", "large" or "".
   std::string relation;  // "on the dining table", "next to the bed" or "".
@@ -66,7 +84,11 @@ std::vector<ObjectDescription> DescribeObjects(const cv::Mat& bgr,
                                                absl::Span<const Detection> detections,
                                                const CaptionerOptions& options);
 
-// The captions of one object, best first, at most options.captions_per_object. Pure.
+// The runner-up classes of `d` likely enough to be named (see CaptionerOptions). Pure.
+std::vector<LikelyName> LikelyOtherNames(const Detection& d, const CaptionerOptions& options);
+
+// The captions of one object, best first: at most options.captions_per_object for its
+// name, then two for each of its other likely names on the detection's own box. Pure.
 std::vector<DenseRegion> ComposeCaptions(const ObjectDescription& object,
                                          const cv::Size& image_size,
                                          const CaptionerOptions& options);

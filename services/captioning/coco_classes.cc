@@ -44,4 +44,11 @@ const CocoClass kClasses[kNumCocoClasses] = {
 
 const CocoClass& CocoClassAt(int id) { return kClasses[id]; }
 
+int CocoClassId(const std::string& name) {
+  for (int i = 0; i < kNumCocoClasses; ++i) {
+    if (name == kClasses[i].name) return i;
+  }
+  return -1;
+}
+
 }  // namespace captioning

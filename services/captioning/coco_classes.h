@@ -26,6 +26,9 @@ struct CocoClass {
 // REQUIRES: 0 <= id < kNumCocoClasses.
 const CocoClass& CocoClassAt(int id);
 
+// The id of the class with everyday name `name` ("dining table"), or -1.
+int CocoClassId(const std::string& name);
+
 }  // namespace captioning
 
 #endif  // TTR_SERVICES_CAPTIONING_COCO_CLASSES_H_

@@ -15,11 +15,21 @@
 
 namespace captioning {
 
+// A class the detector also considered likely for an object, with its score.
+struct ClassScore {
+  int class_id = -1;
+  float score = 0;
+};
+
 // One detected object in image pixels.
 struct Detection {
   cv::Rect2f box;     // Clipped to the image.
   int class_id = -1;  // COCO class index (coco_classes.h).
   float score = 0;    // In [0, 1].
+  // Runner-up classes for the same object, best first, each scoring below `score`: the
+  // second-best class at the detection's point, and other classes detected on the
+  // same object (MergeSameObject). Empty when the detector gives none.
+  std::vector<ClassScore> alternatives;
 };
 
 class Detector {
@@ -41,6 +51,8 @@ struct DetectorOptions {
   bool tight_input = true;             // With letterbox: input sides rounded up to 32, not square.
   float score_threshold = 0.35f;       // Minimum class score kept.
   float nms_iou = 0.6f;                // Class-wise NMS IoU.
+  float same_object_iou = 0.7f;        // Other classes on a box this close: alternatives.
+  float alternative_min_score = 0.1f;  // Runner-up class at a point kept from this score.
   int max_detections = 50;             // After NMS.
 };
 
@@ -52,6 +64,16 @@ absl::StatusOr<std::unique_ptr<Detector>> NewDetector(const DetectorOptions& opt
 
 // Intersection over union of two boxes (0 when either is empty).
 float BoxIou(const cv::Rect2f& a, const cv::Rect2f& b);
+
+// Class-wise greedy NMS; returns kept detections, best score first, at most `max_keep`.
+std::vector<Detection> NonMaxSuppression(std::vector<Detection> detections, float iou,
+                                         int max_keep);
+
+// One object, several labels: detections of different classes whose boxes overlap by
+// IoU > `iou` are one object seen as either class (class-wise NMS keeps both). The
+// better-scoring one stays, and the other's class and score join its alternatives
+// (one entry per class, best score kept). Input and output best score first.
+std::vector<Detection> MergeSameObject(std::vector<Detection> detections, float iou);
 
 }  // namespace captioning
 

@@ -33,33 +33,9 @@ float Distance(const float* logits) {
 
 }  // namespace
 
-float BoxIou(const cv::Rect2f& a, const cv::Rect2f& b) {
-  const float inter = (a & b).area();
-  const float uni = a.area() + b.area() - inter;
-  return uni > 0 ? inter / uni : 0.0f;
-}
-
-std::vector<Detection> NonMaxSuppression(std::vector<Detection> detections, float iou,
-                                         int max_keep) {
-  std::stable_sort(detections.begin(), detections.end(),
-                   [](const Detection& a, const Detection& b) { return a.score > b.score; });
-  std::vector<Detection> kept;
-  for (const Detection& d : detections) {
-    if (static_cast<int>(kept.size()) >= max_keep) break;
-    bool suppressed = false;
-    for (const Detection& k : kept) {
-      if (k.class_id == d.class_id && BoxIou(k.box, d.box) > iou) {
-        suppressed = true;
-        break;
-      }
-    }
-    if (!suppressed) kept.push_back(d);
-  }
-  return kept;
-}
-
 std::vector<Detection> OpenCvDnnDetector::DecodeHead(const std::vector<cv::Mat>& outputs,
-                                                     int input_width, float score_threshold) {
+                                                     int input_width, float score_threshold,
+                                                     float alternative_min_score) {
   std::vector<Detection> out;
   for (int level = 0; level < 3; ++level) {
     const cv::Mat& scores = outputs[level];
@@ -82,6 +58,13 @@ std::vector<Detection> OpenCvDnnDetector::DecodeHead(const std::vector<cv::Mat>&
       Detection d;
       d.class_id = best;
       d.score = row[best];
+      int second = -1;
+      for (int k = 0; k < kNumCocoClasses; ++k) {
+        if (k != best && (second < 0 || row[k] > row[second])) second = k;
+      }
+      if (second >= 0 && row[second] >= alternative_min_score) {
+        d.alternatives.push_back({second, row[second]});
+      }
       d.box = cv::Rect2f(cx - l, cy - t, l + r, t + btm);
       out.push_back(d);
     }
@@ -174,7 +157,8 @@ absl::StatusOr<std::vector<Detection>> OpenCvDnnDetector::Detect(const cv::Mat& 
     return absl::InternalError(absl::StrCat("detector forward pass failed: ", e.what()));
   }
   if (outputs.size() != 6) return absl::InternalError("detector returned an unexpected output set");
-  std::vector<Detection> raw = DecodeHead(outputs, input.cols, options_.score_threshold);
+  std::vector<Detection> raw = DecodeHead(outputs, input.cols, options_.score_threshold,
+                                          options_.alternative_min_score);
   const cv::Rect2f image(0, 0, static_cast<float>(bgr.cols), static_cast<float>(bgr.rows));
   for (Detection& d : raw) {
     cv::Rect2f b((d.box.x - ox) / sx, (d.box.y - oy) / sy, d.box.width / sx, d.box.height / sy);
@@ -183,7 +167,9 @@ absl::StatusOr<std::vector<Detection>> OpenCvDnnDetector::Detect(const cv::Mat& 
   raw.erase(std::remove_if(raw.begin(), raw.end(),
                            [](const Detection& d) { return d.box.area() <= 1.0f; }),
             raw.end());
-  return NonMaxSuppression(std::move(raw), options_.nms_iou, options_.max_detections);
+  return MergeSameObject(
+      NonMaxSuppression(std::move(raw), options_.nms_iou, options_.max_detections),
+      options_.same_object_iou);
 }
 
 absl::StatusOr<std::unique_ptr<Detector>> NewDetector(const DetectorOptions& options) {

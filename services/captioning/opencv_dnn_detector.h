@@ -2,7 +2,7 @@
 // file that ttr-convert-detector writes. Pre-processing: letterbox (keep aspect, zero
 // fill) into input_size, by default into the smallest multiple-of-32 rectangle that
 // holds the image (or stretch to the square), BGR, (px - mean) / std. Post-processing: per-point max class
-// score, distribution-to-distance box decoding, class-wise NMS. Thread-safe: the
+// score (the runner-up class kept as an alternative), distribution-to-distance box decoding, class-wise NMS. Thread-safe: the
 // network runs under a mutex (cv::dnn::Net is not re-entrant).
 #ifndef TTR_SERVICES_CAPTIONING_OPENCV_DNN_DETECTOR_H_
 #define TTR_SERVICES_CAPTIONING_OPENCV_DNN_DETECTOR_H_
@@ -29,8 +29,11 @@ class OpenCvDnnDetector final : public Detector {
   // Decodes raw head outputs (scores [1,N,80] and box logits [1,N,44] per stride, rows
   // y * ceil(input_width / stride) + x) into detections in network-input pixels, before
   // NMS. Exposed for tests.
+  // Each detection carries the point's second-best class as an alternative when it
+  // scores at least `alternative_min_score`.
   static std::vector<Detection> DecodeHead(const std::vector<cv::Mat>& outputs, int input_width,
-                                           float score_threshold);
+                                           float score_threshold,
+                                           float alternative_min_score = 1.0f);
 
  private:
   OpenCvDnnDetector(const DetectorOptions& options, cv::dnn::Net net)
@@ -40,10 +43,6 @@ class OpenCvDnnDetector final : public Detector {
   mutable std::mutex mu_;
   mutable cv::dnn::Net net_;
 };
-
-// Class-wise greedy NMS; returns kept detections, best score first, at most `max_keep`.
-std::vector<Detection> NonMaxSuppression(std::vector<Detection> detections, float iou,
-                                         int max_keep);
 
 }  // namespace captioning
 

@@ -81,6 +81,26 @@ bool MatchesAny(const Attribute& wanted, const std::vector<Attribute>& seen) {
   return false;
 }
 
+// True when a captioner unsure of the object's name captioned its box (one of the
+// candidate's regions' boxes, to 2% of its size) with another object too ("a white
+// cow" on the box of "a white horse"): the question then says it only looks like one.
+bool NameIsUncertain(const Candidate& c, const std::vector<Region>& scene) {
+  auto same_box = [](const Box& a, const Box& b) {
+    const float tol = 0.02f * std::max({a.w, a.h, b.w, b.h});
+    return std::abs(a.x - b.x) <= tol && std::abs(a.y - b.y) <= tol &&
+           std::abs(a.w - b.w) <= tol && std::abs(a.h - b.h) <= tol;
+  };
+  for (int m : c.region_indices) {
+    if (m < 0 || m >= static_cast<int>(scene.size())) continue;
+    for (const Region& r : scene) {
+      if (!same_box(scene[m].box, r.box)) continue;
+      const std::string head = ReadDescription(r.caption).object_head;
+      if (!head.empty() && Singular(head) != Singular(c.object_head)) return true;
+    }
+  }
+  return false;
+}
+
 int FocusCandidate(const std::vector<Candidate>& candidates) {
   for (size_t i = 0; i < candidates.size(); ++i) {
     if (candidates[i].matches_argument) return static_cast<int>(i);
@@ -252,7 +272,8 @@ Question SingleCandidateQuestion(const AskInput& in, State state) {
   q.expected_answer = AnswerKind::kYesNo;
   q.options.push_back({focus, NounPhrase(c.attributes, head)});
   q.phrasing = Phrasing(in.seed, in.attempt, NumPhrasings(state));
-  const std::string full = WithArticle(NounPhrase(c.attributes, head));
+  const std::string looks = NameIsUncertain(c, in.scene_regions) ? "something that looks like " : "";
+  const std::string full = looks + WithArticle(NounPhrase(c.attributes, head));
   std::string arg_attr = JoinAttributes(in.argument.attributes);
   if (arg_attr.empty()) arg_attr = ModifierWords(in.argument, head);
   if (state == State::kIMA) {

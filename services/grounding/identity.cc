@@ -18,6 +18,8 @@ namespace {
 
 struct Cluster {
   std::vector<int> members;  // Region indices, best first.
+  // Other object heads captions on the same box gave it (a captioner unsure of the name).
+  std::vector<std::string> other_heads;
   Box box;                   // Union of the members' boxes.
   std::vector<Box> boxes;    // The members' boxes.
   ObjectDescription description;
@@ -69,7 +71,12 @@ class ClusterIndex {
     }
     return it->second;
   }
-  void Add(int term, int cluster) { terms_[term].clusters.push_back(cluster); }
+  // Keeps each term's clusters in creation order (a cluster may join a second term).
+  void Add(int term, int cluster) {
+    std::vector<int>& c = terms_[term].clusters;
+    auto at = std::lower_bound(c.begin(), c.end(), cluster);
+    if (at == c.end() || *at != cluster) c.insert(at, cluster);
+  }
 
   // The clusters, in creation order, whose description has the group flag of
   // `term` and an object naming it (NamesObject(cluster's object, term's object)).
@@ -136,6 +143,26 @@ int FindCluster(const std::vector<Cluster>& clusters, const std::vector<int>& ca
   return best;
 }
 
+// Boxes this close are one box: a dense captioner's alternatives for one detection.
+constexpr float kSameBoxIou = 0.95f;
+
+// The cluster with a member on the same box as `region` that names another object
+// (one detection the captioner was unsure how to name: "a white cow" and "a white
+// horse" on one box), attributes compatible; -1 when none.
+int FindSameBoxCluster(const std::vector<Cluster>& clusters, const Region& region,
+                       const ObjectDescription& d) {
+  for (size_t c = 0; c < clusters.size(); ++c) {
+    const Cluster& cluster = clusters[c];
+    if (cluster.description.group != d.group) continue;
+    bool same_box = false;
+    for (const Box& b : cluster.boxes) same_box = same_box || IoU(b, region.box) >= kSameBoxIou;
+    if (same_box && AttributesCompatible(cluster.description.attributes, d.attributes)) {
+      return static_cast<int>(c);
+    }
+  }
+  return -1;
+}
+
 // Regions between two looks at the Stop (each may be compared with hundreds of clusters).
 constexpr size_t kRegionsPerCheck = 128;
 
@@ -160,7 +187,17 @@ absl::StatusOr<std::vector<Cluster>> BuildClusters(
     const int term = index.IdOf(d);
     index.Candidates(term, &candidates);
     float overlap = 0;
-    const int c = FindCluster(clusters, candidates, regions[i], d, p, &overlap);
+    int c = FindCluster(clusters, candidates, regions[i], d, p, &overlap);
+    if (c < 0 && (c = FindSameBoxCluster(clusters, regions[i], d)) >= 0) {
+      // Another name for the same detection: one object whose name is uncertain.
+      overlap = 1;
+      index.Add(term, c);
+      std::vector<std::string>& other = clusters[c].other_heads;
+      if (d.object.head != clusters[c].description.object.head &&
+          std::find(other.begin(), other.end(), d.object.head) == other.end()) {
+        other.push_back(d.object.head);
+      }
+    }
     if (c < 0) {
       Cluster nc;
       nc.members = {i};
@@ -196,6 +233,7 @@ Candidate ToCandidate(const Cluster& c, absl::Span<const Region> regions,
   cand.attributes = c.description.attributes;
   cand.score = sim[c.members[0]];
   cand.region_indices = c.members;
+  cand.other_heads = c.other_heads;
   cand.caption = c.members.size() == 1 ? regions[c.members[0]].caption.text
                                        : CandidateCaption(cand.attributes, c.description.object);
   return cand;

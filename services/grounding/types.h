@@ -69,6 +69,10 @@ struct Candidate {
   float score = 0;                           // f(A, best region).
   std::vector<int> region_indices;           // Merged regions, best first.
   bool matches_argument = false;             // Its object names the argument's object.
+  // Other names captions on the same box gave the object (the captioner was unsure
+  // what it is: "cow" for a candidate named "horse"). Not on the wire: the dialogue
+  // finds them from the scene regions (services/dialogue/question.cc).
+  std::vector<std::string> other_heads;
 };
 
 // One step of the decision, for a developer reading why a state came out.

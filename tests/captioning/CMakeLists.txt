@@ -15,3 +15,6 @@ ttr_cc_benchmark(NAME captioning_benchmark SRCS caption_benchmark.cc DEPS captio
 ttr_cc_test(NAME captioning_image_resolve_e2e_test SRCS image_resolve_e2e_test.cc
   DEPS ttr_test_util ttr_protos LABELS e2e)
 add_dependencies(captioning_image_resolve_e2e_test ttr-stack)
+ttr_cc_test(NAME captioning_uncertain_name_e2e_test SRCS uncertain_name_e2e_test.cc
+  DEPS ttr_test_util ttr_protos LABELS e2e)
+add_dependencies(captioning_uncertain_name_e2e_test ttr-stack)

@@ -18,7 +18,7 @@ using captioning_test::Det;
 using captioning_test::FakeDetector;
 using testing::ElementsAre;
 
-constexpr int kPerson = 0, kBicycle = 1, kHorse = 17, kDog = 16, kCup = 41, kTable = 60,
+constexpr int kPerson = 0, kBicycle = 1, kHorse = 17, kDog = 16, kCow = 19, kCup = 41, kTable = 60,
               kBed = 59;
 
 std::vector<std::string> Captions(const std::vector<DenseRegion>& regions) {
@@ -125,6 +125,56 @@ TEST(DescribeObjectsTest, SeveralOfAClassAreSizedAgainstEachOther) {
       image, {Det(kCup, 0, 0, 10, 10, 0.9f), Det(kCup, 200, 0, 10, 19, 0.9f)}, options);
   EXPECT_EQ(close[0].size, "");
   EXPECT_EQ(close[1].size, "");
+}
+
+TEST(LikelyOtherNamesTest, CloseOrLowScoresNameTheRunnerUp) {
+  CaptionerOptions options;  // close_ratio 0.6, uncertain_score 0.45, low_score_ratio 0.35
+  Detection d = Det(kHorse, 0, 0, 100, 100, 0.6f);
+  d.alternatives = {{kCow, 0.5f}, {kDog, 0.1f}};
+  std::vector<LikelyName> names = LikelyOtherNames(d, options);
+  ASSERT_EQ(names.size(), 1u);
+  EXPECT_EQ(names[0].name, "cow");
+  EXPECT_FLOAT_EQ(names[0].score, 0.5f);
+  d.alternatives = {{kCow, 0.3f}};  // 0.3 < 0.6 * 0.6: the horse is sure enough
+  EXPECT_TRUE(LikelyOtherNames(d, options).empty());
+  d.score = 0.42f;  // a low score: 0.3 >= 0.35 * 0.42, so the cow is likely too
+  EXPECT_EQ(LikelyOtherNames(d, options).size(), 1u);
+}
+
+TEST(CaptionerTest, TwoCloseClassesGetCaptionsForBothOnTheSameBox) {
+  cv::Mat image(480, 640, CV_8UC3, cv::Scalar(40, 120, 40));
+  cv::rectangle(image, cv::Rect(300, 200, 120, 90), cv::Scalar(245, 245, 245), cv::FILLED);
+  Detection d = Det(kCow, 300, 200, 120, 90, 0.55f);
+  d.alternatives = {{kHorse, 0.5f}};
+  FakeDetector detector({d});
+  Captioner captioner(&detector, CaptionerOptions());
+  auto result = captioner.CaptionDecoded(image, 0);
+  ASSERT_TRUE(result.ok()) << result.status();
+  std::vector<const DenseRegion*> cows, horses;
+  for (const DenseRegion& r : result->regions) {
+    if (r.caption.find("cow") != std::string::npos) cows.push_back(&r);
+    if (r.caption.find("horse") != std::string::npos) horses.push_back(&r);
+  }
+  ASSERT_FALSE(cows.empty());
+  ASSERT_EQ(horses.size(), 2u);
+  EXPECT_EQ(horses[0]->caption, "a white horse");
+  EXPECT_EQ(horses[1]->caption, "white horse");
+  EXPECT_EQ(cows[0]->caption, "a white cow");
+  EXPECT_FLOAT_EQ(horses[0]->score, 0.5f);  // each name with its own score
+  EXPECT_FLOAT_EQ(cows[0]->score, 0.55f);
+  EXPECT_EQ(horses[0]->box, cows[0]->box);  // the same box: one object, two names
+}
+
+TEST(CaptionerTest, NoCaptionBelowTheCalibratedScore) {
+  cv::Mat image(480, 640, CV_8UC3, cv::Scalar(128, 128, 128));
+  FakeDetector detector({Det(kCup, 10, 10, 50, 50, 0.39f), Det(kDog, 300, 200, 100, 100, 0.41f)});
+  Captioner captioner(&detector, CaptionerOptions());  // min_caption_score 0.40
+  auto result = captioner.CaptionDecoded(image, 0);
+  ASSERT_TRUE(result.ok());
+  ASSERT_FALSE(result->regions.empty());
+  for (const DenseRegion& r : result->regions) {
+    EXPECT_EQ(r.caption.find("cup"), std::string::npos) << r.caption;
+  }
 }
 
 std::string RedCupPng() {

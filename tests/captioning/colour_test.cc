@@ -129,7 +129,7 @@ double PhotoCropAccuracy(const std::string& split, int* items) {
   while (std::getline(in, line)) {
     const nlohmann::json item = nlohmann::json::parse(line);
     if (item["split"] != split) continue;
-    const cv::Mat image = cv::imread(captioning_test::PhotoPath(item["image"]));
+    const cv::Mat image = cv::imread(captioning_test::TestdataPath(item["image"]));
     EXPECT_FALSE(image.empty()) << item["image"] << "; " << captioning_test::kSetupHint;
     if (image.empty()) continue;
     const auto& b = item["box"];

@@ -47,6 +47,27 @@ TEST(NonMaxSuppressionTest, KeepsOtherClassesAndOrdersByScore) {
   EXPECT_EQ(NonMaxSuppression(d, 0.6f, 1).size(), 1u);
 }
 
+TEST(MergeSameObjectTest, OtherClassesOnTheSameBoxBecomeAlternatives) {
+  // A horse also detected as a cow (IoU 0.9) and as a sheep at its point; a cow far away.
+  Detection horse = Det(17, 0, 0, 100, 100, 0.6f);
+  horse.alternatives = {{18, 0.3f}};
+  Detection cow = Det(19, 0, 0, 100, 90, 0.5f);
+  cow.alternatives = {{17, 0.45f}, {18, 0.4f}};
+  const std::vector<Detection> merged =
+      MergeSameObject({cow, horse, Det(19, 300, 0, 50, 50, 0.7f)}, 0.7f);
+  ASSERT_EQ(merged.size(), 2u);
+  EXPECT_EQ(merged[0].class_id, 19);  // the far cow, best score first
+  EXPECT_TRUE(merged[0].alternatives.empty());
+  EXPECT_EQ(merged[1].class_id, 17);
+  ASSERT_EQ(merged[1].alternatives.size(), 2u);
+  EXPECT_EQ(merged[1].alternatives[0].class_id, 19);  // cow 0.5, then sheep at its best, 0.4
+  EXPECT_FLOAT_EQ(merged[1].alternatives[0].score, 0.5f);
+  EXPECT_EQ(merged[1].alternatives[1].class_id, 18);
+  EXPECT_FLOAT_EQ(merged[1].alternatives[1].score, 0.4f);
+  // Below the IoU: two objects.
+  EXPECT_EQ(MergeSameObject({horse, Det(19, 50, 0, 100, 100, 0.5f)}, 0.7f).size(), 2u);
+}
+
 // Head outputs for a 64x64 input: strides 8/16/32 -> 8x8, 4x4, 2x2 points.
 std::vector<cv::Mat> EmptyHead() {
   std::vector<cv::Mat> outs;
@@ -70,8 +91,17 @@ TEST(DecodeHeadTest, DecodesDistributionDistancesAtTheRightPoint) {
   EXPECT_NEAR(d[0].box.y, 40 - 32, 1e-3);
   EXPECT_NEAR(d[0].box.width, 16 + 0, 1e-3);
   EXPECT_NEAR(d[0].box.height, 32 + 48, 1e-3);
+  EXPECT_TRUE(d[0].alternatives.empty());  // no runner-up above the default floor
   // Just below the threshold: nothing.
   EXPECT_TRUE(OpenCvDnnDetector::DecodeHead(outs, 64, 0.5001f).empty());
+  // A runner-up class at the point is kept from alternative_min_score.
+  outs[1].at<float>(9, 45) = 0.3f;
+  d = OpenCvDnnDetector::DecodeHead(outs, 64, 0.5f, 0.2f);
+  ASSERT_EQ(d.size(), 1u);
+  ASSERT_EQ(d[0].alternatives.size(), 1u);
+  EXPECT_EQ(d[0].alternatives[0].class_id, 45);
+  EXPECT_FLOAT_EQ(d[0].alternatives[0].score, 0.3f);
+  EXPECT_TRUE(OpenCvDnnDetector::DecodeHead(outs, 64, 0.5f, 0.31f)[0].alternatives.empty());
 }
 
 TEST(DecodeHeadTest, UniformLogitsGiveTheMeanBin) {

@@ -17,6 +17,10 @@ inline std::string TfjsModelJson() { return BuildDir() + "/models/nanodet-tfjs/n
 inline std::string PhotoPath(const std::string& name) {
   return BuildDir() + "/testdata/darknet/" + name;
 }
+// A photo under <build>/testdata by its relative path, e.g. "opencv/apple.jpg".
+inline std::string TestdataPath(const std::string& relative) {
+  return BuildDir() + "/testdata/" + relative;
+}
 inline const char* kSetupHint = "run TTR_BUILD_DIR=<build> scripts/models/20-detector.sh";
 
 }  // namespace captioning_test

@@ -48,6 +48,25 @@ TEST(QuestionTest, SeedChoosesThePhrasing) {
   EXPECT_EQ(r->question->text, "There is a red cup here. Is that the one?");
 }
 
+// The captioner named the candidate's box two ways: the question says the name is a guess.
+TEST(QuestionTest, UncertainNameSaysItLooksLikeOne) {
+  Candidate horse = Cand("a white horse", 100, 100, 200, 150);
+  horse.region_indices = {1};
+  AskInput in = Input(State::kIMA, "the horse", {horse});
+  in.scene_regions = {{{100, 100, 200, 150}, "a white cow"},
+                      {{100, 100, 200, 150}, "a white horse"},
+                      {{400, 100, 50, 50}, "a brown dog"}};
+  EXPECT_EQ(Text(in), "I see something that looks like a white horse. Should I continue?");
+  in.attempt = 2;
+  EXPECT_EQ(Text(in), "I found something that looks like a white horse. Shall I go ahead with it?");
+  // Another box (not the same detection) or the same name: sure of the name.
+  in.attempt = 0;
+  in.scene_regions[0].box = {130, 100, 200, 150};
+  EXPECT_EQ(Text(in), "I see a white horse. Should I continue?");
+  in.scene_regions[0] = {{100, 100, 200, 150}, "white horses"};
+  EXPECT_EQ(Text(in), "I see a white horse. Should I continue?");
+}
+
 TEST(QuestionTest, AmbiguousAttributeListsCandidatesByTheirAttributes) {
   std::vector<Candidate> c = {Cand("a red cup", 80), Cand("a white cup", 300)};
   EXPECT_EQ(Text(Input(State::kAA, "the cup", c, 0)),

@@ -53,6 +53,33 @@ TEST_F(IdentityTest, NestedDescriptionsAreOneObject) {
             AmbiguityState::kAA);
 }
 
+// A captioner unsure whether it sees a horse or a cow captions one box both ways.
+TEST_F(IdentityTest, SameBoxWithTwoNamesIsOneObjectWithAnUncertainName) {
+  const std::vector<Region> regions = {MakeRegion(100, 100, 200, 150, "a white cow", "xao"),
+                                       MakeRegion(100, 100, 200, 150, "a white horse", "xao"),
+                                       MakeRegion(100, 100, 200, 150, "white horse", "ao"),
+                                       MakeRegion(400, 100, 80, 60, "a brown dog", "xao")};
+  // Every caption relevant (alpha below any similarity), so the cow captions meet the horse's.
+  params_[static_cast<int>(Variant::kTtr)].alpha = -1.0f;
+  const GroundResult r = Run("the horse", "xo", regions);
+  int on_box = 0;
+  for (const Candidate& c : r.candidates) {
+    if (c.box.x != 100) continue;
+    ++on_box;
+    EXPECT_EQ(c.region_indices.size(), 3u);
+    ASSERT_EQ(c.other_heads.size(), 1u);
+    EXPECT_EQ(c.object_head, "horse");  // the argument's name first: its captions rank higher
+    EXPECT_EQ(c.other_heads[0], "cow");
+    EXPECT_TRUE(c.matches_argument);
+  }
+  EXPECT_EQ(on_box, 1);
+  EXPECT_EQ(r.state, AmbiguityState::kIMA) << StateName(r.state);
+  // Boxes that are not the same box stay two objects when they name two.
+  const std::vector<Region> apart = {MakeRegion(100, 100, 200, 150, "a white cow", "xao"),
+                                     MakeRegion(120, 100, 200, 150, "a white horse", "xao")};
+  EXPECT_EQ(Run("the horse", "xo", apart).candidates.size(), 2u);
+}
+
 TEST_F(IdentityTest, ContainmentCutoffIsStrict) {
   // The second box lies half inside the first: containment exactly 0.5.
   const std::vector<Region> regions = {MakeRegion(0, 0, 100, 100, "a cup", "xo"),
