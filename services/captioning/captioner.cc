@@ -90,7 +90,7 @@ std::vector<ObjectDescription> DescribeObjects(const cv::Mat& bgr,
                                                const CaptionerOptions& options) {
   std::vector<ObjectDescription> out;
   const float image_area = static_cast<float>(bgr.cols) * static_cast<float>(bgr.rows);
-  const float gain = detections.empty() ? 1.0f : ImageGain(bgr, options.colour);
+  const cv::Vec3f gain = detections.empty() ? cv::Vec3f(1, 1, 1) : ImageGain(bgr, options.colour);
   for (size_t i = 0; i < detections.size(); ++i) {
     const Detection& d = detections[i];
     const CocoClass& cls = CocoClassAt(d.class_id);

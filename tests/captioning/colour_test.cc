@@ -35,6 +35,49 @@ TEST(DescribeColourTest, EmptyBoxGivesNoColour) {
   EXPECT_TRUE(DescribeColour(image, cv::Rect2f(60, 60, 10, 10)).shares.empty());
 }
 
+TEST(DescribeColourTest, NoColourFromFewerPixelsThanTheMinimum) {
+  // A 15 x 15 px dark bird against a blue sky, its box a little loose: no colour at all
+  // (neither the bird's nor the sky's), as 225 px < min_pixels (400).
+  cv::Mat image(200, 300, CV_8UC3, cv::Scalar(200, 120, 40));
+  cv::rectangle(image, cv::Rect(140, 90, 15, 15), cv::Scalar(30, 30, 30), cv::FILLED);
+  const ColourDescription d = DescribeColour(image, cv::Rect2f(138, 88, 19, 19));
+  EXPECT_EQ(d.text, "");
+  EXPECT_TRUE(d.shares.empty());
+  EXPECT_LT(d.pixels, ColourOptions().min_pixels);
+  // The same bird at 30 x 30 px is named.
+  cv::rectangle(image, cv::Rect(140, 90, 30, 30), cv::Scalar(30, 30, 30), cv::FILLED);
+  const ColourDescription big = DescribeColour(image, cv::Rect2f(137, 87, 36, 36));
+  EXPECT_EQ(big.text, "black");
+  EXPECT_GE(big.pixels, ColourOptions().min_pixels);
+}
+
+TEST(DescribeColourTest, ForegroundMaskKeepsTheObjectNotTheBackground) {
+  // A red disc filling ~35% of a loose box on a textured green background.
+  cv::Mat image(200, 200, CV_8UC3, cv::Scalar(40, 140, 40));
+  cv::randn(image, cv::Scalar(40, 140, 40), cv::Scalar(12, 12, 12));
+  cv::circle(image, cv::Point(100, 100), 34, cv::Scalar(30, 30, 200), cv::FILLED);
+  const ColourDescription d = DescribeColour(image, cv::Rect2f(45, 45, 110, 110));
+  EXPECT_EQ(d.text, "red");
+  // About the disc's area (3,630 px), not the box's (12,100).
+  EXPECT_GT(d.pixels, 2500);
+  EXPECT_LT(d.pixels, 7000);
+}
+
+TEST(DescribeColourTest, AWhiteObjectInShadeIsWhiteAndAGrayOneGray) {
+  // Dull light: the image's brightest is 200. A white box lit on one half (190) and in
+  // shade on the other (120) is white; a uniformly mid-gray one (120) is gray.
+  cv::Mat image(200, 300, CV_8UC3, cv::Scalar(60, 90, 70));
+  cv::rectangle(image, cv::Rect(20, 50, 50, 100), cv::Scalar(190, 190, 190), cv::FILLED);
+  cv::rectangle(image, cv::Rect(70, 50, 50, 100), cv::Scalar(120, 120, 120), cv::FILLED);
+  cv::rectangle(image, cv::Rect(180, 50, 100, 100), cv::Scalar(120, 120, 120), cv::FILLED);
+  cv::rectangle(image, cv::Rect(0, 0, 10, 10), cv::Scalar(200, 200, 200), cv::FILLED);
+  const cv::Vec3f gain = ImageGain(image);
+  EXPECT_EQ(DescribeColour(image, cv::Rect2f(15, 45, 110, 110), ColourOptions(), gain).text,
+            "white");
+  EXPECT_EQ(DescribeColour(image, cv::Rect2f(175, 45, 110, 110), ColourOptions(), gain).text,
+            "gray");
+}
+
 TEST(DescribeColourTest, DiscountsTheBackgroundAroundALooseBox) {
   // A blue disc filling ~45% of its box on a white table: blue, not white.
   captioning_test::RenderSpec spec;
@@ -141,17 +184,17 @@ double PhotoCropAccuracy(const std::string& split, int* items) {
   return total > 0 ? static_cast<double>(right) / total : 0.0;
 }
 
-TEST(ColourCropsTest, AllLabelledCropsRenderedAndPhotoTogetherAtLeast80Percent) {
+// Rendered and photo crops are reported apart (docs/captioning.md has the figures).
+TEST(ColourCropsTest, RenderedCropsAtLeast95PercentAndPhotoCropsReportedApart) {
   int rendered = 0, photo = 0;
   const double rendered_accuracy = CropAccuracy("test", &rendered);
   const double photo_accuracy = PhotoCropAccuracy("test", &photo);
-  std::cout << "colour crops: rendered " << rendered << " items, accuracy " << rendered_accuracy
-            << "; photo " << photo << " items, accuracy " << photo_accuracy << "; all "
-            << (rendered_accuracy * rendered + photo_accuracy * photo) / (rendered + photo)
+  std::cout << "colour crops (test): rendered " << rendered << " items, accuracy "
+            << rendered_accuracy << "; photo " << photo << " items, accuracy " << photo_accuracy
             << "\n";
-  EXPECT_GE(photo, 10);
-  EXPECT_GE((rendered_accuracy * rendered + photo_accuracy * photo) / (rendered + photo), 0.8);
-  EXPECT_GE(photo_accuracy, 0.5);  // real photos are harder: shade, thin objects
+  EXPECT_GE(photo, 30);
+  EXPECT_GE(rendered_accuracy, 0.95);
+  EXPECT_GE(photo_accuracy, 0.6);  // real photos are harder: shade, thin objects
 }
 
 TEST(ColourCropsTest, ValidationSplitsAreReported) {
@@ -162,8 +205,9 @@ TEST(ColourCropsTest, ValidationSplitsAreReported) {
             << rendered_accuracy << "; photo " << photo << " items, accuracy " << photo_accuracy
             << "\n";
   EXPECT_GE(rendered, 10);
-  EXPECT_GE(photo, 8);
-  EXPECT_GE(rendered_accuracy, 0.7);
+  EXPECT_GE(photo, 25);
+  EXPECT_GE(rendered_accuracy, 0.95);
+  EXPECT_GE(photo_accuracy, 0.7);
 }
 
 }  // namespace
