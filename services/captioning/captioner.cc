@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "services/captioning/coco_classes.h"
 
@@ -188,8 +189,11 @@ std::vector<DenseRegion> ComposeCaptions(const ObjectDescription& o, const cv::S
   for (const LikelyName& other : o.other_names) {
     const std::string coloured = o.colour.empty() ? other.name : o.colour + " " + other.name;
     const std::string phrase = o.size.empty() ? coloured : o.size + " " + coloured;
+    // "a white cow next to the cow" says nothing: the side then stands for the place.
+    const std::string place =
+        absl::StrContains(where, " " + other.name) ? o.side : where;
     const std::string full =
-        absl::StrCat(Article(phrase), " ", phrase, where.empty() ? "" : " ", where);
+        absl::StrCat(Article(phrase), " ", phrase, place.empty() ? "" : " ", place);
     out.push_back({o.detection.box, full, other.score});
     if (coloured != full) out.push_back({o.detection.box, coloured, other.score * 0.94f});
   }

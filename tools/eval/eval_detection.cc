@@ -57,7 +57,7 @@ struct Counts {
 
 struct Totals {
   std::map<int, Counts> per_class;
-  int objects = 0, found = 0, matched = 0, label_right = 0, likely_right = 0;
+  int objects = 0, found = 0, label_right = 0, likely_right = 0;
   std::vector<std::pair<float, bool>> scored;  // (score, top class right) of matched detections
   std::vector<float> unmatched;                // Scores of detections on no labelled object.
   std::vector<double> ms;
@@ -100,19 +100,11 @@ void CountPhoto(const std::vector<captioning::Detection>& d, const std::vector<T
     if (det >= 0) ++totals->per_class[d[det].class_id].tp;
   }
   const std::vector<int> any = Match(d, t, false);
-  std::vector<bool> on_object(d.size(), false);
-  for (int det : any) {
-    if (det >= 0) on_object[det] = true;
-  }
-  for (size_t i = 0; i < d.size(); ++i) {
-    if (!on_object[i]) totals->unmatched.push_back(d[i].score);
-  }
   totals->objects += static_cast<int>(t.size());
   for (size_t k = 0; k < t.size(); ++k) {
     if (any[k] < 0) continue;
     const captioning::Detection& x = d[any[k]];
     ++totals->found;
-    ++totals->matched;
     const bool right = x.class_id == t[k].class_id;
     totals->label_right += right;
     bool likely = right;
@@ -120,7 +112,21 @@ void CountPhoto(const std::vector<captioning::Detection>& d, const std::vector<T
       likely = likely || n.name == captioning::CocoClassAt(t[k].class_id).name;
     }
     totals->likely_right += likely;
-    totals->scored.push_back({x.score, right});
+  }
+}
+
+// The calibration counts, on every detection the detector returned (no min score).
+void CountCalibration(const std::vector<captioning::Detection>& d, const std::vector<Truth>& t,
+                      Totals* totals) {
+  const std::vector<int> any = Match(d, t, false);
+  std::vector<bool> on_object(d.size(), false);
+  for (size_t k = 0; k < t.size(); ++k) {
+    if (any[k] < 0) continue;
+    on_object[any[k]] = true;
+    totals->scored.push_back({d[any[k]].score, d[any[k]].class_id == t[k].class_id});
+  }
+  for (size_t i = 0; i < d.size(); ++i) {
+    if (!on_object[i]) totals->unmatched.push_back(d[i].score);
   }
 }
 
@@ -209,7 +215,8 @@ void Print(const nlohmann::json& j) {
                 r["matched"].get<int>(), r["label_precision"].get<double>(),
                 r["unmatched"].get<int>());
   }
-  std::printf("\ncolour (photo crops): %d items, accuracy %.3f, no colour claimed %d\n",
+  std::printf("\ncolour (photo crops, the claimed colour's first term): %d items, accuracy %.3f, "
+              "no colour claimed %d\n",
               j["colour"]["items"].get<int>(), j["colour"]["accuracy"].get<double>(),
               j["colour"]["unnamed"].get<int>());
   std::printf("detector time per 640x480: median %.1f ms\n", j["ms_per_640x480"].get<double>());
@@ -274,6 +281,7 @@ int RunDetection() {
       if (d.score >= min_score) kept.push_back(d);
     }
     CountPhoto(kept, truth, options, &totals);
+    CountCalibration(*found, truth, &totals);
     totals.ms.push_back(TimeAt640(**detector, image));
     ++photo_count;
   }
@@ -290,8 +298,8 @@ int RunDetection() {
   }
   j["main_objects"] = {{"objects", totals.objects},
                        {"recall", Ratio(totals.found, totals.objects)},
-                       {"label_precision", Ratio(totals.label_right, totals.matched)},
-                       {"likely_name_recall", Ratio(totals.likely_right, totals.matched)}};
+                       {"label_precision", Ratio(totals.label_right, totals.found)},
+                       {"likely_name_recall", Ratio(totals.likely_right, totals.found)}};
   j["calibration"] = Calibration(totals);
   const std::string colour_data = absl::GetFlag(FLAGS_detection_colour_data);
   const ColourTotals colour = colour_data.empty()
