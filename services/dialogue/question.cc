@@ -1,9 +1,11 @@
 #include "services/dialogue/question.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
@@ -81,22 +83,28 @@ bool MatchesAny(const Attribute& wanted, const std::vector<Attribute>& seen) {
   return false;
 }
 
-// True when a captioner unsure of the object's name captioned its box (one of the
-// candidate's regions' boxes, to 2% of its size) with another object too ("a white
-// cow" on the box of "a white horse"): the question then says it only looks like one.
+// True when a captioner unsure of the object's name captioned one of the candidate's
+// regions' boxes (to the pixel) with another object too ("a white cow" on the box of
+// "a white horse"): the question then says it only looks like one. One pass over the
+// scene with a hash set of the boxes, and at most kMaxSameBoxReads captions read, so
+// scenes of 10,000 regions cost little.
 bool NameIsUncertain(const Candidate& c, const std::vector<Region>& scene) {
-  auto same_box = [](const Box& a, const Box& b) {
-    const float tol = 0.02f * std::max({a.w, a.h, b.w, b.h});
-    return std::abs(a.x - b.x) <= tol && std::abs(a.y - b.y) <= tol &&
-           std::abs(a.w - b.w) <= tol && std::abs(a.h - b.h) <= tol;
+  constexpr int kMaxSameBoxReads = 64;
+  auto key = [](const Box& b) {
+    return std::array<long, 4>{std::lround(b.x), std::lround(b.y), std::lround(b.w),
+                               std::lround(b.h)};
   };
+  std::set<std::array<long, 4>> boxes;
   for (int m : c.region_indices) {
-    if (m < 0 || m >= static_cast<int>(scene.size())) continue;
-    for (const Region& r : scene) {
-      if (!same_box(scene[m].box, r.box)) continue;
-      const std::string head = ReadDescription(r.caption).object_head;
-      if (!head.empty() && Singular(head) != Singular(c.object_head)) return true;
-    }
+    if (m >= 0 && m < static_cast<int>(scene.size())) boxes.insert(key(scene[m].box));
+  }
+  if (boxes.empty()) return false;
+  int reads = 0;
+  for (const Region& r : scene) {
+    if (boxes.count(key(r.box)) == 0) continue;
+    const std::string head = ReadDescription(r.caption).object_head;
+    if (!head.empty() && Singular(head) != Singular(c.object_head)) return true;
+    if (++reads >= kMaxSameBoxReads) break;
   }
   return false;
 }

@@ -1,6 +1,8 @@
 #include "services/grounding/identity.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -143,22 +145,27 @@ int FindCluster(const std::vector<Cluster>& clusters, const std::vector<int>& ca
   return best;
 }
 
-// Boxes this close are one box: a dense captioner's alternatives for one detection.
-constexpr float kSameBoxIou = 0.95f;
+// A box to the pixel, as a key: a dense captioner's alternatives for one detection
+// share its box exactly.
+using BoxKey = std::array<int, 4>;
+BoxKey KeyOf(const Box& b) {
+  return {static_cast<int>(std::lround(b.x)), static_cast<int>(std::lround(b.y)),
+          static_cast<int>(std::lround(b.w)), static_cast<int>(std::lround(b.h))};
+}
+using ClustersByBox = absl::flat_hash_map<BoxKey, std::vector<int>>;
 
-// The cluster with a member on the same box as `region` that names another object
-// (one detection the captioner was unsure how to name: "a white cow" and "a white
-// horse" on one box), attributes compatible; -1 when none.
-int FindSameBoxCluster(const std::vector<Cluster>& clusters, const Region& region,
-                       const ObjectDescription& d) {
-  for (size_t c = 0; c < clusters.size(); ++c) {
+// The cluster with a member on the same box as `region` (to the pixel) that names
+// another object (one detection the captioner was unsure how to name: "a white cow"
+// and "a white horse" on one box), attributes compatible; -1 when none. A hash
+// lookup: scenes of thousands of distinct captions must not compare every pair.
+int FindSameBoxCluster(const std::vector<Cluster>& clusters, const ClustersByBox& by_box,
+                       const Region& region, const ObjectDescription& d) {
+  auto it = by_box.find(KeyOf(region.box));
+  if (it == by_box.end()) return -1;
+  for (int c : it->second) {
     const Cluster& cluster = clusters[c];
     if (cluster.description.group != d.group) continue;
-    bool same_box = false;
-    for (const Box& b : cluster.boxes) same_box = same_box || IoU(b, region.box) >= kSameBoxIou;
-    if (same_box && AttributesCompatible(cluster.description.attributes, d.attributes)) {
-      return static_cast<int>(c);
-    }
+    if (AttributesCompatible(cluster.description.attributes, d.attributes)) return c;
   }
   return -1;
 }
@@ -173,6 +180,7 @@ absl::StatusOr<std::vector<Cluster>> BuildClusters(
     std::vector<TraceEntry>* trace) {
   std::vector<Cluster> clusters;
   ClusterIndex index(lexicon);
+  ClustersByBox by_box;
   std::vector<int> candidates;
   for (size_t k = 0; k < order.size(); ++k) {
     if (k % kRegionsPerCheck == 0) {
@@ -188,7 +196,7 @@ absl::StatusOr<std::vector<Cluster>> BuildClusters(
     index.Candidates(term, &candidates);
     float overlap = 0;
     int c = FindCluster(clusters, candidates, regions[i], d, p, &overlap);
-    if (c < 0 && (c = FindSameBoxCluster(clusters, regions[i], d)) >= 0) {
+    if (c < 0 && (c = FindSameBoxCluster(clusters, by_box, regions[i], d)) >= 0) {
       // Another name for the same detection: one object whose name is uncertain.
       overlap = 1;
       index.Add(term, c);
@@ -207,9 +215,12 @@ absl::StatusOr<std::vector<Cluster>> BuildClusters(
       nc.description.attributes = UsefulTypes(d.attributes, d.object, false, lexicon);
       nc.best_score = regions[i].score;
       index.Add(term, static_cast<int>(clusters.size()));
+      by_box[KeyOf(regions[i].box)].push_back(static_cast<int>(clusters.size()));
       clusters.push_back(std::move(nc));
       continue;
     }
+    std::vector<int>& on_box = by_box[KeyOf(regions[i].box)];
+    if (std::find(on_box.begin(), on_box.end(), c) == on_box.end()) on_box.push_back(c);
     Cluster& into = clusters[c];
     into.members.push_back(i);
     into.box = UnionBox(into.box, regions[i].box);

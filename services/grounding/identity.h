@@ -5,7 +5,7 @@
 // their attributes do not contradict (AttributesCompatible) and their boxes
 // overlap: one mostly inside a box already described as the object
 // (intersection over the smaller box > containment) or IoU with the object's
-// box > beta. Captions on the same box (IoU >= 0.95) that name different objects
+// box > beta. Captions on the same box (to the pixel) that name different objects
 // are one detection the captioner could not name for sure ("a white horse", "a
 // white cow"): one object, its other names kept in Candidate::other_heads. The
 // closest name wins: a purse is not "the bag" when a bag is in

@@ -61,7 +61,7 @@ TEST(QuestionTest, UncertainNameSaysItLooksLikeOne) {
   EXPECT_EQ(Text(in), "I found something that looks like a white horse. Shall I go ahead with it?");
   // Another box (not the same detection) or the same name: sure of the name.
   in.attempt = 0;
-  in.scene_regions[0].box = {130, 100, 200, 150};
+  in.scene_regions[0].box = {103, 100, 200, 150};
   EXPECT_EQ(Text(in), "I see a white horse. Should I continue?");
   in.scene_regions[0] = {{100, 100, 200, 150}, "white horses"};
   EXPECT_EQ(Text(in), "I see a white horse. Should I continue?");

@@ -112,4 +112,28 @@ TEST(EvalAmbiguityTest, ReportsAWronglyTypedRegionInsteadOfThrowing) {
   EXPECT_THAT(out, HasSubstr("lines skipped (reported on stderr): 3"));
 }
 
+// The hand-labelled photos with NanoDet: reproducible figures, bad lines skipped.
+TEST(EvalDetectionTest, MeasuresTheLabelledPhotosAndSkipsBadLines) {
+  const char* build = std::getenv("TTR_BUILD_DIR");
+  const std::string dir = build == nullptr ? "build" : build;
+  std::ifstream labelled("data/captioning/photo_objects.jsonl");
+  std::string first;
+  std::getline(labelled, first);  // dog.jpg: dog, bicycle, truck
+  const std::string path = WriteFile(
+      "detection_mixed.jsonl",
+      first + "\n" + R"({"image": "darknet/dog.jpg", "objects": [{"class": "unicorn", "box": [1, 2, 3, 4]}]})" +
+          "\n" + R"({"image": "darknet/dog.jpg", "objects": [{"class": "dog", "box": [1, 2]}]})" + "\n");
+  int code = -1;
+  const std::string out =
+      RunEval({"detection", "--data", path, "--models", ModelsDir(), "--detection_photos",
+               dir + "/testdata", "--detection_colour_data", ""},
+              &code);
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_THAT(out, HasSubstr(path + ":2: objects[0].class: not a COCO class name\n"));
+  EXPECT_THAT(out, HasSubstr(path + ":3: objects[0].box: not four numbers\n"));
+  // dog and bicycle found with their class; the truck is called a car.
+  EXPECT_THAT(out, HasSubstr("main objects: 3, recall 1.000, label precision 0.667"));
+  EXPECT_THAT(out, HasSubstr("lines skipped (reported on stderr): 2"));
+}
+
 }  // namespace

@@ -220,6 +220,7 @@ void Print(const nlohmann::json& j) {
               j["colour"]["items"].get<int>(), j["colour"]["accuracy"].get<double>(),
               j["colour"]["unnamed"].get<int>());
   std::printf("detector time per 640x480: median %.1f ms\n", j["ms_per_640x480"].get<double>());
+  std::printf("lines skipped (reported on stderr): %d\n", j["lines_skipped"].get<int>());
 }
 
 captioning::DetectorOptions OptionsFor(const std::string& kind) {
@@ -228,6 +229,67 @@ captioning::DetectorOptions OptionsFor(const std::string& kind) {
   o.model_path = absl::GetFlag(FLAGS_models) + "/" + kind + ".onnx";
   o.score_threshold = 0.25f;  // The calibration table starts there; --detection_min_score cuts.
   return o;
+}
+
+nlohmann::json Summary(const Totals& totals, const std::string& kind, const std::string& data,
+                       const std::string& split, int photo_count, float min_score) {
+  nlohmann::json j = {{"task", "detection"}, {"detector", kind}, {"data", data},
+                      {"split", split.empty() ? "all" : split}, {"photos", photo_count},
+                      {"min_score", min_score}};
+  j["per_class"] = nlohmann::json::array();
+  for (const auto& [id, c] : totals.per_class) {
+    if (c.objects == 0 && c.detections == 0) continue;
+    j["per_class"].push_back({{"class", captioning::CocoClassAt(id).name},
+                              {"precision", Ratio(c.tp, c.detections)},
+                              {"recall", Ratio(c.tp, c.objects)},
+                              {"detections", c.detections}, {"objects", c.objects}});
+  }
+  j["main_objects"] = {{"objects", totals.objects},
+                       {"recall", Ratio(totals.found, totals.objects)},
+                       {"label_precision", Ratio(totals.label_right, totals.found)},
+                       {"likely_name_recall", Ratio(totals.likely_right, totals.found)}};
+  j["calibration"] = Calibration(totals);
+  std::vector<double> ms = totals.ms;
+  std::sort(ms.begin(), ms.end());
+  j["ms_per_640x480"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
+  return j;
+}
+
+// Reads one line of --data: the photo (under `photos`) and its labelled objects.
+// Returns "" or why the line is bad; `in_split` false when the line is another split's.
+std::string ReadPhoto(const std::string& line, const std::string& photos, const std::string& split,
+                      cv::Mat* image, std::vector<Truth>* truth, bool* in_split) {
+  try {
+    const nlohmann::json item = nlohmann::json::parse(line);
+    if (!item.is_object() || !item.contains("image") || !item["image"].is_string()) {
+      return "image: missing or not a string";
+    }
+    *in_split = split.empty() || item.value("split", "") == split;
+    if (!*in_split) return "";
+    if (!item.contains("objects") || !item["objects"].is_array()) {
+      return "objects: missing or not an array";
+    }
+    for (size_t k = 0; k < item["objects"].size(); ++k) {
+      const nlohmann::json& o = item["objects"][k];
+      const std::string where = "objects[" + std::to_string(k) + "]";
+      if (!o.contains("class") || !o["class"].is_string() ||
+          captioning::CocoClassId(o["class"].get<std::string>()) < 0) {
+        return where + ".class: not a COCO class name";
+      }
+      const nlohmann::json& b = o.value("box", nlohmann::json());
+      if (!b.is_array() || b.size() != 4 || !b[0].is_number() || !b[1].is_number() ||
+          !b[2].is_number() || !b[3].is_number()) {
+        return where + ".box: not four numbers";
+      }
+      truth->push_back({captioning::CocoClassId(o["class"].get<std::string>()), BoxOf(b)});
+    }
+    const std::string path = photos + "/" + item["image"].get<std::string>();
+    *image = cv::imread(path);
+    if (image->empty()) return "cannot read " + path + " (run scripts/models/20-detector.sh)";
+  } catch (const nlohmann::json::exception& e) {
+    return std::string("not JSON: ") + e.what();
+  }
+  return "";
 }
 
 int RunDetection() {
@@ -250,27 +312,20 @@ int RunDetection() {
   Totals totals;
   int photo_count = 0;
   std::string line;
+  int line_number = 0, skipped = 0;
   while (std::getline(in, line)) {
+    ++line_number;
     if (line.empty()) continue;
-    const nlohmann::json item = nlohmann::json::parse(line);
-    if (!split.empty() && item.value("split", "") != split) continue;
-    const std::string path = photos + "/" + item["image"].get<std::string>();
-    const cv::Mat image = cv::imread(path);
-    if (image.empty()) {
-      std::fprintf(stderr, "detection: cannot read %s (run scripts/models/20-detector.sh)\n",
-                   path.c_str());
-      return 1;
-    }
+    cv::Mat image;
     std::vector<Truth> truth;
-    for (const auto& o : item["objects"]) {
-      const int id = captioning::CocoClassId(o["class"].get<std::string>());
-      if (id < 0) {
-        std::fprintf(stderr, "detection: %s: unknown class %s\n", path.c_str(),
-                     o["class"].dump().c_str());
-        return 2;
-      }
-      truth.push_back({id, BoxOf(o["box"])});
+    bool in_split = true;
+    const std::string error = ReadPhoto(line, photos, split, &image, &truth, &in_split);
+    if (!error.empty()) {
+      std::fprintf(stderr, "%s:%d: %s\n", data.c_str(), line_number, error.c_str());
+      ++skipped;
+      continue;
     }
+    if (!in_split) continue;
     auto found = (*detector)->Detect(image);
     if (!found.ok()) {
       std::fprintf(stderr, "detection: %s\n", std::string(found.status().message()).c_str());
@@ -285,22 +340,8 @@ int RunDetection() {
     totals.ms.push_back(TimeAt640(**detector, image));
     ++photo_count;
   }
-  nlohmann::json j = {{"task", "detection"}, {"detector", kind}, {"data", data},
-                      {"split", split.empty() ? "all" : split}, {"photos", photo_count},
-                      {"min_score", min_score}};
-  j["per_class"] = nlohmann::json::array();
-  for (const auto& [id, c] : totals.per_class) {
-    if (c.objects == 0 && c.detections == 0) continue;
-    j["per_class"].push_back({{"class", captioning::CocoClassAt(id).name},
-                              {"precision", Ratio(c.tp, c.detections)},
-                              {"recall", Ratio(c.tp, c.objects)},
-                              {"detections", c.detections}, {"objects", c.objects}});
-  }
-  j["main_objects"] = {{"objects", totals.objects},
-                       {"recall", Ratio(totals.found, totals.objects)},
-                       {"label_precision", Ratio(totals.label_right, totals.found)},
-                       {"likely_name_recall", Ratio(totals.likely_right, totals.found)}};
-  j["calibration"] = Calibration(totals);
+  nlohmann::json j = Summary(totals, kind, data, split, photo_count, min_score);
+  j["lines_skipped"] = skipped;
   const std::string colour_data = absl::GetFlag(FLAGS_detection_colour_data);
   const ColourTotals colour = colour_data.empty()
                                   ? ColourTotals()
@@ -308,8 +349,6 @@ int RunDetection() {
                                                    options.colour);
   j["colour"] = {{"items", colour.items}, {"accuracy", Ratio(colour.right, colour.items)},
                  {"unnamed", colour.unnamed}};
-  std::sort(totals.ms.begin(), totals.ms.end());
-  j["ms_per_640x480"] = totals.ms.empty() ? 0.0 : totals.ms[totals.ms.size() / 2];
   if (absl::GetFlag(FLAGS_json)) {
     std::cout << j.dump() << "\n";
   } else {
