@@ -2,9 +2,12 @@
 // ttr-stack (all five services) gets "bring me the horse" with a scene in which one box
 // is captioned both as a horse and as a cow (a dense captioner's alternatives, as
 // services/captioning writes them for close classes): grounding must make it one
-// candidate, and the robot's question must say the name is uncertain.
+// candidate, and the robot's question must say the name is uncertain. Then the same
+// with Debian's person.jpg through the real captioner (NanoDet calls its horse a cow).
 #include <chrono>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "absl/strings/match.h"
@@ -55,6 +58,37 @@ TEST(UncertainNameE2eTest, QuestionSaysTheObjectOnlyLooksLikeAHorse) {
   int on_the_box = 0;
   for (const auto& c : response.candidates()) on_the_box += c.box().x() < 400 ? 0 : 1;
   EXPECT_EQ(on_the_box, 1) << response.DebugString();  // one object, not a cow and a horse
+  ASSERT_TRUE(response.has_question()) << response.DebugString();
+  EXPECT_TRUE(absl::StrContains(response.question().text(), "looks like a white horse"))
+      << response.question().text();
+  std::cout << "say: " << response.question().text() << "\n";
+}
+
+// The same through the real captioner: in Debian's darknet person.jpg NanoDet scores the
+// horse as a cow (0.45) with horse close behind (0.36); "bring me the horse" must get
+// one candidate on it and a question that says it only looks like a horse.
+TEST(UncertainNameE2eTest, ThePhotoOfAHorseTheDetectorCallsACow) {
+  std::ifstream in(captioning_test::PhotoPath("person.jpg"), std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  ASSERT_FALSE(bytes.str().empty()) << captioning_test::kSetupHint;
+  const std::string models = captioning_test::BuildDir() + "/models";
+  auto stack = testing_util::StartServer(
+      "ttr-stack", {"--captioning_models_dir=" + models, "--captioning_require_model=true",
+                    "--language_models_dir=" + models});
+  ASSERT_TRUE(stack.ok()) << stack.status();
+  auto stub = ttr::v1::SessionService::NewStub(
+      grpc::CreateChannel(stack->address(), grpc::InsecureChannelCredentials()));
+  ttr::v1::ResolveRequest request;
+  request.set_robot_id("e2e-uncertain-photo");
+  request.set_turn(0);
+  request.mutable_instruct()->set_instruction("bring me the horse");
+  request.mutable_instruct()->mutable_scene()->set_image(bytes.str());
+  ttr::v1::ResolveResponse response;
+  grpc::ClientContext context;
+  context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(60));
+  grpc::Status status = stub->Resolve(&context, request, &response);
+  ASSERT_TRUE(status.ok()) << status.error_code() << " " << status.error_message();
   ASSERT_TRUE(response.has_question()) << response.DebugString();
   EXPECT_TRUE(absl::StrContains(response.question().text(), "looks like a white horse"))
       << response.question().text();
