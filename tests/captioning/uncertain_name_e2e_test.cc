@@ -4,18 +4,12 @@
 // services/captioning writes them for close classes): grounding must make it one
 // candidate, and the robot's question must say the name is uncertain. Then the same
 // with Debian's person.jpg through the real captioner (NanoDet calls its horse a cow).
-#include <chrono>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 
 #include "absl/strings/match.h"
 #include "gtest/gtest.h"
-#include "grpcpp/grpcpp.h"
-#include "tests/captioning/test_paths.h"
-#include "tests/common/subprocess.h"
-#include "ttr/v1/session.grpc.pb.h"
+#include "tests/captioning/stack_resolve.h"
 
 namespace {
 
@@ -31,12 +25,6 @@ void AddRegion(const std::string& caption, float x, float y, float w, float h, f
 }
 
 TEST(UncertainNameE2eTest, QuestionSaysTheObjectOnlyLooksLikeAHorse) {
-  const std::string models = captioning_test::BuildDir() + "/models";
-  auto stack = testing_util::StartServer("ttr-stack", {"--language_models_dir=" + models,
-                                                       "--captioning_models_dir=" + models});
-  ASSERT_TRUE(stack.ok()) << stack.status();
-  auto stub = ttr::v1::SessionService::NewStub(
-      grpc::CreateChannel(stack->address(), grpc::InsecureChannelCredentials()));
   ttr::v1::ResolveRequest request;
   request.set_robot_id("e2e-uncertain-name");
   request.set_turn(0);
@@ -50,11 +38,10 @@ TEST(UncertainNameE2eTest, QuestionSaysTheObjectOnlyLooksLikeAHorse) {
   AddRegion("white horse", 405, 140, 197, 207, 0.45f, scene);
   AddRegion("a black dog on the left", 65, 263, 137, 82, 0.8f, scene);
   AddRegion("black dog", 68, 266, 131, 77, 0.75f, scene);
-  ttr::v1::ResolveResponse response;
-  grpc::ClientContext context;
-  context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(60));
-  grpc::Status status = stub->Resolve(&context, request, &response);
-  ASSERT_TRUE(status.ok()) << status.error_code() << " " << status.error_message();
+  absl::StatusOr<ttr::v1::ResolveResponse> resolved =
+      captioning_test::ResolveOnStack(request, /*require_model=*/false);
+  ASSERT_TRUE(resolved.ok()) << resolved.status();
+  const ttr::v1::ResolveResponse& response = *resolved;
   int on_the_box = 0;
   for (const auto& c : response.candidates()) on_the_box += c.box().x() < 400 ? 0 : 1;
   EXPECT_EQ(on_the_box, 1) << response.DebugString();  // one object, not a cow and a horse
@@ -68,27 +55,20 @@ TEST(UncertainNameE2eTest, QuestionSaysTheObjectOnlyLooksLikeAHorse) {
 // horse as a cow (0.45) with horse close behind (0.36); "bring me the horse" must get
 // one candidate on it and a question that says it only looks like a horse.
 TEST(UncertainNameE2eTest, ThePhotoOfAHorseTheDetectorCallsACow) {
-  std::ifstream in(captioning_test::PhotoPath("person.jpg"), std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  ASSERT_FALSE(bytes.str().empty()) << captioning_test::kSetupHint;
-  const std::string models = captioning_test::BuildDir() + "/models";
-  auto stack = testing_util::StartServer(
-      "ttr-stack", {"--captioning_models_dir=" + models, "--captioning_require_model=true",
-                    "--language_models_dir=" + models});
-  ASSERT_TRUE(stack.ok()) << stack.status();
-  auto stub = ttr::v1::SessionService::NewStub(
-      grpc::CreateChannel(stack->address(), grpc::InsecureChannelCredentials()));
+  const std::string image = captioning_test::ReadAll(captioning_test::PhotoPath("person.jpg"));
+  ASSERT_FALSE(image.empty()) << captioning_test::kSetupHint;
   ttr::v1::ResolveRequest request;
   request.set_robot_id("e2e-uncertain-photo");
   request.set_turn(0);
   request.mutable_instruct()->set_instruction("bring me the horse");
-  request.mutable_instruct()->mutable_scene()->set_image(bytes.str());
-  ttr::v1::ResolveResponse response;
-  grpc::ClientContext context;
-  context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(60));
-  grpc::Status status = stub->Resolve(&context, request, &response);
-  ASSERT_TRUE(status.ok()) << status.error_code() << " " << status.error_message();
+  request.mutable_instruct()->mutable_scene()->set_image(image);
+  absl::StatusOr<ttr::v1::ResolveResponse> resolved =
+      captioning_test::ResolveOnStack(request, /*require_model=*/true);
+  ASSERT_TRUE(resolved.ok()) << resolved.status();
+  const ttr::v1::ResolveResponse& response = *resolved;
+  int on_the_horse = 0;  // the horse is at x 405-602 (data/captioning/photo_objects.jsonl)
+  for (const auto& c : response.candidates()) on_the_horse += c.box().x() < 380 ? 0 : 1;
+  EXPECT_EQ(on_the_horse, 1) << response.DebugString();
   ASSERT_TRUE(response.has_question()) << response.DebugString();
   EXPECT_TRUE(absl::StrContains(response.question().text(), "looks like a white horse"))
       << response.question().text();
