@@ -1,9 +1,11 @@
 #include "services/dialogue/question.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
@@ -77,6 +79,32 @@ bool HasAttribute(const std::vector<Attribute>& attrs, const std::string& text) 
 bool MatchesAny(const Attribute& wanted, const std::vector<Attribute>& seen) {
   for (const Attribute& s : seen) {
     if (AttributeMatches(wanted.text, s.text)) return true;
+  }
+  return false;
+}
+
+// True when a captioner unsure of the object's name captioned one of the candidate's
+// regions' boxes (to the pixel) with another object too ("a white cow" on the box of
+// "a white horse"): the question then says it only looks like one. One pass over the
+// scene with a hash set of the boxes, and at most kMaxSameBoxReads captions read, so
+// scenes of 10,000 regions cost little.
+bool NameIsUncertain(const Candidate& c, const std::vector<Region>& scene) {
+  constexpr int kMaxSameBoxReads = 64;
+  auto key = [](const Box& b) {
+    return std::array<long, 4>{std::lround(b.x), std::lround(b.y), std::lround(b.w),
+                               std::lround(b.h)};
+  };
+  std::set<std::array<long, 4>> boxes;
+  for (int m : c.region_indices) {
+    if (m >= 0 && m < static_cast<int>(scene.size())) boxes.insert(key(scene[m].box));
+  }
+  if (boxes.empty()) return false;
+  int reads = 0;
+  for (const Region& r : scene) {
+    if (boxes.count(key(r.box)) == 0) continue;
+    const std::string head = ReadDescription(r.caption).object_head;
+    if (!head.empty() && Singular(head) != Singular(c.object_head)) return true;
+    if (++reads >= kMaxSameBoxReads) break;
   }
   return false;
 }
@@ -252,7 +280,8 @@ Question SingleCandidateQuestion(const AskInput& in, State state) {
   q.expected_answer = AnswerKind::kYesNo;
   q.options.push_back({focus, NounPhrase(c.attributes, head)});
   q.phrasing = Phrasing(in.seed, in.attempt, NumPhrasings(state));
-  const std::string full = WithArticle(NounPhrase(c.attributes, head));
+  const std::string looks = NameIsUncertain(c, in.scene_regions) ? "something that looks like " : "";
+  const std::string full = looks + WithArticle(NounPhrase(c.attributes, head));
   std::string arg_attr = JoinAttributes(in.argument.attributes);
   if (arg_attr.empty()) arg_attr = ModifierWords(in.argument, head);
   if (state == State::kIMA) {

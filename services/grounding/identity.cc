@@ -1,6 +1,8 @@
 #include "services/grounding/identity.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -19,6 +21,8 @@ namespace {
 
 struct Cluster {
   std::vector<int> members;  // Region indices, best first.
+  // Other object heads captions on the same box gave it (a captioner unsure of the name).
+  std::vector<std::string> other_heads;
   Box box;                   // Union of the members' boxes.
   std::vector<Box> boxes;    // The members' boxes.
   ObjectDescription description;
@@ -70,7 +74,12 @@ class ClusterIndex {
     }
     return it->second;
   }
-  void Add(int term, int cluster) { terms_[term].clusters.push_back(cluster); }
+  // Keeps each term's clusters in creation order (a cluster may join a second term).
+  void Add(int term, int cluster) {
+    std::vector<int>& c = terms_[term].clusters;
+    auto at = std::lower_bound(c.begin(), c.end(), cluster);
+    if (at == c.end() || *at != cluster) c.insert(at, cluster);
+  }
 
   // The clusters, in creation order, whose description has the group flag of
   // `term` and an object naming it (NamesObject(cluster's object, term's object)).
@@ -147,6 +156,31 @@ int FindCluster(const std::vector<Cluster>& clusters, const std::vector<int>& ca
   return best;
 }
 
+// A box to the pixel, as a key: a dense captioner's alternatives for one detection
+// share its box exactly.
+using BoxKey = std::array<int, 4>;
+BoxKey KeyOf(const Box& b) {
+  return {static_cast<int>(std::lround(b.x)), static_cast<int>(std::lround(b.y)),
+          static_cast<int>(std::lround(b.w)), static_cast<int>(std::lround(b.h))};
+}
+using ClustersByBox = absl::flat_hash_map<BoxKey, std::vector<int>>;
+
+// The cluster with a member on the same box as `region` (to the pixel) that names
+// another object (one detection the captioner was unsure how to name: "a white cow"
+// and "a white horse" on one box), attributes compatible; -1 when none. A hash
+// lookup: scenes of thousands of distinct captions must not compare every pair.
+int FindSameBoxCluster(const std::vector<Cluster>& clusters, const ClustersByBox& by_box,
+                       const Region& region, const ObjectDescription& d) {
+  auto it = by_box.find(KeyOf(region.box));
+  if (it == by_box.end()) return -1;
+  for (int c : it->second) {
+    const Cluster& cluster = clusters[c];
+    if (cluster.description.group != d.group) continue;
+    if (AttributesCompatible(cluster.description.attributes, d.attributes)) return c;
+  }
+  return -1;
+}
+
 // Regions between two looks at the Stop (each may be compared with hundreds of clusters).
 constexpr size_t kRegionsPerCheck = 128;
 
@@ -157,6 +191,7 @@ absl::StatusOr<std::vector<Cluster>> BuildClusters(
     std::vector<TraceEntry>* trace) {
   std::vector<Cluster> clusters;
   ClusterIndex index(lexicon);
+  ClustersByBox by_box;
   std::vector<int> candidates;
   for (size_t k = 0; k < order.size(); ++k) {
     if (k % kRegionsPerCheck == 0) {
@@ -171,7 +206,17 @@ absl::StatusOr<std::vector<Cluster>> BuildClusters(
     const int term = index.IdOf(d);
     index.Candidates(term, &candidates);
     float overlap = 0;
-    const int c = FindCluster(clusters, candidates, regions[i], d, p, &overlap);
+    int c = FindCluster(clusters, candidates, regions[i], d, p, &overlap);
+    if (c < 0 && (c = FindSameBoxCluster(clusters, by_box, regions[i], d)) >= 0) {
+      // Another name for the same detection: one object whose name is uncertain.
+      overlap = 1;
+      index.Add(term, c);
+      std::vector<std::string>& other = clusters[c].other_heads;
+      if (d.object.head != clusters[c].description.object.head &&
+          std::find(other.begin(), other.end(), d.object.head) == other.end()) {
+        other.push_back(d.object.head);
+      }
+    }
     if (c < 0) {
       Cluster nc;
       nc.members = {i};
@@ -181,9 +226,12 @@ absl::StatusOr<std::vector<Cluster>> BuildClusters(
       nc.description.attributes = UsefulTypes(d.attributes, d.object, false, lexicon);
       nc.best_score = regions[i].score;
       index.Add(term, static_cast<int>(clusters.size()));
+      by_box[KeyOf(regions[i].box)].push_back(static_cast<int>(clusters.size()));
       clusters.push_back(std::move(nc));
       continue;
     }
+    std::vector<int>& on_box = by_box[KeyOf(regions[i].box)];
+    if (std::find(on_box.begin(), on_box.end(), c) == on_box.end()) on_box.push_back(c);
     Cluster& into = clusters[c];
     into.members.push_back(i);
     into.box = UnionBox(into.box, regions[i].box);
@@ -207,6 +255,7 @@ Candidate ToCandidate(const Cluster& c, absl::Span<const Region> regions,
   cand.attributes = c.description.attributes;
   cand.score = sim[c.members[0]];
   cand.region_indices = c.members;
+  cand.other_heads = c.other_heads;
   cand.caption = c.members.size() == 1 ? regions[c.members[0]].caption.text
                                        : CandidateCaption(cand.attributes, c.description.object);
   return cand;
