@@ -89,5 +89,5 @@ if [ ! -s "$OPENCV_PHOTOS/building.jpg" ]; then
     echo "20-detector: WARNING: no opencv-doc examples (apt-get download opencv-doc failed);" \
          "captioning photo tests will fail" >&2
   fi
-  [ -n "$tmp3" ] && rm -rf "$tmp3"
+  if [ -n "$tmp3" ]; then rm -rf "$tmp3"; fi
 fi
