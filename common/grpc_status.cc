@@ -37,4 +37,18 @@ Stop StopOfCall(const grpc::ServerContextBase* context, std::string what) {
   });
 }
 
+grpc::ServerUnaryReactor* RunUnary(grpc::CallbackServerContext* context, std::string what,
+                                   int retry_after_ms,
+                                   const std::function<void(Stop, UnaryDone)>& handler) {
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  handler(StopOfCall(context, std::move(what)),
+          [context, reactor, retry_after_ms](absl::Status status) {
+            if (retry_after_ms > 0 && absl::IsResourceExhausted(status)) {
+              context->AddTrailingMetadata("retry-after-ms", std::to_string(retry_after_ms));
+            }
+            reactor->Finish(ToGrpcStatus(status));
+          });
+  return reactor;
+}
+
 }  // namespace common

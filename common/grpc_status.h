@@ -5,6 +5,7 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include <functional>
 #include <string>
 
 #include "absl/status/status.h"
@@ -29,6 +30,14 @@ inline grpc::ServerUnaryReactor* FinishUnary(grpc::CallbackServerContext* contex
 // when the caller cancelled, DEADLINE_EXCEEDED once its deadline passed, each
 // message starting with `what` ("Ground").
 Stop StopOfCall(const grpc::ServerContextBase* context, std::string what);
+
+// Runs a handler written for both transports, handler(stop, done) (stop.h), as
+// the callback-API unary call of `context`: `stop` is StopOfCall(context, what)
+// and `done` finishes the call, adding the trailer retry-after-ms when it ends
+// RESOURCE_EXHAUSTED and `retry_after_ms` > 0. Returns the reactor for gRPC.
+grpc::ServerUnaryReactor* RunUnary(grpc::CallbackServerContext* context, std::string what,
+                                   int retry_after_ms,
+                                   const std::function<void(Stop, UnaryDone)>& handler);
 
 }  // namespace common
 

@@ -24,6 +24,9 @@ class CaptioningServiceImpl final : public ttr::v1::CaptioningService::CallbackS
   grpc::ServerUnaryReactor* Caption(grpc::CallbackServerContext* context,
                                     const ttr::v1::CaptionRequest* request,
                                     ttr::v1::CaptionResponse* response) override;
+  // The call as the RPC has it, on the calling thread, for a direct in-process
+  // caller too (ttr-stack's session).
+  absl::Status Caption(const ttr::v1::CaptionRequest& request, ttr::v1::CaptionResponse* response);
 
  private:
   // Each call's request and response live on one arena (common/arena_allocator.h).

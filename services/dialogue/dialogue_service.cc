@@ -1,6 +1,7 @@
 #include "services/dialogue/dialogue_service.h"
 
 #include <chrono>
+#include <memory>
 
 #include "absl/strings/str_cat.h"
 #include "common/grpc_status.h"
@@ -20,38 +21,51 @@ absl::Status DialogueServiceImpl::AskNow(const ttr::v1::AskRequest& request,
   return result.status();
 }
 
+void DialogueServiceImpl::Ask(common::Stop stop, const ttr::v1::AskRequest& request,
+                              ttr::v1::AskResponse* response, common::UnaryDone done) {
+  if (request.scene_regions_size() <= options_.inline_scene_regions) {
+    done(AskNow(request, response));
+    return;
+  }
+  // `done` is shared so that it survives a refused Submit (the task is dropped then).
+  auto shared_done = std::make_shared<common::UnaryDone>(std::move(done));
+  if (!large_pool_.Submit([this, stop, &request, response, shared_done] {
+        // The caller may have given up while this waited for the thread.
+        if (!stop.Check().ok()) {
+          (*shared_done)(
+              absl::DeadlineExceededError("Ask: the caller's deadline passed before it started"));
+          return;
+        }
+        (*shared_done)(AskNow(request, response));
+      })) {
+    (*shared_done)(absl::ResourceExhaustedError(absl::StrCat(
+        "Ask: busy: ", options_.max_queued_large, " requests of more than ",
+        options_.inline_scene_regions, " scene regions are already waiting; retry after 200 ms")));
+  }
+}
+
 grpc::ServerUnaryReactor* DialogueServiceImpl::Ask(grpc::CallbackServerContext* context,
                                                    const ttr::v1::AskRequest* request,
                                                    ttr::v1::AskResponse* response) {
-  if (request->scene_regions_size() <= options_.inline_scene_regions) {
-    return common::FinishUnary(context, AskNow(*request, response));
-  }
-  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
-  if (!large_pool_.Submit([this, context, request, response, reactor] {
-        // The caller may have given up while this waited for the thread.
-        if (context->IsCancelled() || std::chrono::system_clock::now() > context->deadline()) {
-          reactor->Finish(common::ToGrpcStatus(
-              absl::DeadlineExceededError("Ask: the caller's deadline passed before it started")));
-          return;
-        }
-        reactor->Finish(common::ToGrpcStatus(AskNow(*request, response)));
-      })) {
-    context->AddTrailingMetadata("retry-after-ms", "200");
-    reactor->Finish(common::ToGrpcStatus(absl::ResourceExhaustedError(absl::StrCat(
-        "Ask: busy: ", options_.max_queued_large, " requests of more than ",
-        options_.inline_scene_regions, " scene regions are already waiting; retry after 200 ms"))));
-  }
-  return reactor;
+  return common::RunUnary(context, "Ask", /*retry_after_ms=*/200,
+                          [&](common::Stop stop, common::UnaryDone done) {
+                            Ask(std::move(stop), *request, response, std::move(done));
+                          });
+}
+
+absl::Status DialogueServiceImpl::InterpretNow(const ttr::v1::InterpretRequest& request,
+                                               ttr::v1::InterpretResponse* response) {
+  absl::StatusOr<InterpretInput> input =
+      InterpretInputFromProto(request, options_.ask.max_candidates);
+  if (!input.ok()) return input.status();
+  ToProto(dialogue::Interpret(*input, options_.interpret), response);
+  return absl::OkStatus();
 }
 
 grpc::ServerUnaryReactor* DialogueServiceImpl::Interpret(
     grpc::CallbackServerContext* context, const ttr::v1::InterpretRequest* request,
     ttr::v1::InterpretResponse* response) {
-  absl::StatusOr<InterpretInput> input =
-      InterpretInputFromProto(*request, options_.ask.max_candidates);
-  if (!input.ok()) return common::FinishUnary(context, input.status());
-  ToProto(dialogue::Interpret(*input, options_.interpret), response);
-  return common::FinishUnary(context, absl::OkStatus());
+  return common::FinishUnary(context, InterpretNow(*request, response));
 }
 
 namespace {
@@ -88,17 +102,22 @@ absl::StatusOr<SayingInput> SayingInputFromProto(const ttr::v1::SayRequest& r) {
 
 }  // namespace
 
-grpc::ServerUnaryReactor* DialogueServiceImpl::Say(grpc::CallbackServerContext* context,
-                                                   const ttr::v1::SayRequest* request,
-                                                   ttr::v1::SayResponse* response) {
-  absl::StatusOr<SayingInput> input = SayingInputFromProto(*request);
-  if (!input.ok()) return common::FinishUnary(context, input.status());
+absl::Status DialogueServiceImpl::SayNow(const ttr::v1::SayRequest& request,
+                                         ttr::v1::SayResponse* response) {
+  absl::StatusOr<SayingInput> input = SayingInputFromProto(request);
+  if (!input.ok()) return input.status();
   absl::StatusOr<Saying> said = dialogue::Say(*input);
   if (said.ok()) {
     response->set_text(said->text);
     response->set_phrasing(said->phrasing);
   }
-  return common::FinishUnary(context, said.status());
+  return said.status();
+}
+
+grpc::ServerUnaryReactor* DialogueServiceImpl::Say(grpc::CallbackServerContext* context,
+                                                   const ttr::v1::SayRequest* request,
+                                                   ttr::v1::SayResponse* response) {
+  return common::FinishUnary(context, SayNow(*request, response));
 }
 
 }  // namespace dialogue

@@ -1,13 +1,15 @@
 // gRPC adapter for ttr.v1.DialogueService: validates each request, converts it
 // (services/dialogue/proto_convert.h), calls the pure library (question.h for
-// Ask, interpret.h for Interpret) and finishes the call. Stateless and
-// thread-safe: one instance serves every call.
+// Ask, interpret.h for Interpret) and finishes the call. The same handlers
+// serve an RPC and a direct in-process call (ttr-stack's session). Stateless
+// and thread-safe: one instance serves every call.
 #ifndef TTR_SERVICES_DIALOGUE_DIALOGUE_SERVICE_H_
 #define TTR_SERVICES_DIALOGUE_DIALOGUE_SERVICE_H_
 
 #include "services/dialogue/interpret.h"
 #include "services/dialogue/question.h"
 #include "common/arena_allocator.h"
+#include "common/stop.h"
 #include "common/worker_pool.h"
 #include "ttr/v1/dialogue.grpc.pb.h"
 
@@ -51,6 +53,21 @@ class DialogueServiceImpl final : public ttr::v1::DialogueService::CallbackServi
                                 const ttr::v1::SayRequest* request,
                                 ttr::v1::SayResponse* response) override;
 
+  // The calls as the RPCs have them, for a direct in-process caller too: an Ask
+  // of more than inline_scene_regions scene regions runs on the large-work
+  // thread, everything else at once on the calling thread. `request` and
+  // `response` must live until `done` ran.
+  void Ask(common::Stop stop, const ttr::v1::AskRequest& request, ttr::v1::AskResponse* response,
+           common::UnaryDone done);
+  void Interpret(const ttr::v1::InterpretRequest& request, ttr::v1::InterpretResponse* response,
+                 common::UnaryDone done) {
+    done(InterpretNow(request, response));
+  }
+  void Say(const ttr::v1::SayRequest& request, ttr::v1::SayResponse* response,
+           common::UnaryDone done) {
+    done(SayNow(request, response));
+  }
+
  private:
   // Each call's request and response live on one arena (common/arena_allocator.h).
   common::ArenaMessageAllocator<ttr::v1::AskRequest, ttr::v1::AskResponse> ask_allocator_;
@@ -58,6 +75,9 @@ class DialogueServiceImpl final : public ttr::v1::DialogueService::CallbackServi
   const DialogueOptions options_;
   common::WorkerPool large_pool_;
   absl::Status AskNow(const ttr::v1::AskRequest& request, ttr::v1::AskResponse* response);
+  absl::Status InterpretNow(const ttr::v1::InterpretRequest& request,
+                            ttr::v1::InterpretResponse* response);
+  absl::Status SayNow(const ttr::v1::SayRequest& request, ttr::v1::SayResponse* response);
 };
 
 }  // namespace dialogue

@@ -10,6 +10,6 @@ ttr_cc_library(NAME grounding_proto_convert SRCS proto_convert.cc
 ttr_cc_library(NAME grounding_wordnet SRCS wordnet_lexicon.cc
   DEPS grounding_lib ttr_wordnet absl::synchronization absl::flat_hash_map)
 ttr_cc_library(NAME grounding_service SRCS grounding_service.cc service_factory.cc
-  DEPS grounding_lib grounding_proto_convert grounding_wordnet ttr_grounding_proto ttr_common_phrase ttr_common_metrics
+  DEPS grounding_lib language_lib grounding_proto_convert grounding_wordnet ttr_grounding_proto ttr_common_phrase ttr_common_metrics
        ttr_common_status ttr_common_validation ttr_common_worker_pool ttr_common_flags absl::strings absl::flags spdlog::spdlog)
 ttr_cc_binary(NAME ttr-grounding SRCS main.cc DEPS grounding_service ttr_common_server)

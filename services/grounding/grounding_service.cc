@@ -1,6 +1,7 @@
 #include "services/grounding/grounding_service.h"
 
 #include <algorithm>
+#include <memory>
 #include <cmath>
 #include <string>
 
@@ -42,6 +43,16 @@ absl::Status ValidatePhrase(absl::FunctionRef<std::string()> field,
     }
   }
   return absl::OkStatus();
+}
+
+// A phrase sent without class vectors (the session sends none) gets those of
+// `vectors`: Annotate with_vectors computes the same sums with the same table.
+void FillClassVectors(const language::Embeddings* vectors, common::AnnotatedPhrase* phrase) {
+  if (vectors == nullptr || phrase->tokens.empty()) return;
+  for (const auto& v : phrase->class_vectors) {
+    if (!v.empty()) return;  // Sent with the request: used as given.
+  }
+  vectors->ClassVectors(phrase->tokens, &phrase->class_vectors);
 }
 
 }  // namespace
@@ -86,29 +97,32 @@ absl::Status ValidateGroundRequest(const ttr::v1::GroundRequest& request, size_t
 
 GroundingServiceImpl::GroundingServiceImpl(std::unique_ptr<Lexicon> lexicon,
                                            const ParamsByVariant& params, GrounderOptions options,
-                                           common::MetricRegistry* metrics, GroundLimits limits)
+                                           common::MetricRegistry* metrics, GroundLimits limits,
+                                           std::shared_ptr<const language::Embeddings> vectors)
     : lexicon_(std::move(lexicon)),
       options_(options),
       grounder_(lexicon_.get(), params, options),
       description_cache_("description", metrics),
       limits_(limits),
+      vectors_(std::move(vectors)),
       large_pool_(std::max(1, limits.large_threads), std::max(0, limits.max_queued_large),
                   limits.large_nice) {
   SetMessageAllocatorFor_Ground(&ground_allocator_);
 }
 
-absl::Status GroundingServiceImpl::GroundNow(grpc::CallbackServerContext* context,
+absl::Status GroundingServiceImpl::GroundNow(const common::Stop& stop,
                                              const ttr::v1::GroundRequest& request,
                                              ttr::v1::GroundResponse* response) {
   TTR_RETURN_IF_ERROR(ValidateGroundRequest(request, options_.max_regions));
   Variant variant;
   ParseVariant(request.variant(), &variant);  // Checked above.
   // Stops within a few hundred regions once the caller's deadline passes or it cancels.
-  const common::Stop stop = common::StopOfCall(context, "Ground");
   TTR_RETURN_IF_ERROR(stop.Check());  // A large request may have waited for its thread.
-  const std::vector<Region> regions = RegionsFromProto(request);
-  auto result = grounder_.Ground(common::FromProto(request.argument()), regions, variant,
-                                 /*params=*/nullptr, stop);
+  std::vector<Region> regions = RegionsFromProto(request);
+  common::AnnotatedPhrase argument = common::FromProto(request.argument());
+  FillClassVectors(vectors_.get(), &argument);
+  for (Region& r : regions) FillClassVectors(vectors_.get(), &r.caption);
+  auto result = grounder_.Ground(argument, regions, variant, /*params=*/nullptr, stop);
   if (!result.ok()) return result.status();
   ToProto(*result, response);
   for (int i = 0; i < result->descriptions_memoized; ++i) description_cache_.Record(true);
@@ -116,23 +130,31 @@ absl::Status GroundingServiceImpl::GroundNow(grpc::CallbackServerContext* contex
   return absl::OkStatus();
 }
 
+void GroundingServiceImpl::Ground(common::Stop stop, const ttr::v1::GroundRequest& request,
+                                  ttr::v1::GroundResponse* response, common::UnaryDone done) {
+  if (request.regions_size() <= limits_.inline_regions) {
+    done(GroundNow(stop, request, response));
+    return;
+  }
+  // `done` is shared so that it survives a refused Submit (the task is dropped then).
+  auto shared_done = std::make_shared<common::UnaryDone>(std::move(done));
+  if (!large_pool_.Submit([this, stop, &request, response, shared_done] {
+        (*shared_done)(GroundNow(stop, request, response));
+      })) {
+    (*shared_done)(absl::ResourceExhaustedError(absl::StrCat(
+        "Ground: busy: ", limits_.max_queued_large, " requests of more than ",
+        limits_.inline_regions, " regions are already waiting; retry after ",
+        limits_.retry_after_ms, " ms")));
+  }
+}
+
 grpc::ServerUnaryReactor* GroundingServiceImpl::Ground(grpc::CallbackServerContext* context,
                                                        const ttr::v1::GroundRequest* request,
                                                        ttr::v1::GroundResponse* response) {
-  if (request->regions_size() <= limits_.inline_regions) {
-    return common::FinishUnary(context, GroundNow(context, *request, response));
-  }
-  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
-  if (!large_pool_.Submit([this, context, request, response, reactor] {
-        reactor->Finish(common::ToGrpcStatus(GroundNow(context, *request, response)));
-      })) {
-    context->AddTrailingMetadata("retry-after-ms", std::to_string(limits_.retry_after_ms));
-    reactor->Finish(common::ToGrpcStatus(absl::ResourceExhaustedError(absl::StrCat(
-        "Ground: busy: ", limits_.max_queued_large, " requests of more than ",
-        limits_.inline_regions, " regions are already waiting; retry after ",
-        limits_.retry_after_ms, " ms"))));
-  }
-  return reactor;
+  return common::RunUnary(context, "Ground", limits_.retry_after_ms,
+                          [&](common::Stop stop, common::UnaryDone done) {
+                            Ground(std::move(stop), *request, response, std::move(done));
+                          });
 }
 
 }  // namespace grounding

@@ -1,6 +1,9 @@
 // gRPC adapter for ttr.v1.GroundingService: validates a GroundRequest (sizes,
-// UTF-8, boxes, scores, variant), converts it to domain types, runs the
-// Grounder and converts the result. Thread-safe (the Grounder is const).
+// UTF-8, boxes, scores, variant), converts it to domain types, gives phrases
+// sent without class vectors those of its word vectors (the language
+// service's table, so the same sums Annotate with_vectors makes), runs the
+// Grounder and converts the result. The same handler serves an RPC and a
+// direct in-process call (ttr-stack's session). Thread-safe (the Grounder is const).
 #ifndef TTR_SERVICES_GROUNDING_GROUNDING_SERVICE_H_
 #define TTR_SERVICES_GROUNDING_GROUNDING_SERVICE_H_
 
@@ -9,6 +12,7 @@
 #include "absl/status/status.h"
 #include "services/grounding/grounder.h"
 #include "services/grounding/lexicon.h"
+#include "services/language/embeddings.h"
 #include "common/arena_allocator.h"
 #include "common/metrics.h"
 #include "common/worker_pool.h"
@@ -42,13 +46,22 @@ class GroundingServiceImpl final : public ttr::v1::GroundingService::CallbackSer
  public:
   // `lexicon` is owned and used by the grounder for every call. `metrics` (not
   // owned, may be null) counts ttr_cache_lookups_total{cache="description"}.
+  // `vectors` (may be null: requests must then carry class vectors) gives the
+  // class vectors of phrases sent without them.
   GroundingServiceImpl(std::unique_ptr<Lexicon> lexicon, const ParamsByVariant& params,
                        GrounderOptions options = {}, common::MetricRegistry* metrics = nullptr,
-                       GroundLimits limits = {});
+                       GroundLimits limits = {},
+                       std::shared_ptr<const language::Embeddings> vectors = nullptr);
 
   grpc::ServerUnaryReactor* Ground(grpc::CallbackServerContext* context,
                                    const ttr::v1::GroundRequest* request,
                                    ttr::v1::GroundResponse* response) override;
+  // The call as an RPC has it, for a direct in-process caller too: a request of
+  // more than limits.inline_regions regions runs on the large-work thread,
+  // others at once on the calling thread. `request` and `response` must live
+  // until `done` ran.
+  void Ground(common::Stop stop, const ttr::v1::GroundRequest& request,
+              ttr::v1::GroundResponse* response, common::UnaryDone done);
 
  private:
   // Each call's request and response live on one arena (common/arena_allocator.h).
@@ -58,9 +71,10 @@ class GroundingServiceImpl final : public ttr::v1::GroundingService::CallbackSer
   Grounder grounder_;
   common::CacheCounters description_cache_;
   GroundLimits limits_;
+  std::shared_ptr<const language::Embeddings> vectors_;
   common::WorkerPool large_pool_;
   // Validates, grounds and fills `response`.
-  absl::Status GroundNow(grpc::CallbackServerContext* context, const ttr::v1::GroundRequest& request,
+  absl::Status GroundNow(const common::Stop& stop, const ttr::v1::GroundRequest& request,
                          ttr::v1::GroundResponse* response);
 };
 

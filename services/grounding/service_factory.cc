@@ -1,5 +1,7 @@
 #include "services/grounding/service_factory.h"
 
+#include <cstdlib>
+
 #include "absl/flags/flag.h"
 #include "absl/strings/str_cat.h"
 #include "services/grounding/params.h"
@@ -15,10 +17,45 @@ ABSL_FLAG(int, grounding_hypernym_depth, 2,
           "WordNet hypernym levels that still name the same object (armchair -> chair). "
           "Env: TTR_GROUNDING_HYPERNYM_DEPTH");
 
+ABSL_FLAG(std::string, grounding_vectors, "",
+          "The language service's word vectors (GloVe text), to give class vectors to phrases "
+          "sent without them (the session sends none); \"\" = "
+          "$TTR_LANGUAGE_MODELS_DIR/vectors.txt, else build/models/vectors.txt; \"none\" = "
+          "requests must carry class vectors. Env: TTR_GROUNDING_VECTORS");
+
 namespace grounding {
+namespace {
+
+// The vectors --grounding_vectors names (the language service's by default).
+absl::StatusOr<std::shared_ptr<const language::Embeddings>> VectorsFromFlags() {
+  std::string path = absl::GetFlag(FLAGS_grounding_vectors);
+  if (path == "none") return nullptr;
+  if (path.empty()) {
+    const char* models = std::getenv("TTR_LANGUAGE_MODELS_DIR");
+    path = absl::StrCat(models != nullptr && *models != '\0' ? models : "build/models",
+                        "/vectors.txt");
+  }
+  absl::StatusOr<std::unique_ptr<language::Embeddings>> loaded = language::Embeddings::Load(path);
+  if (!loaded.ok()) {
+    return absl::Status(loaded.status().code(),
+                        absl::StrCat("--grounding_vectors: ", loaded.status().message(),
+                                     " (the language service's vectors.txt; \"none\" to go "
+                                     "without)"));
+  }
+  spdlog::info("grounding: {} word vectors of dimension {} from {}", (*loaded)->size(),
+               (*loaded)->dimension(), path);
+  return std::shared_ptr<const language::Embeddings>(*std::move(loaded));
+}
+
+}  // namespace
 
 absl::StatusOr<std::unique_ptr<GroundingServiceImpl>> NewServiceFromFlags(
-    common::MetricRegistry* metrics) {
+    common::MetricRegistry* metrics, std::shared_ptr<const language::Embeddings> vectors) {
+  if (vectors == nullptr) {
+    absl::StatusOr<std::shared_ptr<const language::Embeddings>> read = VectorsFromFlags();
+    if (!read.ok()) return read.status();
+    vectors = *std::move(read);
+  }
   const std::string path = absl::GetFlag(FLAGS_grounding_params);
   auto params = LoadParams(path);
   if (!params.ok()) {
@@ -39,7 +76,7 @@ absl::StatusOr<std::unique_ptr<GroundingServiceImpl>> NewServiceFromFlags(
   }
   spdlog::info("grounding: params from {}", path);
   return std::make_unique<GroundingServiceImpl>(std::move(lexicon), *params, GrounderOptions{},
-                                                metrics);
+                                                metrics, GroundLimits{}, std::move(vectors));
 }
 
 }  // namespace grounding

@@ -10,11 +10,14 @@
 
 namespace grounding {
 
-// Loads whatever the service needs (models, params) as the flags say. Fails with
-// a message naming the flag when a file is missing or malformed.
+// Loads whatever the service needs (models, params, word vectors) as the flags
+// say. Fails with a message naming the flag when a file is missing or malformed.
 // `metrics` (not owned, may be null) receives the service's cache counters.
+// `vectors`, when given (ttr-stack: the language service's table), is used
+// instead of reading --grounding_vectors.
 absl::StatusOr<std::unique_ptr<GroundingServiceImpl>> NewServiceFromFlags(
-    common::MetricRegistry* metrics = nullptr);
+    common::MetricRegistry* metrics = nullptr,
+    std::shared_ptr<const language::Embeddings> vectors = nullptr);
 
 }  // namespace grounding
 

@@ -202,14 +202,7 @@ common::AnnotatedPhrase Analyzer::AnnotateUncached(const std::vector<std::string
   phrase.landmark = HeadOfFirstRun(phrase.tokens, SemanticClass::kSpatialLandmark);
   phrase.attributes = ExtractAttributes(phrase.tokens);
   if (with_vectors && embeddings_ != nullptr) {
-    const int d = embeddings_->dimension();
-    for (auto& v : phrase.class_vectors) v.assign(d, 0.0f);
-    for (const common::Token& t : phrase.tokens) {
-      const float* e = embeddings_->Lookup(t.text, t.lemma);
-      if (e == nullptr) continue;
-      std::vector<float>& v = phrase.class_vectors[static_cast<int>(t.semantic_class)];
-      for (int k = 0; k < d; ++k) v[k] += e[k];
-    }
+    embeddings_->ClassVectors(phrase.tokens, &phrase.class_vectors);
   }
   return phrase;
 }

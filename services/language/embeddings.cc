@@ -126,6 +126,18 @@ const float* Embeddings::Lookup(absl::string_view surface, absl::string_view lem
   return nullptr;
 }
 
+void Embeddings::ClassVectors(
+    const std::vector<common::Token>& tokens,
+    std::array<std::vector<float>, common::kNumSemanticClasses>* out) const {
+  for (auto& v : *out) v.assign(dimension_, 0.0f);
+  for (const common::Token& t : tokens) {
+    const float* e = Lookup(t.text, t.lemma);
+    if (e == nullptr) continue;
+    std::vector<float>& v = (*out)[static_cast<int>(t.semantic_class)];
+    for (int k = 0; k < dimension_; ++k) v[k] += e[k];
+  }
+}
+
 float Embeddings::Cosine(const float* a, const float* b) const {
   double dot = 0, na = 0, nb = 0;
   for (int i = 0; i < dimension_; ++i) {

@@ -7,6 +7,7 @@
 #ifndef TTR_SERVICES_LANGUAGE_EMBEDDINGS_H_
 #define TTR_SERVICES_LANGUAGE_EMBEDDINGS_H_
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "absl/container/flat_hash_map.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
+#include "common/phrase.h"
 
 namespace language {
 
@@ -34,6 +36,14 @@ class Embeddings {
   const float* Find(absl::string_view word) const;
   // Find(surface), else Find(lemma), else nullptr.
   const float* Lookup(absl::string_view surface, absl::string_view lemma) const;
+  // The class vectors of a phrase: per semantic class, the sum of Lookup(text,
+  // lemma) over its tokens of that class, in token order; every class gets
+  // dimension() values (zeros when none of its tokens has a vector). SWI for
+  // class weights lambda is sum_c lambda_c * (*out)[c]. The language analyzer
+  // and the grounding service (from the tokens of a GroundRequest) both use it,
+  // so their vectors are the same bits.
+  void ClassVectors(const std::vector<common::Token>& tokens,
+                    std::array<std::vector<float>, common::kNumSemanticClasses>* out) const;
   // Cosine of two vectors of this dimension; 0 when either is all zero.
   float Cosine(const float* a, const float* b) const;
 

@@ -1,6 +1,7 @@
 #include "services/language/language_service.h"
 
 #include <chrono>
+#include <memory>
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
@@ -77,48 +78,54 @@ LanguageServiceImpl::LanguageServiceImpl(std::unique_ptr<Analyzer> analyzer, Cla
   SetMessageAllocatorFor_Encode(&encode_allocator_);
 }
 
+absl::Status LanguageServiceImpl::ParseNow(const ttr::v1::ParseInstructionRequest& request,
+                                           ttr::v1::ParseInstructionResponse* response) {
+  absl::Status s =
+      common::ValidateText("text", request.text(), common::DefaultLimits().max_text_bytes);
+  if (!s.ok()) return s;
+  absl::StatusOr<ParsedInstruction> parsed = analyzer_->ParseInstruction(request.text());
+  if (!parsed.ok()) return parsed.status();
+  ToProto(*parsed, response->mutable_task());
+  if (!request.describe_arguments()) return absl::OkStatus();
+  const bool with_vectors = !request.describe_without_vectors();
+  for (int i = 0; i < response->task().arguments_size(); ++i) {
+    bool hit = false;
+    absl::StatusOr<common::AnnotatedPhrase> d = analyzer_->Annotate(
+        ArgumentDescription(response->task().arguments(i).text()), with_vectors, &hit);
+    annotation_cache_.Record(hit);
+    if (!d.ok()) {
+      return Renamed(d.status(), absl::StrCat("task.arguments[", i, "] description"));
+    }
+    common::ToProto(*d, response->add_argument_descriptions());
+  }
+  return absl::OkStatus();
+}
+
+void LanguageServiceImpl::ParseInstruction(common::Stop /*stop*/,
+                                           const ttr::v1::ParseInstructionRequest& request,
+                                           ttr::v1::ParseInstructionResponse* response,
+                                           common::UnaryDone done) {
+  done(ParseNow(request, response));
+}
+
 grpc::ServerUnaryReactor* LanguageServiceImpl::ParseInstruction(
     grpc::CallbackServerContext* context, const ttr::v1::ParseInstructionRequest* request,
     ttr::v1::ParseInstructionResponse* response) {
-  absl::Status s =
-      common::ValidateText("text", request->text(), common::DefaultLimits().max_text_bytes);
-  if (!s.ok()) return common::FinishUnary(context, s);
-  absl::StatusOr<ParsedInstruction> parsed = analyzer_->ParseInstruction(request->text());
-  if (!parsed.ok()) return common::FinishUnary(context, parsed.status());
-  ToProto(*parsed, response->mutable_task());
-  if (request->describe_arguments()) {
-    for (int i = 0; i < response->task().arguments_size(); ++i) {
-      bool hit = false;
-      absl::StatusOr<common::AnnotatedPhrase> d = analyzer_->Annotate(
-          ArgumentDescription(response->task().arguments(i).text()), /*with_vectors=*/true, &hit);
-      annotation_cache_.Record(hit);
-      if (!d.ok()) {
-        return common::FinishUnary(
-            context, Renamed(d.status(), absl::StrCat("task.arguments[", i, "] description")));
-      }
-      common::ToProto(*d, response->add_argument_descriptions());
-    }
-  }
-  return common::FinishUnary(context, absl::OkStatus());
+  return common::FinishUnary(context, ParseNow(*request, response));
 }
 
 // Phrases annotated between two looks at the caller's deadline and cancellation.
 constexpr int kPhrasesPerCheck = 16;
 
-absl::Status LanguageServiceImpl::AnnotateAll(grpc::CallbackServerContext* context,
+absl::Status LanguageServiceImpl::AnnotateAll(const common::Stop& stop,
                                               const ttr::v1::AnnotateRequest& request,
                                               ttr::v1::AnnotateResponse* response) {
-  const std::chrono::system_clock::time_point deadline = context->deadline();
   for (int i = 0; i < request.phrases_size(); ++i) {
     if (i % kPhrasesPerCheck == 0) {
-      const bool cancelled = context->IsCancelled();
-      if (cancelled || std::chrono::system_clock::now() > deadline) {
+      if (absl::Status s = stop.Check(); !s.ok()) {
         annotates_abandoned_.fetch_add(1);
-        const std::string done =
-            absl::StrCat("stopped after ", i, " of ", request.phrases_size(), " phrases");
-        return cancelled ? absl::CancelledError(absl::StrCat("Annotate: cancelled by the caller; ", done))
-                         : absl::DeadlineExceededError(
-                               absl::StrCat("Annotate: the caller's deadline passed; ", done));
+        return absl::Status(s.code(), absl::StrCat(s.message(), "; stopped after ", i, " of ",
+                                                   request.phrases_size(), " phrases"));
       }
     }
     bool hit = false;
@@ -131,27 +138,36 @@ absl::Status LanguageServiceImpl::AnnotateAll(grpc::CallbackServerContext* conte
   return absl::OkStatus();
 }
 
+void LanguageServiceImpl::Annotate(common::Stop stop, const ttr::v1::AnnotateRequest& request,
+                                   ttr::v1::AnnotateResponse* response, common::UnaryDone done) {
+  if (absl::Status s = ValidatePhrases(request.phrases()); !s.ok()) {
+    done(s);
+    return;
+  }
+  if (request.phrases_size() <= limits_.inline_phrases) {
+    done(AnnotateAll(stop, request, response));
+    return;
+  }
+  // `done` is shared so that it survives a refused Submit (the task is dropped then).
+  auto shared_done = std::make_shared<common::UnaryDone>(std::move(done));
+  if (!large_batches_->Submit([this, stop, &request, response, shared_done] {
+        (*shared_done)(AnnotateAll(stop, request, response));
+      })) {
+    annotates_refused_.fetch_add(1);
+    (*shared_done)(absl::ResourceExhaustedError(absl::StrCat(
+        "Annotate: busy: ", limits_.max_queued_large_batches, " batches of more than ",
+        limits_.inline_phrases, " phrases are already waiting; retry after ",
+        limits_.retry_after_ms, " ms")));
+  }
+}
+
 grpc::ServerUnaryReactor* LanguageServiceImpl::Annotate(grpc::CallbackServerContext* context,
                                                         const ttr::v1::AnnotateRequest* request,
                                                         ttr::v1::AnnotateResponse* response) {
-  if (absl::Status s = ValidatePhrases(request->phrases()); !s.ok()) {
-    return common::FinishUnary(context, s);
-  }
-  if (request->phrases_size() <= limits_.inline_phrases) {
-    return common::FinishUnary(context, AnnotateAll(context, *request, response));
-  }
-  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
-  if (!large_batches_->Submit([this, context, request, response, reactor] {
-        reactor->Finish(common::ToGrpcStatus(AnnotateAll(context, *request, response)));
-      })) {
-    annotates_refused_.fetch_add(1);
-    context->AddTrailingMetadata("retry-after-ms", std::to_string(limits_.retry_after_ms));
-    reactor->Finish(common::ToGrpcStatus(absl::ResourceExhaustedError(absl::StrCat(
-        "Annotate: busy: ", limits_.max_queued_large_batches, " batches of more than ",
-        limits_.inline_phrases, " phrases are already waiting; retry after ",
-        limits_.retry_after_ms, " ms"))));
-  }
-  return reactor;
+  return common::RunUnary(context, "Annotate", limits_.retry_after_ms,
+                          [&](common::Stop stop, common::UnaryDone done) {
+                            Annotate(std::move(stop), *request, response, std::move(done));
+                          });
 }
 
 grpc::ServerUnaryReactor* LanguageServiceImpl::Encode(grpc::CallbackServerContext* context,

@@ -3,7 +3,8 @@
 // calls the analyzer and converts back. Annotate is bounded (AnnotateLimits):
 // large batches run on their own small pool, never on gRPC's callback threads,
 // and every batch stops once its caller's deadline passes or it is cancelled.
-// Thread-safe (the analyzer is).
+// The same handlers serve an RPC and a direct in-process call (ttr-stack's
+// session). Thread-safe (the analyzer is).
 #ifndef TTR_SERVICES_LANGUAGE_LANGUAGE_SERVICE_H_
 #define TTR_SERVICES_LANGUAGE_LANGUAGE_SERVICE_H_
 
@@ -13,6 +14,7 @@
 #include "services/language/analyzer.h"
 #include "common/arena_allocator.h"
 #include "common/metrics.h"
+#include "common/stop.h"
 #include "common/worker_pool.h"
 #include "ttr/v1/language.grpc.pb.h"
 
@@ -56,6 +58,15 @@ class LanguageServiceImpl final : public ttr::v1::LanguageService::CallbackServi
                                    const ttr::v1::EncodeRequest* request,
                                    ttr::v1::EncodeResponse* response) override;
 
+  // The calls as the RPCs have them, for a direct in-process caller too:
+  // ParseInstruction and small Annotate batches run at once on the calling
+  // thread, large batches on the large-batch pool. `request` and `response`
+  // must live until `done` ran.
+  void ParseInstruction(common::Stop stop, const ttr::v1::ParseInstructionRequest& request,
+                        ttr::v1::ParseInstructionResponse* response, common::UnaryDone done);
+  void Annotate(common::Stop stop, const ttr::v1::AnnotateRequest& request,
+                ttr::v1::AnnotateResponse* response, common::UnaryDone done);
+
   const Analyzer& analyzer() const { return *analyzer_; }
   // Annotate calls stopped early because the caller's deadline passed or it cancelled.
   int64_t annotates_abandoned() const { return annotates_abandoned_.load(); }
@@ -67,11 +78,12 @@ class LanguageServiceImpl final : public ttr::v1::LanguageService::CallbackServi
   common::ArenaMessageAllocator<ttr::v1::ParseInstructionRequest, ttr::v1::ParseInstructionResponse> parse_instruction_allocator_;
   common::ArenaMessageAllocator<ttr::v1::AnnotateRequest, ttr::v1::AnnotateResponse> annotate_allocator_;
   common::ArenaMessageAllocator<ttr::v1::EncodeRequest, ttr::v1::EncodeResponse> encode_allocator_;
-  // Annotates every phrase of `request` into `response`, checking `context`'s
-  // deadline and cancellation every few phrases.
-  absl::Status AnnotateAll(grpc::CallbackServerContext* context,
-                           const ttr::v1::AnnotateRequest& request,
+  // Annotates every phrase of `request` into `response`, checking `stop` (the
+  // caller's deadline and cancellation) every few phrases.
+  absl::Status AnnotateAll(const common::Stop& stop, const ttr::v1::AnnotateRequest& request,
                            ttr::v1::AnnotateResponse* response);
+  absl::Status ParseNow(const ttr::v1::ParseInstructionRequest& request,
+                        ttr::v1::ParseInstructionResponse* response);
 
   std::unique_ptr<Analyzer> analyzer_;
   ClassWeights weights_;

@@ -1,5 +1,6 @@
-// Annotations (with class vectors) that the language service returned, kept by
-// text so a robot that sees the same scene again does not ship its captions to
+// Annotations (tokens, classes, heads; no class vectors: grounding computes
+// them) that the language service returned, kept by text so a robot that sees
+// the same scene again does not ship its captions to
 // the language service and back on every turn. Bounded (least recently used
 // out first, one at a time, so a full cache never stalls a turn) and aged out
 // after a TTL, so a redeployed language model is picked up within it. A text is

@@ -28,8 +28,7 @@ absl::Status CollectAnnotations(const ttr::v1::AnnotateRequest& request,
 }
 
 void StartAnnotate(const Backends* backends, PendingAnnotate* call) {
-  call->Start(backends->language.get(),
-              [](auto* async, auto... args) { async->Annotate(args...); });
+  call->Start(backends->language.get(), &LanguageBackend::Annotate);
 }
 
 }  // namespace
@@ -62,8 +61,7 @@ void SceneAnnotator::Start(const ttr::v1::Scene& scene, Turn& t) {
     ttr::v1::CaptionRequest& caption = t.scene->caption->request();
     *caption.mutable_scene() = scene;
     caption.set_max_regions(max_regions_);
-    t.scene->caption->Start(backends_->captioning.get(),
-                            [](auto* async, auto... args) { async->Caption(args...); });
+    t.scene->caption->Start(backends_->captioning.get(), &CaptioningBackend::Caption);
     return;
   }
   // Regions from the robot's own captioner need no captioning (DESIGN.md 2).
@@ -90,7 +88,6 @@ void SceneAnnotator::Start(const ttr::v1::Scene& scene, Turn& t) {
   for (size_t from = 0; from < texts.size(); from += per_call) {
     auto call = std::make_unique<PendingAnnotate>("language.Annotate", t.deadline, &t.arena);
     ttr::v1::AnnotateRequest& annotate = call->request();
-    annotate.set_with_vectors(true);
     for (size_t i = from; i < std::min(texts.size(), from + per_call); ++i) {
       annotate.add_phrases(texts[i].data(), texts[i].size());
     }
@@ -159,7 +156,6 @@ absl::Status SceneAnnotator::Collect(Turn& t, Annotations* a) {
   for (size_t from = 0; from < missing.size(); from += kMaxPhrasesPerAnnotate) {
     batches.push_back(std::make_unique<PendingAnnotate>("language.Annotate", t.deadline, &t.arena));
     ttr::v1::AnnotateRequest& annotate = batches.back()->request();
-    annotate.set_with_vectors(true);
     for (size_t i = from; i < std::min(missing.size(), from + kMaxPhrasesPerAnnotate); ++i) {
       annotate.add_phrases(missing[i].data(), missing[i].size());
     }

@@ -122,10 +122,11 @@ absl::Status TurnRunner::Instruct(const ttr::v1::Instruct& instruct, Turn& t) {
   if (instruct.has_scene()) scenes_.Start(instruct.scene(), t);
   auto& parse_request = *t.New<ttr::v1::ParseInstructionRequest>();
   parse_request.set_text(instruct.instruction());
-  parse_request.set_describe_arguments(true);  // The visual one's annotation comes back with it.
+  parse_request.set_describe_arguments(true);  // The visual one's annotation comes back with it,
+  parse_request.set_describe_without_vectors(true);  // without vectors: grounding has its own.
   auto& parsed = *t.New<ttr::v1::ParseInstructionResponse>();
   TTR_RETURN_IF_ERROR(Call("language.ParseInstruction", backends_->language.get(),
-                           &ttr::v1::LanguageService::Stub::ParseInstruction, parse_request,
+                           &LanguageBackend::ParseInstruction, parse_request,
                            &parsed, t.deadline));
   if (parsed.argument_descriptions_size() != parsed.task().arguments_size()) {
     return absl::InternalError(absl::StrCat(
@@ -199,10 +200,9 @@ absl::Status TurnRunner::GroundDescription(Turn& t) {
   if (!NamesAnObject(ground.argument())) return AskForObject(t);
   auto& grounded = *t.New<ttr::v1::GroundResponse>();
   TTR_RETURN_IF_ERROR(Call("grounding.Ground", backends_->grounding.get(),
-                           &ttr::v1::GroundingService::Stub::Ground, ground, &grounded,
+                           &GroundingBackend::Ground, ground, &grounded,
                            t.deadline));
   t.ground = &ground;
-  ground.mutable_argument()->clear_class_vectors();
   *s.mutable_annotated_argument() = ground.argument();
   s.set_state(grounded.state());
   common::CountStateDecided(options_.metrics,
@@ -241,7 +241,7 @@ absl::Status TurnRunner::GroundTo(int candidate, Turn& t) {
   t.ground = nullptr;  // Its regions, if any, are the AskRequest's now.
   auto& asked = *t.New<ttr::v1::AskResponse>();
   TTR_RETURN_IF_ERROR(Call("dialogue.Ask", backends_->dialogue.get(),
-                           &ttr::v1::DialogueService::Stub::Ask, ask, &asked, t.deadline));
+                           &DialogueBackend::Ask, ask, &asked, t.deadline));
   if (asked.acknowledgement().empty()) {
     return absl::InternalError("dialogue.Ask: no acknowledgement for state NQ");
   }
@@ -263,7 +263,7 @@ absl::Status TurnRunner::AskQuestion(int attempt, Turn& t) {
   t.ground = nullptr;  // Its regions, if any, are the AskRequest's now.
   auto& asked = *t.New<ttr::v1::AskResponse>();
   TTR_RETURN_IF_ERROR(Call("dialogue.Ask", backends_->dialogue.get(),
-                           &ttr::v1::DialogueService::Stub::Ask, ask, &asked, t.deadline));
+                           &DialogueBackend::Ask, ask, &asked, t.deadline));
   if (!asked.has_question() || asked.question().text().empty()) {
     return absl::InternalError(absl::StrCat("dialogue.Ask: no question for state ",
                                             ttr::v1::AmbiguityState_Name(s.state())));
@@ -311,7 +311,7 @@ absl::Status TurnRunner::Answer(const std::string& text, Turn& t) {
   annotate.add_phrases(text);
   auto& annotated = *t.New<ttr::v1::AnnotateResponse>();
   TTR_RETURN_IF_ERROR(Call("language.Annotate", backends_->language.get(),
-                           &ttr::v1::LanguageService::Stub::Annotate, annotate, &annotated,
+                           &LanguageBackend::Annotate, annotate, &annotated,
                            t.deadline));
   if (annotated.phrases_size() == 1) {
     interpret.mutable_annotated_answer()->Swap(annotated.mutable_phrases(0));
@@ -319,7 +319,7 @@ absl::Status TurnRunner::Answer(const std::string& text, Turn& t) {
   FillInterpretRequest(s, &interpret);
   auto& meaning = *t.New<ttr::v1::InterpretResponse>();
   TTR_RETURN_IF_ERROR(Call("dialogue.Interpret", backends_->dialogue.get(),
-                           &ttr::v1::DialogueService::Stub::Interpret, interpret, &meaning,
+                           &DialogueBackend::Interpret, interpret, &meaning,
                            t.deadline));
   AnswerMeaning m;
   m.act = ActFromProto(meaning.act());
@@ -372,7 +372,7 @@ absl::StatusOr<const ttr::v1::SayResponse*> TurnRunner::Say(const ttr::v1::SayRe
                                                             Turn& t) {
   auto* said = t.New<ttr::v1::SayResponse>();
   TTR_RETURN_IF_ERROR(Call("dialogue.Say", backends_->dialogue.get(),
-                           &ttr::v1::DialogueService::Stub::Say, request, said, t.deadline));
+                           &DialogueBackend::Say, request, said, t.deadline));
   if (said->text().empty()) {
     return absl::InternalError(absl::StrCat("dialogue.Say: nothing to say for ",
                                             ttr::v1::Saying_Name(request.saying())));

@@ -1,6 +1,9 @@
-// ttr-stack: all five services in one process behind one port. The session
-// service reaches the others through an in-process channel over the same
-// contracts, exactly as it would over the network. Takes every service's flags.
+// ttr-stack: all five services in one process behind one port, each also
+// served over gRPC as by its own binary. The session service calls the other
+// four directly (local_backends.h: their handlers, with the same request and
+// response messages, deadlines, cancellation and statuses, but no serialising
+// and no thread hop); grounding shares the language service's word vectors.
+// Takes every service's flags.
 #include "common/server_flags.h"
 #include "services/captioning/service_factory.h"
 #include "services/dialogue/service_factory.h"
@@ -9,6 +12,7 @@
 #include "services/session/console/console_flags.h"
 #include "services/session/service_factory.h"
 #include "services/session/store_health.h"
+#include "services/stack/local_backends.h"
 #include "spdlog/spdlog.h"
 
 namespace {
@@ -32,7 +36,13 @@ int main(int argc, char** argv) {
   options.metrics_registry = &metrics;
   auto captioning = OrExit(captioning::NewServiceFromFlags());
   auto language = OrExit(language::NewServiceFromFlags(&metrics));
-  auto grounding = OrExit(grounding::NewServiceFromFlags(&metrics));
+  // The language service's vectors, not a second copy (it outlives grounding here).
+  std::shared_ptr<const language::Embeddings> vectors;
+  if (language->analyzer().has_embeddings()) {
+    vectors = std::shared_ptr<const language::Embeddings>(std::shared_ptr<void>(),
+                                                          &language->analyzer().embeddings());
+  }
+  auto grounding = OrExit(grounding::NewServiceFromFlags(&metrics, vectors));
   auto dialogue = OrExit(dialogue::NewServiceFromFlags());
   auto session = OrExit(session::NewServiceFromFlags(&metrics));
   auto console = OrExit(session::NewConsoleFromFlags(session.get(), options));  // Or nullptr.
@@ -45,7 +55,8 @@ int main(int argc, char** argv) {
     spdlog::critical("{}", server.status().ToString());
     return 1;
   }
-  session->Connect(session::BackendsOverChannel((*server)->InProcessChannel()));
+  session->Connect(
+      stack::LocalBackends(captioning.get(), language.get(), grounding.get(), dialogue.get()));
   if (console != nullptr) session::AttachConsole(console.get(), **server);
   (*server)->SetServing(true);
   // The session service's health follows its store (Redis down -> NOT_SERVING).
