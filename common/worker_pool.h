@@ -9,10 +9,13 @@
 #include <atomic>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <thread>
 #include <vector>
 
+#include "absl/status/status.h"
 #include "absl/synchronization/mutex.h"
+#include "common/stop.h"
 
 namespace common {
 
@@ -62,6 +65,22 @@ class ConcurrencyLimit {
   const int limit_;
   std::atomic<int> in_use_{0};
 };
+
+}  // namespace common
+
+namespace common {
+
+// A handler's large work: runs `work` on `pool` and ends the call with its
+// status through `done`; when the queue is full, ends it at once with
+// `busy()` (RESOURCE_EXHAUSTED naming the limit).
+inline void RunOnPool(WorkerPool& pool, std::function<absl::Status()> work, UnaryDone done,
+                      const std::function<absl::Status()>& busy) {
+  // Shared so that `done` survives a refused Submit (the task is dropped then).
+  auto shared_done = std::make_shared<UnaryDone>(std::move(done));
+  if (!pool.Submit([work = std::move(work), shared_done] { (*shared_done)(work()); })) {
+    (*shared_done)(busy());
+  }
+}
 
 }  // namespace common
 

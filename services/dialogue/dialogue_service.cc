@@ -27,21 +27,20 @@ void DialogueServiceImpl::Ask(common::Stop stop, const ttr::v1::AskRequest& requ
     done(AskNow(request, response));
     return;
   }
-  // `done` is shared so that it survives a refused Submit (the task is dropped then).
-  auto shared_done = std::make_shared<common::UnaryDone>(std::move(done));
-  if (!large_pool_.Submit([this, stop, &request, response, shared_done] {
+  common::RunOnPool(
+      large_pool_,
+      [this, stop, &request, response] {
         // The caller may have given up while this waited for the thread.
         if (!stop.Check().ok()) {
-          (*shared_done)(
-              absl::DeadlineExceededError("Ask: the caller's deadline passed before it started"));
-          return;
+          return absl::DeadlineExceededError("Ask: the caller's deadline passed before it started");
         }
-        (*shared_done)(AskNow(request, response));
-      })) {
-    (*shared_done)(absl::ResourceExhaustedError(absl::StrCat(
-        "Ask: busy: ", options_.max_queued_large, " requests of more than ",
-        options_.inline_scene_regions, " scene regions are already waiting; retry after 200 ms")));
-  }
+        return AskNow(request, response);
+      },
+      std::move(done), [this] {
+        return absl::ResourceExhaustedError(absl::StrCat(
+            "Ask: busy: ", options_.max_queued_large, " requests of more than ",
+            options_.inline_scene_regions, " scene regions are already waiting; retry after 200 ms"));
+      });
 }
 
 grpc::ServerUnaryReactor* DialogueServiceImpl::Ask(grpc::CallbackServerContext* context,

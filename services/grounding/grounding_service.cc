@@ -136,16 +136,14 @@ void GroundingServiceImpl::Ground(common::Stop stop, const ttr::v1::GroundReques
     done(GroundNow(stop, request, response));
     return;
   }
-  // `done` is shared so that it survives a refused Submit (the task is dropped then).
-  auto shared_done = std::make_shared<common::UnaryDone>(std::move(done));
-  if (!large_pool_.Submit([this, stop, &request, response, shared_done] {
-        (*shared_done)(GroundNow(stop, request, response));
-      })) {
-    (*shared_done)(absl::ResourceExhaustedError(absl::StrCat(
-        "Ground: busy: ", limits_.max_queued_large, " requests of more than ",
-        limits_.inline_regions, " regions are already waiting; retry after ",
-        limits_.retry_after_ms, " ms")));
-  }
+  common::RunOnPool(
+      large_pool_, [this, stop, &request, response] { return GroundNow(stop, request, response); },
+      std::move(done), [this] {
+        return absl::ResourceExhaustedError(absl::StrCat(
+            "Ground: busy: ", limits_.max_queued_large, " requests of more than ",
+            limits_.inline_regions, " regions are already waiting; retry after ",
+            limits_.retry_after_ms, " ms"));
+      });
 }
 
 grpc::ServerUnaryReactor* GroundingServiceImpl::Ground(grpc::CallbackServerContext* context,

@@ -148,17 +148,15 @@ void LanguageServiceImpl::Annotate(common::Stop stop, const ttr::v1::AnnotateReq
     done(AnnotateAll(stop, request, response));
     return;
   }
-  // `done` is shared so that it survives a refused Submit (the task is dropped then).
-  auto shared_done = std::make_shared<common::UnaryDone>(std::move(done));
-  if (!large_batches_->Submit([this, stop, &request, response, shared_done] {
-        (*shared_done)(AnnotateAll(stop, request, response));
-      })) {
-    annotates_refused_.fetch_add(1);
-    (*shared_done)(absl::ResourceExhaustedError(absl::StrCat(
-        "Annotate: busy: ", limits_.max_queued_large_batches, " batches of more than ",
-        limits_.inline_phrases, " phrases are already waiting; retry after ",
-        limits_.retry_after_ms, " ms")));
-  }
+  common::RunOnPool(
+      *large_batches_, [this, stop, &request, response] { return AnnotateAll(stop, request, response); },
+      std::move(done), [this] {
+        annotates_refused_.fetch_add(1);
+        return absl::ResourceExhaustedError(absl::StrCat(
+            "Annotate: busy: ", limits_.max_queued_large_batches, " batches of more than ",
+            limits_.inline_phrases, " phrases are already waiting; retry after ",
+            limits_.retry_after_ms, " ms"));
+      });
 }
 
 grpc::ServerUnaryReactor* LanguageServiceImpl::Annotate(grpc::CallbackServerContext* context,

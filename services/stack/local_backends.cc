@@ -110,11 +110,11 @@ session::Backends LocalBackends(captioning::CaptioningServiceImpl* captioning,
                                 language::LanguageServiceImpl* language,
                                 grounding::GroundingServiceImpl* grounding,
                                 dialogue::DialogueServiceImpl* dialogue) {
-  session::Backends b;
-  b.captioning = std::make_unique<LocalCaptioning>(captioning);
-  b.language = std::make_unique<LocalLanguage>(language);
-  b.grounding = std::make_unique<LocalGrounding>(grounding);
-  b.dialogue = std::make_unique<LocalDialogue>(dialogue);
+  session::Backends b;  // A service not given stays unconnected (FAILED_PRECONDITION).
+  if (captioning != nullptr) b.captioning = std::make_unique<LocalCaptioning>(captioning);
+  if (language != nullptr) b.language = std::make_unique<LocalLanguage>(language);
+  if (grounding != nullptr) b.grounding = std::make_unique<LocalGrounding>(grounding);
+  if (dialogue != nullptr) b.dialogue = std::make_unique<LocalDialogue>(dialogue);
   return b;
 }
 

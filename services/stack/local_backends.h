@@ -6,7 +6,7 @@
 // contract: the deadline (DEADLINE_EXCEEDED once it passed, as a gRPC client
 // sees it), cancellation (the handler's Stop sees CallContext::Cancel) and the
 // handler's status, named by the caller (downstream_call.h). The services must
-// outlive the backends.
+// outlive the backends; a null one leaves its backend unconnected.
 #ifndef TTR_SERVICES_STACK_LOCAL_BACKENDS_H_
 #define TTR_SERVICES_STACK_LOCAL_BACKENDS_H_
 

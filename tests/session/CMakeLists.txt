@@ -28,6 +28,9 @@ ttr_cc_test(NAME session_authorization_test SRCS authorization_test.cc
        language_lib dialogue_service LABELS unit)
 ttr_cc_test(NAME session_bounded_work_test SRCS bounded_work_test.cc
   DEPS session_service ttr_common_server language_lib dialogue_service LABELS unit)
+# ttr-stack's direct backends over the real handlers and models (lean GroundRequests ground alike).
+ttr_cc_test(NAME session_local_backends_test SRCS local_backends_test.cc
+  DEPS stack_local_backends LABELS unit)
 # One cold Resolve over 100 ... 10,000 regions of distinct captions against a real ttr-stack.
 ttr_cc_benchmark(NAME large_scene_benchmark SRCS large_scene_benchmark.cc
   DEPS ttr_test_util ttr_grpc_tools ttr_protos)

@@ -152,18 +152,21 @@ TEST_F(ConversationTest, NqGroundsTheObjectAndReplansFromWhereItWasSeen) {
   EXPECT_EQ(cup.object().caption(), "red cup");
   EXPECT_FLOAT_EQ(cup.object().box().x(), 10);
   EXPECT_TRUE(r.plan().complete());
-  // The description and both captions were annotated in one batch, with vectors,
-  // as the scene arrived; Ground got every phrase annotated.
+  // The description and both captions were annotated in one batch, without
+  // vectors (grounding computes them), as the scene arrived; Ground got every
+  // phrase annotated, and no dense vector crossed a service boundary.
   const ttr::v1::GroundRequest& ground = h_.grounding.last_request;
   ASSERT_EQ(h_.language.annotate_requests.size(), 1u);
   EXPECT_THAT(h_.language.annotate_requests[0].phrases(),
               ::testing::ElementsAre(ground.argument().text(), "a red cup", "a blue cup"));
-  EXPECT_TRUE(h_.language.annotate_requests[0].with_vectors());
+  EXPECT_FALSE(h_.language.annotate_requests[0].with_vectors());
   ASSERT_EQ(ground.regions_size(), 2);
-  EXPECT_EQ(ground.argument().class_vectors_size(), 1);
+  EXPECT_EQ(ground.argument().class_vectors_size(), 0);
+  EXPECT_GT(ground.argument().tokens_size(), 0);
   for (const auto& region : ground.regions()) {
     EXPECT_EQ(region.caption().text(), region.region().caption());
-    EXPECT_EQ(region.caption().class_vectors_size(), 1);
+    EXPECT_EQ(region.caption().class_vectors_size(), 0);
+    EXPECT_GT(region.caption().tokens_size(), 0);
   }
   EXPECT_EQ(ground.image_size().width(), 640);
 }
@@ -187,7 +190,7 @@ TEST_F(ConversationTest, RepeatedCaptionsAreAnnotatedOnceAndEveryRegionGetsItsAn
   ASSERT_EQ(ground.regions_size(), 4);
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(ground.regions(i).caption().text(), ground.regions(i).region().caption()) << i;
-    EXPECT_EQ(ground.regions(i).caption().class_vectors_size(), 1) << i;
+    EXPECT_GT(ground.regions(i).caption().tokens_size(), 0) << i;
   }
   EXPECT_EQ(ground.regions(3).caption().text(), "");
   EXPECT_FLOAT_EQ(ground.regions(2).region().box().x(), 300);
@@ -204,7 +207,10 @@ TEST_F(ConversationTest, InstructWithASceneAnnotatesTheCaptionsWhileParsing) {
               ::testing::ElementsAre("a red cup", "a blue cup"));
   const ttr::v1::GroundRequest& ground = h_.grounding.last_request;
   EXPECT_EQ(ground.argument().text(), "the red cup");
-  EXPECT_EQ(ground.argument().class_vectors_size(), 1);
+  EXPECT_TRUE(h_.language.last_parse.describe_arguments());
+  EXPECT_TRUE(h_.language.last_parse.describe_without_vectors());
+  EXPECT_EQ(ground.argument().class_vectors_size(), 0);
+  EXPECT_GT(ground.argument().tokens_size(), 0);
   EXPECT_FALSE(ground.argument().text().empty());
   ASSERT_EQ(ground.regions_size(), 2);
   EXPECT_EQ(ground.regions(1).caption().text(), "a blue cup");
@@ -226,7 +232,7 @@ TEST_F(ConversationTest, ASceneSeenAgainIsNotAnnotatedAgainUntilTheCacheTtl) {
   ASSERT_EQ(ground.regions_size(), 2);
   for (const auto& region : ground.regions()) {
     EXPECT_EQ(region.caption().text(), region.region().caption());
-    EXPECT_EQ(region.caption().class_vectors_size(), 1);
+    EXPECT_GT(region.caption().tokens_size(), 0);
   }
   // Past the TTL (10 minutes by default) the captions are annotated afresh.
   h_.clock.Advance(absl::Minutes(11));

@@ -88,11 +88,12 @@ class FakeLanguage final : public ttr::v1::LanguageService::CallbackService {
                                              ttr::v1::ParseInstructionResponse* response) override {
     absl::MutexLock lock(&mu);
     ++parse_calls;
+    last_parse = *request;
     auto it = tasks.find(request->text());
     if (it != tasks.end()) *response->mutable_task() = it->second;
     if (request->describe_arguments()) {
       for (const ttr::v1::Argument& a : response->task().arguments()) {
-        FakeAnnotate(language::ArgumentDescription(a.text()), true,
+        FakeAnnotate(language::ArgumentDescription(a.text()), !request->describe_without_vectors(),
                      response->add_argument_descriptions());
       }
     }
@@ -162,6 +163,7 @@ class FakeLanguage final : public ttr::v1::LanguageService::CallbackService {
   int parse_calls = 0;
   int annotate_calls = 0;
   ttr::v1::AnnotateRequest last_annotate;
+  ttr::v1::ParseInstructionRequest last_parse;
   std::vector<ttr::v1::AnnotateRequest> annotate_requests;  // Every call, in arrival order.
 };
 
