@@ -40,6 +40,18 @@ std::string CodeName(grpc::StatusCode code) {
   return i >= 0 && i < 17 ? kNames[i] : absl::StrCat(i);
 }
 
+constexpr char kRpcRequests[] = "ttr_rpc_requests_total";
+constexpr char kRpcRequestsHelp[] = "RPCs finished, by method and status code.";
+constexpr char kRpcLatency[] = "ttr_rpc_latency_seconds";
+constexpr char kRpcLatencyHelp[] = "RPC latency from arrival to status, by method and status code.";
+
+void RecordRpc(MetricRegistry* registry, const std::string& method, int code, double seconds) {
+  const MetricLabels labels = {{"method", method},
+                               {"code", CodeName(static_cast<grpc::StatusCode>(code))}};
+  registry->Counter(kRpcRequests, kRpcRequestsHelp, labels).Increment();
+  registry->Histogram(kRpcLatency, kRpcLatencyHelp, labels).Observe(seconds);
+}
+
 class RpcMetricsInterceptor : public grpc::experimental::Interceptor {
  public:
   RpcMetricsInterceptor(MetricRegistry* registry, std::string method)
@@ -48,15 +60,8 @@ class RpcMetricsInterceptor : public grpc::experimental::Interceptor {
   void Intercept(grpc::experimental::InterceptorBatchMethods* methods) override {
     if (methods->QueryInterceptionHookPoint(
             grpc::experimental::InterceptionHookPoints::PRE_SEND_STATUS)) {
-      const grpc::Status status = methods->GetSendStatus();
-      const MetricLabels labels = {{"method", method_}, {"code", CodeName(status.error_code())}};
-      registry_->Counter("ttr_rpc_requests_total", "RPCs finished, by method and status code.",
-                         labels)
-          .Increment();
-      registry_->Histogram("ttr_rpc_latency_seconds",
-                           "RPC latency from arrival to status, by method and status code.",
-                           labels)
-          .Observe(absl::ToDoubleSeconds(absl::Now() - start_));
+      RecordRpc(registry_, method_, methods->GetSendStatus().error_code(),
+                absl::ToDoubleSeconds(absl::Now() - start_));
     }
     methods->Proceed();
   }
@@ -238,6 +243,24 @@ CacheCounters::CacheCounters(const std::string& cache, MetricRegistry* registry)
   hits_ = &registry->Counter("ttr_cache_lookups_total", help, {{"cache", cache}, {"result", "hit"}});
   misses_ =
       &registry->Counter("ttr_cache_lookups_total", help, {{"cache", cache}, {"result", "miss"}});
+}
+
+RpcCounters::RpcCounters(MetricRegistry* registry, std::string method)
+    : registry_(registry), method_(std::move(method)) {
+  if (registry_ == nullptr) return;
+  const MetricLabels labels = {{"method", method_}, {"code", "OK"}};
+  ok_ = &registry_->Counter(kRpcRequests, kRpcRequestsHelp, labels);
+  ok_latency_ = &registry_->Histogram(kRpcLatency, kRpcLatencyHelp, labels);
+}
+
+void RpcCounters::Record(int code, double seconds) {
+  if (registry_ == nullptr) return;
+  if (code != 0) {
+    RecordRpc(registry_, method_, code, seconds);
+    return;
+  }
+  ok_->Increment();
+  ok_latency_->Observe(seconds);
 }
 
 }  // namespace common

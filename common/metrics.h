@@ -123,6 +123,21 @@ class MetricsEndpoint {
 std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>
 NewRpcMetricsInterceptorFactory(MetricRegistry* registry);
 
+// The same two metrics for one method's calls that reach its handler without
+// gRPC (ttr-stack's direct backends), so the stack's dashboards read as before.
+// The OK pair is looked up once; a null registry counts nothing. Thread-safe.
+class RpcCounters {
+ public:
+  RpcCounters(MetricRegistry* registry, std::string method);
+  void Record(int code, double seconds);  // `code`: the canonical status code.
+
+ private:
+  MetricRegistry* const registry_;
+  const std::string method_;
+  MetricCounter* ok_ = nullptr;
+  MetricHistogram* ok_latency_ = nullptr;
+};
+
 // Domain counters that the services bump in `registry`; a null registry counts nothing.
 // ttr_states_decided_total{state="AA"}: a grounding decided an ambiguity state.
 void CountStateDecided(MetricRegistry* registry, const std::string& state);

@@ -39,7 +39,8 @@ void DialogueServiceImpl::Ask(common::Stop stop, const ttr::v1::AskRequest& requ
       std::move(done), [this] {
         return absl::ResourceExhaustedError(absl::StrCat(
             "Ask: busy: ", options_.max_queued_large, " requests of more than ",
-            options_.inline_scene_regions, " scene regions are already waiting; retry after 200 ms"));
+            options_.inline_scene_regions,
+            " scene regions are already waiting; retry after 200 ms"));
       });
 }
 

@@ -149,7 +149,8 @@ void LanguageServiceImpl::Annotate(common::Stop stop, const ttr::v1::AnnotateReq
     return;
   }
   common::RunOnPool(
-      *large_batches_, [this, stop, &request, response] { return AnnotateAll(stop, request, response); },
+      *large_batches_,
+      [this, stop, &request, response] { return AnnotateAll(stop, request, response); },
       std::move(done), [this] {
         annotates_refused_.fetch_add(1);
         return absl::ResourceExhaustedError(absl::StrCat(

@@ -6,10 +6,13 @@
 // contract: the deadline (DEADLINE_EXCEEDED once it passed, as a gRPC client
 // sees it), cancellation (the handler's Stop sees CallContext::Cancel) and the
 // handler's status, named by the caller (downstream_call.h). The services must
-// outlive the backends; a null one leaves its backend unconnected.
+// outlive the backends; a null one leaves its backend unconnected. Each call
+// is counted in `metrics` (may be null) as the server counts its RPC
+// (ttr_rpc_requests_total, ttr_rpc_latency_seconds), so dashboards read alike.
 #ifndef TTR_SERVICES_STACK_LOCAL_BACKENDS_H_
 #define TTR_SERVICES_STACK_LOCAL_BACKENDS_H_
 
+#include "common/metrics.h"
 #include "services/captioning/captioning_service.h"
 #include "services/dialogue/dialogue_service.h"
 #include "services/grounding/grounding_service.h"
@@ -21,7 +24,8 @@ namespace stack {
 session::Backends LocalBackends(captioning::CaptioningServiceImpl* captioning,
                                 language::LanguageServiceImpl* language,
                                 grounding::GroundingServiceImpl* grounding,
-                                dialogue::DialogueServiceImpl* dialogue);
+                                dialogue::DialogueServiceImpl* dialogue,
+                                common::MetricRegistry* metrics = nullptr);
 
 }  // namespace stack
 

@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   session->Connect(
-      stack::LocalBackends(captioning.get(), language.get(), grounding.get(), dialogue.get()));
+      stack::LocalBackends(captioning.get(), language.get(), grounding.get(), dialogue.get(),
+                           &metrics));
   if (console != nullptr) session::AttachConsole(console.get(), **server);
   (*server)->SetServing(true);
   // The session service's health follows its store (Redis down -> NOT_SERVING).

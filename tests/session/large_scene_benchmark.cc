@@ -1,6 +1,6 @@
 // One cold Resolve (an Instruct whose scene's captions were never seen before)
 // against a real ttr-stack started as a child process on a free loopback port,
-// over 100 ... 10,000 regions of distinct captions (tests/session/distinct_scene.h).
+// over 10 ... 10,000 regions of distinct captions (tests/session/distinct_scene.h).
 // Reports wall time per turn, client side (what a robot waits), the server's
 // CPU time per turn (all threads, from /proc), errors and questions asked.
 //   build/bench/large_scene_benchmark      (TTR_BIN_DIR, default build/bin)
@@ -98,12 +98,12 @@ void BM_ColdInstructDistinctCaptions(benchmark::State& state) {
 }
 
 // Few iterations for the big scenes: a turn there takes hundreds of milliseconds.
-BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(100)->Iterations(30)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(200)->Iterations(20)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(500)->Iterations(10)->UseRealTime()->Unit(benchmark::kMillisecond);
+// Issue 15's curve: 10, 60, 250, 1,000, 2,500 and 10,000 regions.
+BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(10)->Iterations(30)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(60)->Iterations(30)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(250)->Iterations(20)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(1000)->Iterations(10)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(2000)->Iterations(5)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(5000)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(2500)->Iterations(5)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ColdInstructDistinctCaptions)->Arg(10000)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

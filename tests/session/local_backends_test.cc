@@ -7,12 +7,12 @@
 // the handler as over gRPC.
 #include "services/stack/local_backends.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "absl/strings/str_cat.h"
 #include "services/grounding/lexicon.h"
@@ -37,8 +37,8 @@ class LocalBackendsTest : public ::testing::Test {
     options.models_dir = ModelsDir();
     auto analyzer = language::Analyzer::Load(options);
     ASSERT_TRUE(analyzer.ok()) << analyzer.status() << " (scripts/build_models.sh)";
-    language_ = new language::LanguageServiceImpl(*std::move(analyzer),
-                                                  language::DefaultClassWeights());
+    language_ =
+        new language::LanguageServiceImpl(*std::move(analyzer), language::DefaultClassWeights());
     auto params = grounding::LoadParams("data/params/grounding.json");
     ASSERT_TRUE(params.ok()) << params.status();
     const language::Embeddings* vectors = &language_->analyzer().embeddings();
@@ -47,7 +47,8 @@ class LocalBackendsTest : public ::testing::Test {
         nullptr, grounding::GroundLimits{},
         std::shared_ptr<const language::Embeddings>(std::shared_ptr<void>(), vectors));
     dialogue_ = new dialogue::DialogueServiceImpl();
-    backends_ = new session::Backends(stack::LocalBackends(nullptr, language_, grounding_, dialogue_));
+    backends_ =
+        new session::Backends(stack::LocalBackends(nullptr, language_, grounding_, dialogue_));
   }
   static absl::Time Soon() { return absl::Now() + absl::Seconds(30); }
 
@@ -95,8 +96,9 @@ TEST_F(LocalBackendsTest, GroundingWithoutClassVectorsAnswersExactlyAsWithThem) 
       EXPECT_EQ(lean.argument().class_vectors_size(), 0);
       EXPECT_EQ(full.argument().class_vectors_size(), 4);
       EXPECT_LT(lean.ByteSizeLong() * 5, full.ByteSizeLong()) << "the vectors are most of it";
-      std::cout << regions << " regions, '" << argument << "': GroundRequest " << lean.ByteSizeLong()
-                << " bytes without class vectors, " << full.ByteSizeLong() << " with\n";
+      std::cout << regions << " regions, '" << argument << "': GroundRequest "
+                << lean.ByteSizeLong() << " bytes without class vectors, " << full.ByteSizeLong()
+                << " with\n";
       for (const char* variant : {"ttr", "swi", "avg", "meteor"}) {
         lean.set_variant(variant);
         full.set_variant(variant);
@@ -166,9 +168,9 @@ TEST_F(LocalBackendsTest, APassedDeadlineAndACancellationReachTheHandler) {
   ttr::v1::AnnotateRequest annotate;
   for (int i = 0; i < 40; ++i) annotate.add_phrases(absl::StrCat("a red cup number ", i));
   ttr::v1::AnnotateResponse annotated;
-  absl::Status s = Call("language.Annotate", backends_->language.get(),
-                        &session::LanguageBackend::Annotate, annotate, &annotated,
-                        absl::Now() - absl::Milliseconds(1));
+  absl::Status s =
+      Call("language.Annotate", backends_->language.get(), &session::LanguageBackend::Annotate,
+           annotate, &annotated, absl::Now() - absl::Milliseconds(1));
   EXPECT_EQ(s.code(), absl::StatusCode::kDeadlineExceeded) << s;
   EXPECT_EQ(s.message(), "language.Annotate: Deadline Exceeded");
   EXPECT_EQ(annotated.phrases_size(), 0);
@@ -181,8 +183,9 @@ TEST_F(LocalBackendsTest, APassedDeadlineAndACancellationReachTheHandler) {
   s = end.Wait();
   if (!s.ok()) {  // The pool may have run it before the cancel: then it simply succeeded.
     EXPECT_EQ(s.code(), absl::StatusCode::kCancelled) << s;
-    EXPECT_NE(s.message().find("language.Annotate: Annotate: cancelled by the caller; stopped after"),
-              std::string::npos)
+    EXPECT_NE(
+        s.message().find("language.Annotate: Annotate: cancelled by the caller; stopped after"),
+        std::string::npos)
         << s;
   }
   session::CallContext cancelled(Soon());
