@@ -2,6 +2,9 @@
 
 #include <arpa/inet.h>
 
+#include <tuple>
+#include <utility>
+
 #include <civetweb.h>
 #include <prometheus/text_serializer.h>
 
@@ -40,16 +43,22 @@ std::string CodeName(grpc::StatusCode code) {
   return i >= 0 && i < 17 ? kNames[i] : absl::StrCat(i);
 }
 
-constexpr char kRpcRequests[] = "ttr_rpc_requests_total";
-constexpr char kRpcRequestsHelp[] = "RPCs finished, by method and status code.";
-constexpr char kRpcLatency[] = "ttr_rpc_latency_seconds";
-constexpr char kRpcLatencyHelp[] = "RPC latency from arrival to status, by method and status code.";
+// The two metrics of one method and code (the literal names: the dashboard test
+// reads them from this file).
+std::pair<MetricCounter*, MetricHistogram*> RpcMetrics(MetricRegistry* registry,
+                                                      const MetricLabels& labels) {
+  return {&registry->Counter("ttr_rpc_requests_total", "RPCs finished, by method and status code.",
+                             labels),
+          &registry->Histogram("ttr_rpc_latency_seconds",
+                               "RPC latency from arrival to status, by method and status code.",
+                               labels)};
+}
 
 void RecordRpc(MetricRegistry* registry, const std::string& method, int code, double seconds) {
-  const MetricLabels labels = {{"method", method},
-                               {"code", CodeName(static_cast<grpc::StatusCode>(code))}};
-  registry->Counter(kRpcRequests, kRpcRequestsHelp, labels).Increment();
-  registry->Histogram(kRpcLatency, kRpcLatencyHelp, labels).Observe(seconds);
+  const auto [requests, latency] = RpcMetrics(
+      registry, {{"method", method}, {"code", CodeName(static_cast<grpc::StatusCode>(code))}});
+  requests->Increment();
+  latency->Observe(seconds);
 }
 
 class RpcMetricsInterceptor : public grpc::experimental::Interceptor {
@@ -248,9 +257,7 @@ CacheCounters::CacheCounters(const std::string& cache, MetricRegistry* registry)
 RpcCounters::RpcCounters(MetricRegistry* registry, std::string method)
     : registry_(registry), method_(std::move(method)) {
   if (registry_ == nullptr) return;
-  const MetricLabels labels = {{"method", method_}, {"code", "OK"}};
-  ok_ = &registry_->Counter(kRpcRequests, kRpcRequestsHelp, labels);
-  ok_latency_ = &registry_->Histogram(kRpcLatency, kRpcLatencyHelp, labels);
+  std::tie(ok_, ok_latency_) = RpcMetrics(registry_, {{"method", method_}, {"code", "OK"}});
 }
 
 void RpcCounters::Record(int code, double seconds) {
