@@ -2,6 +2,9 @@
 
 #include <arpa/inet.h>
 
+#include <tuple>
+#include <utility>
+
 #include <civetweb.h>
 #include <prometheus/text_serializer.h>
 
@@ -40,6 +43,24 @@ std::string CodeName(grpc::StatusCode code) {
   return i >= 0 && i < 17 ? kNames[i] : absl::StrCat(i);
 }
 
+// The two metrics of one method and code (the literal names: the dashboard test
+// reads them from this file).
+std::pair<MetricCounter*, MetricHistogram*> RpcMetrics(MetricRegistry* registry,
+                                                      const MetricLabels& labels) {
+  return {&registry->Counter("ttr_rpc_requests_total", "RPCs finished, by method and status code.",
+                             labels),
+          &registry->Histogram("ttr_rpc_latency_seconds",
+                               "RPC latency from arrival to status, by method and status code.",
+                               labels)};
+}
+
+void RecordRpc(MetricRegistry* registry, const std::string& method, int code, double seconds) {
+  const auto [requests, latency] = RpcMetrics(
+      registry, {{"method", method}, {"code", CodeName(static_cast<grpc::StatusCode>(code))}});
+  requests->Increment();
+  latency->Observe(seconds);
+}
+
 class RpcMetricsInterceptor : public grpc::experimental::Interceptor {
  public:
   RpcMetricsInterceptor(MetricRegistry* registry, std::string method)
@@ -48,15 +69,8 @@ class RpcMetricsInterceptor : public grpc::experimental::Interceptor {
   void Intercept(grpc::experimental::InterceptorBatchMethods* methods) override {
     if (methods->QueryInterceptionHookPoint(
             grpc::experimental::InterceptionHookPoints::PRE_SEND_STATUS)) {
-      const grpc::Status status = methods->GetSendStatus();
-      const MetricLabels labels = {{"method", method_}, {"code", CodeName(status.error_code())}};
-      registry_->Counter("ttr_rpc_requests_total", "RPCs finished, by method and status code.",
-                         labels)
-          .Increment();
-      registry_->Histogram("ttr_rpc_latency_seconds",
-                           "RPC latency from arrival to status, by method and status code.",
-                           labels)
-          .Observe(absl::ToDoubleSeconds(absl::Now() - start_));
+      RecordRpc(registry_, method_, methods->GetSendStatus().error_code(),
+                absl::ToDoubleSeconds(absl::Now() - start_));
     }
     methods->Proceed();
   }
@@ -238,6 +252,22 @@ CacheCounters::CacheCounters(const std::string& cache, MetricRegistry* registry)
   hits_ = &registry->Counter("ttr_cache_lookups_total", help, {{"cache", cache}, {"result", "hit"}});
   misses_ =
       &registry->Counter("ttr_cache_lookups_total", help, {{"cache", cache}, {"result", "miss"}});
+}
+
+RpcCounters::RpcCounters(MetricRegistry* registry, std::string method)
+    : registry_(registry), method_(std::move(method)) {
+  if (registry_ == nullptr) return;
+  std::tie(ok_, ok_latency_) = RpcMetrics(registry_, {{"method", method_}, {"code", "OK"}});
+}
+
+void RpcCounters::Record(int code, double seconds) {
+  if (registry_ == nullptr) return;
+  if (code != 0) {
+    RecordRpc(registry_, method_, code, seconds);
+    return;
+  }
+  ok_->Increment();
+  ok_latency_->Observe(seconds);
 }
 
 }  // namespace common
