@@ -82,4 +82,16 @@ std::vector<std::string> Tokenize(absl::string_view input) {
   return tokens;
 }
 
+std::string JoinTokens(const std::vector<std::string>& tokens) {
+  std::string out;
+  for (const std::string& t : tokens) {
+    const bool attaches = t == "n't" || (!t.empty() && t[0] == '\'') ||
+                          (t.size() == 1 && absl::string_view(",.!?;:").find(t[0]) !=
+                                                absl::string_view::npos);
+    if (!out.empty() && !attaches) out += ' ';
+    out += t;
+  }
+  return out;
+}
+
 }  // namespace lexicon

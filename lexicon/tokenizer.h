@@ -17,6 +17,10 @@ namespace lexicon {
 // Other punctuation (quotes, brackets) is dropped. Never fails.
 std::vector<std::string> Tokenize(absl::string_view text);
 
+// Tokens back into text for a sentence: spaces between words, clitics ("'s", "n't",
+// "'m", ...) and , . ! ? ; : joined to the word before ("grandma" "'s" -> "grandma's").
+std::string JoinTokens(const std::vector<std::string>& tokens);
+
 }  // namespace lexicon
 
 #endif  // TTR_LEXICON_TOKENIZER_H_

@@ -11,6 +11,7 @@
 #include "absl/strings/str_join.h"
 #include "services/dialogue/geometry.h"
 #include "services/dialogue/option_labels.h"
+#include "lexicon/tokenizer.h"
 #include "services/dialogue/text.h"
 
 namespace dialogue {
@@ -42,12 +43,17 @@ std::string WithArticle(const std::string& phrase) {
 // steak knife"): what an ANF or AM question says the robot is unsure of.
 std::string ModifierWords(const common::AnnotatedPhrase& argument, const std::string& head) {
   std::vector<std::string> words;
+  bool kept_previous = false;
   for (const std::string& t : Tokenize(argument.text)) {
-    if (IsFunctionWord(t) || IsSpatialPreposition(t) || t == "to" || t == "for") continue;
-    if (t == head || Singular(t) == Singular(head)) continue;
-    words.push_back(t);
+    // A possessive stays on the word it belongs to ("grandma" "'s"; a clitic typed
+    // apart, "grandma 's", tokenizes as "s").
+    const bool possessive = (t == "'s" || t == "s") && kept_previous;
+    kept_previous = possessive ||
+                    !(IsFunctionWord(t) || IsSpatialPreposition(t) || t == "to" ||
+                      t == "for" || t == head || Singular(t) == Singular(head));
+    if (kept_previous) words.push_back(possessive ? "'s" : t);
   }
-  return absl::StrJoin(words, " ");
+  return lexicon::JoinTokens(words);  // "grandma's", not "grandma 's".
 }
 
 std::string NounPhrase(const std::vector<Attribute>& attributes, const std::string& head) {

@@ -181,6 +181,15 @@ TEST(QuestionTest, AttributeNotFoundAsksAboutTheArgumentsAttribute) {
             "I found a plastic bottle; I can't see whether it's green. Should I go ahead?");
 }
 
+TEST(QuestionTest, AModifierWithAPossessiveKeepsItsApostrophe) {
+  // The argument's only modifier is a possessive: the question writes it as a word.
+  std::vector<Candidate> c = {Cand("a gold watch", 80)};
+  EXPECT_EQ(Text(Input(State::kANF, "grandma's watch", c, 2)),
+            "I found a gold watch; I can't see whether it's grandma's. Should I go ahead?");
+  EXPECT_EQ(Text(Input(State::kANF, "grandma 's watch", c, 2)),  // The clitic typed apart.
+            "I found a gold watch; I can't see whether it's grandma's. Should I go ahead?");
+}
+
 TEST(QuestionTest, NotFoundNamesTheArgument) {
   EXPECT_EQ(Text(Input(State::kNF, "the red cup", {}, 0)),
             "I can't find any red cup. What should I do?");

@@ -46,3 +46,13 @@ TEST(TokenizerTest, KeepsNonAsciiBytesInsideWords) {
 
 }  // namespace
 }  // namespace lexicon
+
+TEST(TokenizerTest, JoinTokensPutsCliticsAndPunctuationBackOnTheirWord) {
+  EXPECT_EQ(lexicon::JoinTokens(lexicon::Tokenize("grandma's watch")), "grandma's watch");
+  EXPECT_EQ(lexicon::JoinTokens(lexicon::Tokenize("I don't know, maybe")), "i don't know, maybe");
+  EXPECT_EQ(lexicon::JoinTokens({}), "");
+  for (const char* text : {"the kids' toys", "it's the one i'm after!", "red cup"}) {
+    const std::vector<std::string> tokens = lexicon::Tokenize(text);
+    EXPECT_EQ(lexicon::Tokenize(lexicon::JoinTokens(tokens)), tokens) << text;
+  }
+}

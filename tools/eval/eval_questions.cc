@@ -54,8 +54,12 @@ std::vector<std::string> QuestionTextProblems(const std::string& text,
   for (size_t i = 1; i < words.size(); ++i) {
     const bool punct = words[i].size() == 1 && !absl::ascii_isalnum(words[i][0]);
     if (!punct && words[i] == words[i - 1]) problems.push_back("repeated word '" + words[i] + "'");
-    // An empty slot: "I can't tell if it's ." or "the ?".
-    if (punct && (words[i - 1] == "'s" || words[i - 1] == "the" || words[i - 1] == "a" ||
+    // An empty slot: "I can't tell if it's ." or "the ?" (a possessive, "whether it's
+    // grandma's.", is not one: "'s" is "is" only after it/that/there/what).
+    const bool is_clitic = words[i - 1] == "'s" && i >= 2 &&
+                           (words[i - 2] == "it" || words[i - 2] == "that" ||
+                            words[i - 2] == "there" || words[i - 2] == "what");
+    if (punct && (is_clitic || words[i - 1] == "the" || words[i - 1] == "a" ||
                   words[i - 1] == "an" || words[i - 1] == "of" || words[i - 1] == "with")) {
       problems.push_back("empty slot before '" + words[i] + "'");
     }
