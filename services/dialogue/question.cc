@@ -90,26 +90,33 @@ bool MatchesAny(const Attribute& wanted, const std::vector<Attribute>& seen) {
 }
 
 // True when a captioner unsure of the object's name captioned one of the candidate's
-// regions' boxes (to the pixel) with another object too ("a white cow" on the box of
-// "a white horse"): the question then says it only looks like one. One pass over the
-// scene with a hash set of the boxes, and at most kMaxSameBoxReads captions read, so
-// scenes of 10,000 regions cost little.
+// boxes (to the pixel) twice, naming two different kinds of object ("a white cow" and
+// "a white horse" on one box): the question then says it only looks like one. One
+// region per box, or names of one kind (synonyms, a hypernym: "car" / "vehicle", as
+// people's region descriptions of one object often are), say nothing of the sort.
+// One pass over the scene with a set of the boxes, and at most kMaxSameBoxReads
+// captions read, so scenes of 10,000 regions cost little.
 bool NameIsUncertain(const Candidate& c, const std::vector<Region>& scene) {
   constexpr int kMaxSameBoxReads = 64;
+  using BoxKey = std::array<long, 4>;
   auto key = [](const Box& b) {
-    return std::array<long, 4>{std::lround(b.x), std::lround(b.y), std::lround(b.w),
-                               std::lround(b.h)};
+    return BoxKey{std::lround(b.x), std::lround(b.y), std::lround(b.w), std::lround(b.h)};
   };
-  std::set<std::array<long, 4>> boxes;
+  std::map<BoxKey, std::vector<std::string>> heads;  // The candidate's boxes -> names on them.
   for (int m : c.region_indices) {
-    if (m >= 0 && m < static_cast<int>(scene.size())) boxes.insert(key(scene[m].box));
+    if (m >= 0 && m < static_cast<int>(scene.size())) heads[key(scene[m].box)];
   }
-  if (boxes.empty()) return false;
+  if (heads.empty()) return false;
   int reads = 0;
   for (const Region& r : scene) {
-    if (boxes.count(key(r.box)) == 0) continue;
-    const std::string head = ReadDescription(r.caption).object_head;
-    if (!head.empty() && Singular(head) != Singular(c.object_head)) return true;
+    auto it = heads.find(key(r.box));
+    if (it == heads.end()) continue;
+    const std::string head = Singular(ReadDescription(r.caption).object_head);
+    if (head.empty()) continue;
+    for (const std::string& other : it->second) {
+      if (!SameObject(head, other)) return true;
+    }
+    it->second.push_back(head);
     if (++reads >= kMaxSameBoxReads) break;
   }
   return false;

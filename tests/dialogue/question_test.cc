@@ -67,6 +67,22 @@ TEST(QuestionTest, UncertainNameSaysItLooksLikeOne) {
   EXPECT_EQ(Text(in), "I see a white horse. Should I continue?");
 }
 
+// People's descriptions of one object name it several ways (a cup, a mug), on its own
+// box or on one box: that is no doubt about the name.
+TEST(QuestionTest, OneObjectDescribedWithSynonymsIsNotAnUncertainName) {
+  Candidate cup = Cand("a red cup", 100, 100, 60, 80);
+  cup.region_indices = {0, 1};
+  AskInput in = Input(State::kIMA, "the cup", {cup});
+  in.scene_regions = {{{100, 100, 60, 80}, "a red cup"},
+                      {{101, 99, 58, 82}, "a small red bowl"},  // Its own box: no guess.
+                      {{300, 100, 50, 50}, "a laptop"}};
+  EXPECT_EQ(Text(in), "I see a red cup. Should I continue?");
+  in.scene_regions[1] = {{100, 100, 60, 80}, "a red mug"};  // Same box, a synonym.
+  EXPECT_EQ(Text(in), "I see a red cup. Should I continue?");
+  in.scene_regions[1] = {{100, 100, 60, 80}, "a red bowl"};  // Same box, another object.
+  EXPECT_EQ(Text(in), "I see something that looks like a red cup. Should I continue?");
+}
+
 TEST(QuestionTest, AmbiguousAttributeListsCandidatesByTheirAttributes) {
   std::vector<Candidate> c = {Cand("a red cup", 80), Cand("a white cup", 300)};
   EXPECT_EQ(Text(Input(State::kAA, "the cup", c, 0)),
