@@ -108,6 +108,14 @@ absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::Resolv
     ttr::v1::ResolveResponse response = BuildResponse(s, t.say);
     s.set_last_request(request_bytes);
     *s.mutable_last_response() = response;
+    // A caller whose deadline passed has been told DEADLINE_EXCEEDED: storing the turn
+    // now would advance the session behind its back (its retry would be out of order).
+    if (absl::Now() >= deadline) {
+      return absl::DeadlineExceededError(absl::StrCat(
+          "robot ", robot, ": the turn's deadline passed before it could be stored (the turn's "
+          "deadline: --session_backend_timeout=", absl::FormatDuration(options_.backend_timeout),
+          " from its arrival, or the client's if sooner; nothing was stored)"));
+    }
     TTR_ASSIGN_OR_RETURN(bool written,
                          CountStoreFailure(store_->CompareAndSet(robot, current, s), "put", options_.metrics));
     if (written) {

@@ -105,8 +105,14 @@ TEST_F(BoundedWorkTest, SmallTurnsCompleteWhileALargeTurnIsInFlightAndMoreLargeO
 }
 
 TEST_F(BoundedWorkTest, ATurnStopsAtItsDeadlineAndFreesItsLargeTurnSlot) {
-  const grpc::Status late = Resolve(Instruct("big-1", 200), absl::Milliseconds(300));
-  EXPECT_EQ(late.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED);
+  auto pending = std::async(std::launch::async, [&] {
+    return Resolve(Instruct("big-1", 200), absl::Milliseconds(300));
+  });
+  // The turn is waiting in Annotate (held by the fake) when its deadline passes.
+  const bool held = WaitForHeld(1);
+  const grpc::Status late = pending.get();
+  ASSERT_TRUE(held) << "the large turn never reached Annotate: " << late.error_message();
+  EXPECT_EQ(late.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED) << late.error_message();
   // The worker gave up at the deadline: the slot is free for the next large turn.
   // (The client may see its deadline a moment before the server's worker does.)
   h_.language.ReleaseHeld();
@@ -117,12 +123,20 @@ TEST_F(BoundedWorkTest, ATurnStopsAtItsDeadlineAndFreesItsLargeTurnSlot) {
     absl::SleepFor(absl::Milliseconds(50));
   }
   EXPECT_TRUE(next.ok()) << next.error_message();
-  // Nothing was stored for the late turn: the robot starts at turn 0 again.
+  // The late turn was applied whole or not at all. Usually nothing was stored (the
+  // worker stopped at the deadline; the resolver also refuses to store after it), but a
+  // turn stored just before the deadline can reach the client after it, so a robot that
+  // saw DEADLINE_EXCEEDED asks GetSession (its turn number) before it retries.
   grpc::ClientContext c;
   GetSessionRequest get;
   get.set_robot_id("big-1");
   SessionInfo info;
-  EXPECT_EQ(h_.stub->GetSession(&c, get, &info).error_code(), grpc::StatusCode::NOT_FOUND);
+  const grpc::Status got = h_.stub->GetSession(&c, get, &info);
+  if (got.ok()) {
+    EXPECT_EQ(info.turn(), 1) << info.DebugString();
+  } else {
+    EXPECT_EQ(got.error_code(), grpc::StatusCode::NOT_FOUND) << got.error_message();
+  }
 }
 
 TEST_F(BoundedWorkTest, AQuestionOffersTheBest64CandidatesNeverTheDialogueLimitError) {
