@@ -80,6 +80,13 @@ absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::Resolv
         "robot ", robot, ": the turn's deadline passed before it could start (the server is "
         "busy); nothing was applied"));
   }
+  // DEADLINE_EXCEEDED for `what`, saying what the turn's deadline was.
+  auto deadline_error = [this](absl::string_view what, absl::string_view outcome) {
+    return absl::DeadlineExceededError(absl::StrCat(
+        what, " (the turn's deadline: --session_backend_timeout=",
+        absl::FormatDuration(options_.backend_timeout),
+        " from its arrival, or the client's if sooner; nothing was ", outcome, ")"));
+  };
   const absl::Time start = clock_->Now();
   const std::string request_bytes = request.SerializeAsString();
   for (int attempt = 0; attempt <= options_.max_store_retries; ++attempt) {
@@ -94,12 +101,7 @@ absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::Resolv
     t.deadline = deadline;
     if (stored) t.s = std::move(*stored);
     if (absl::Status applied = runner_.Apply(request, t); !applied.ok()) {
-      if (absl::IsDeadlineExceeded(applied)) {  // Say what the deadline was; nothing is stored.
-        return absl::DeadlineExceededError(absl::StrCat(
-            applied.message(), " (the turn's deadline: --session_backend_timeout=",
-            absl::FormatDuration(options_.backend_timeout),
-            " from its arrival, or the client's if sooner; nothing was applied)"));
-      }
+      if (absl::IsDeadlineExceeded(applied)) return deadline_error(applied.message(), "applied");
       return applied;
     }
 
@@ -111,10 +113,9 @@ absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::Resolv
     // A caller whose deadline passed has been told DEADLINE_EXCEEDED: storing the turn
     // now would advance the session behind its back (its retry would be out of order).
     if (absl::Now() >= deadline) {
-      return absl::DeadlineExceededError(absl::StrCat(
-          "robot ", robot, ": the turn's deadline passed before it could be stored (the turn's "
-          "deadline: --session_backend_timeout=", absl::FormatDuration(options_.backend_timeout),
-          " from its arrival, or the client's if sooner; nothing was stored)"));
+      return deadline_error(
+          absl::StrCat("robot ", robot, ": the turn's deadline passed before it could be stored"),
+          "stored");
     }
     TTR_ASSIGN_OR_RETURN(bool written,
                          CountStoreFailure(store_->CompareAndSet(robot, current, s), "put", options_.metrics));
