@@ -102,6 +102,10 @@ struct Backends {
   std::unique_ptr<LanguageBackend> language;
   std::unique_ptr<GroundingBackend> grounding;
   std::unique_ptr<DialogueBackend> dialogue;
+  // True when no call waits on the network (ttr-stack's direct calls): the
+  // session may then run small turns on gRPC's callback thread
+  // (SessionServiceOptions::inline_turns).
+  bool direct = false;
 };
 
 // All four as gRPC stubs over one channel (tests' in-process servers).

@@ -20,6 +20,7 @@ class InMemorySessionStore final : public SessionStore {
                                      const ttr::v1::StoredSession& session) override;
   absl::StatusOr<bool> Delete(const std::string& robot_id) override;
   absl::StatusOr<SessionPage> List(int page_size, const std::string& page_token) override;
+  bool InProcess() const override { return true; }
 
  private:
   struct Entry {

@@ -45,6 +45,11 @@ ABSL_FLAG(std::string, session_map, "data/maps/home.json",
           "Deployment map (named areas with aliases and coordinates). Env: TTR_SESSION_MAP");
 ABSL_FLAG(int, session_workers, 8,
           "Threads that run Resolve turns (each blocks on downstream calls). Env: TTR_SESSION_WORKERS");
+ABSL_FLAG(int, session_inline_turns, 2,
+          "ttr-stack with the memory store: small turns (no image, at most 250 regions) run at "
+          "once on gRPC's callback threads, at most this many at a time, instead of handing over "
+          "to a worker (0 = always a worker; ignored where turns wait on the network: ttr-session, "
+          "the Redis store). Env: TTR_SESSION_INLINE_TURNS");
 ABSL_FLAG(int, session_max_questions, 4,
           "Questions per conversation before it is aborted. Env: TTR_SESSION_MAX_QUESTIONS");
 ABSL_FLAG(int, session_annotation_cache, 8192,
@@ -90,6 +95,11 @@ absl::StatusOr<std::unique_ptr<SessionServiceImpl>> NewServiceFromFlags(
     return absl::InvalidArgumentError(absl::StrCat(
         "session_max_large_turns: must be in [1, --session_workers=", options.worker_threads,
         "] (got ", options.max_large_turns, ")"));
+  }
+  options.inline_turns = absl::GetFlag(FLAGS_session_inline_turns);
+  if (options.inline_turns < 0 || options.inline_turns > 64) {
+    return absl::InvalidArgumentError(absl::StrCat("session_inline_turns: must be in [0, 64] (got ",
+                                                   options.inline_turns, ")"));
   }
   options.large_turn_regions = absl::GetFlag(FLAGS_session_large_turn_regions);
   if (options.large_turn_regions < 1) {

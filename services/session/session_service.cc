@@ -57,6 +57,9 @@ SessionServiceImpl::~SessionServiceImpl() { pool_.reset(); }
 
 void SessionServiceImpl::Connect(Backends backends) {
   backends_ = std::move(backends);
+  if (options_.inline_turns > 0 && backends_.direct && store_->InProcess()) {
+    inline_turns_ = std::make_unique<common::ConcurrencyLimit>(options_.inline_turns);
+  }
   resolver_ = std::make_unique<Resolver>(options_.resolver, &backends_, store_.get(), &map_, clock_);
 }
 
@@ -71,11 +74,21 @@ bool IsLarge(const ttr::v1::ResolveRequest& request, int regions) {
   return !scene->has_regions() || scene->regions().regions_size() > regions;
 }
 
+// Runs work() and releases `slot` when done (also when work() throws).
+template <typename Work>
+absl::Status RunHolding(common::ConcurrencyLimit* slot, Work& work) {
+  struct Release {
+    common::ConcurrencyLimit* slot;
+    ~Release() { slot->Release(); }
+  } release{slot};
+  return work();
+}
+
 }  // namespace
 
 template <typename Work>
 grpc::ServerUnaryReactor* SessionServiceImpl::OnPool(grpc::CallbackServerContext* context,
-                                                     Work work, bool large) {
+                                                     Work work, bool large, bool small) {
   grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
   if (resolver_ == nullptr) {
     reactor->Finish(common::ToGrpcStatus(
@@ -88,6 +101,10 @@ grpc::ServerUnaryReactor* SessionServiceImpl::OnPool(grpc::CallbackServerContext
         absl::StrCat("session service: busy: ", what, "; retry after ", options_.retry_after_ms,
                      " ms"))));
   };
+  if (small && inline_turns_ != nullptr && inline_turns_->TryAcquire()) {
+    reactor->Finish(common::ToGrpcStatus(RunHolding(inline_turns_.get(), work)));
+    return reactor;
+  }
   if (large && !large_turns_.TryAcquire()) {
     busy(absl::StrCat(options_.max_large_turns, " large turns (an image, or more than ",
                       options_.large_turn_regions, " regions) are already running"));
@@ -126,7 +143,8 @@ grpc::ServerUnaryReactor* SessionServiceImpl::Resolve(grpc::CallbackServerContex
         if (r.ok()) response->Swap(&*r);
         return r.status();
       },
-      IsLarge(*request, options_.large_turn_regions));
+      IsLarge(*request, options_.large_turn_regions),
+      !IsLarge(*request, options_.inline_turn_regions));
 }
 
 grpc::ServerUnaryReactor* SessionServiceImpl::GetSession(

@@ -1,7 +1,9 @@
 // gRPC adapter for ttr.v1.SessionService. Handlers validate the request and hand
 // the work to a bounded worker pool, where the Resolver runs the turn with
 // blocking downstream calls; the reactor is finished from the worker, so gRPC's
-// callback threads never block (no deadlock through in-process channels).
+// callback threads never wait on the network (no deadlock through in-process
+// channels). In ttr-stack, where nothing in a turn waits on the network, a few
+// small turns at a time run on the callback thread itself (inline_turns).
 // Thread-safe once Connect() has been called.
 #ifndef TTR_SERVICES_SESSION_SESSION_SERVICE_H_
 #define TTR_SERVICES_SESSION_SESSION_SERVICE_H_
@@ -34,6 +36,14 @@ struct SessionServiceOptions {
   int large_turn_regions = 1000;
   // Suggested wait (ms) in a busy answer, also sent as trailer retry-after-ms. Default 500.
   int retry_after_ms = 500;
+  // Small turns (no image, at most inline_turn_regions regions) running at once
+  // on gRPC's callback thread instead of the pool, which saves the two thread
+  // switches of a hand-over; more wait for the pool as usual. Only when nothing
+  // in a turn waits on the network: direct backends (Backends::direct, ttr-stack)
+  // and an in-process store; otherwise every turn goes to the pool. 0 = never.
+  int inline_turns = 0;
+  // Regions above which a turn always goes to the pool. Default 250.
+  int inline_turn_regions = 250;
 };
 
 // Checks a Resolve request: robot id, turn number, turn kind, texts and scenes.
@@ -73,7 +83,7 @@ class SessionServiceImpl final : public ttr::v1::SessionService::CallbackService
   // Runs `work` (returns absl::Status) on the pool and finishes the call with it.
   template <typename Work>
   grpc::ServerUnaryReactor* OnPool(grpc::CallbackServerContext* context, Work work,
-                                   bool large = false);
+                                   bool large = false, bool small = false);
 
   const SessionServiceOptions options_;
   std::unique_ptr<SessionStore> store_;
@@ -82,6 +92,8 @@ class SessionServiceImpl final : public ttr::v1::SessionService::CallbackService
   Backends backends_;
   std::unique_ptr<Resolver> resolver_;
   common::ConcurrencyLimit large_turns_;
+  // Small turns running on callback threads now; null when they may not (set by Connect).
+  std::unique_ptr<common::ConcurrencyLimit> inline_turns_;
   std::unique_ptr<common::WorkerPool> pool_;  // Last: joined first on destruction.
 };
 

@@ -80,6 +80,8 @@ class SessionStore {
   // OK when the backend answers; UNAVAILABLE naming the store (never its
   // address) when it does not. The memory store is always reachable.
   virtual absl::Status Ping() { return absl::OkStatus(); }
+  // True when no call waits on the network (the memory store).
+  virtual bool InProcess() const { return false; }
 };
 
 // Builds the store that options.backend names. INVALID_ARGUMENT for an unknown

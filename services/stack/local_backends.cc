@@ -136,6 +136,7 @@ session::Backends LocalBackends(captioning::CaptioningServiceImpl* captioning,
   if (language != nullptr) b.language = std::make_unique<LocalLanguage>(language, metrics);
   if (grounding != nullptr) b.grounding = std::make_unique<LocalGrounding>(grounding, metrics);
   if (dialogue != nullptr) b.dialogue = std::make_unique<LocalDialogue>(dialogue, metrics);
+  b.direct = true;
   return b;
 }
 

@@ -8,7 +8,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "absl/flags/declare.h"
+#include "absl/flags/flag.h"
+#include "services/session/service_factory.h"
 #include "tests/session/fake_backends.h"
+
+ABSL_DECLARE_FLAG(int, session_inline_turns);
 
 namespace {
 
@@ -197,6 +202,19 @@ TEST(SessionCapsTest, TheMemoryStoreRefusesAWritePastItsByteCap) {
   EXPECT_THAT(std::string(over.status().message()), HasSubstr("--session_max_store_bytes"));
   ASSERT_TRUE((*store)->Delete("r1").value());
   EXPECT_TRUE((*store)->CompareAndSet("r2", 0, s).value());
+}
+
+TEST(SessionFlagsTest, InlineTurnsOutsideItsRangeIsRefusedNamingTheFlagAndTheRange) {
+  for (int bad : {-1, 65}) {
+    absl::SetFlag(&FLAGS_session_inline_turns, bad);
+    auto service = session::NewServiceFromFlags(nullptr);
+    EXPECT_EQ(service.status().code(), absl::StatusCode::kInvalidArgument) << bad;
+    EXPECT_THAT(std::string(service.status().message()),
+                HasSubstr("session_inline_turns: must be in [0, 64] (got " + std::to_string(bad)));
+  }
+  absl::SetFlag(&FLAGS_session_inline_turns, 0);
+  EXPECT_TRUE(session::NewServiceFromFlags(nullptr).ok());
+  absl::SetFlag(&FLAGS_session_inline_turns, 2);
 }
 
 }  // namespace
