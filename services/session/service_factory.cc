@@ -46,10 +46,10 @@ ABSL_FLAG(std::string, session_map, "data/maps/home.json",
 ABSL_FLAG(int, session_workers, 8,
           "Threads that run Resolve turns (each blocks on downstream calls). Env: TTR_SESSION_WORKERS");
 ABSL_FLAG(int, session_inline_turns, 2,
-          "ttr-stack with the memory store: small turns (no image, at most 250 regions) run at "
-          "once on gRPC's callback threads, at most this many at a time, instead of handing over "
-          "to a worker (0 = always a worker; ignored where turns wait on the network: ttr-session, "
-          "the Redis store). Env: TTR_SESSION_INLINE_TURNS");
+          "ttr-stack with the memory store: while fewer than this many turns are running or "
+          "waiting, a small turn (no image, at most 250 regions) runs at once on gRPC's callback "
+          "thread instead of handing over to a worker (0 = always a worker; ignored where turns "
+          "wait on the network: ttr-session, the Redis store). Env: TTR_SESSION_INLINE_TURNS");
 ABSL_FLAG(int, session_max_questions, 4,
           "Questions per conversation before it is aborted. Env: TTR_SESSION_MAX_QUESTIONS");
 ABSL_FLAG(int, session_annotation_cache, 8192,

@@ -8,6 +8,7 @@
 #ifndef TTR_SERVICES_SESSION_SESSION_SERVICE_H_
 #define TTR_SERVICES_SESSION_SESSION_SERVICE_H_
 
+#include <atomic>
 #include <memory>
 
 #include "absl/status/status.h"
@@ -36,11 +37,13 @@ struct SessionServiceOptions {
   int large_turn_regions = 1000;
   // Suggested wait (ms) in a busy answer, also sent as trailer retry-after-ms. Default 500.
   int retry_after_ms = 500;
-  // Small turns (no image, at most inline_turn_regions regions) running at once
-  // on gRPC's callback thread instead of the pool, which saves the two thread
-  // switches of a hand-over; more wait for the pool as usual. Only when nothing
-  // in a turn waits on the network: direct backends (Backends::direct, ttr-stack)
-  // and an in-process store; otherwise every turn goes to the pool. 0 = never.
+  // While fewer than this many turns are running or waiting, a small turn (no
+  // image, at most inline_turn_regions regions) runs at once on gRPC's callback
+  // thread instead of the pool, which saves the two thread switches of a
+  // hand-over on a lightly loaded server; under load every turn queues for the
+  // pool as usual. Only when nothing in a turn waits on the network: direct
+  // backends (Backends::direct, ttr-stack) and an in-process store; otherwise
+  // every turn goes to the pool. 0 = never.
   int inline_turns = 0;
   // Regions above which a turn always goes to the pool. Default 250.
   int inline_turn_regions = 250;
@@ -92,8 +95,10 @@ class SessionServiceImpl final : public ttr::v1::SessionService::CallbackService
   Backends backends_;
   std::unique_ptr<Resolver> resolver_;
   common::ConcurrencyLimit large_turns_;
-  // Small turns running on callback threads now; null when they may not (set by Connect).
-  std::unique_ptr<common::ConcurrencyLimit> inline_turns_;
+  // Whether small turns may run on callback threads (set by Connect), and the
+  // turns running or waiting now.
+  bool inline_allowed_ = false;
+  std::atomic<int> turns_in_flight_{0};
   std::unique_ptr<common::WorkerPool> pool_;  // Last: joined first on destruction.
 };
 
