@@ -44,6 +44,47 @@ int WorkerPool::queued() {
   return static_cast<int>(queue_.size());
 }
 
+namespace {
+
+// What the caller of RunShared and its helpers share; a helper may start after
+// the caller returned, then it finds nothing left and only touches this.
+struct SharedRun {
+  std::atomic<int> next{0};
+  int n = 0;
+  const std::function<void(int)>* fn = nullptr;  // Valid while finished < n.
+  absl::Mutex mu;
+  int finished ABSL_GUARDED_BY(mu) = 0;
+
+  void Work() {
+    int ran = 0;
+    for (int i = next.fetch_add(1); i < n; i = next.fetch_add(1)) {
+      (*fn)(i);
+      ++ran;
+    }
+    if (ran > 0) {
+      absl::MutexLock lock(&mu);
+      finished += ran;
+    }
+  }
+};
+
+}  // namespace
+
+void RunShared(WorkerPool& pool, int n, int helpers, const std::function<void(int)>& fn) {
+  if (n <= 0) return;
+  auto run = std::make_shared<SharedRun>();
+  run->n = n;
+  run->fn = &fn;
+  for (int h = 0; h < std::min(helpers, n - 1); ++h) {
+    if (!pool.Submit([run] { run->Work(); })) break;
+  }
+  run->Work();
+  absl::MutexLock lock(&run->mu);
+  run->mu.Await(absl::Condition(
+      +[](SharedRun* r) ABSL_NO_THREAD_SAFETY_ANALYSIS { return r->finished == r->n; },
+      run.get()));
+}
+
 void WorkerPool::Run() {
   while (true) {
     std::function<void()> task;

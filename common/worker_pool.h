@@ -70,6 +70,13 @@ class ConcurrencyLimit {
 
 namespace common {
 
+// Runs fn(0) ... fn(n - 1), each once, and returns when all have run: the
+// calling thread and whichever of `pool`'s workers are free take the next index
+// until none is left (up to `helpers` workers are asked). Never waits for a
+// queued helper: if the pool is busy, the caller runs every index itself. fn
+// must be safe to call from several threads at once.
+void RunShared(WorkerPool& pool, int n, int helpers, const std::function<void(int)>& fn);
+
 // A handler's large work: runs `work` on `pool` and ends the call with its
 // status through `done`; when the queue is full, ends it at once with
 // `busy()` (RESOURCE_EXHAUSTED naming the limit).

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_replace.h"
 
 namespace lexicon {
@@ -169,9 +170,24 @@ std::vector<std::string> WordNet::Synonyms(absl::string_view lemma, char pos) co
 }
 
 std::vector<std::string> WordNet::Hypernyms(absl::string_view lemma, char pos, int depth) const {
-  std::vector<std::string> out;
   const int wn_pos = WnPos(pos);
-  if (wn_pos == 0 || depth <= 0) return out;
+  if (wn_pos == 0 || depth <= 0) return {};
+  std::string key = absl::StrCat(std::string(1, pos), depth, " ", lemma);
+  {
+    absl::MutexLock lock(&mu_);
+    auto it = hypernyms_.find(key);
+    if (it != hypernyms_.end()) return it->second;
+  }
+  std::vector<std::string> out = HypernymsUncached(lemma, wn_pos, depth);
+  absl::MutexLock lock(&mu_);
+  if (hypernyms_.size() >= kMaxMemo) hypernyms_.clear();
+  hypernyms_.try_emplace(std::move(key), out);
+  return out;
+}
+
+std::vector<std::string> WordNet::HypernymsUncached(absl::string_view lemma, int wn_pos,
+                                                    int depth) const {
+  std::vector<std::string> out;
   absl::MutexLock lock(&WordNetLibraryMutex());
   std::vector<std::pair<int, long>> frontier;  // (pos, offset)
   ForEachSense(ToWn(lemma), wn_pos, [&](SynsetPtr ss, int) {

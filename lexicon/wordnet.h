@@ -47,7 +47,8 @@ class WordNet {
   // Other lemmas in the synsets of `lemma` (all senses, first sense first,
   // deduplicated, spaces instead of underscores, lowercase).
   std::vector<std::string> Synonyms(absl::string_view lemma, char pos) const;
-  // Lemmas of the hypernym synsets up to `depth` levels above each sense.
+  // Lemmas of the hypernym synsets up to `depth` levels above each sense
+  // (memoised: the CRF's features ask for the same nouns' again and again).
   std::vector<std::string> Hypernyms(absl::string_view lemma, char pos, int depth) const;
   // Number of senses of `lemma` as `pos` (0 when absent).
   int SenseCount(absl::string_view lemma, char pos) const;
@@ -61,10 +62,14 @@ class WordNet {
   };
   // Looks up (and memoises) everything the hot path needs for one word.
   const Entry& Lookup(absl::string_view word) const;
+  // Hypernyms from the library, uncached.
+  std::vector<std::string> HypernymsUncached(absl::string_view lemma, int wn_pos, int depth) const;
 
   mutable absl::Mutex mu_;
   // Node-based so references stay valid while the map grows; bounded by kMaxMemo.
   mutable absl::flat_hash_map<std::string, std::unique_ptr<Entry>> memo_ ABSL_GUARDED_BY(mu_);
+  // Hypernyms per "pos depth lemma"; bounded by kMaxMemo.
+  mutable absl::flat_hash_map<std::string, std::vector<std::string>> hypernyms_ ABSL_GUARDED_BY(mu_);
 };
 
 // Serialises every direct use of the WordNet C library in the process (the

@@ -107,29 +107,33 @@ namespace {
 class LandmarkIndex {
  public:
   explicit LandmarkIndex(const std::vector<std::vector<Landmark>>& landmarks)
-      : landmarks_(landmarks), with_(landmarks.size()) {
+      : landmarks_(landmarks), ids_(landmarks.size()), with_(landmarks.size()) {
     for (size_t m = 0; m < landmarks.size(); ++m) {
       for (const Landmark& l : landmarks[m]) {
+        const int id = heads_.try_emplace(l.head, static_cast<int>(heads_.size())).first->second;
+        ids_[m].push_back(id);
         for (Relation x : l.relations) {
-          std::vector<const std::string*>& heads = with_[m][static_cast<int>(x)];
-          if (std::none_of(heads.begin(), heads.end(),
-                           [&](const std::string* h) { return *h == l.head; })) {
-            heads.push_back(&l.head);
-          }
+          std::vector<int>& heads = with_[m][static_cast<int>(x)];
+          if (std::find(heads.begin(), heads.end(), id) == heads.end()) heads.push_back(id);
         }
       }
     }
+    names_.resize(heads_.size());
+    for (const auto& [head, id] : heads_) names_[static_cast<size_t>(id)] = head;
+    tried_.assign(heads_.size(), -1);
   }
 
   std::string Phrase(size_t k) {
     for (Relation r : {Relation::kNextTo, Relation::kOn, Relation::kUnder, Relation::kInFrontOf,
                        Relation::kBehind, Relation::kLeftOf, Relation::kRightOf}) {
-      absl::flat_hash_set<absl::string_view> tried;  // has() depends on the head only.
-      for (const Landmark& l : landmarks_[k]) {
-        if (!tried.insert(l.head).second || !Has(k, r, l.head)) continue;
+      ++round_;  // has() depends on the head only: each head is tried once per relation.
+      for (int id : ids_[k]) {
+        if (tried_[static_cast<size_t>(id)] == round_) continue;
+        tried_[static_cast<size_t>(id)] = round_;
+        if (!Has(k, r, id)) continue;
         bool unique = true;
-        for (size_t j = 0; j < landmarks_.size() && unique; ++j) unique = j == k || !Has(j, r, l.head);
-        if (unique) return std::string(RelationPhrase(r)) + " the " + l.head;
+        for (size_t j = 0; j < landmarks_.size() && unique; ++j) unique = j == k || !Has(j, r, id);
+        if (unique) return std::string(RelationPhrase(r)) + " the " + std::string(names_[id]);
       }
     }
     return "";
@@ -138,23 +142,32 @@ class LandmarkIndex {
  private:
   static constexpr int kRelations = static_cast<int>(Relation::kBetween) + 1;
 
-  // Some landmark of `member` with a head naming the same object as `head` carries r.
-  bool Has(size_t member, Relation r, const std::string& head) {
-    for (const std::string* h : with_[member][static_cast<int>(r)]) {
-      if (Same(*h, head)) return true;
+  // Some landmark of `member` with a head naming the same object as head `id` carries r.
+  bool Has(size_t member, Relation r, int id) {
+    for (int h : with_[member][static_cast<int>(r)]) {
+      if (Same(h, id)) return true;
     }
     return false;
   }
-  bool Same(const std::string& a, const std::string& b) {
-    auto [it, inserted] = same_.try_emplace(std::make_pair(a, b), false);
-    if (inserted) it->second = SameObject(a, b);
+  bool Same(int a, int b) {
+    auto [it, inserted] =
+        same_.try_emplace((static_cast<uint64_t>(a) << 32) | static_cast<uint32_t>(b), false);
+    if (inserted) it->second = SameObject(std::string(names_[a]), std::string(names_[b]));
     return it->second;
   }
 
   const std::vector<std::vector<Landmark>>& landmarks_;
-  // Per member and relation: the distinct heads of its landmarks carrying it.
-  std::vector<std::array<std::vector<const std::string*>, kRelations>> with_;
-  absl::flat_hash_map<std::pair<std::string, std::string>, bool> same_;
+  // Each distinct head once (views into landmarks_), by id.
+  absl::flat_hash_map<absl::string_view, int> heads_;
+  std::vector<absl::string_view> names_;
+  // Per member: the head id of each of its landmarks; per relation: the distinct
+  // head ids of its landmarks carrying it.
+  std::vector<std::vector<int>> ids_;
+  std::vector<std::array<std::vector<int>, kRelations>> with_;
+  // SameObject per ordered pair of head ids; the round each head was last tried in.
+  absl::flat_hash_map<uint64_t, bool> same_;
+  std::vector<int> tried_;
+  int round_ = 0;
 };
 
 }  // namespace

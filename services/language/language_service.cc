@@ -1,8 +1,10 @@
 #include "services/language/language_service.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <cmath>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "common/grpc_status.h"
@@ -117,13 +119,15 @@ grpc::ServerUnaryReactor* LanguageServiceImpl::ParseInstruction(
 // Phrases annotated between two looks at the caller's deadline and cancellation.
 constexpr int kPhrasesPerCheck = 16;
 
-absl::Status LanguageServiceImpl::AnnotateAll(const common::Stop& stop,
-                                              const ttr::v1::AnnotateRequest& request,
-                                              ttr::v1::AnnotateResponse* response) {
-  for (int i = 0; i < request.phrases_size(); ++i) {
-    if (i % kPhrasesPerCheck == 0) {
+// Phrases a large batch hands out at a time to the threads sharing it.
+constexpr int kPhrasesPerChunk = 64;
+
+absl::Status LanguageServiceImpl::AnnotateRange(const common::Stop& stop,
+                                                const ttr::v1::AnnotateRequest& request, int begin,
+                                                int end, ttr::v1::AnnotateResponse* response) {
+  for (int i = begin; i < end; ++i) {
+    if ((i - begin) % kPhrasesPerCheck == 0) {
       if (absl::Status s = stop.Check(); !s.ok()) {
-        annotates_abandoned_.fetch_add(1);
         return absl::Status(s.code(), absl::StrCat(s.message(), "; stopped after ", i, " of ",
                                                    request.phrases_size(), " phrases"));
       }
@@ -133,7 +137,29 @@ absl::Status LanguageServiceImpl::AnnotateAll(const common::Stop& stop,
         analyzer_->Annotate(request.phrases(i), request.with_vectors(), &hit);
     annotation_cache_.Record(hit);
     if (!p.ok()) return Renamed(p.status(), absl::StrCat("phrases[", i, "]"));
-    common::ToProto(*p, response->add_phrases());
+    common::ToProto(*p, response->mutable_phrases(i));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status LanguageServiceImpl::AnnotateAll(const common::Stop& stop,
+                                              const ttr::v1::AnnotateRequest& request,
+                                              ttr::v1::AnnotateResponse* response) {
+  const int n = request.phrases_size();
+  for (int i = 0; i < n; ++i) response->add_phrases();
+  // A large batch is shared in chunks with the pool's free threads (the
+  // analyzer is thread-safe); each chunk fills its own phrases.
+  const int chunks = (n + kPhrasesPerChunk - 1) / kPhrasesPerChunk;
+  std::vector<absl::Status> status(static_cast<size_t>(chunks));
+  common::RunShared(*large_batches_, chunks, limits_.large_batch_threads - 1, [&](int c) {
+    status[static_cast<size_t>(c)] = AnnotateRange(
+        stop, request, c * kPhrasesPerChunk, std::min(n, (c + 1) * kPhrasesPerChunk), response);
+  });
+  for (const absl::Status& s : status) {  // The first phrase's error, as one thread would.
+    if (s.ok()) continue;
+    if (absl::IsDeadlineExceeded(s) || absl::IsCancelled(s)) annotates_abandoned_.fetch_add(1);
+    response->clear_phrases();
+    return s;
   }
   return absl::OkStatus();
 }

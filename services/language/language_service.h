@@ -80,8 +80,12 @@ class LanguageServiceImpl final : public ttr::v1::LanguageService::CallbackServi
   common::ArenaMessageAllocator<ttr::v1::EncodeRequest, ttr::v1::EncodeResponse> encode_allocator_;
   // Annotates every phrase of `request` into `response`, checking `stop` (the
   // caller's deadline and cancellation) every few phrases.
+  // A large batch is shared out in chunks with the large-batch pool's free threads.
   absl::Status AnnotateAll(const common::Stop& stop, const ttr::v1::AnnotateRequest& request,
                            ttr::v1::AnnotateResponse* response);
+  // Annotates phrases [begin, end) into the response's phrases already added.
+  absl::Status AnnotateRange(const common::Stop& stop, const ttr::v1::AnnotateRequest& request,
+                             int begin, int end, ttr::v1::AnnotateResponse* response);
   absl::Status ParseNow(const ttr::v1::ParseInstructionRequest& request,
                         ttr::v1::ParseInstructionResponse* response);
 
