@@ -3,3 +3,4 @@ ttr_cc_test(NAME validation_test SRCS validation_test.cc DEPS ttr_common_validat
 ttr_cc_test(NAME metrics_test SRCS metrics_test.cc DEPS ttr_eval_lib LABELS unit)
 ttr_cc_test(NAME lru_cache_test SRCS lru_cache_test.cc DEPS ttr_common_status absl::synchronization absl::flat_hash_map LABELS unit)
 ttr_cc_test(NAME jsonl_reader_test SRCS jsonl_reader_test.cc DEPS ttr_common_json LABELS unit)
+ttr_cc_test(NAME worker_pool_test SRCS worker_pool_test.cc DEPS ttr_common_worker_pool LABELS unit)
