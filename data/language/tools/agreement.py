@@ -3,6 +3,11 @@
 
   python3 data/language/tools/agreement.py sample   # 100 captions, fixed seed, NO labels
   python3 data/language/tools/agreement.py score    # pass 2 against pass 1
+  python3 data/language/tools/agreement.py score --pass2 handwritten/vg_phrases_pass3.txt
+
+The sample is drawn from the first POPULATION (874) captions of vg_phrases.txt,
+the round-1 set, so that captions appended later (issue 12, round 4) do not
+change it; `--population 0` draws from the whole file.
 
 `sample` prints `image_id | caption` lines to label blind in
 handwritten/vg_phrases_pass2.txt (same markup as vg_phrases.txt). `score` pairs
@@ -23,14 +28,18 @@ from common import CLASSES  # noqa: E402
 
 SEED = 20261218
 N = 100
+POPULATION = 874  # captions of vg_phrases.txt when the sample was first drawn
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PASS1 = os.path.join(ROOT, "handwritten", "vg_phrases.txt")
 PASS2 = os.path.join(ROOT, "handwritten", "vg_phrases_pass2.txt")
 SHORT = {"object": "o", "attribute": "a", "spatial_landmark": "l", "other": "-"}
 
 
-def sample(items, n=N, seed=SEED):
-    """n items chosen by a fixed seed (stable while pass 1 keeps its captions)."""
+def sample(items, n=N, seed=SEED, population=POPULATION):
+    """n items chosen by a fixed seed from the first `population` items (all when 0):
+    stable while those keep their captions, whatever is appended after them."""
+    if population:
+        items = items[:population]
     keys = sorted({(x["scene"], tuple(x["tokens"])) for x in items})
     return sorted(random.Random(seed).sample(keys, min(n, len(keys))))
 
@@ -84,11 +93,13 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("mode", choices=("sample", "score"))
     ap.add_argument("--pass1", default=PASS1)
-    ap.add_argument("--pass2", default=PASS2)
+    ap.add_argument("--pass2", default=PASS2, help="the other pass to score against pass 1")
+    ap.add_argument("--population", type=int, default=POPULATION,
+                    help="sample from the first N captions of pass 1 (0 = all)")
     a = ap.parse_args()
     pass1 = markup.read_vg_phrases(a.pass1)
     if a.mode == "sample":
-        for scene, toks in sample(pass1):
+        for scene, toks in sample(pass1, population=a.population):
             print("%d | %s" % (scene, " ".join(toks)))
     else:
         score(pass1, markup.read_vg_phrases(a.pass2))

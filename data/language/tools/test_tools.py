@@ -13,6 +13,7 @@ import unittest
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
+import agreement  # noqa: E402
 import check  # noqa: E402
 import markup  # noqa: E402
 from common import normalise, tokenize  # noqa: E402
@@ -147,6 +148,27 @@ class VgPhrasesTest(unittest.TestCase):
         self.assertEqual(len(errs), 2, errs)
         self.assertIn("vg_phrases.jsonl:2: scene", errs[0])
         self.assertIn("not in phrases.jsonl", errs[1])
+
+
+class AgreementTest(unittest.TestCase):
+    def items(self, n):
+        return [{"scene": i % 7, "tokens": ["cup", str(i)], "labels": ["object", "other"]}
+                for i in range(n)]
+
+    def test_sample_ignores_captions_appended_after_the_population(self):
+        base = agreement.sample(self.items(50), n=10, population=50)
+        self.assertEqual(agreement.sample(self.items(80), n=10, population=50), base)
+        self.assertNotEqual(agreement.sample(self.items(80), n=10, population=0), base)
+
+    def test_score_counts_disagreements_and_kappa(self):
+        one = self.items(4)
+        two = [dict(x) for x in one]
+        two[0] = dict(two[0], labels=["attribute", "other"])
+        with open(os.devnull, "w") as out:
+            po, k = agreement.score(one, two, out=out)
+        self.assertAlmostEqual(po, 7 / 8)
+        self.assertLess(k, po)
+        self.assertGreater(k, 0.0)
 
 
 class HuricOverlapTest(unittest.TestCase):
