@@ -43,6 +43,18 @@ def tokenize(text):
     return out
 
 
+MAX_CAPTION_TOKENS = 20
+
+
+def caption_tokens(caption):
+    """Tokens of a real (Visual Genome) caption usable in vg_phrases.txt, or None:
+    no markup characters `[ ] | / #`, not empty, at most MAX_CAPTION_TOKENS."""
+    if any(ch in caption for ch in "[]|/#"):
+        return None
+    toks = tuple(tokenize(caption))
+    return toks if toks and len(toks) <= MAX_CAPTION_TOKENS else None
+
+
 def _split_contraction(word):
     if word in _SPECIAL:
         return list(_SPECIAL[word])

@@ -16,6 +16,7 @@ sys.path.insert(0, HERE)
 import agreement  # noqa: E402
 import check  # noqa: E402
 import markup  # noqa: E402
+import vg_select  # noqa: E402
 from common import normalise, tokenize  # noqa: E402
 
 
@@ -169,6 +170,21 @@ class AgreementTest(unittest.TestCase):
         self.assertAlmostEqual(po, 7 / 8)
         self.assertLess(k, po)
         self.assertGreater(k, 0.0)
+
+
+class VgSelectTest(unittest.TestCase):
+    def test_picks_new_captions_per_scene_in_region_order(self):
+        def reg(i, c):
+            return {"region_id": i, "caption": c}
+        scenes = [{"image_id": 1, "regions": [reg(5, "a red cup"), reg(2, "A blue mug"),
+                                               reg(3, "a [bad] one"), reg(4, "old cup"),
+                                               reg(1, "the table")]},
+                  {"image_id": 2, "regions": [reg(9, "a red cup"), reg(8, "a chair")]}]
+        got = vg_select.pick(scenes, {("old", "cup")}, per_scene=3)
+        self.assertEqual(got, [(1, ("the", "table")), (1, ("a", "blue", "mug")),
+                               (1, ("a", "red", "cup")), (2, ("a", "chair"))])
+        got = vg_select.pick(scenes, {("old", "cup")}, per_scene=2)
+        self.assertEqual(got[-2:], [(2, ("a", "chair")), (2, ("a", "red", "cup"))])
 
 
 class HuricOverlapTest(unittest.TestCase):

@@ -22,7 +22,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import lexicon as L  # noqa: E402
-from common import tokenize  # noqa: E402
+from common import caption_tokens  # noqa: E402
 
 SEED = 20261217
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -119,11 +119,8 @@ def main():
         scene = json.loads(line)
         caps = []
         for r in scene["regions"]:
-            c = r["caption"]
-            if any(ch in c for ch in "[]|/#"):
-                continue
-            toks = tuple(tokenize(c))
-            if toks and toks not in seen and len(toks) <= 20:
+            toks = caption_tokens(r["caption"])
+            if toks and toks not in seen:
                 seen.add(toks)
                 caps.append(toks)
         rng.shuffle(caps)

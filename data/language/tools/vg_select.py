@@ -8,7 +8,7 @@ Kept out: captions already in handwritten/vg_phrases.txt (same token sequence),
 captions equal to a hand-written phrase of handwritten/phrases.txt (the
 hand-written item would win the deduplication in generate.py), token sequences
 already picked in another scene, captions with markup characters `[ ] | / #`
-and captions over 20 tokens (the same filter as tools/vg_draft.py). Selection in
+and captions over 20 tokens (common.caption_tokens, as tools/vg_draft.py). Selection in
 region_id order, not by content, so the pick does not depend on difficulty.
 
 Usage: python3 data/language/tools/vg_select.py [--per-scene N] [--scenes PATH]
@@ -21,7 +21,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import markup  # noqa: E402
-from common import tokenize  # noqa: E402
+from common import caption_tokens  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -38,11 +38,8 @@ def pick(scenes, taken, per_scene):
         for r in sorted(scene["regions"], key=lambda r: r["region_id"]):
             if n >= per_scene:
                 break
-            c = r["caption"]
-            if any(ch in c for ch in "[]|/#"):
-                continue
-            toks = tuple(tokenize(c))
-            if toks and toks not in seen and len(toks) <= 20:
+            toks = caption_tokens(r["caption"])
+            if toks and toks not in seen:
                 seen.add(toks)
                 out.append((scene["image_id"], toks))
                 n += 1
