@@ -120,7 +120,7 @@ grpc::ServerUnaryReactor* LanguageServiceImpl::ParseInstruction(
 constexpr int kPhrasesPerCheck = 16;
 
 // Phrases a large batch hands out at a time to the threads sharing it.
-constexpr int kPhrasesPerChunk = 64;
+constexpr int kPhrasesPerChunk = 16;
 
 absl::Status LanguageServiceImpl::AnnotateRange(const common::Stop& stop,
                                                 const ttr::v1::AnnotateRequest& request, int begin,
