@@ -45,7 +45,7 @@ ABSL_FLAG(std::string, session_map, "data/maps/home.json",
           "Deployment map (named areas with aliases and coordinates). Env: TTR_SESSION_MAP");
 ABSL_FLAG(int, session_workers, 8,
           "Threads that run Resolve turns (each blocks on downstream calls). Env: TTR_SESSION_WORKERS");
-ABSL_FLAG(int, session_inline_turns, 2,
+ABSL_FLAG(int, session_inline_turns, 1,
           "ttr-stack with the memory store: while fewer than this many turns are running or "
           "waiting, a small turn (no image, at most 250 regions) runs at once on gRPC's callback "
           "thread instead of handing over to a worker (0 = always a worker; ignored where turns "

@@ -214,7 +214,7 @@ TEST(SessionFlagsTest, InlineTurnsOutsideItsRangeIsRefusedNamingTheFlagAndTheRan
   }
   absl::SetFlag(&FLAGS_session_inline_turns, 0);
   EXPECT_TRUE(session::NewServiceFromFlags(nullptr).ok());
-  absl::SetFlag(&FLAGS_session_inline_turns, 2);
+  absl::SetFlag(&FLAGS_session_inline_turns, 1);
 }
 
 }  // namespace
