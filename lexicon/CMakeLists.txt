@@ -14,7 +14,7 @@ configure_file(lexicon_data.cc.in ${CMAKE_CURRENT_BINARY_DIR}/lexicon_data.cc @O
 ttr_cc_library(NAME ttr_lexicon
   SRCS lexicon.cc tokenizer.cc ${CMAKE_CURRENT_BINARY_DIR}/lexicon_data.cc
   DEPS ttr_common_phrase absl::status absl::statusor absl::strings absl::span
-       absl::flat_hash_map absl::flat_hash_set)
+       absl::flat_hash_map absl::flat_hash_set absl::synchronization)
 ttr_cc_library(NAME ttr_wordnet SRCS wordnet.cc
   DEPS wordnet::wordnet absl::status absl::statusor absl::strings absl::synchronization
        absl::flat_hash_map)

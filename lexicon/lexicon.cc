@@ -363,6 +363,20 @@ bool Lexicon::IsHypernym(absl::string_view general, absl::string_view specific) 
 }
 
 bool Lexicon::SameObject(absl::string_view a, absl::string_view b) const {
+  constexpr size_t kMaxSameObjectMemo = 100000;
+  std::string key = absl::StrCat(a, "\x1f", b);
+  {
+    absl::MutexLock lock(&same_object_mu_);
+    if (auto it = same_object_memo_.find(key); it != same_object_memo_.end()) return it->second;
+  }
+  const bool same = SameObjectUncached(a, b);
+  absl::MutexLock lock(&same_object_mu_);
+  if (same_object_memo_.size() >= kMaxSameObjectMemo) same_object_memo_.clear();
+  same_object_memo_.emplace(std::move(key), same);
+  return same;
+}
+
+bool Lexicon::SameObjectUncached(absl::string_view a, absl::string_view b) const {
   const std::string sa = Singular(NormaliseCompound(a));
   const std::string sb = Singular(NormaliseCompound(b));
   if (sa.empty() || sb.empty()) return false;

@@ -24,6 +24,7 @@
 #include "absl/container/flat_hash_set.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
+#include "absl/synchronization/mutex.h"
 #include "absl/types/span.h"
 #include "common/phrase.h"
 
@@ -139,6 +140,13 @@ class Lexicon {
   std::vector<std::string> SplitAttribute(absl::string_view attribute) const;
   // Group id, else -1, of an already normalised singular noun.
   int GroupOfNormal(const std::string& noun) const;
+  bool SameObjectUncached(absl::string_view a, absl::string_view b) const;
+
+  // SameObject's answers per "a\x1fb" (every turn asks the same pairs again);
+  // cleared when it reaches kMaxSameObjectMemo entries.
+  mutable absl::Mutex same_object_mu_;
+  mutable absl::flat_hash_map<std::string, bool> same_object_memo_
+      ABSL_GUARDED_BY(same_object_mu_);
 
   absl::flat_hash_map<std::string, AttributeEntry> attributes_;
   absl::flat_hash_set<std::string> colour_modifiers_;

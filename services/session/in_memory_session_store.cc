@@ -19,7 +19,7 @@ InMemorySessionStore::EraseExpiredLocked(std::map<std::string, Entry>::iterator 
 
 std::map<std::string, InMemorySessionStore::Entry>::iterator InMemorySessionStore::EraseLocked(
     std::map<std::string, Entry>::iterator it) {
-  bytes_ -= static_cast<int64_t>(it->second.bytes.size());
+  bytes_ -= it->second.bytes;
   return sessions_.erase(it);
 }
 
@@ -34,7 +34,7 @@ void InMemorySessionStore::SweepLocked(absl::Time now) {
 absl::StatusOr<std::optional<ttr::v1::StoredSession>> InMemorySessionStore::Get(
     const std::string& robot_id) {
   const absl::Time now = clock_->Now();
-  std::string bytes;
+  std::shared_ptr<const ttr::v1::StoredSession> stored;
   {
     absl::MutexLock lock(&mu_);
     auto it = sessions_.find(robot_id);
@@ -43,20 +43,19 @@ absl::StatusOr<std::optional<ttr::v1::StoredSession>> InMemorySessionStore::Get(
       EraseExpiredLocked(it);
       return std::nullopt;
     }
-    bytes = it->second.bytes;
+    stored = it->second.session;
   }
-  ttr::v1::StoredSession session;
-  if (!session.ParseFromString(bytes)) {
-    return absl::DataLossError("session store: stored session of " + robot_id + " is corrupt");
-  }
-  return session;
+  return *stored;  // Copied outside the lock; the stored one is never changed.
 }
 
 absl::StatusOr<bool> InMemorySessionStore::CompareAndSet(const std::string& robot_id,
                                                          int64_t expected_turn,
-                                                         const ttr::v1::StoredSession& session) {
-  std::string bytes = session.SerializeAsString();
+                                                         ttr::v1::StoredSession session) {
+  // Moved in, never changed again: a Get copies it out.
+  auto stored = std::make_shared<const ttr::v1::StoredSession>(std::move(session));
+  const int64_t bytes = static_cast<int64_t>(stored->ByteSizeLong());
   const absl::Time now = clock_->Now();
+  std::shared_ptr<const ttr::v1::StoredSession> previous;  // Freed after the lock is released.
   absl::MutexLock lock(&mu_);
   SweepLocked(now);
   auto it = sessions_.find(robot_id);
@@ -67,25 +66,26 @@ absl::StatusOr<bool> InMemorySessionStore::CompareAndSet(const std::string& robo
     EraseExpiredLocked(it);
     it = sessions_.end();
   }
-  const bool finished = session.session_state() == ttr::v1::SESSION_STATE_GROUNDED ||
-                        session.session_state() == ttr::v1::SESSION_STATE_ABORTED;
-  const int64_t replaced = it != sessions_.end() ? static_cast<int64_t>(it->second.bytes.size()) : 0;
+  const bool finished = stored->session_state() == ttr::v1::SESSION_STATE_GROUNDED ||
+                        stored->session_state() == ttr::v1::SESSION_STATE_ABORTED;
+  const int64_t replaced = it != sessions_.end() ? it->second.bytes : 0;
   if (it == sessions_.end() && static_cast<int64_t>(sessions_.size()) >= max_sessions_) {
     return absl::ResourceExhaustedError(absl::StrCat(
         "session store: ", sessions_.size(), " live sessions, the limit (--session_max_sessions); "
         "a new robot can start once others end (EndSession) or expire (--session_ttl)"));
   }
-  if (bytes_ - replaced + static_cast<int64_t>(bytes.size()) > max_bytes_) {
+  if (bytes_ - replaced + bytes > max_bytes_) {
     return absl::ResourceExhaustedError(absl::StrCat(
-        "session store: this session (", bytes.size(), " bytes) would take the live sessions past ",
+        "session store: this session (", bytes, " bytes) would take the live sessions past ",
         max_bytes_, " bytes, the limit (--session_max_store_bytes); send a smaller scene, or wait "
         "until other sessions end or expire"));
   }
-  bytes_ += static_cast<int64_t>(bytes.size()) - replaced;
+  bytes_ += bytes - replaced;
   if (it != sessions_.end()) {
-    it->second = Entry{std::move(bytes), session.turn(), now + ttl_, finished};
+    previous = std::move(it->second.session);
+    it->second = Entry{stored, bytes, stored->turn(), now + ttl_, finished};
   } else {
-    sessions_.emplace(robot_id, Entry{std::move(bytes), session.turn(), now + ttl_, finished});
+    sessions_.emplace(robot_id, Entry{stored, bytes, stored->turn(), now + ttl_, finished});
   }
   return true;
 }
@@ -113,8 +113,7 @@ absl::StatusOr<SessionPage> InMemorySessionStore::List(int page_size,
       page.next_page_token = page.sessions.back().robot_id();
       break;
     }
-    ttr::v1::StoredSession s;
-    if (s.ParseFromString(it->second.bytes)) page.sessions.push_back(std::move(s));
+    page.sessions.push_back(*it->second.session);
   }
   return page;
 }

@@ -1,9 +1,12 @@
-// SessionStore in process memory: a map from robot id to serialized session with
-// an expiry time from the injected clock. Lost when the process exits. Thread-safe.
+// SessionStore in process memory: a map from robot id to session with an expiry
+// time from the injected clock. Sessions are kept as immutable messages (a Get
+// copies, never parses) and counted at their serialized size against max_bytes.
+// Lost when the process exits. Thread-safe.
 #ifndef TTR_SERVICES_SESSION_IN_MEMORY_SESSION_STORE_H_
 #define TTR_SERVICES_SESSION_IN_MEMORY_SESSION_STORE_H_
 
 #include <map>
+#include <memory>
 
 #include "absl/synchronization/mutex.h"
 #include "services/session/session_store.h"
@@ -17,14 +20,15 @@ class InMemorySessionStore final : public SessionStore {
 
   absl::StatusOr<std::optional<ttr::v1::StoredSession>> Get(const std::string& robot_id) override;
   absl::StatusOr<bool> CompareAndSet(const std::string& robot_id, int64_t expected_turn,
-                                     const ttr::v1::StoredSession& session) override;
+                                     ttr::v1::StoredSession session) override;
   absl::StatusOr<bool> Delete(const std::string& robot_id) override;
   absl::StatusOr<SessionPage> List(int page_size, const std::string& page_token) override;
   bool InProcess() const override { return true; }
 
  private:
   struct Entry {
-    std::string bytes;  // Serialized StoredSession.
+    std::shared_ptr<const ttr::v1::StoredSession> session;
+    int64_t bytes = 0;  // Its serialized size.
     int64_t turn = 0;
     absl::Time expires;
     bool finished = false;  // GROUNDED or ABORTED: its expiry ends no conversation.

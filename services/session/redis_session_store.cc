@@ -145,7 +145,7 @@ absl::StatusOr<std::optional<ttr::v1::StoredSession>> RedisSessionStore::Get(
 
 absl::StatusOr<bool> RedisSessionStore::CompareAndSet(const std::string& robot_id,
                                                       int64_t expected_turn,
-                                                      const ttr::v1::StoredSession& session) {
+                                                      ttr::v1::StoredSession session) {
   auto connection = Borrow();
   if (!connection.ok()) return connection.status();
   auto reply = connection->Command(

@@ -24,7 +24,7 @@ class RedisSessionStore final : public SessionStore {
 
   absl::StatusOr<std::optional<ttr::v1::StoredSession>> Get(const std::string& robot_id) override;
   absl::StatusOr<bool> CompareAndSet(const std::string& robot_id, int64_t expected_turn,
-                                     const ttr::v1::StoredSession& session) override;
+                                     ttr::v1::StoredSession session) override;
   absl::StatusOr<bool> Delete(const std::string& robot_id) override;
   absl::StatusOr<SessionPage> List(int page_size, const std::string& page_token) override;
   absl::Status Ping() override;

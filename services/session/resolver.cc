@@ -118,7 +118,8 @@ absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::Resolv
           "stored");
     }
     TTR_ASSIGN_OR_RETURN(bool written,
-                         CountStoreFailure(store_->CompareAndSet(robot, current, s), "put", options_.metrics));
+                         CountStoreFailure(store_->CompareAndSet(robot, current, std::move(s)),
+                                           "put", options_.metrics));
     if (written) {
       CountAppliedTurn(request, response, options_.metrics);
       common::ObserveTurnLatency(options_.metrics, KindName(request),

@@ -68,7 +68,7 @@ class SessionStore {
   // without writing, when another writer got there first; RESOURCE_EXHAUSTED when
   // the store is full (max_sessions, max_bytes).
   virtual absl::StatusOr<bool> CompareAndSet(const std::string& robot_id, int64_t expected_turn,
-                                             const ttr::v1::StoredSession& session) = 0;
+                                             ttr::v1::StoredSession session) = 0;
 
   // Forgets the robot's session; returns whether one existed.
   virtual absl::StatusOr<bool> Delete(const std::string& robot_id) = 0;
