@@ -390,6 +390,12 @@ bool Lexicon::IsSpatialWord(absl::string_view word) const { return spatial_words
 
 bool Lexicon::IsDeterminer(absl::string_view word) const { return determiners_.contains(word); }
 
+bool Lexicon::IsPluraleTantum(absl::string_view noun) const {
+  const std::string w = SplitLastWord(absl::AsciiStrToLower(noun)).second;
+  auto it = plural_of_.find(w);
+  return it != plural_of_.end() && it->second == w && absl::EndsWith(w, "s");
+}
+
 bool Lexicon::IsGroupWord(absl::string_view word) const {
   if (group_words_.contains(word)) return true;
   if (word.empty() || word.size() > 6) return false;

@@ -117,6 +117,10 @@ class Lexicon {
   // True when two nouns name the same kind of object: equal after
   // singularising, synonyms, or one a listed hypernym of the other.
   bool SameObject(absl::string_view a, absl::string_view b) const;
+  // True for a plural-only noun that names one thing ("pants", "sunglasses",
+  // "scissors"): listed in plurals.tsv as its own plural and ending in 's'
+  // ("sheep" and "fish" are their own plurals but name several).
+  bool IsPluraleTantum(absl::string_view noun) const;
   // True when a '_'- or space-joined compound is a listed noun ("coffee_mug").
   bool KnowsCompound(absl::string_view compound) const;
 

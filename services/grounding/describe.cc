@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "absl/strings/ascii.h"
 #include "absl/strings/str_replace.h"
 #include "lexicon/lexicon.h"
 
@@ -27,8 +28,26 @@ int HeadIndex(const AnnotatedPhrase& phrase, const ObjectTerm& term) {
   return -1;
 }
 
+// The count word that makes one thing of a plural-only noun ("a pair of jeans").
+constexpr char kPairWord[] = "pair";
+
 bool IsPlural(const common::Token& t) {
   return lexicon::Lexicon::Get().Singular(t.text) != t.text && t.text != LemmaOf(t);
+}
+
+// Whether the caption whose object head is token `head` is about several
+// objects: a plural head or a count/collective word before it. "A pair of
+// pants" is one thing: "pair" before a plural-only noun counts nothing.
+bool IsGroup(const AnnotatedPhrase& phrase, int head) {
+  const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
+  const std::string& noun = phrase.tokens[head].text;
+  if (IsPlural(phrase.tokens[head])) return true;
+  const bool one_thing = lex.IsPluraleTantum(noun);
+  for (int i = 0; i < head; ++i) {
+    const std::string w = absl::AsciiStrToLower(phrase.tokens[i].text);
+    if (lex.IsGroupWord(w) && !(one_thing && w == kPairWord)) return true;
+  }
+  return false;
 }
 
 // Known-kind attributes, deduplicated by canonical key, `folded` skipped.
@@ -93,6 +112,21 @@ int ContentsAfterOf(const AnnotatedPhrase& phrase, int head) {
     return -1;
   }
   return static_cast<int>(j);
+}
+
+// Whether token `i` ends a noun phrase that follows a verb ("reading the
+// newspaper", "holding a black cup"), not a spatial word ("on the table").
+bool ObjectOfVerb(const AnnotatedPhrase& phrase, size_t i) {
+  const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
+  for (size_t j = i; j-- > 0;) {
+    const auto& t = phrase.tokens[j];
+    if (lex.IsSpatialWord(t.text)) return false;
+    if (t.pos == "v") return true;
+    const bool in_phrase = lex.IsDeterminer(t.text) ||
+                           KindOf({t.text, AttributeKind::kUnspecified}) != AttributeKind::kUnspecified;
+    if (!in_phrase) return false;
+  }
+  return false;
 }
 
 }  // namespace
@@ -178,12 +212,7 @@ ObjectDescription DescribeObject(const AnnotatedPhrase& phrase, const Lexicon& l
     d.attributes.insert(d.attributes.begin(),
                         {absl::StrReplaceAll(d.object.modifier, {{"_", " "}}), AttributeKind::kType});
   }
-  if (head >= 0) {
-    d.group = IsPlural(phrase.tokens[head]);
-    for (int i = 0; i < head && !d.group; ++i) {
-      d.group = lexicon::Lexicon::Get().IsGroupWord(phrase.tokens[i].text);
-    }
-  }
+  if (head >= 0) d.group = IsGroup(phrase, head);
   return d;
 }
 
@@ -193,9 +222,11 @@ ObjectDescription DescribeMention(const AnnotatedPhrase& phrase, const ObjectTer
   for (size_t i = 0; i < phrase.tokens.size(); ++i) {
     const auto& t = phrase.tokens[i];
     // A landmark is where something else is, not a description of it: "a shoe
-    // on a table" does not show the robot a table it could go to.
-    if (t.pos == "v" || t.pos == "r" || t.semantic_class == SemanticClass::kSpatialLandmark ||
-        lexicon::Lexicon::Get().IsFunctionWord(t.text)) {
+    // on a table" does not show the robot a table it could go to. What a verb
+    // acts on is shown, though the labeller took it for a landmark: "a woman
+    // reading the newspaper".
+    if (t.pos == "v" || t.pos == "r" || lexicon::Lexicon::Get().IsFunctionWord(t.text) ||
+        (t.semantic_class == SemanticClass::kSpatialLandmark && !ObjectOfVerb(phrase, i))) {
       continue;
     }
     // Nor is a noun that names the type of the next one ("table lamp").

@@ -158,14 +158,17 @@ std::vector<Candidate> SuppressRedundancy(absl::Span<const Region> regions,
   return out;
 }
 
-// When no relevant caption's head names the argument's object, the captions
-// that mention it elsewhere ("a man wearing a silver backpack") stand in.
+// When no relevant caption's head names the argument's object by its own name
+// (or a listed synonym: NameLevel 2), the captions that mention it elsewhere ("a
+// man wearing a silver backpack", "a woman reading a newspaper") stand in; a
+// caption about a thing only related to it ("a man holding papers" for "the
+// newspaper") does not keep them out, and the closest name then wins.
 absl::Status AddMentions(absl::Span<const Region> regions, const std::vector<int>& order,
                          const std::vector<bool>& usable, const ObjectTerm& arg_object,
                          const Lexicon& lexicon, const common::Stop& stop,
                          std::vector<ObjectDescription>* described, std::vector<int>* relevant) {
   for (int i : *relevant) {
-    if (NamesObject(arg_object, (*described)[i].object, lexicon)) return absl::OkStatus();
+    if (NameLevel(arg_object, (*described)[i].object, lexicon) == 2) return absl::OkStatus();
   }
   // Membership of `relevant`, for the regions added below.
   std::vector<bool> in_relevant(regions.size(), false);
@@ -173,7 +176,9 @@ absl::Status AddMentions(absl::Span<const Region> regions, const std::vector<int
   for (size_t k = 0; k < order.size(); ++k) {
     if (k % kRegionsPerStopCheck == 0) TTR_RETURN_IF_ERROR(stop.Check());
     const int i = order[k];
-    if (!usable[i]) continue;
+    if (!usable[i] || (in_relevant[i] && NamesObject(arg_object, (*described)[i].object, lexicon))) {
+      continue;  // A caption about the object (or a related one) stays what it is.
+    }
     ObjectDescription m = DescribeMention(regions[i].caption, arg_object, lexicon);
     if (m.object.empty()) continue;
     (*described)[i] = std::move(m);

@@ -292,19 +292,6 @@ void AddCandidate(const Cluster& c, absl::Span<const Region> regions, absl::Span
                                  c.members.size() == 1 ? " caption)" : " captions)")});
 }
 
-// 2: the argument's noun or a listed synonym of it; 1: a related noun (a
-// hypernym, a WordNet synonym); 0: another object.
-int NameLevel(const ObjectTerm& arg, const ObjectTerm& cap, const Lexicon& lexicon) {
-  if (!NamesObject(arg, cap, lexicon)) return 0;
-  if (lexicon.SameName(arg.head, cap.head)) return 2;
-  // A whole compound may be the argument's name: "sport utility vehicle" for "the suv".
-  const std::string arg_full = arg.modifier.empty() ? arg.head : arg.modifier + "_" + arg.head;
-  const std::string cap_full = cap.modifier.empty() ? cap.head : cap.modifier + "_" + cap.head;
-  if (cap_full != cap.head && lexicon.SameName(arg.head, cap_full)) return 2;
-  if (arg_full != arg.head && lexicon.SameName(arg_full, cap_full)) return 2;
-  return 1;
-}
-
 // What a group caption says of its members ("the stoplights are all red", "the
 // pots are white") is said of each object inside its box: a value of a kind
 // the object's own captions leave unsaid is added (traced), so that one member
@@ -330,6 +317,56 @@ void ApplyGroupAttributes(const std::vector<const Cluster*>& groups, absl::Span<
       }
     }
   }
+}
+
+// A group caption on the place of one object described alone ("a women
+// walking" on the woman's box: IoU >= kSamePlace with most of its boxes) is
+// that object said in the plural, not evidence of several: several things
+// cannot fill one thing's box. Its attributes join the object's when they do
+// not contradict them; it is dropped from `groups` (traced "merged").
+void AbsorbPluralsOfOne(std::vector<const Cluster*>* groups,
+                        const std::vector<const Cluster*>& by_candidate,
+                        absl::Span<const Region> regions, ObjectsResult* out,
+                        std::vector<TraceEntry>* trace) {
+  // On the place most of the object's own boxes agree on: one loose box ("one
+  // table has a book" framing the whole room) does not make the object's place.
+  auto same_place = [](const Cluster& group, const Cluster& object) {
+    size_t on = 0;
+    for (const Box& y : object.boxes) {
+      for (const Box& x : group.boxes) {
+        if (IoU(x, y) >= kSamePlace) {
+          ++on;
+          break;
+        }
+      }
+    }
+    return 2 * on > object.boxes.size();
+  };
+  std::vector<const Cluster*> kept;
+  for (const Cluster* g : *groups) {
+    int into = -1;
+    for (int index : out->matching) {
+      if (same_place(*g, *by_candidate[index])) {
+        into = index;
+        break;
+      }
+    }
+    if (into < 0) {
+      kept.push_back(g);
+      continue;
+    }
+    Candidate& cand = out->candidates[into];
+    if (AttributesCompatible(cand.attributes, g->description.attributes)) {
+      MergeAttributes(g->description.attributes, &cand.attributes);
+    }
+    for (int m : g->members) {
+      trace->push_back({m, "merged", into, 0, 0, 0,
+                        absl::StrCat("'", regions[m].caption.text,
+                                     "' is plural but on the place of one object: '",
+                                     cand.caption, "'")});
+    }
+  }
+  *groups = std::move(kept);
 }
 
 // A candidate whose whole name is another name of the argument's ("street
@@ -408,6 +445,7 @@ absl::StatusOr<ObjectsResult> IdentifyObjects(absl::Span<const Region> regions,
     AddCandidate(c, regions, sim, names, "kept", merged, &out, trace);
     by_candidate.push_back(&c);
   }
+  AbsorbPluralsOfOne(&groups, by_candidate, regions, &out, trace);
   ApplyGroupAttributes(groups, regions, params, &out, trace);
   // "Two chairs" when one chair or none is described on its own: there are
   // several, and nothing tells the undescribed ones apart.

@@ -53,6 +53,17 @@ bool NamesObject(const ObjectTerm& argument, const ObjectTerm& caption, const Le
   return lexicon.SameObject(argument.head, caption.head);
 }
 
+int NameLevel(const ObjectTerm& arg, const ObjectTerm& cap, const Lexicon& lexicon) {
+  if (!NamesObject(arg, cap, lexicon)) return 0;
+  if (lexicon.SameName(arg.head, cap.head)) return 2;
+  // A whole compound may be the argument's name: "sport utility vehicle" for "the suv".
+  const std::string arg_full = arg.modifier.empty() ? arg.head : arg.modifier + "_" + arg.head;
+  const std::string cap_full = cap.modifier.empty() ? cap.head : cap.modifier + "_" + cap.head;
+  if (cap_full != cap.head && lexicon.SameName(arg.head, cap_full)) return 2;
+  if (arg_full != arg.head && lexicon.SameName(arg_full, cap_full)) return 2;
+  return 1;
+}
+
 std::vector<std::string> AttributeWords(const std::string& text) {
   return lexicon::Lexicon::Get().AttributeWords(text);
 }

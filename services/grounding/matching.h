@@ -33,6 +33,11 @@ ObjectTerm ObjectOf(const common::AnnotatedPhrase& phrase);
 // attributes, which the ambiguity state compares).
 bool NamesObject(const ObjectTerm& argument, const ObjectTerm& caption, const Lexicon& lexicon);
 
+// How closely `caption` names the argument's object: 2 by the argument's noun
+// or a listed synonym of it (or a whole compound that is one), 1 by a related
+// noun (a hypernym, a WordNet synonym), 0 not at all.
+int NameLevel(const ObjectTerm& argument, const ObjectTerm& caption, const Lexicon& lexicon);
+
 // The attribute kind: `attribute.kind` when set, else the shared lexicon's
 // (lexicon/lexicon.h); kUnspecified otherwise.
 common::AttributeKind KindOf(const common::Attribute& attribute);
