@@ -131,6 +131,17 @@ absl::StatusOr<std::unique_ptr<Lexicon>> Lexicon::Parse(const LexiconSources& s)
     lex->plural_of_.emplace(f[0], f[1]);
     lex->singular_of_.emplace(f[1], f[0]);
   }
+  for (const auto& [n, line] : ListLines(s.close_colours)) {
+    std::vector<std::string> f = absl::StrSplit(line, '\t', absl::SkipWhitespace());
+    if (f.size() != 2) return LineError("close_colours.tsv", n, "want colour<TAB>colour");
+    for (const std::string& w : f) {
+      if (w != "*" && lex->KindOf(w) != AttributeKind::kColour) {
+        return LineError("close_colours.tsv", n, "not a colour: " + w);
+      }
+    }
+    lex->close_colours_.insert(absl::StrCat(f[0], "\x1f", f[1]));
+    lex->close_colours_.insert(absl::StrCat(f[1], "\x1f", f[0]));
+  }
   for (const auto& [n, line] : ListLines(s.contractions)) {
     std::vector<std::string> f = absl::StrSplit(line, '\t', absl::SkipWhitespace());
     if (f.size() != 2) return LineError("contractions.tsv", n, "want word<TAB>tokens");
@@ -273,6 +284,34 @@ bool Lexicon::AttributeMatches(absl::string_view wanted, absl::string_view seen)
     return AllAgree(*this, hw, hs);
   }
   return AllAgree(*this, w, s);
+}
+
+bool Lexicon::ColoursClose(absl::string_view a, absl::string_view b) const {
+  if (KindOf(a) != AttributeKind::kColour || KindOf(b) != AttributeKind::kColour) return false;
+  auto bases = [&](absl::string_view text) {
+    std::vector<std::string> out;
+    for (std::string& w : AttributeWords(text)) {
+      if (!IsColourModifier(w)) out.push_back(std::move(w));
+    }
+    return out;
+  };
+  const std::vector<std::string> x = bases(a), y = bases(b);
+  if (x.empty() || y.empty()) return false;
+  auto close = [&](const std::string& p, const std::string& q) {
+    return WordsAgree(*this, p, q) || WordsAgree(*this, q, p) ||
+           close_colours_.contains(absl::StrCat(p, "\x1f", q)) ||
+           close_colours_.contains(absl::StrCat(p, "\x1f*")) ||
+           close_colours_.contains(absl::StrCat(q, "\x1f*"));
+  };
+  auto covered = [&](const std::vector<std::string>& from, const std::vector<std::string>& to) {
+    for (const std::string& p : from) {
+      bool found = false;
+      for (const std::string& q : to) found = found || close(p, q);
+      if (!found) return false;
+    }
+    return true;
+  };
+  return covered(x, y) || covered(y, x);
 }
 
 std::string Lexicon::AttributeSetKey(absl::Span<const common::Attribute> attributes) const {

@@ -43,6 +43,7 @@ struct LexiconSources {
   std::string spatial_words;     // spatial_words.txt
   std::string group_words;       // group_words.txt
   std::string determiners;       // determiners.txt
+  std::string close_colours;     // close_colours.tsv
 };
 
 // The lists compiled in from data/lexicon/ at build time.
@@ -95,6 +96,11 @@ class Lexicon {
   // and white" (not the reverse), "dark blue" matches "blue" and not "dark red"
   // or "light blue"; a bare shade ("dark") needs the same shade.
   bool AttributeMatches(absl::string_view wanted, absl::string_view seen) const;
+  // True when two colour values may be one object's, said by two people
+  // (close_colours.tsv): every base colour of one is a colour of the other or
+  // close to one ("grey" and "silver", "dark grey" and "silver", "colorful" and
+  // "red"). Shades are ignored. False when either has no base colour.
+  bool ColoursClose(absl::string_view a, absl::string_view b) const;
   // Order-free key of a set of attributes (canonical words joined by ','), for
   // "all the same" tests.
   std::string AttributeSetKey(absl::Span<const common::Attribute> attributes) const;
@@ -157,6 +163,8 @@ class Lexicon {
   absl::flat_hash_set<std::string> spatial_words_;
   absl::flat_hash_set<std::string> group_words_;
   absl::flat_hash_set<std::string> determiners_;
+  // Close colour pairs, both orders, "a\x1fb"; "a\x1f*" for a colour close to every colour.
+  absl::flat_hash_set<std::string> close_colours_;
 };
 
 // The lines of a word list (the data/lexicon/ and data/dialogue/cues/ format):

@@ -8,6 +8,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_replace.h"
+#include "lexicon/lexicon.h"
 
 namespace grounding {
 
@@ -225,7 +226,10 @@ bool AttributesCompatible(const std::vector<Attribute>& a, const std::vector<Att
     if (!SplitsObjects(kind)) continue;
     for (const Attribute& y : b) {
       if (KindOf(y) != kind) continue;
-      if (!AttributeMatches(x, y) && !AttributeMatches(y, x)) return false;
+      if (AttributeMatches(x, y) || AttributeMatches(y, x)) continue;
+      // Colours two people give one thing ("grey" and "silver"): no contradiction.
+      if (kind == AttributeKind::kColour && lexicon::Lexicon::Get().ColoursClose(x.text, y.text)) continue;
+      return false;
     }
   }
   return true;

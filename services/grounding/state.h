@@ -26,8 +26,10 @@ AmbiguityState DecideState(const std::vector<common::Attribute>& argument_attrib
 
 // True when two descriptions of one object can be the same physical object:
 // no colour, material or pattern of one contradicts one of the same kind of the
-// other ("grey car" vs "silver car" are two cars; "red and white chair" and
-// "white chair" can be one). Size, shape and state words are relative or
+// other ("blue car" vs "red car" are two cars; "red and white chair" and
+// "white chair" can be one, and so can colours people give one thing: "grey
+// car" and "silver car", "colorful" and "red", the shared lexicon's
+// close_colours.tsv). Size, shape and state words are relative or
 // change, and people name one object's type differently ("potted plant",
 // "house plant"), so those never split an object.
 bool AttributesCompatible(const std::vector<common::Attribute>& a,

@@ -93,10 +93,74 @@ TEST_F(IdentityTest, ContainmentCutoffIsStrict) {
 
 TEST_F(IdentityTest, ContradictingColoursAreTwoObjects) {
   const GroundResult r = Run("the car", "xo",
-                             {MakeRegion(0, 0, 100, 60, "a grey car", "xao"),
-                              MakeRegion(10, 5, 80, 50, "a silver car", "xao")});
+                             {MakeRegion(0, 0, 100, 60, "a blue car", "xao"),
+                              MakeRegion(10, 5, 80, 50, "a red car", "xao")});
   EXPECT_EQ(r.candidates.size(), 2u);
   EXPECT_EQ(r.state, AmbiguityState::kAA);
+}
+
+TEST_F(IdentityTest, ColoursPeopleGiveOneThingDoNotSplitIt) {
+  // IoU 0.67 (below the same-place 0.7): grey and silver are close colours
+  // (data/lexicon/close_colours.tsv), so one car with both values.
+  const std::vector<Region> car = {MakeRegion(0, 0, 100, 60, "a grey car", "xao"),
+                                   MakeRegion(10, 5, 80, 50, "a silver car", "xao")};
+  const GroundResult r = Run("the car", "xo", car);
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_EQ(r.state, AmbiguityState::kIMA);
+  EXPECT_EQ(AttributeSetKey(r.candidates[0].attributes), "gray,silver");
+  EXPECT_EQ(Run("the silver car", "xao", car).state, AmbiguityState::kNQ);
+  // A many-coloured painting is also called by one of its colours.
+  EXPECT_EQ(Run("the painting", "xo",
+                {MakeRegion(0, 0, 100, 80, "a colorful painting", "xao"),
+                 MakeRegion(10, 10, 60, 50, "a red painting", "xao")})
+                .candidates.size(),
+            1u);
+  // Side by side they are still two cars.
+  EXPECT_EQ(Run("the car", "xo",
+                {MakeRegion(0, 0, 100, 60, "a grey car", "xao"),
+                 MakeRegion(300, 0, 100, 60, "a silver car", "xao")})
+                .state,
+            AmbiguityState::kAA);
+}
+
+TEST_F(IdentityTest, APluralOnlyNounIsOneThing) {
+  // "a pair of pants" and "grey pants": one pair, not a group of pants.
+  const std::vector<Region> pants = {MakeRegion(0, 0, 60, 100, "grey pants", "ao"),
+                                     MakeRegion(5, 30, 50, 60, "a gray pair of pants", "xaxxo")};
+  const GroundResult r = Run("the pants", "xo", pants);
+  ASSERT_EQ(r.candidates.size(), 1u);
+  EXPECT_EQ(r.state, AmbiguityState::kIMA);
+  EXPECT_EQ(Run("the black pants", "xao", pants).state, AmbiguityState::kAM);
+  EXPECT_EQ(Run("the sunglasses", "xo", {MakeRegion(0, 0, 40, 15, "black sunglasses", "ao")}).state,
+            AmbiguityState::kIMA);
+  // A pair of shoes is two shoes.
+  EXPECT_EQ(Run("the shoe", "xo", {MakeRegion(0, 0, 40, 15, "a pair of shoes", "xxxo")}).state,
+            AmbiguityState::kAOA);
+}
+
+TEST_F(IdentityTest, APluralOnOneObjectsPlaceIsThatObject) {
+  // "a women walking" framed where three captions put the one woman.
+  const std::vector<Region> woman = {MakeRegion(100, 100, 60, 150, "woman walking", "ox"),
+                                     MakeRegion(98, 102, 62, 146, "a lady walking", "xox"),
+                                     MakeRegion(101, 99, 58, 150, "a women walking", "xox")};
+  const GroundResult r = Run("the woman", "xo", woman);
+  EXPECT_EQ(r.state, AmbiguityState::kNQ) << StateName(r.state);
+  // A group framing more than her is evidence of several.
+  EXPECT_EQ(Run("the woman", "xo",
+                {woman[0], woman[1], MakeRegion(0, 80, 400, 200, "women walking", "ox")})
+                .state,
+            AmbiguityState::kAOA);
+}
+
+TEST_F(IdentityTest, WhatAVerbActsOnIsMentioned) {
+  // The labeller took "newspaper" for a landmark; "reading" is a verb.
+  Region reading = MakeRegion(0, 0, 80, 120, "woman reading the newspaper", "oxxl");
+  reading.caption.tokens[1].pos = "v";
+  const GroundResult r = Run("the newspaper", "xo", {reading});
+  EXPECT_EQ(r.state, AmbiguityState::kNQ) << StateName(r.state);
+  // A landmark after a spatial word is not: "a cup on the table" shows no table to go to.
+  EXPECT_EQ(Run("the table", "xo", {MakeRegion(0, 0, 30, 30, "a cup on the table", "xoxxl")}).state,
+            AmbiguityState::kNF);
 }
 
 TEST_F(IdentityTest, TwoColoursInTheSameBoxAreOneObjectWithBoth) {
