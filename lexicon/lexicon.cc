@@ -127,7 +127,10 @@ absl::StatusOr<std::unique_ptr<Lexicon>> Lexicon::Parse(const LexiconSources& s)
   }
   for (const auto& [n, line] : ListLines(s.plurals)) {
     std::vector<std::string> f = absl::StrSplit(line, '\t', absl::SkipWhitespace());
-    if (f.size() != 2) return LineError("plurals.tsv", n, "want singular<TAB>plural");
+    if (f.size() != 2 && f.size() != 3) {
+      return LineError("plurals.tsv", n, "want singular<TAB>plural[<TAB>count word]");
+    }
+    if (f.size() == 3) lex->count_word_.emplace(f[1], f[2]);
     lex->plural_of_.emplace(f[0], f[1]);
     lex->singular_of_.emplace(f[1], f[0]);
   }
@@ -429,10 +432,18 @@ bool Lexicon::IsSpatialWord(absl::string_view word) const { return spatial_words
 
 bool Lexicon::IsDeterminer(absl::string_view word) const { return determiners_.contains(word); }
 
-bool Lexicon::IsPluraleTantum(absl::string_view noun) const {
-  const std::string w = SplitLastWord(absl::AsciiStrToLower(noun)).second;
-  auto it = plural_of_.find(w);
-  return it != plural_of_.end() && it->second == w && absl::EndsWith(w, "s");
+std::string Lexicon::CountWordOf(absl::string_view noun) const {
+  std::string w = SplitLastWord(absl::AsciiStrToLower(noun)).second;
+  auto it = count_word_.find(w);
+  if (it == count_word_.end()) it = count_word_.find(Plural(w));  // A lemma: "pant".
+  return it == count_word_.end() ? "" : it->second;
+}
+
+std::string Lexicon::OneThingForm(absl::string_view lemma) const {
+  const std::pair<std::string, std::string> split = SplitLastWord(absl::AsciiStrToLower(lemma));
+  if (count_word_.contains(split.second)) return split.first + split.second;
+  const std::string plural = Plural(split.second);
+  return count_word_.contains(plural) ? split.first + plural : std::string(lemma);
 }
 
 bool Lexicon::IsGroupWord(absl::string_view word) const {

@@ -123,10 +123,14 @@ class Lexicon {
   // True when two nouns name the same kind of object: equal after
   // singularising, synonyms, or one a listed hypernym of the other.
   bool SameObject(absl::string_view a, absl::string_view b) const;
-  // True for a plural-only noun that names one thing ("pants", "sunglasses",
-  // "scissors"): listed in plurals.tsv as its own plural and ending in 's'
-  // ("sheep" and "fish" are their own plurals but name several).
-  bool IsPluraleTantum(absl::string_view noun) const;
+  // The word that counts a plural-only noun naming one thing ("pair" for
+  // "pants", "sunglasses", "scissors", or their WordNet lemmas "pant",
+  // "sunglass"); "" for any other noun ("sheep" is its own plural but names
+  // several). From plurals.tsv's third field.
+  std::string CountWordOf(absl::string_view noun) const;
+  // The name of one such thing from a lemma: "pant" -> "pants", "sunglass" ->
+  // "sunglasses"; any other lemma unchanged.
+  std::string OneThingForm(absl::string_view lemma) const;
   // True when a '_'- or space-joined compound is a listed noun ("coffee_mug").
   bool KnowsCompound(absl::string_view compound) const;
 
@@ -165,6 +169,7 @@ class Lexicon {
   absl::flat_hash_set<std::string> determiners_;
   // Close colour pairs, both orders, "a\x1fb"; "a\x1f*" for a colour close to every colour.
   absl::flat_hash_set<std::string> close_colours_;
+  absl::flat_hash_map<std::string, std::string> count_word_;  // "pants" -> "pair".
 };
 
 // The lines of a word list (the data/lexicon/ and data/dialogue/cues/ format):

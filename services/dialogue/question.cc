@@ -34,6 +34,10 @@ int Phrasing(uint64_t seed, int attempt, int n) {
 }
 
 std::string WithArticle(const std::string& phrase) {
+  // A plural-only noun is counted by its count word: "a pair of gray pants".
+  const size_t last = phrase.rfind(' ');
+  const std::string count = CountWordOf(last == std::string::npos ? phrase : phrase.substr(last + 1));
+  if (!count.empty()) return IndefiniteArticle(count) + " " + count + " of " + phrase;
   return IndefiniteArticle(phrase) + " " + phrase;
 }
 

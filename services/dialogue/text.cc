@@ -112,6 +112,8 @@ std::string Plural(const std::string& noun) { return Words().Plural(noun); }
 
 std::string Singular(const std::string& word) { return Words().Singular(word); }
 
+std::string CountWordOf(const std::string& noun) { return Words().CountWordOf(noun); }
+
 std::string IndefiniteArticle(const std::string& phrase) {
   if (phrase.empty()) return "a";
   std::string w = phrase.substr(0, phrase.find(' '));

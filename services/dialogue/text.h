@@ -26,6 +26,10 @@ std::string Plural(const std::string& noun);
 // not recognisable plurals come back unchanged.
 std::string Singular(const std::string& word);
 
+// The word that counts a plural-only noun naming one thing ("pair" for "pants",
+// "sunglasses"); "" for any other noun (the shared lexicon's plurals.tsv).
+std::string CountWordOf(const std::string& noun);
+
 // "a" or "an" for the phrase that follows: "an orange cup", "a unicorn",
 // "an hour", "a one-way sign".
 std::string IndefiniteArticle(const std::string& phrase);

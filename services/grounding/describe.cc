@@ -15,7 +15,10 @@ using common::SemanticClass;
 
 namespace {
 
-const std::string& LemmaOf(const common::Token& t) { return t.lemma.empty() ? t.text : t.lemma; }
+// A plural-only noun is named as said ("pants", not WordNet's "pant").
+std::string LemmaOf(const common::Token& t) {
+  return lexicon::Lexicon::Get().OneThingForm(t.lemma.empty() ? t.text : t.lemma);
+}
 
 // Index of the token that is the object's head; -1 when none.
 int HeadIndex(const AnnotatedPhrase& phrase, const ObjectTerm& term) {
@@ -28,24 +31,22 @@ int HeadIndex(const AnnotatedPhrase& phrase, const ObjectTerm& term) {
   return -1;
 }
 
-// The count word that makes one thing of a plural-only noun ("a pair of jeans").
-constexpr char kPairWord[] = "pair";
-
 bool IsPlural(const common::Token& t) {
   return lexicon::Lexicon::Get().Singular(t.text) != t.text && t.text != LemmaOf(t);
 }
 
 // Whether the caption whose object head is token `head` is about several
 // objects: a plural head or a count/collective word before it. "A pair of
-// pants" is one thing: "pair" before a plural-only noun counts nothing.
+// pants" is one thing: its count word before a plural-only noun counts nothing.
 bool IsGroup(const AnnotatedPhrase& phrase, int head) {
   const lexicon::Lexicon& lex = lexicon::Lexicon::Get();
   const std::string& noun = phrase.tokens[head].text;
   if (IsPlural(phrase.tokens[head])) return true;
-  const bool one_thing = lex.IsPluraleTantum(noun);
+  // The word that counts one of a plural-only noun: "a pair of pants".
+  const std::string count_word = lex.CountWordOf(noun);
   for (int i = 0; i < head; ++i) {
     const std::string w = absl::AsciiStrToLower(phrase.tokens[i].text);
-    if (lex.IsGroupWord(w) && !(one_thing && w == kPairWord)) return true;
+    if (lex.IsGroupWord(w) && w != count_word) return true;
   }
   return false;
 }

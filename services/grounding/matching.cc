@@ -34,7 +34,8 @@ ObjectTerm ObjectOf(const common::AnnotatedPhrase& phrase) {
     }
     term.modifier = absl::StrJoin(mods, "_");
   }
-  term.head = NormaliseCompound(term.head);
+  // A plural-only noun is named as said: "pants", not WordNet's "pant".
+  term.head = NormaliseCompound(lexicon::Lexicon::Get().OneThingForm(term.head));
   return term;
 }
 
