@@ -125,6 +125,36 @@ TEST(LexiconTest, SingularAndPlural) {
   EXPECT_EQ(Lex().Plural("coffee mug"), "coffee mugs");
 }
 
+TEST(LexiconTest, PluralOnlyNounsNameOneThing) {
+  EXPECT_EQ(Lex().CountWordOf("pants"), "pair");
+  EXPECT_EQ(Lex().CountWordOf("pant"), "pair");  // WordNet's lemma.
+  EXPECT_EQ(Lex().CountWordOf("grey sunglasses"), "pair");
+  EXPECT_EQ(Lex().CountWordOf("sheep"), "");  // Its own plural, but several.
+  EXPECT_EQ(Lex().CountWordOf("shoes"), "");
+  EXPECT_EQ(Lex().OneThingForm("pant"), "pants");
+  EXPECT_EQ(Lex().OneThingForm("sunglass"), "sunglasses");
+  EXPECT_EQ(Lex().OneThingForm("scissors"), "scissors");
+  EXPECT_EQ(Lex().OneThingForm("shoe"), "shoe");
+  EXPECT_EQ(Lex().OneThingForm("glass"), "glass");
+}
+
+TEST(LexiconTest, CloseColoursAreColoursOneThingIsGiven) {
+  EXPECT_TRUE(Lex().ColoursClose("grey", "silver"));
+  EXPECT_TRUE(Lex().ColoursClose("silver", "dark gray"));
+  EXPECT_TRUE(Lex().ColoursClose("orange", "red"));
+  EXPECT_TRUE(Lex().ColoursClose("navy", "blue"));      // A broader word.
+  EXPECT_TRUE(Lex().ColoursClose("colorful", "green"));  // "*"
+  EXPECT_TRUE(Lex().ColoursClose("red and white", "orange"));
+  EXPECT_FALSE(Lex().ColoursClose("red", "blue"));
+  EXPECT_FALSE(Lex().ColoursClose("grey", "red"));
+  EXPECT_FALSE(Lex().ColoursClose("dark", "black"));  // No base colour on one side.
+  EXPECT_FALSE(Lex().ColoursClose("wooden", "metal"));
+  LexiconSources s;
+  s.attributes = "red\tcolour\nwooden\tmaterial\n";
+  s.close_colours = "red\twooden\n";
+  EXPECT_THAT(Lexicon::Parse(s).status().message(), HasSubstr("close_colours.tsv:1"));
+}
+
 TEST(LexiconTest, SameObjectThroughSynonymsAndHypernyms) {
   EXPECT_TRUE(Lex().SameObject("mug", "cup"));
   EXPECT_TRUE(Lex().SameObject("Mugs", "cup"));
