@@ -44,6 +44,7 @@ struct LexiconSources {
   std::string spatial_words;     // spatial_words.txt
   std::string group_words;       // group_words.txt
   std::string determiners;       // determiners.txt
+  std::string close_colours;     // close_colours.tsv
 };
 
 // The lists compiled in from data/lexicon/ at build time.
@@ -96,6 +97,11 @@ class Lexicon {
   // and white" (not the reverse), "dark blue" matches "blue" and not "dark red"
   // or "light blue"; a bare shade ("dark") needs the same shade.
   bool AttributeMatches(absl::string_view wanted, absl::string_view seen) const;
+  // True when two colour values may be one object's, said by two people
+  // (close_colours.tsv): every base colour of one is a colour of the other or
+  // close to one ("grey" and "silver", "dark grey" and "silver", "colorful" and
+  // "red"). Shades are ignored. False when either has no base colour.
+  bool ColoursClose(absl::string_view a, absl::string_view b) const;
   // Order-free key of a set of attributes (canonical words joined by ','), for
   // "all the same" tests.
   std::string AttributeSetKey(absl::Span<const common::Attribute> attributes) const;
@@ -118,6 +124,14 @@ class Lexicon {
   // True when two nouns name the same kind of object: equal after
   // singularising, synonyms, or one a listed hypernym of the other.
   bool SameObject(absl::string_view a, absl::string_view b) const;
+  // The word that counts a plural-only noun naming one thing ("pair" for
+  // "pants", "sunglasses", "scissors", or their WordNet lemmas "pant",
+  // "sunglass"); "" for any other noun ("sheep" is its own plural but names
+  // several). From plurals.tsv's third field.
+  std::string CountWordOf(absl::string_view noun) const;
+  // The name of one such thing from a lemma: "pant" -> "pants", "sunglass" ->
+  // "sunglasses"; any other lemma unchanged.
+  std::string OneThingForm(absl::string_view lemma) const;
   // True when a '_'- or space-joined compound is a listed noun ("coffee_mug").
   bool KnowsCompound(absl::string_view compound) const;
 
@@ -161,6 +175,9 @@ class Lexicon {
   absl::flat_hash_set<std::string> spatial_words_;
   absl::flat_hash_set<std::string> group_words_;
   absl::flat_hash_set<std::string> determiners_;
+  // Close colour pairs, both orders, "a\x1fb"; "a\x1f*" for a colour close to every colour.
+  absl::flat_hash_set<std::string> close_colours_;
+  absl::flat_hash_map<std::string, std::string> count_word_;  // "pants" -> "pair".
 };
 
 // The lines of a word list (the data/lexicon/ and data/dialogue/cues/ format):
