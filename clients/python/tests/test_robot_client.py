@@ -153,8 +153,15 @@ def test_a_lost_response_is_retried_and_gets_the_stored_response(
 
 def test_the_per_call_deadline_applies(stack: Stack, robot_id: str) -> None:
     robot = RobotClient(robot_id, stack.address, RobotClientOptions(max_attempts=1))
+    # A turn that takes the server far longer than the deadline: 4,000 captions it
+    # has never seen (about a second of annotation). A bare "bring me the cup" with
+    # a microsecond deadline raced the client's own timer, and won about 1 in 4.
+    colours = ["red", "blue", "green", "white", "black", "yellow", "grey", "brown"]
+    unseen = [Region(Box(i % 600, (i // 600) * 60 % 420, 30, 30),
+                     f"a {colours[i % 8]} box number {i} near shelf {i * 7 % 997}")
+              for i in range(4000)]
     with pytest.raises(TtrError) as error:
-        robot.instruct("bring me the cup", timeout=1e-6)
+        robot.instruct("bring me the cup", regions=unseen, timeout=0.05)
     assert error.value.code == grpc.StatusCode.DEADLINE_EXCEEDED
     assert robot.instruct("bring me the cup", timeout=10).turn >= 1
     robot.close()
