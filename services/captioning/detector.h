@@ -1,8 +1,8 @@
 // Object detectors behind one interface, chosen by DetectorOptions::kind (flag
-// --captioning_detector). The default backend is NanoDet converted to ONNX and run
-// with OpenCV DNN (opencv_dnn_detector.h); another backend (an ONNX model with its own
-// decoding, or a remote DenseCap-style captioner) is added by implementing Detector and
-// a case in NewDetector. Implementations must be safe to call from several threads.
+// --captioning_detector). Both backends are converted to ONNX at setup and run with
+// OpenCV DNN: NanoDet (default, opencv_dnn_detector.h) and MobileNetV3 CenterNet
+// (centernet_detector.h); another backend (or a remote DenseCap-style captioner) is
+// added by implementing Detector and a case in NewDetector. Implementations must be safe to call from several threads.
 #ifndef TTR_SERVICES_CAPTIONING_DETECTOR_H_
 #define TTR_SERVICES_CAPTIONING_DETECTOR_H_
 
@@ -43,10 +43,10 @@ class Detector {
 };
 
 struct DetectorOptions {
-  std::string kind = "nanodet";        // Backend; "nanodet" (OpenCV DNN) is the only one built in.
-  std::string model_path;              // Converted model file (nanodet.onnx); required.
+  std::string kind = "nanodet";        // Backend: "nanodet" (default) or "centernet".
+  std::string model_path;              // Converted model file (<kind>.onnx); required.
   std::string dnn_backend = "cpu";     // OpenCV DNN target: cpu | opencl | cuda.
-  int input_size = 416;                // Network input side (NanoDet-g: 416).
+  int input_size = 0;                  // Network input side; 0 = the backend's (416 / 512).
   bool letterbox = true;               // Keep aspect, centred, zero fill (upstream); false = stretch.
   bool tight_input = true;             // With letterbox: input sides rounded up to 32, not square.
   float score_threshold = 0.35f;       // Minimum class score kept.

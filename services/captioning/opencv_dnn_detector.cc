@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "opencv2/imgproc.hpp"
+#include "services/captioning/centernet_detector.h"
 #include "services/captioning/coco_classes.h"
+#include "services/captioning/dnn_input.h"
 
 namespace captioning {
 namespace {
@@ -74,74 +74,21 @@ std::vector<Detection> OpenCvDnnDetector::DecodeHead(const std::vector<cv::Mat>&
 
 absl::StatusOr<std::unique_ptr<OpenCvDnnDetector>> OpenCvDnnDetector::Load(
     const DetectorOptions& options) {
-  if (options.model_path.empty() || !std::ifstream(options.model_path).good()) {
-    return absl::NotFoundError(absl::StrCat(
-        "detector model ", options.model_path.empty() ? "(no path)" : options.model_path,
-        " not found; run scripts/models/20-detector.sh (setup) or set --captioning_model"));
-  }
-  if (options.input_size < 32 || options.input_size % 32 != 0) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("detector input_size must be a positive multiple of 32, got ",
-                     options.input_size));
-  }
-  cv::dnn::Net net;
-  try {
-    net = cv::dnn::readNetFromONNX(options.model_path);
-  } catch (const cv::Exception& e) {
-    return absl::DataLossError(
-        absl::StrCat("detector model ", options.model_path, " does not load: ", e.what()));
-  }
-  if (net.empty()) {
-    return absl::DataLossError(absl::StrCat("detector model ", options.model_path, " is empty"));
-  }
-  if (options.dnn_backend == "cpu") {
-    net.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
-    net.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
-  } else if (options.dnn_backend == "opencl") {
-    net.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
-    net.setPreferableTarget(cv::dnn::DNN_TARGET_OPENCL);
-  } else if (options.dnn_backend == "cuda") {
-    const auto targets = cv::dnn::getAvailableTargets(cv::dnn::DNN_BACKEND_CUDA);
-    if (targets.empty()) {
-      return absl::FailedPreconditionError(
-          "--captioning_dnn_backend=cuda: this OpenCV build has no CUDA DNN backend");
-    }
-    net.setPreferableBackend(cv::dnn::DNN_BACKEND_CUDA);
-    net.setPreferableTarget(cv::dnn::DNN_TARGET_CUDA);
-  } else {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "--captioning_dnn_backend must be cpu, opencl or cuda, got ", options.dnn_backend));
-  }
-  return std::unique_ptr<OpenCvDnnDetector>(new OpenCvDnnDetector(options, std::move(net)));
+  DetectorOptions o = options;
+  if (o.input_size == 0) o.input_size = 416;  // NanoDet-g-416
+  absl::StatusOr<cv::dnn::Net> net = LoadOnnxNet(o, o.input_size);
+  if (!net.ok()) return net.status();
+  return std::unique_ptr<OpenCvDnnDetector>(new OpenCvDnnDetector(o, std::move(*net)));
 }
 
 absl::StatusOr<std::vector<Detection>> OpenCvDnnDetector::Detect(const cv::Mat& bgr) const {
   if (bgr.empty() || bgr.type() != CV_8UC3) {
     return absl::InvalidArgumentError("detector input must be a non-empty 8-bit BGR image");
   }
-  const int size = options_.input_size;
-  float sx = static_cast<float>(size) / bgr.cols, sy = static_cast<float>(size) / bgr.rows;
-  float ox = 0, oy = 0;
-  cv::Mat input;
-  if (options_.letterbox) {
-    const float s = std::min(sx, sy);
-    const int w = std::max(1, static_cast<int>(std::round(bgr.cols * s)));
-    const int h = std::max(1, static_cast<int>(std::round(bgr.rows * s)));
-    // The network is fully convolutional: a tight input (sides rounded up to the
-    // largest stride) costs fewer pixels than the full square and sees the same content.
-    const int in_w = options_.tight_input ? (w + kMaxStride - 1) / kMaxStride * kMaxStride : size;
-    const int in_h = options_.tight_input ? (h + kMaxStride - 1) / kMaxStride * kMaxStride : size;
-    input = cv::Mat(in_h, in_w, CV_8UC3, cv::Scalar::all(0));
-    ox = static_cast<float>((in_w - w) / 2);
-    oy = static_cast<float>((in_h - h) / 2);
-    cv::resize(bgr, input(cv::Rect(static_cast<int>(ox), static_cast<int>(oy), w, h)),
-               cv::Size(w, h), 0, 0, cv::INTER_LINEAR);
-    sx = sy = s;
-  } else {
-    cv::resize(bgr, input, cv::Size(size, size), 0, 0, cv::INTER_LINEAR);
-  }
+  const FittedInput input = FitToInput(bgr, options_.input_size, options_.letterbox,
+                                       options_.tight_input, kMaxStride);
   cv::Mat f;
-  input.convertTo(f, CV_32FC3);
+  input.bgr.convertTo(f, CV_32FC3);
   cv::subtract(f, cv::Scalar(103.53, 116.28, 123.675), f);
   cv::multiply(f, cv::Scalar(1 / 57.375, 1 / 57.12, 1 / 58.395), f);
   cv::Mat blob = cv::dnn::blobFromImage(f);
@@ -157,19 +104,9 @@ absl::StatusOr<std::vector<Detection>> OpenCvDnnDetector::Detect(const cv::Mat& 
     return absl::InternalError(absl::StrCat("detector forward pass failed: ", e.what()));
   }
   if (outputs.size() != 6) return absl::InternalError("detector returned an unexpected output set");
-  std::vector<Detection> raw = DecodeHead(outputs, input.cols, options_.score_threshold,
-                                          options_.alternative_min_score);
-  const cv::Rect2f image(0, 0, static_cast<float>(bgr.cols), static_cast<float>(bgr.rows));
-  for (Detection& d : raw) {
-    cv::Rect2f b((d.box.x - ox) / sx, (d.box.y - oy) / sy, d.box.width / sx, d.box.height / sy);
-    d.box = b & image;
-  }
-  raw.erase(std::remove_if(raw.begin(), raw.end(),
-                           [](const Detection& d) { return d.box.area() <= 1.0f; }),
-            raw.end());
-  return MergeSameObject(
-      NonMaxSuppression(std::move(raw), options_.nms_iou, options_.max_detections),
-      options_.same_object_iou);
+  return FinishDetections(DecodeHead(outputs, input.bgr.cols, options_.score_threshold,
+                                     options_.alternative_min_score),
+                          input, bgr.size(), options_);
 }
 
 absl::StatusOr<std::unique_ptr<Detector>> NewDetector(const DetectorOptions& options) {
@@ -178,8 +115,13 @@ absl::StatusOr<std::unique_ptr<Detector>> NewDetector(const DetectorOptions& opt
     if (!d.ok()) return d.status();
     return std::unique_ptr<Detector>(std::move(*d));
   }
+  if (options.kind == "centernet") {
+    absl::StatusOr<std::unique_ptr<CenterNetDetector>> d = CenterNetDetector::Load(options);
+    if (!d.ok()) return d.status();
+    return std::unique_ptr<Detector>(std::move(*d));
+  }
   return absl::InvalidArgumentError(
-      absl::StrCat("--captioning_detector must be nanodet, got ", options.kind));
+      absl::StrCat("--captioning_detector must be nanodet or centernet, got ", options.kind));
 }
 
 }  // namespace captioning

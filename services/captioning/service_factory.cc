@@ -6,11 +6,12 @@
 #include "absl/flags/flag.h"
 #include "spdlog/spdlog.h"
 
-ABSL_FLAG(std::string, captioning_detector, "nanodet", "Detector backend: nanodet (OpenCV DNN).");
+ABSL_FLAG(std::string, captioning_detector, "nanodet",
+          "Detector backend: nanodet or centernet (both OpenCV DNN).");
 ABSL_FLAG(std::string, captioning_models_dir, "build/models",
           "Folder with model artefacts built at setup.");
 ABSL_FLAG(std::string, captioning_model, "",
-          "Converted detector model; default <captioning_models_dir>/nanodet.onnx.");
+          "Converted detector model; default <captioning_models_dir>/<captioning_detector>.onnx.");
 ABSL_FLAG(std::string, captioning_dnn_backend, "cpu", "OpenCV DNN target: cpu, opencl or cuda.");
 ABSL_FLAG(double, captioning_score_threshold, 0.35, "Minimum detector class score.");
 ABSL_FLAG(bool, captioning_letterbox, true,
@@ -25,7 +26,7 @@ DetectorOptions DetectorOptionsFromFlags() {
   options.kind = absl::GetFlag(FLAGS_captioning_detector);
   options.model_path = absl::GetFlag(FLAGS_captioning_model);
   if (options.model_path.empty()) {
-    options.model_path = absl::GetFlag(FLAGS_captioning_models_dir) + "/nanodet.onnx";
+    options.model_path = absl::GetFlag(FLAGS_captioning_models_dir) + "/" + options.kind + ".onnx";
   }
   options.dnn_backend = absl::GetFlag(FLAGS_captioning_dnn_backend);
   options.score_threshold = static_cast<float>(absl::GetFlag(FLAGS_captioning_score_threshold));

@@ -18,3 +18,5 @@ add_dependencies(captioning_image_resolve_e2e_test ttr-stack)
 ttr_cc_test(NAME captioning_uncertain_name_e2e_test SRCS uncertain_name_e2e_test.cc
   DEPS ttr_test_util ttr_protos LABELS e2e)
 add_dependencies(captioning_uncertain_name_e2e_test ttr-stack)
+ttr_cc_test(NAME captioning_centernet_test SRCS centernet_test.cc
+  DEPS captioning_lib nlohmann_json::nlohmann_json LABELS unit)

@@ -61,11 +61,18 @@ class Converter {
     auto* opset = result_.model.add_opset_import();
     opset->set_domain("");
     opset->set_version(options_.opset);
-    std::vector<std::string> outputs;
-    for (const TfNode& n : graph_.nodes) {
-      if (n.op == "Identity" && uses_[n.name] == 0) outputs.push_back(n.name);
+    std::vector<std::string> outputs = options_.outputs;
+    if (outputs.empty()) {
+      for (const TfNode& n : graph_.nodes) {
+        if (n.op == "Identity" && uses_[n.name] == 0) outputs.push_back(n.name);
+      }
+      std::sort(outputs.begin(), outputs.end());
     }
-    std::sort(outputs.begin(), outputs.end());
+    for (const std::string& name : outputs) {
+      if (!by_name_.count(BaseName(name))) {
+        return absl::InvalidArgumentError("requested output " + name + " is not in the graph");
+      }
+    }
     if (outputs.empty()) return absl::InvalidArgumentError("graph has no Identity outputs");
     for (const std::string& name : outputs) {
       absl::StatusOr<const Value*> v = Eval(name);
@@ -230,6 +237,210 @@ class Converter {
     return &found->second;
   }
 
+  static bool IsFusedOrDepthwiseConv(const std::string& op) {
+    return op == "_FusedConv2D" || op == "FusedDepthwiseConv2dNative" ||
+           op == "DepthwiseConv2dNative";
+  }
+
+  // An Add of a runtime tensor and a one-element constant (hard-swish's x + 3).
+  bool IsScalarAdd(const TfNode& n) {
+    if ((n.op != "Add" && n.op != "AddV2") || n.inputs.size() != 2) return false;
+    for (size_t i = 0; i < 2; ++i) {
+      auto c = graph_.constants.find(BaseName(n.inputs[i]));
+      if (c != graph_.constants.end() && c->second.is_float && c->second.NumElements() == 1) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // True when some consumer of `name` is a 4-D op that states data_format NHWC.
+  bool FeedsNhwcOp(const std::string& name) const {
+    for (const TfNode& c : graph_.nodes) {
+      if (c.inputs.empty() || BaseName(c.inputs[0]) != name) continue;
+      if (c.attr.contains("data_format") && c.StringAttr("data_format", "") == "NHWC") return true;
+    }
+    return false;
+  }
+
+  // Emits a one-input element-wise node on `x` (pending pad materialised first).
+  // With `pool_hw` the output's H and W are 1 (GlobalAveragePool).
+  absl::StatusOr<Value> Unary(const std::string& op, const Value& x0, const std::string& name,
+                              bool pool_hw = false) {
+    auto m = Materialise(x0, name + "/in");
+    if (!m.ok()) return m.status();
+    Value out = *std::move(m);
+    if (pool_hw) out.shape[2] = out.shape[3] = 1;
+    std::vector<std::string> inputs = {out.onnx};
+    // Relu6. Clip takes min and max as inputs from opset 11 and as attributes before;
+    // OpenCV 4.6 reads only the attributes, so a graph with Relu6 is written at opset 10.
+    if (op == "Clip" && options_.opset >= 11) {
+      inputs.push_back(AddFloatInit(name + "/min", {}, {0.0f}));
+      inputs.push_back(AddFloatInit(name + "/max", {}, {6.0f}));
+    }
+    NodeProto* node = AddNode(op, inputs, name, out.shape);
+    if (op == "Clip" && options_.opset < 11) {
+      AddFloat(node, "min", 0.0f);
+      AddFloat(node, "max", 6.0f);
+    }
+    out.onnx = name;
+    out.conv_node = -1;
+    return out;
+  }
+
+  // _FusedConv2D / FusedDepthwiseConv2dNative: the bias (input 2) goes on the Conv just
+  // written, then the fused activation (Relu, Relu6) follows as its own node.
+  absl::Status ApplyFusedOps(const TfNode& n, Value* out) {
+    std::vector<std::string> ops;
+    if (n.attr.contains("fused_ops") && n.attr["fused_ops"].contains("list")) {
+      for (const auto& s : n.attr["fused_ops"]["list"].value("s", nlohmann::json::array())) {
+        ops.push_back(DecodeBase64(s.get<std::string>()));
+      }
+    }
+    if (ops.empty()) return absl::OkStatus();  // plain DepthwiseConv2dNative
+    if (ops[0] != "BiasAdd" || ops.size() > 2) return Unsupported(n, "fused ops");
+    auto bias = ConstInput(n, 2);
+    if (!bias.ok()) return bias.status();
+    if (!(*bias)->is_float || (*bias)->NumElements() != out->shape[1]) {
+      return Unsupported(n, "fused bias size");
+    }
+    NodeProto* conv = result_.model.mutable_graph()->mutable_node(out->conv_node);
+    conv->add_input(AddFloatInit(conv->output(0) + "/bias", {out->shape[1]}, (*bias)->floats));
+    out->conv_node = -1;
+    if (ops.size() == 1) return absl::OkStatus();
+    if (ops[1] != "Relu" && ops[1] != "Relu6") return Unsupported(n, "fused " + ops[1]);
+    const std::string act = ops[1] == "Relu" ? "Relu" : "Clip";
+    auto v = Unary(act, *out, out->onnx + "/" + ops[1]);
+    if (!v.ok()) return v.status();
+    *out = *std::move(v);
+    return absl::OkStatus();
+  }
+
+  const TfNode* NodeOf(const std::string& input) const {
+    auto it = by_name_.find(BaseName(input));
+    return it == by_name_.end() ? nullptr : &graph_.nodes[it->second];
+  }
+
+  // The value of a one-element float constant input, else NaN.
+  float ScalarConst(const std::string& input) const {
+    auto c = graph_.constants.find(BaseName(input));
+    if (c == graph_.constants.end() || !c->second.is_float || c->second.floats.size() != 1) {
+      return std::numeric_limits<float>::quiet_NaN();
+    }
+    return c->second.floats[0];
+  }
+
+  // The x of Relu6(x + 3) when `input` is such a node, else "".
+  std::string Relu6OfXPlus3(const std::string& input) const {
+    const TfNode* r = NodeOf(input);
+    if (r == nullptr || r->op != "Relu6" || r->inputs.size() != 1) return "";
+    const TfNode* add = NodeOf(r->inputs[0]);
+    if (add == nullptr || (add->op != "Add" && add->op != "AddV2") || add->inputs.size() != 2) {
+      return "";
+    }
+    for (int i = 0; i < 2; ++i) {
+      if (ScalarConst(add->inputs[i]) == 3.0f) return add->inputs[1 - i];
+    }
+    return "";
+  }
+
+  static bool IsOneSixth(float c) { return std::fabs(6.0f * c - 1.0f) < 1e-3f; }
+
+  // MobileNetV3's hard-swish x * Relu6(x + 3) * (1/6), written Mul(Mul(1/6, x),
+  // Relu6(x + 3)), and hard-sigmoid Relu6(x + 3) * (1/6): the TF graph node that is x,
+  // and the op ("HardSwish" / "HardSigmoid"), or "" when `n` is neither. OpenCV 4.6
+  // runs both as single layers (its ONNX Clip takes no min/max inputs).
+  std::pair<std::string, std::string> HardActivation(const TfNode& n) const {
+    if (n.op != "Mul" || n.inputs.size() != 2) return {"", ""};
+    for (int i = 0; i < 2; ++i) {
+      const std::string x = Relu6OfXPlus3(n.inputs[i]);
+      if (x.empty()) continue;
+      const std::string& other = n.inputs[1 - i];
+      if (IsOneSixth(ScalarConst(other))) return {"HardSigmoid", x};
+      const TfNode* m = NodeOf(other);
+      if (m == nullptr || m->op != "Mul" || m->inputs.size() != 2) continue;
+      for (int k = 0; k < 2; ++k) {
+        if (BaseName(m->inputs[k]) == BaseName(x) && IsOneSixth(ScalarConst(m->inputs[1 - k]))) {
+          return {"HardSwish", x};
+        }
+      }
+    }
+    return {"", ""};
+  }
+
+  // The MobileNetV3 ops: hard-swish and hard-sigmoid (above), Relu6, Mul (by a scalar, or
+  // of two tensors where one may be [N, C, 1, 1], squeeze-excite's scale), Mean over H
+  // and W (keep_dims), Add of a scalar.
+  absl::StatusOr<Value> EvalMobileNetOp(const TfNode& n, const std::string& name) {
+    const auto [hard_op, hard_x] = HardActivation(n);
+    if (!hard_op.empty()) {
+      auto x = Eval(hard_x);
+      if (!x.ok()) return x.status();
+      if ((*x)->is_const) return Unsupported(n, "constant input");
+      auto v = Unary(hard_op, **x, name);
+      if (!v.ok()) return v.status();
+      if (hard_op == "HardSigmoid") {  // ONNX's default alpha is 0.2
+        NodeProto* node = result_.model.mutable_graph()->mutable_node(
+            result_.model.graph().node_size() - 1);
+        AddFloat(node, "alpha", 1.0f / 6.0f);
+        AddFloat(node, "beta", 0.5f);
+      }
+      return v;
+    }
+    auto a = Eval(n.inputs.at(0));
+    if (!a.ok()) return a.status();
+    if (n.op == "Relu6") return Unary("Clip", **a, name);
+    auto b = Eval(n.inputs.at(1));
+    if (!b.ok()) return b.status();
+    if (n.op == "Mean") {
+      if ((*a)->is_const || !(*b)->is_const || !n.BoolAttr("keep_dims", false)) {
+        return Unsupported(n, "only a runtime mean with keep_dims");
+      }
+      std::vector<int64_t> axes = AsInts((*b)->constant);
+      std::set<int> onnx_axes;
+      for (int64_t ax : axes) onnx_axes.insert((*a)->perm.at(ax < 0 ? ax + 4 : ax));
+      if ((*a)->perm.size() != 4 || onnx_axes != std::set<int>{2, 3}) {
+        return Unsupported(n, "mean over axes other than H, W");
+      }
+      return Unary("GlobalAveragePool", **a, name, /*pool_hw=*/true);
+    }
+    const Value* x = (*a)->is_const ? *b : *a;
+    const Value* y = (*a)->is_const ? *a : *b;
+    if (x->is_const) return Unsupported(n, "constant inputs");
+    auto xm = Materialise(*x, name + "/a");
+    if (!xm.ok()) return xm.status();
+    Value out = *std::move(xm);
+    std::string other;
+    if (y->is_const) {
+      if (!y->constant.is_float || y->constant.NumElements() != 1) {
+        return Unsupported(n, "only a scalar constant operand");
+      }
+      other = AddFloatInit(name + "/scalar", {}, y->constant.floats);
+    } else {
+      auto ym = Materialise(*y, name + "/b");
+      if (!ym.ok()) return ym.status();
+      Value yv = *std::move(ym);
+      if (yv.perm != out.perm) yv = ToPerm(yv, out.perm, name + "/b_layout");
+      if (yv.shape.size() != out.shape.size()) return Unsupported(n, "rank mismatch");
+      // The broadcast operand ([N, C, 1, 1]) first: OpenCV 4.6 gives a Mul of
+      // [N, C, 1, 1] and [N, C, H, W] the first operand's shape otherwise (measured).
+      int64_t x_size = 1, y_size = 1;
+      std::vector<int64_t> full(out.shape.size());
+      for (size_t i = 0; i < out.shape.size(); ++i) {
+        x_size *= out.shape[i];
+        y_size *= yv.shape[i];
+        full[i] = std::max(out.shape[i], yv.shape[i]);
+      }
+      if (y_size < x_size) std::swap(out, yv);
+      out.shape = full;
+      other = yv.onnx;
+    }
+    AddNode(n.op == "Mul" ? "Mul" : "Add", {out.onnx, other}, name, out.shape);
+    out.onnx = name;
+    out.conv_node = -1;
+    return out;
+  }
+
   absl::Status EvalNode(const TfNode& n) {
     std::vector<const Value*> in;
     // Runtime inputs are evaluated lazily by each case (so constants fold first).
@@ -239,7 +450,11 @@ class Converter {
     };
     const std::string out_name = OnnxName(n.name);
     Value out;
-    if (n.op == "Const") {
+    if (n.op == "Relu6" || n.op == "Mul" || n.op == "Mean" || IsScalarAdd(n)) {
+      absl::StatusOr<Value> v = EvalMobileNetOp(n, out_name);
+      if (!v.ok()) return v.status();
+      out = *std::move(v);
+    } else if (n.op == "Const") {
       auto c = graph_.constants.find(n.name);
       if (c == graph_.constants.end()) return Unsupported(n, "constant not in weights manifest");
       out.is_const = true;
@@ -252,6 +467,12 @@ class Converter {
         }
       }
       out.perm = IdentityPerm(out.shape.size());
+      if (FeedsNhwcOp(n.name) && out.shape.size() == 4) {
+        // A native NHWC graph: the ONNX input is NCHW (what blobFromImage makes), seen
+        // by the TF ops through the permutation.
+        out.shape = {out.shape[0], out.shape[3], out.shape[1], out.shape[2]};
+        out.perm = {0, 2, 3, 1};
+      }
       auto* info = result_.model.mutable_graph()->add_input();
       info->set_name(out_name);
       SetType(info, out.shape);
@@ -377,7 +598,9 @@ class Converter {
         out.pad_end[x->perm[i]] = pads[2 * i + 1];
       }
       out.conv_node = -1;
-    } else if (n.op == "Conv2D" || n.op == "MaxPool") {
+    } else if (n.op == "Conv2D" || n.op == "MaxPool" || IsFusedOrDepthwiseConv(n.op)) {
+      const bool is_conv = n.op != "MaxPool";
+      const bool depthwise = absl::StrContains(n.op, "Depthwise");
       auto so15 = input(0);
       if (!so15.ok()) return so15.status();
       const Value* x = *std::move(so15);
@@ -391,14 +614,15 @@ class Converter {
       if (dil.empty()) dil = {1, 1, 1, 1};
       int64_t kh, kw, cout;
       const ConstTensor* filter = nullptr;
-      if (n.op == "Conv2D") {
+      if (is_conv) {
         auto so16 = ConstInput(n, 1);
         if (!so16.ok()) return so16.status();
         filter = *std::move(so16);
         if (filter->shape.size() != 4) return Unsupported(n, "filter rank");
         kh = filter->shape[0];
         kw = filter->shape[1];
-        cout = filter->shape[3];
+        // Depthwise [kh, kw, cin, mult]: output channel c * mult + m, one group per input.
+        cout = depthwise ? filter->shape[2] * filter->shape[3] : filter->shape[3];
       } else {
         std::vector<int64_t> k = n.IntListAttr("ksize");
         kh = k.at(hi);
@@ -410,7 +634,7 @@ class Converter {
         if (x->pad_begin[0] || x->pad_end[0] || x->pad_begin[1] || x->pad_end[1]) {
           return Unsupported(n, "padding over batch or channels");
         }
-        const bool ok_value = n.op == "Conv2D" ? x->pad_value == 0.f
+        const bool ok_value = is_conv ? x->pad_value == 0.f
                                                : x->pad_value <= -1e30f;
         if (!ok_value) return Unsupported(n, "pad value does not fold");
         pads = {x->pad_begin[2], x->pad_begin[3], x->pad_end[2], x->pad_end[3]};
@@ -432,8 +656,9 @@ class Converter {
       out.onnx = out_name;
       out.shape = {x->shape[0], cout, oh, ow};
       out.perm = want;
-      if (n.op == "Conv2D") {
-        const int64_t cin_g = filter->shape[2];
+      if (is_conv) {
+        // A depthwise filter read as [kh, kw, 1, cin * mult] has the same memory order.
+        const int64_t cin_g = depthwise ? 1 : filter->shape[2];
         if (cin_g <= 0 || x->shape[1] % cin_g != 0) return Unsupported(n, "channel groups");
         const int64_t group = x->shape[1] / cin_g;
         std::vector<float> oihw(filter->floats.size());
@@ -451,6 +676,10 @@ class Converter {
         AddInts(node, "pads", pads);
         AddInt(node, "group", group);
         out.conv_node = result_.model.graph().node_size() - 1;
+        if (IsFusedOrDepthwiseConv(n.op)) {
+          absl::Status fused = ApplyFusedOps(n, &out);
+          if (!fused.ok()) return fused;
+        }
       } else {
         NodeProto* node = AddNode("MaxPool", {x->onnx}, out_name, out.shape);
         AddInts(node, "kernel_shape", {kh, kw});
@@ -523,17 +752,23 @@ class Converter {
       out.conv_node = -1;
       out.shape = {x.shape[0], x.shape[1], hw.at(0), hw.at(1)};
       // Scales rather than fixed sizes, so the graph runs at other input sizes too.
-      std::string roi = AddFloatInit(out_name + "/roi", {0}, {});
-      std::string scales = AddFloatInit(
-          out_name + "/scales", {4},
-          {1.0f, 1.0f, static_cast<float>(hw.at(0)) / static_cast<float>(x.shape[2]),
-           static_cast<float>(hw.at(1)) / static_cast<float>(x.shape[3])});
-      NodeProto* node = AddNode("Resize", {x.onnx, roi, scales}, out_name, out.shape);
-      AddString(node, "mode", "linear");
       const bool half = n.BoolAttr("half_pixel_centers", false);
       const bool corners = n.BoolAttr("align_corners", false);
-      AddString(node, "coordinate_transformation_mode",
-                corners ? "align_corners" : (half ? "half_pixel" : "asymmetric"));
+      if (options_.opset < 11 && (half || corners)) {
+        return Unsupported(n, "half-pixel or corner-aligned resize needs opset 11");
+      }
+      std::vector<std::string> resize_inputs = {x.onnx};
+      if (options_.opset >= 11) resize_inputs.push_back(AddFloatInit(out_name + "/roi", {0}, {}));
+      resize_inputs.push_back(AddFloatInit(
+          out_name + "/scales", {4},
+          {1.0f, 1.0f, static_cast<float>(hw.at(0)) / static_cast<float>(x.shape[2]),
+           static_cast<float>(hw.at(1)) / static_cast<float>(x.shape[3])}));
+      NodeProto* node = AddNode("Resize", resize_inputs, out_name, out.shape);
+      AddString(node, "mode", "linear");
+      if (options_.opset >= 11) {  // opset 10's Resize is asymmetric, with no attribute
+        AddString(node, "coordinate_transformation_mode",
+                  corners ? "align_corners" : (half ? "half_pixel" : "asymmetric"));
+      }
     } else if (n.op == "SplitV") {
       auto so25 = input(0);
       if (!so25.ok()) return so25.status();

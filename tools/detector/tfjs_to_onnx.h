@@ -1,5 +1,8 @@
-// Converts a TF.js graph model that came from PyTorch -> ONNX -> TF (NCHW data with a
-// Transpose around every NHWC op) back into an ONNX graph that OpenCV 4.6 DNN imports.
+// Converts a TF.js graph model into an ONNX graph that OpenCV 4.6 DNN imports: one that
+// came from PyTorch -> ONNX -> TF (NanoDet: NCHW data with a Transpose around every NHWC
+// op), or a native NHWC TF graph (MobileNetV3 CenterNet: its input becomes NCHW; fused
+// Conv+BiasAdd(+Relu/Relu6), depthwise convolutions, hard-swish's Mul/Add/Relu6 and
+// squeeze-excite's Mean (GlobalAveragePool) and broadcast Mul).
 // Every 4-D tensor's layout is tracked so the Transposes disappear (all 4-D tensors are
 // NCHW), shape subgraphs (SparseToDense on empty constants) are constant-folded, zero
 // Pads fold into Conv pads, PadV2(-inf)+MaxPool into MaxPool pads, bias Adds into Conv,
@@ -16,6 +19,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include "tools/detector/onnx_subset.pb.h"
@@ -24,10 +28,17 @@
 namespace detector {
 
 struct ConvertOptions {
-  int opset = 11;                                   // ONNX opset written (Resize needs >= 11).
+  // ONNX opset written: 11 (NanoDet: half-pixel Resize needs >= 11) or 14 (CenterNet:
+  // its hard-swish becomes HardSwish, new in 14). A Relu6 outside hard-swish/-sigmoid is
+  // Clip: min/max inputs from 11, attributes before (OpenCV 4.6 reads only attributes).
+  int opset = 11;
   std::string producer = "ttr-convert-detector";    // ModelProto.producer_name.
   // Strip this prefix from node names (TF.js graphs put everything under it).
   std::string strip_prefix = "PartitionedCall/";
+  // Graph outputs ("node" or "node:k"); empty = the Identity nodes nothing consumes, in
+  // name order. CenterNet is cut at tower_0/keypoints and tower_0/wh (its own decoding
+  // uses TopKV2/GatherV2, which OpenCV cannot run).
+  std::vector<std::string> outputs;
 };
 
 struct ConvertedModel {
