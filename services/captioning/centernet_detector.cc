@@ -78,7 +78,7 @@ absl::StatusOr<std::vector<Detection>> CenterNetDetector::Detect(const cv::Mat& 
   if (bgr.empty() || bgr.type() != CV_8UC3) {
     return absl::InvalidArgumentError("detector input must be a non-empty 8-bit BGR image");
   }
-  const FittedInput input = FitToInput(bgr, options_.input_size, options_.letterbox,
+  const FittedInput input = FitToInput(bgr, options_.input_size, options_.letterbox.value_or(false),
                                        options_.tight_input, kBackboneStride);
   // RGB, 0..255, NCHW (the converter made the NHWC graph's input NCHW).
   cv::Mat blob = cv::dnn::blobFromImage(input.bgr, 1.0, cv::Size(), cv::Scalar(), true, false);

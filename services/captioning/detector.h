@@ -7,6 +7,7 @@
 #define TTR_SERVICES_CAPTIONING_DETECTOR_H_
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,7 +48,9 @@ struct DetectorOptions {
   std::string model_path;              // Converted model file (<kind>.onnx); required.
   std::string dnn_backend = "cpu";     // OpenCV DNN target: cpu | opencl | cuda.
   int input_size = 0;                  // Network input side; 0 = the backend's (416 / 512).
-  bool letterbox = true;               // Keep aspect, centred, zero fill (upstream); false = stretch.
+  // Keep aspect, centred, zero fill (true) or stretch (false); unset = the backend's own
+  // (NanoDet letterbox, as upstream; CenterNet stretch, as upstream and measured better).
+  std::optional<bool> letterbox;
   bool tight_input = true;             // With letterbox: input sides rounded up to 32, not square.
   float score_threshold = 0.35f;       // Minimum class score kept.
   float nms_iou = 0.6f;                // Class-wise NMS IoU.

@@ -85,7 +85,7 @@ absl::StatusOr<std::vector<Detection>> OpenCvDnnDetector::Detect(const cv::Mat& 
   if (bgr.empty() || bgr.type() != CV_8UC3) {
     return absl::InvalidArgumentError("detector input must be a non-empty 8-bit BGR image");
   }
-  const FittedInput input = FitToInput(bgr, options_.input_size, options_.letterbox,
+  const FittedInput input = FitToInput(bgr, options_.input_size, options_.letterbox.value_or(true),
                                        options_.tight_input, kMaxStride);
   cv::Mat f;
   input.bgr.convertTo(f, CV_32FC3);

@@ -14,8 +14,9 @@ ABSL_FLAG(std::string, captioning_model, "",
           "Converted detector model; default <captioning_models_dir>/<captioning_detector>.onnx.");
 ABSL_FLAG(std::string, captioning_dnn_backend, "cpu", "OpenCV DNN target: cpu, opencl or cuda.");
 ABSL_FLAG(double, captioning_score_threshold, 0.35, "Minimum detector class score.");
-ABSL_FLAG(bool, captioning_letterbox, true,
-          "Letterbox the image to the network input (false: plain stretch).");
+ABSL_FLAG(std::string, captioning_letterbox, "auto",
+          "Fit the image to the network input: true = letterbox, false = plain stretch, "
+          "auto = the backend's own (nanodet letterbox, centernet stretch).");
 ABSL_FLAG(bool, captioning_require_model, false,
           "Fail start-up when the detector model is missing instead of serving regions only.");
 
@@ -30,11 +31,17 @@ DetectorOptions DetectorOptionsFromFlags() {
   }
   options.dnn_backend = absl::GetFlag(FLAGS_captioning_dnn_backend);
   options.score_threshold = static_cast<float>(absl::GetFlag(FLAGS_captioning_score_threshold));
-  options.letterbox = absl::GetFlag(FLAGS_captioning_letterbox);
+  const std::string fit = absl::GetFlag(FLAGS_captioning_letterbox);
+  if (fit == "true" || fit == "false") options.letterbox = fit == "true";
   return options;
 }
 
 absl::StatusOr<std::unique_ptr<CaptioningServiceImpl>> NewServiceFromFlags() {
+  const std::string fit = absl::GetFlag(FLAGS_captioning_letterbox);
+  if (fit != "auto" && fit != "true" && fit != "false") {
+    return absl::InvalidArgumentError(
+        "--captioning_letterbox must be auto, true or false, got " + fit);
+  }
   const DetectorOptions options = DetectorOptionsFromFlags();
   absl::StatusOr<std::unique_ptr<Detector>> detector = NewDetector(options);
   if (!detector.ok()) {

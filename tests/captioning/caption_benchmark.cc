@@ -1,5 +1,6 @@
 // Speed of the captioning path on 2 cores: Caption of a 640x480 JPEG (decode,
-// detector, attributes, captions) per call, model load, and colour measurement alone.
+// detector, attributes, captions) per call with each detector backend, model load, and
+// colour measurement alone.
 // Needs the converted model and darknet photos (scripts/models/20-detector.sh).
 //   build/bench/captioning_benchmark   (run from the repository root)
 #include <cstdio>
@@ -26,9 +27,10 @@ std::string Jpeg640x480() {
   return std::string(jpeg.begin(), jpeg.end());
 }
 
-void BM_CaptionJpeg640x480(benchmark::State& state) {
+void BM_CaptionJpeg640x480(benchmark::State& state, const std::string& kind) {
   captioning::DetectorOptions options;
-  options.model_path = captioning_test::ModelPath();
+  options.kind = kind;
+  options.model_path = captioning_test::BuildDir() + "/models/" + kind + ".onnx";
   auto detector = captioning::NewDetector(options);
   const std::string jpeg = Jpeg640x480();
   if (!detector.ok() || jpeg.empty()) {
@@ -49,14 +51,22 @@ void BM_CaptionJpeg640x480(benchmark::State& state) {
   }
   state.counters["regions"] = static_cast<double>(regions);
 }
-// Wall-clock per call (the target), with CPU time summed over all threads of the
-// process (OpenCV DNN runs on its own pool) alongside.
-BENCHMARK(BM_CaptionJpeg640x480)
+// Wall-clock per call (the target: the default nanodet), with CPU time summed over all
+// threads of the process (OpenCV DNN runs on its own pool) alongside; centernet (the
+// second backend) for comparison.
+BENCHMARK_CAPTURE(BM_CaptionJpeg640x480, nanodet, std::string("nanodet"))
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime()
     ->Iterations(1)
     ->Repetitions(30)
+    ->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_CaptionJpeg640x480, centernet, std::string("centernet"))
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(15)
     ->ReportAggregatesOnly(true);
 
 void BM_ModelLoad(benchmark::State& state) {

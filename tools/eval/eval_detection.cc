@@ -1,5 +1,6 @@
 // ttr-eval detection --data F [--split S] [--detection_detector nanodet|centernet]
-//   [--detection_photos D] [--detection_colour_data C] [--detection_min_score X] [--json]:
+//   [--detection_photos D] [--detection_colour_data C] [--detection_min_score X]
+//   [--detection_letterbox auto|true|false] [--json]:
 // the captioner's detector on hand-labelled photos (data/captioning/photo_objects.jsonl:
 // {"image": "opencv/apple.jpg", "split", "objects": [{"class", "box": [x, y, w, h]}]},
 // images under --detection_photos, default build/testdata, put there by
@@ -40,6 +41,8 @@ ABSL_FLAG(std::string, detection_detector, "nanodet", "detection: backend (nanod
 ABSL_FLAG(std::string, detection_photos, "build/testdata", "detection: folder the images are in");
 ABSL_FLAG(std::string, detection_colour_data, "data/captioning/photo_colour_crops.jsonl",
           "detection: labelled photo colour crops (\"\" = skip colour)");
+ABSL_FLAG(std::string, detection_letterbox, "auto",
+          "detection: true = letterbox, false = stretch, auto = the backend's own");
 ABSL_FLAG(double, detection_min_score, -1,
           "detection: drop detections below this score (< 0: the captioner's min_caption_score)");
 
@@ -228,6 +231,8 @@ captioning::DetectorOptions OptionsFor(const std::string& kind) {
   o.kind = kind;
   o.model_path = absl::GetFlag(FLAGS_models) + "/" + kind + ".onnx";
   o.score_threshold = 0.25f;  // The calibration table starts there; --detection_min_score cuts.
+  const std::string fit = absl::GetFlag(FLAGS_detection_letterbox);
+  if (fit == "true" || fit == "false") o.letterbox = fit == "true";
   return o;
 }
 
