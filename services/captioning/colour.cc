@@ -36,7 +36,8 @@ struct Prototype {
   unsigned char r, g, b;
 };
 
-// Typical sRGB instances of each basic colour term (several shades each).
+// Typical sRGB instances of each basic colour term (several shades each, down to the
+// dark shades of green and purple that objects in shade show: a hedge, a red cabbage).
 constexpr Prototype kPrototypes[] = {
     {ColourTerm::kRed, 255, 0, 0},       {ColourTerm::kRed, 200, 30, 30},
     {ColourTerm::kRed, 140, 15, 20},     {ColourTerm::kRed, 220, 20, 60},
@@ -48,12 +49,14 @@ constexpr Prototype kPrototypes[] = {
     {ColourTerm::kGreen, 0, 200, 0},     {ColourTerm::kGreen, 100, 180, 80},
     {ColourTerm::kGreen, 30, 90, 40},    {ColourTerm::kGreen, 150, 200, 60},
     {ColourTerm::kGreen, 0, 160, 120},   {ColourTerm::kGreen, 100, 120, 40},
+    {ColourTerm::kGreen, 20, 50, 25},
     {ColourTerm::kBlue, 0, 0, 255},      {ColourTerm::kBlue, 30, 80, 200},
     {ColourTerm::kBlue, 70, 130, 180},   {ColourTerm::kBlue, 20, 40, 120},
     {ColourTerm::kBlue, 100, 160, 230},  {ColourTerm::kBlue, 0, 150, 220},
     {ColourTerm::kBlue, 10, 20, 70},     {ColourTerm::kPurple, 128, 0, 128},
     {ColourTerm::kPurple, 120, 60, 170}, {ColourTerm::kPurple, 80, 30, 110},
     {ColourTerm::kPurple, 160, 100, 200}, {ColourTerm::kPurple, 180, 0, 180},
+    {ColourTerm::kPurple, 70, 20, 70},   {ColourTerm::kPurple, 50, 15, 55},
     {ColourTerm::kPink, 255, 192, 203},  {ColourTerm::kPink, 255, 105, 180},
     {ColourTerm::kPink, 230, 140, 170},  {ColourTerm::kPink, 220, 60, 140},
     {ColourTerm::kBrown, 139, 69, 19},   {ColourTerm::kBrown, 110, 70, 40},
@@ -74,6 +77,15 @@ constexpr float kLightnessWeight = 0.6f;  // Shading moves lightness more than h
 // the validation photo crops: 11-13 equally good).
 constexpr float kMinChroma = 12.0f;
 
+// A dark pixel (L* < kDarkLightness) is coloured from a lower chroma when that chroma is
+// large for its lightness (CIE saturation C*/L* >= kDarkSaturation): a hedge in shade
+// keeps its green, while a black cap's slight blue cast (C*/L* about 0.4) stays black.
+// Chosen on the validation photo crops (0.6-0.7 with a floor of 3 equally good; 0.5
+// turns the cap blue, a floor of 4 loses the hedge: both are near ties).
+constexpr float kDarkLightness = 30.0f;
+constexpr float kDarkSaturation = 0.6f;
+constexpr float kDarkMinChroma = 3.0f;
+
 bool IsAchromaticTerm(ColourTerm t) {
   return t == ColourTerm::kWhite || t == ColourTerm::kGray || t == ColourTerm::kBlack;
 }
@@ -86,7 +98,10 @@ ColourTerm NearestTerm(const Lab& p) {
   }();
   float best = 1e30f;
   ColourTerm term = ColourTerm::kGray;
-  const bool coloured = std::sqrt(p.a * p.a + p.b * p.b) >= kMinChroma;
+  const float chroma = std::sqrt(p.a * p.a + p.b * p.b);
+  const bool coloured = chroma >= kMinChroma ||
+                        (p.l < kDarkLightness && chroma >= kDarkMinChroma &&
+                         chroma >= kDarkSaturation * p.l);
   for (size_t i = 0; i < kLabs.size(); ++i) {
     if (coloured && IsAchromaticTerm(kPrototypes[i].term)) continue;
     const float dl = kLightnessWeight * (p.l - kLabs[i].l), da = p.a - kLabs[i].a,

@@ -29,6 +29,18 @@ TEST(NameBgrPixelTest, NamesUnambiguousColours) {
   EXPECT_STREQ(ColourTermName(NameBgrPixel(128, 128, 128)), "gray");
 }
 
+TEST(NameBgrPixelTest, DarkShadesKeepTheirHueAndNearNeutralDarkIsBlack) {
+  // Dark greens of a hedge in shade (L* 9-15, C*/L* 0.8-1.0) are green, not brown or
+  // black; a red cabbage's dark purple is purple, not blue.
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(20, 35, 25)), "green");
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(16, 28, 20)), "green");
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(55, 20, 60)), "purple");
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(40, 15, 45)), "purple");
+  // Dark pixels with only a slight cast (C*/L* below 0.6) stay black.
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(36, 28, 28)), "black");
+  EXPECT_STREQ(ColourTermName(NameBgrPixel(30, 33, 35)), "black");
+}
+
 TEST(DescribeColourTest, EmptyBoxGivesNoColour) {
   cv::Mat image(50, 50, CV_8UC3, cv::Scalar(0, 0, 255));
   EXPECT_EQ(DescribeColour(image, cv::Rect2f(60, 60, 10, 10)).text, "");
