@@ -94,18 +94,22 @@ fi
 
 OPENCV_PHOTOS="$BUILD_DIR/testdata/opencv"
 OPENCV_NAMES="apple.jpg orange.jpg fruits.jpg messi5.jpg basketball1.png chicky_512.png left.jpg
-  stuff.jpg home.jpg baboon.jpg squirrel_cls.jpg butterfly.jpg building.jpg"
-if [ ! -s "$OPENCV_PHOTOS/building.jpg" ]; then
+  stuff.jpg home.jpg baboon.jpg squirrel_cls.jpg butterfly.jpg building.jpg rubberwhale1.png
+  ela_original.jpg smarties.png leuvenA.jpg aloeL.jpg"
+opencv_photos_ok() {
+  for f in $OPENCV_NAMES; do [ -s "$OPENCV_PHOTOS/$f" ] || return 1; done
+}
+if ! opencv_photos_ok; then
   src=/usr/share/doc/opencv-doc/examples/data
   tmp3=""
-  if [ ! -s "$src/building.jpg" ]; then
+  if [ ! -s "$src/aloeL.jpg" ]; then
     tmp3="$(mktemp -d)"
     if (cd "$tmp3" && apt-get download opencv-doc >/dev/null 2>&1); then
       dpkg -x "$tmp3"/opencv-doc_*.deb "$tmp3/x"
       src="$tmp3/x/usr/share/doc/opencv-doc/examples/data"
     fi
   fi
-  if [ -s "$src/building.jpg" ]; then
+  if [ -s "$src/aloeL.jpg" ]; then
     mkdir -p "$OPENCV_PHOTOS"
     for f in $OPENCV_NAMES; do cp "$src/$f" "$OPENCV_PHOTOS/"; done
     echo "20-detector: opencv-doc example photos in $OPENCV_PHOTOS"
