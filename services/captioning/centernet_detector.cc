@@ -45,16 +45,7 @@ std::vector<Detection> CenterNetDetector::DecodeCenterNet(const cv::Mat& heat, c
       const float* row = hp + (static_cast<size_t>(y) * w + x) * classes;
       for (int c = 0; c < classes; ++c) {
         if (row[c] < score_threshold || !IsPeak(hp, h, w, classes, y, x, c)) continue;
-        Detection d;
-        d.class_id = c;
-        d.score = row[c];
-        int second = -1;
-        for (int k = 0; k < classes; ++k) {
-          if (k != c && (second < 0 || row[k] > row[second])) second = k;
-        }
-        if (second >= 0 && row[second] >= alternative_min_score) {
-          d.alternatives.push_back({second, std::min(row[second], d.score)});
-        }
+        Detection d = PointDetection(row, classes, c, alternative_min_score);
         const float* side = bp + (static_cast<size_t>(y) * w + x) * 4;
         const float px = static_cast<float>(x * kStride), py = static_cast<float>(y * kStride);
         d.box = cv::Rect2f(px - side[0], py - side[1], side[0] + side[2], side[1] + side[3]);
@@ -67,33 +58,22 @@ std::vector<Detection> CenterNetDetector::DecodeCenterNet(const cv::Mat& heat, c
 
 absl::StatusOr<std::unique_ptr<CenterNetDetector>> CenterNetDetector::Load(
     const DetectorOptions& options) {
-  DetectorOptions o = options;
-  if (o.input_size == 0) o.input_size = 512;  // The graph's own input.
-  absl::StatusOr<cv::dnn::Net> net = LoadOnnxNet(o, o.input_size);
-  if (!net.ok()) return net.status();
-  return std::unique_ptr<CenterNetDetector>(new CenterNetDetector(o, std::move(*net)));
+  return LoadBackend<CenterNetDetector>(options, 512);  // The graph's own input.
 }
 
 absl::StatusOr<std::vector<Detection>> CenterNetDetector::Detect(const cv::Mat& bgr) const {
-  if (bgr.empty() || bgr.type() != CV_8UC3) {
-    return absl::InvalidArgumentError("detector input must be a non-empty 8-bit BGR image");
-  }
+  if (absl::Status s = CheckDetectorInput(bgr); !s.ok()) return s;
   const FittedInput input = FitToInput(bgr, options_.input_size, options_.letterbox.value_or(false),
                                        options_.tight_input, kBackboneStride);
   // RGB, 0..255, NCHW (the converter made the NHWC graph's input NCHW).
   cv::Mat blob = cv::dnn::blobFromImage(input.bgr, 1.0, cv::Size(), cv::Scalar(), true, false);
-  std::vector<cv::Mat> outputs;
-  try {
-    std::lock_guard<std::mutex> lock(mu_);
-    net_.setInput(blob);
-    net_.forward(outputs, std::vector<cv::String>{kHeatOutput, kBoxOutput});
-  } catch (const cv::Exception& e) {
-    return absl::InternalError(absl::StrCat("detector forward pass failed: ", e.what()));
-  }
-  if (outputs.size() != 2 || outputs[0].dims != 4 || outputs[1].dims != 4) {
+  absl::StatusOr<std::vector<cv::Mat>> outputs =
+      net_.Forward(blob, std::vector<cv::String>{kHeatOutput, kBoxOutput});
+  if (!outputs.ok()) return outputs.status();
+  if ((*outputs)[0].dims != 4 || (*outputs)[1].dims != 4) {
     return absl::InternalError("CenterNet returned an unexpected output set");
   }
-  return FinishDetections(DecodeCenterNet(outputs[0], outputs[1], options_.score_threshold,
+  return FinishDetections(DecodeCenterNet((*outputs)[0], (*outputs)[1], options_.score_threshold,
                                           options_.alternative_min_score),
                           input, bgr.size(), options_);
 }

@@ -11,17 +11,20 @@
 #define TTR_SERVICES_CAPTIONING_CENTERNET_DETECTOR_H_
 
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "opencv2/dnn.hpp"
 #include "services/captioning/detector.h"
+#include "services/captioning/dnn_input.h"
 
 namespace captioning {
 
-class CenterNetDetector final : public Detector {
+class CenterNetDetector final : public DnnBackend {
+  friend class DnnBackend;  // LoadBackend constructs it.
+  using DnnBackend::DnnBackend;
+
  public:
   // Output stride of the heat map (input 512 -> 128 x 128).
   static constexpr int kStride = 4;
@@ -42,14 +45,6 @@ class CenterNetDetector final : public Detector {
   static std::vector<Detection> DecodeCenterNet(const cv::Mat& heat, const cv::Mat& wh,
                                                 float score_threshold,
                                                 float alternative_min_score = 1.0f);
-
- private:
-  CenterNetDetector(const DetectorOptions& options, cv::dnn::Net net)
-      : options_(options), net_(std::move(net)) {}
-
-  DetectorOptions options_;
-  mutable std::mutex mu_;
-  mutable cv::dnn::Net net_;
 };
 
 }  // namespace captioning

@@ -51,6 +51,43 @@ absl::StatusOr<cv::dnn::Net> LoadOnnxNet(const DetectorOptions& options, int inp
   return net;
 }
 
+absl::StatusOr<std::vector<cv::Mat>> GuardedNet::Forward(
+    const cv::Mat& blob, const std::vector<cv::String>& names) const {
+  std::vector<cv::Mat> outputs;
+  try {
+    std::lock_guard<std::mutex> lock(mu_);
+    net_.setInput(blob);
+    net_.forward(outputs, names);
+  } catch (const cv::Exception& e) {
+    return absl::InternalError(absl::StrCat("detector forward pass failed: ", e.what()));
+  }
+  if (outputs.size() != names.size()) {
+    return absl::InternalError("detector returned an unexpected output set");
+  }
+  return outputs;
+}
+
+Detection PointDetection(const float* row, int classes, int cls, float alternative_min_score) {
+  Detection d;
+  d.class_id = cls;
+  d.score = row[cls];
+  int second = -1;
+  for (int k = 0; k < classes; ++k) {
+    if (k != cls && (second < 0 || row[k] > row[second])) second = k;
+  }
+  if (second >= 0 && row[second] >= alternative_min_score) {
+    d.alternatives.push_back({second, std::min(row[second], d.score)});
+  }
+  return d;
+}
+
+absl::Status CheckDetectorInput(const cv::Mat& bgr) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) {
+    return absl::InvalidArgumentError("detector input must be a non-empty 8-bit BGR image");
+  }
+  return absl::OkStatus();
+}
+
 FittedInput FitToInput(const cv::Mat& bgr, int size, bool letterbox, bool tight,
                        int max_stride) {
   FittedInput in;

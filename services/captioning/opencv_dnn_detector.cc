@@ -55,16 +55,7 @@ std::vector<Detection> OpenCvDnnDetector::DecodeHead(const std::vector<cv::Mat>&
       const float l = Distance(logits) * stride, t = Distance(logits + kRegBins) * stride;
       const float r = Distance(logits + 2 * kRegBins) * stride;
       const float btm = Distance(logits + 3 * kRegBins) * stride;
-      Detection d;
-      d.class_id = best;
-      d.score = row[best];
-      int second = -1;
-      for (int k = 0; k < kNumCocoClasses; ++k) {
-        if (k != best && (second < 0 || row[k] > row[second])) second = k;
-      }
-      if (second >= 0 && row[second] >= alternative_min_score) {
-        d.alternatives.push_back({second, row[second]});
-      }
+      Detection d = PointDetection(row, kNumCocoClasses, best, alternative_min_score);
       d.box = cv::Rect2f(cx - l, cy - t, l + r, t + btm);
       out.push_back(d);
     }
@@ -74,17 +65,11 @@ std::vector<Detection> OpenCvDnnDetector::DecodeHead(const std::vector<cv::Mat>&
 
 absl::StatusOr<std::unique_ptr<OpenCvDnnDetector>> OpenCvDnnDetector::Load(
     const DetectorOptions& options) {
-  DetectorOptions o = options;
-  if (o.input_size == 0) o.input_size = 416;  // NanoDet-g-416
-  absl::StatusOr<cv::dnn::Net> net = LoadOnnxNet(o, o.input_size);
-  if (!net.ok()) return net.status();
-  return std::unique_ptr<OpenCvDnnDetector>(new OpenCvDnnDetector(o, std::move(*net)));
+  return LoadBackend<OpenCvDnnDetector>(options, 416);  // NanoDet-g-416
 }
 
 absl::StatusOr<std::vector<Detection>> OpenCvDnnDetector::Detect(const cv::Mat& bgr) const {
-  if (bgr.empty() || bgr.type() != CV_8UC3) {
-    return absl::InvalidArgumentError("detector input must be a non-empty 8-bit BGR image");
-  }
+  if (absl::Status s = CheckDetectorInput(bgr); !s.ok()) return s;
   const FittedInput input = FitToInput(bgr, options_.input_size, options_.letterbox.value_or(true),
                                        options_.tight_input, kMaxStride);
   cv::Mat f;
@@ -92,19 +77,12 @@ absl::StatusOr<std::vector<Detection>> OpenCvDnnDetector::Detect(const cv::Mat& 
   cv::subtract(f, cv::Scalar(103.53, 116.28, 123.675), f);
   cv::multiply(f, cv::Scalar(1 / 57.375, 1 / 57.12, 1 / 58.395), f);
   cv::Mat blob = cv::dnn::blobFromImage(f);
-  std::vector<cv::Mat> outputs;
-  try {
-    std::lock_guard<std::mutex> lock(mu_);
-    net_.setInput(blob);
-    std::vector<cv::String> names;
-    for (const char* n : kScoreOutputs) names.emplace_back(n);
-    for (const char* n : kBoxOutputs) names.emplace_back(n);
-    net_.forward(outputs, names);
-  } catch (const cv::Exception& e) {
-    return absl::InternalError(absl::StrCat("detector forward pass failed: ", e.what()));
-  }
-  if (outputs.size() != 6) return absl::InternalError("detector returned an unexpected output set");
-  return FinishDetections(DecodeHead(outputs, input.bgr.cols, options_.score_threshold,
+  std::vector<cv::String> names;
+  for (const char* n : kScoreOutputs) names.emplace_back(n);
+  for (const char* n : kBoxOutputs) names.emplace_back(n);
+  absl::StatusOr<std::vector<cv::Mat>> outputs = net_.Forward(blob, names);
+  if (!outputs.ok()) return outputs.status();
+  return FinishDetections(DecodeHead(*outputs, input.bgr.cols, options_.score_threshold,
                                      options_.alternative_min_score),
                           input, bgr.size(), options_);
 }

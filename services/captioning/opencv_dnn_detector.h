@@ -8,17 +8,20 @@
 #define TTR_SERVICES_CAPTIONING_OPENCV_DNN_DETECTOR_H_
 
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "opencv2/dnn.hpp"
 #include "services/captioning/detector.h"
+#include "services/captioning/dnn_input.h"
 
 namespace captioning {
 
-class OpenCvDnnDetector final : public Detector {
+class OpenCvDnnDetector final : public DnnBackend {
+  friend class DnnBackend;  // LoadBackend constructs it.
+  using DnnBackend::DnnBackend;
+
  public:
   // Loads options.model_path. See NewDetector for the errors.
   static absl::StatusOr<std::unique_ptr<OpenCvDnnDetector>> Load(const DetectorOptions& options);
@@ -34,14 +37,6 @@ class OpenCvDnnDetector final : public Detector {
   static std::vector<Detection> DecodeHead(const std::vector<cv::Mat>& outputs, int input_width,
                                            float score_threshold,
                                            float alternative_min_score = 1.0f);
-
- private:
-  OpenCvDnnDetector(const DetectorOptions& options, cv::dnn::Net net)
-      : options_(options), net_(std::move(net)) {}
-
-  DetectorOptions options_;
-  mutable std::mutex mu_;
-  mutable cv::dnn::Net net_;
 };
 
 }  // namespace captioning

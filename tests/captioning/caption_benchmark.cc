@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "benchmark/benchmark.h"
@@ -54,20 +55,20 @@ void BM_CaptionJpeg640x480(benchmark::State& state, const std::string& kind) {
 // Wall-clock per call (the target: the default nanodet), with CPU time summed over all
 // threads of the process (OpenCV DNN runs on its own pool) alongside; centernet (the
 // second backend) for comparison.
-BENCHMARK_CAPTURE(BM_CaptionJpeg640x480, nanodet, std::string("nanodet"))
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime()
-    ->Iterations(1)
-    ->Repetitions(30)
-    ->ReportAggregatesOnly(true);
-BENCHMARK_CAPTURE(BM_CaptionJpeg640x480, centernet, std::string("centernet"))
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime()
-    ->Iterations(1)
-    ->Repetitions(15)
-    ->ReportAggregatesOnly(true);
+const int kCaptionBenchmarks = [] {
+  for (const auto& [kind, repetitions] : {std::pair<const char*, int>{"nanodet", 30},
+                                          std::pair<const char*, int>{"centernet", 15}}) {
+    benchmark::RegisterBenchmark((std::string("BM_CaptionJpeg640x480/") + kind).c_str(),
+                                 BM_CaptionJpeg640x480, std::string(kind))
+        ->Unit(benchmark::kMillisecond)
+        ->MeasureProcessCPUTime()
+        ->UseRealTime()
+        ->Iterations(1)
+        ->Repetitions(repetitions)
+        ->ReportAggregatesOnly(true);
+  }
+  return 0;
+}();
 
 void BM_ModelLoad(benchmark::State& state) {
   captioning::DetectorOptions options;

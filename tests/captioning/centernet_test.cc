@@ -3,15 +3,14 @@
 // stride), and the real converted model on Debian's darknet photos against hand boxes
 // (data/captioning/darknet_boxes.jsonl), checking only box recall (labels are measured
 // by ttr-eval detection).
-#include <fstream>
+#include <algorithm>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "gtest/gtest.h"
-#include "nlohmann/json.hpp"
-#include "opencv2/imgcodecs.hpp"
 #include "services/captioning/centernet_detector.h"
+#include "tests/captioning/darknet_truth.h"
 #include "tests/captioning/test_paths.h"
 
 namespace captioning {
@@ -107,25 +106,17 @@ TEST(CenterNetDetectorTest, FindsTheMainObjectBoxesOfTheDarknetPhotos) {
   auto detector = NewDetector(options);
   ASSERT_TRUE(detector.ok()) << detector.status() << "; " << captioning_test::kSetupHint;
   EXPECT_EQ((*detector)->Name(), "centernet");
-  std::ifstream in("data/captioning/darknet_boxes.jsonl");
-  ASSERT_TRUE(in.good());
-  std::string line;
   int objects = 0, found = 0;
-  while (std::getline(in, line)) {
-    const nlohmann::json truth = nlohmann::json::parse(line);
-    const std::string path = captioning_test::PhotoPath(truth["image"]);
-    cv::Mat image = cv::imread(path);
-    ASSERT_FALSE(image.empty()) << path << " missing; " << captioning_test::kSetupHint;
-    auto detections = (*detector)->Detect(image);
+  for (const captioning_test::TruthPhoto& truth : captioning_test::ReadDarknetTruth()) {
+    ASSERT_FALSE(truth.bgr.empty());
+    auto detections = (*detector)->Detect(truth.bgr);
     ASSERT_TRUE(detections.ok()) << detections.status();
-    for (const auto& object : truth["objects"]) {
+    for (const captioning_test::TruthObject& object : truth.objects) {
       ++objects;
-      const auto& b = object["box"];
-      const cv::Rect2f box(b[0], b[1], b[2], b[3]);
       float best = 0;
-      for (const Detection& d : *detections) best = std::max(best, BoxIou(d.box, box));
-      std::cout << "  " << truth["image"].get<std::string>() << " "
-                << object["class"].get<std::string>() << ": best IoU " << best << "\n";
+      for (const Detection& d : *detections) best = std::max(best, BoxIou(d.box, object.box));
+      std::cout << "  " << truth.image << " " << object.class_name << ": best IoU " << best
+                << "\n";
       if (best >= 0.5f) ++found;
     }
   }

@@ -31,14 +31,18 @@ TEST(NameBgrPixelTest, NamesUnambiguousColours) {
 
 TEST(NameBgrPixelTest, DarkShadesKeepTheirHueAndNearNeutralDarkIsBlack) {
   // Dark greens of a hedge in shade (L* 9-15, C*/L* 0.8-1.0) are green, not brown or
-  // black; a red cabbage's dark purple is purple, not blue.
-  EXPECT_STREQ(ColourTermName(NameBgrPixel(20, 35, 25)), "green");
-  EXPECT_STREQ(ColourTermName(NameBgrPixel(16, 28, 20)), "green");
-  EXPECT_STREQ(ColourTermName(NameBgrPixel(55, 20, 60)), "purple");
-  EXPECT_STREQ(ColourTermName(NameBgrPixel(40, 15, 45)), "purple");
-  // Dark pixels with only a slight cast (C*/L* below 0.6) stay black.
-  EXPECT_STREQ(ColourTermName(NameBgrPixel(36, 28, 28)), "black");
-  EXPECT_STREQ(ColourTermName(NameBgrPixel(30, 33, 35)), "black");
+  // black; a red cabbage's dark purple is purple, not blue. Dark pixels with only a
+  // slight cast (C*/L* below 0.6) stay black.
+  struct Case {
+    unsigned char b, g, r;
+    const char* name;
+  };
+  for (const Case& c : {Case{20, 35, 25, "green"}, Case{16, 28, 20, "green"},
+                        Case{55, 20, 60, "purple"}, Case{40, 15, 45, "purple"},
+                        Case{36, 28, 28, "black"}, Case{30, 33, 35, "black"}}) {
+    EXPECT_STREQ(ColourTermName(NameBgrPixel(c.b, c.g, c.r)), c.name)
+        << int(c.r) << "," << int(c.g) << "," << int(c.b);
+  }
 }
 
 TEST(DescribeColourTest, EmptyBoxGivesNoColour) {

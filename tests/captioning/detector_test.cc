@@ -14,6 +14,7 @@
 #include "opencv2/imgcodecs.hpp"
 #include "services/captioning/coco_classes.h"
 #include "services/captioning/opencv_dnn_detector.h"
+#include "tests/captioning/darknet_truth.h"
 #include "tests/captioning/fake_detector.h"
 #include "tests/captioning/test_paths.h"
 
@@ -218,37 +219,28 @@ TEST(OpenCvDnnDetectorTest, FindsTheMainObjectsOfTheDarknetPhotos) {
   options.model_path = captioning_test::ModelPath();
   auto detector = NewDetector(options);
   ASSERT_TRUE(detector.ok()) << detector.status() << "; " << captioning_test::kSetupHint;
-  std::ifstream in("data/captioning/darknet_boxes.jsonl");
-  ASSERT_TRUE(in.good());
-  std::string line;
   int photos = 0, objects = 0, found = 0;
-  while (std::getline(in, line)) {
-    const nlohmann::json truth = nlohmann::json::parse(line);
-    const std::string path = captioning_test::PhotoPath(truth["image"]);
-    cv::Mat image = cv::imread(path);
-    ASSERT_FALSE(image.empty()) << path << " missing; " << captioning_test::kSetupHint;
-    ASSERT_EQ(image.cols, truth["width"].get<int>());
+  for (const captioning_test::TruthPhoto& truth : captioning_test::ReadDarknetTruth()) {
+    ASSERT_FALSE(truth.bgr.empty());
+    ASSERT_EQ(truth.bgr.cols, truth.width);
     ++photos;
-    auto detections = (*detector)->Detect(image);
+    auto detections = (*detector)->Detect(truth.bgr);
     ASSERT_TRUE(detections.ok()) << detections.status();
-    for (const auto& object : truth["objects"]) {
+    for (const captioning_test::TruthObject& object : truth.objects) {
       ++objects;
-      const auto& b = object["box"];
-      const cv::Rect2f box(b[0], b[1], b[2], b[3]);
-      const std::set<std::string>& ok_names = NearClasses().at(object["class"]);
+      const std::set<std::string>& ok_names = NearClasses().at(object.class_name);
       float best_iou = 0;
       std::string best_name = "(none)";
       for (const Detection& d : *detections) {
         const std::string name = CocoClassAt(d.class_id).name;
-        if (ok_names.count(name) && BoxIou(d.box, box) > best_iou) {
-          best_iou = BoxIou(d.box, box);
+        if (ok_names.count(name) && BoxIou(d.box, object.box) > best_iou) {
+          best_iou = BoxIou(d.box, object.box);
           best_name = name;
         }
       }
-      std::cout << "  " << truth["image"].get<std::string>() << " "
-                << object["class"].get<std::string>() << ": " << best_name << " IoU "
-                << best_iou << "\n";
-      EXPECT_GE(best_iou, 0.5f) << truth["image"] << " " << object["class"];
+      std::cout << "  " << truth.image << " " << object.class_name << ": " << best_name
+                << " IoU " << best_iou << "\n";
+      EXPECT_GE(best_iou, 0.5f) << truth.image << " " << object.class_name;
       if (best_iou >= 0.5f) ++found;
     }
   }
