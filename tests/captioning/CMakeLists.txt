@@ -20,3 +20,5 @@ ttr_cc_test(NAME captioning_uncertain_name_e2e_test SRCS uncertain_name_e2e_test
 add_dependencies(captioning_uncertain_name_e2e_test ttr-stack)
 ttr_cc_test(NAME captioning_centernet_test SRCS centernet_test.cc
   DEPS captioning_lib nlohmann_json::nlohmann_json LABELS unit)
+ttr_cc_test(NAME captioning_centernet_converter_test SRCS centernet_converter_test.cc
+  DEPS ttr_detector_converter ${OpenCV_LIBS} LABELS unit)
