@@ -41,11 +41,16 @@ class CenterNetReference {
     values_["tower_0/images"] = std::move(input);
   }
 
+  // The value of a node (memoised).
   const Nhwc& Eval(const std::string& input) {
     const std::string name = Base(input);
-    auto it = values_.find(name);
-    if (it != values_.end()) return it->second;
-    const TfNode& n = *nodes_.at(name);
+    if (auto known = values_.find(name); known != values_.end()) return known->second;
+    Nhwc value = Compute(*nodes_.at(name));
+    return values_[name] = std::move(value);
+  }
+
+ private:
+  Nhwc Compute(const TfNode& n) {
     Nhwc out;
     if (n.op == "Const") {
       const ConstTensor& c = graph_.constants.at(n.name);
@@ -112,10 +117,9 @@ class CenterNetReference {
     } else {
       ADD_FAILURE() << "reference does not interpret " << n.op << " (" << n.name << ")";
     }
-    return values_[name] = std::move(out);
+    return out;
   }
 
- private:
   // TF Conv2D / DepthwiseConv2dNative in NHWC with SAME or VALID padding, then the fused
   // BiasAdd and activation.
   Nhwc Conv(const TfNode& n) {
