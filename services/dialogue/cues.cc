@@ -61,7 +61,7 @@ absl::Status CueLexicon::AddList(const std::string& name, const std::string& tex
       {"trailers.txt", &trailers_},       {"fetch_verbs.txt", &fetch_verbs_},       {"typo_targets.txt", nullptr},
       {"subjects.txt", &subjects_},       {"answer_verbs.txt", &answer_verbs_},
       {"clause_breaks.txt", &clause_breaks_}, {"verb_adverbs.txt", &verb_adverbs_},
-      {"thanks.txt", &thanks_}};
+      {"thanks.txt", &thanks_},           {"corrections.txt", &corrections_}};
   const Cue cue = PhraseCue(name);
   for (const auto& [n, line] : ListLines(text)) {
     auto bad = [&, n = n](absl::string_view why) {

@@ -156,6 +156,40 @@ bool RejectsAll(const Reading& r) {
 }
 
 
+// A correction of the request: a no or a correction word ("actually", "i
+// meant", "instead").
+bool Corrects(const Reading& r) {
+  const CueLexicon& cues = CueLexicon::Get();
+  if (r.tags.Has(Cue::kNo)) return true;
+  for (const std::string& t : r.tokens) {
+    if (cues.IsCorrection(t)) return true;
+  }
+  return false;
+}
+
+// "mine is on the desk", "it's in the sink", "they should be by the door": a
+// statement of where the wanted object is (a pronoun, then a verb) restates
+// the request rather than pointing at an option.
+bool StatesWhere(const std::vector<std::string>& tokens) {
+  const CueLexicon& cues = CueLexicon::Get();
+  size_t i = 0;
+  while (i < tokens.size() && (cues.IsGlue(tokens[i]) || IsPunct(tokens[i]))) ++i;
+  const std::string& subject = TokenAt(tokens, i);
+  const std::string& verb = TokenAt(tokens, i + 1);
+  const bool pronoun = cues.IsSubject(subject) || subject == "mine" || subject == "it" ||
+                       subject == "they" || subject == "ours" || subject == "hers" ||
+                       subject == "his" || subject == "theirs" || subject == "yours";
+  return pronoun && (verb == "'s" || verb == "is" || verb == "are" || verb == "'re" ||
+                     verb == "was" || verb == "were" || verb == "should" || verb == "must");
+}
+
+// A landmark the scene's boxes do not settle but the offered captions do
+// ("the one by the sink" beside "a cup in the sink"): answering "which one?"
+// without correcting the request, it picks that candidate.
+bool PicksByCaption(const Reading& r, const AnswerContext& ctx, bool unique) {
+  return unique && ctx.expected == AnswerKind::kChoice && !Corrects(r) && !StatesWhere(r.tokens);
+}
+
 // The acts that follow from what the references resolved to; kUnspecified when none.
 Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, float base) {
   const std::vector<int>& s = r.resolution.remaining;
@@ -355,7 +389,8 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   const bool unique = r.resolution.applied && s.size() == 1;
   const bool novel = !r.refs.novel_objects.empty() || NovelAttribute(r.refs, ctx, unique) ||
                      LandmarkUnmatched(r, ctx);
-  const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene;
+  const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene &&
+                        !PicksByCaption(r, ctx, unique);
   if (r.tags.Has(Cue::kAbort)) return Make(Act::kAbort, base);
   if (IsCounterQuestion(r.tokens) || AsksAboutTheObject(r.tokens) ||
       (AsksWithAuxiliary(r.tokens) && !unique)) {

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "common/phrase.h"
+#include "lexicon/word_similarity.h"
 #include "services/dialogue/dialogue_types.h"
 #include "services/dialogue/relations.h"
 
@@ -34,6 +35,10 @@ struct InterpretOptions {
   bool correct_typos = true;
   // Box thresholds for relations to landmarks (relations.h defaults).
   RelationOptions relations;
+  // Word similarity for soft matching (soft_match.h: "couch" ~ "sofa", "massive"
+  // ~ "big"), e.g. the language service's word vectors; null = exact words only.
+  // Not owned; must outlive the calls.
+  const lexicon::WordSimilarity* similarity = nullptr;
 };
 
 struct InterpretInput {

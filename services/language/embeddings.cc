@@ -138,6 +138,13 @@ void Embeddings::ClassVectors(
   }
 }
 
+float Embeddings::Similarity(absl::string_view a, absl::string_view b) const {
+  const float* x = Find(a);
+  const float* y = Find(b);
+  if (x == nullptr || y == nullptr) return lexicon::kUnknownSimilarity;
+  return Cosine(x, y);
+}
+
 float Embeddings::Cosine(const float* a, const float* b) const {
   double dot = 0, na = 0, nb = 0;
   for (int i = 0; i < dimension_; ++i) {

@@ -16,10 +16,11 @@
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
 #include "common/phrase.h"
+#include "lexicon/word_similarity.h"
 
 namespace language {
 
-class Embeddings {
+class Embeddings : public lexicon::WordSimilarity {
  public:
   // Reads `path`. Fails with kNotFound when the file is missing and
   // kInvalidArgument (naming the line) when a row has a different dimension
@@ -46,6 +47,8 @@ class Embeddings {
                     std::array<std::vector<float>, common::kNumSemanticClasses>* out) const;
   // Cosine of two vectors of this dimension; 0 when either is all zero.
   float Cosine(const float* a, const float* b) const;
+  // Cosine of the two words' vectors (Find); kUnknownSimilarity when either is OOV.
+  float Similarity(absl::string_view a, absl::string_view b) const override;
 
  private:
   Embeddings() = default;

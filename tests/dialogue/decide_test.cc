@@ -354,5 +354,24 @@ TEST(DecideTest, ANegatedLandmarkSelectsTheOtherOfTwo) {
   }
 }
 
+// A landmark word only one offered caption has picks that candidate when the
+// reply points ("the one by the sink"); with a correction ("actually", "i
+// meant", a no) it restates the request: a rephrase that fits that candidate.
+TEST(DecideTest, ACaptionLandmarkPicksUnlessTheReplyCorrects) {
+  const std::vector<Candidate> cups = {Cand("a cup on the counter", 80), Cand("a cup in the sink", 300)};
+  for (const char* a : {"the one by the sink", "the one in the sink please"}) {
+    Interpretation r = Read(State::kAOA, "the cup", cups, a);
+    EXPECT_EQ(r.act, Act::kSelect) << a;
+    EXPECT_EQ(r.choice, 1) << a;
+  }
+  for (const char* a : {"actually i meant the one in the sink", "no, the one on the counter instead"}) {
+    Interpretation r = Read(State::kAOA, "the cup", cups, a);
+    EXPECT_EQ(r.act, Act::kRephrase) << a;
+    EXPECT_EQ(r.choice, std::string(a).find("sink") != std::string::npos ? 1 : 0) << a;
+  }
+  // A landmark no caption has is still a new description.
+  EXPECT_EQ(Read(State::kAOA, "the cup", cups, "the one on the windowsill").act, Act::kRephrase);
+}
+
 }  // namespace
 }  // namespace dialogue

@@ -200,6 +200,10 @@ int RunAnswers() {
                                  {"ttr-raw", {}, nullptr},
                                  {"ttr-no-typos", {}, analyzer->get()}};
   systems[2].options.correct_typos = false;
+  // Soft matching reads the language service's word vectors, as ttr-stack hands them over.
+  if ((*analyzer)->has_embeddings()) {
+    for (System& sys : systems) sys.options.similarity = &(*analyzer)->embeddings();
+  }
   std::vector<SystemReport> reports;
   int ask_failures = 0;
   for (const System& sys : systems) {
