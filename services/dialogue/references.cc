@@ -32,6 +32,19 @@ struct Scan {
   bool SideRight(size_t i) const { return tokens[i] == "right" && PositionalRight(ctx, tokens, i); }
 };
 
+// A word of some candidate's caption or some scene region's caption.
+bool InScene(const AnswerContext& ctx, const std::string& w) {
+  for (const std::set<std::string>& words : ctx.caption_words) {
+    if (words.count(w)) return true;
+  }
+  for (const Region& r : ctx.scene) {
+    for (const std::string& t : Tokenize(r.caption)) {
+      if (Singular(t) == w) return true;
+    }
+  }
+  return false;
+}
+
 // True for words the built-in lists give a meaning.
 bool KnownToLists(const std::string& w) {
   const CueLexicon& cues = CueLexicon::Get();
@@ -131,11 +144,17 @@ bool TakePosition(Scan* s, size_t i) {
                       prev == "she" || prev == "he")) {
     return true;  // Consumed, no position.
   }
+
   Position p;
   if (s->SideRight(i)) {
     p = Position::kRight;
   } else if (!s->cues.PositionOf(t, &p)) {
     return false;
+  }
+  // "my back is killing me", "your front door": a noun after a possessive, no
+  // position; a side stays one ("on your left").
+  if (IsPossessive(prev) && t != "left" && t != "right" && !s->cues.IsOneWord(s->At(i + 1))) {
+    return true;  // Consumed, no position.
   }
   PositionalRef ref{RefKind::kPosition};
   ref.position = p;
@@ -236,11 +255,14 @@ void TakeContentWord(Scan* s, size_t i) {
   // The analyzer's head is a new object only when the word can name a concrete
   // thing: a noun the lists know, one whose first WordNet sense is concrete, or
   // a word WordNet lacks ("no, that's the wrong colour" names none).
+  // A word WordNet lacks counts only where a determiner or possessive marks it
+  // as a noun ("my airpods"); "not sure tbh", "ugh no" name nothing.
+  const bool determined = s->cues.IsDeterminer(before) || IsPossessive(before);
   const bool annotated_head =
       s->ctx.annotated.has_value() && SameObject(s_word, s->ctx.annotated->object_head) &&
       !IsFunctionWord(s_word) &&
       (LexiconNoun(s_word) || WordNetFirstSenseIsThing(s_word) ||
-       WordNetNameable(s_word) == Nameable::kUnknown);
+       (WordNetNameable(s_word) == Nameable::kUnknown && determined));
   if (!no_thing && (marked || annotated_head)) {
     s->out.novel_objects.push_back(s_word);
   } else {
@@ -475,9 +497,11 @@ References FindReferences(const std::vector<std::string>& tokens, const CueTags&
   // A relation phrase with no content word after it names no landmark.
   std::vector<LandmarkRef> kept;
   // Nor one whose words all name no physical thing ("hang on a sec", "in a minute").
+  // A landmark names a place or a thing ("at three", "on the weather" do not),
+  // or a word of the captions or the scene.
   for (LandmarkRef& l : scan.out.landmarks) {
     bool thing = false;
-    for (const std::string& w : l.words) thing |= KnownNoun(w) || !NamesNoThing(w);
+    for (const std::string& w : l.words) thing |= CanBeLandmark(w) || InScene(ctx, w);
     if (thing) kept.push_back(std::move(l));
   }
   scan.out.landmarks = std::move(kept);

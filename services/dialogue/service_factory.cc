@@ -29,9 +29,11 @@ absl::StatusOr<DialogueOptions> DialogueOptionsFromFlags() {
   return options;
 }
 
-absl::StatusOr<std::unique_ptr<DialogueServiceImpl>> NewServiceFromFlags() {
+absl::StatusOr<std::unique_ptr<DialogueServiceImpl>> NewServiceFromFlags(
+    const lexicon::WordSimilarity* similarity) {
   absl::StatusOr<DialogueOptions> options = DialogueOptionsFromFlags();
   if (!options.ok()) return options.status();
+  options->interpret.similarity = similarity;
   return std::make_unique<DialogueServiceImpl>(*options);
 }
 

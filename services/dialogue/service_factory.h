@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "absl/status/statusor.h"
+#include "lexicon/word_similarity.h"
 #include "services/dialogue/dialogue_service.h"
 
 namespace dialogue {
@@ -15,8 +16,11 @@ namespace dialogue {
 absl::StatusOr<DialogueOptions> DialogueOptionsFromFlags();
 
 // Loads whatever the service needs (models, params) as the flags say. Fails with
-// a message naming the flag when a file is missing or malformed.
-absl::StatusOr<std::unique_ptr<DialogueServiceImpl>> NewServiceFromFlags();
+// a message naming the flag when a file is missing or malformed. `similarity`
+// (ttr-stack: the language service's word vectors; not owned, must outlive the
+// service) turns on soft matching of answer words (soft_match.h); null = off.
+absl::StatusOr<std::unique_ptr<DialogueServiceImpl>> NewServiceFromFlags(
+    const lexicon::WordSimilarity* similarity = nullptr);
 
 }  // namespace dialogue
 

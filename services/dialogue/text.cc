@@ -78,6 +78,17 @@ bool WordNetFirstSenseIsThing(const std::string& word) {
   return physical->count(wn->LexFile(lemma, 'n')) > 0;
 }
 
+bool WordNetFirstSenseIsAbstract(const std::string& word) {
+  const lexicon::WordNet* wn = OpenWordNet();
+  if (wn == nullptr || word.empty()) return false;
+  const std::string lemma = wn->Lemma(word, 'n');
+  if (lemma.empty()) return false;
+  static const std::set<std::string>* abstract = new std::set<std::string>{
+      "noun.time",    "noun.quantity", "noun.act",   "noun.event",   "noun.phenomenon",
+      "noun.process", "noun.state",    "noun.feeling", "noun.cognition"};
+  return abstract->count(wn->LexFile(lemma, 'n')) > 0;
+}
+
 Nameable WordNetNameable(const std::string& word) {
   const lexicon::WordNet* wn = OpenWordNet();
   if (wn == nullptr || word.empty() || !std::isalpha(static_cast<unsigned char>(word[0]))) {

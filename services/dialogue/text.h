@@ -77,6 +77,9 @@ Nameable WordNetNameable(const std::string& word);
 bool WordNetFirstSenseIsThing(const std::string& word);
 // WordNet's parts of speech of the word (lexicon::kWn* bits) and its number of
 // senses over all of them; 0 when WordNet lacks it or its database is missing.
+// The first WordNet noun sense is a time, quantity, act, event, phenomenon,
+// process, state, feeling or cognition ("three", "weather", "meeting").
+bool WordNetFirstSenseIsAbstract(const std::string& word);
 int WordNetPosMask(const std::string& word);
 int WordNetSenseCount(const std::string& word);
 inline bool NamesNoThing(const std::string& word) {

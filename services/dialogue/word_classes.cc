@@ -25,6 +25,17 @@ bool LexiconNoun(const std::string& w) {
   return lex.SynonymGroup(w) >= 0 || lex.KnowsCompound(w);
 }
 
+bool IsPossessive(const std::string& w) {
+  return w == "my" || w == "your" || w == "his" || w == "her" || w == "our" || w == "their";
+}
+
+bool CanBeLandmark(const std::string& w) {
+  if (KnownNoun(w)) return true;
+  const Nameable nameable = WordNetNameable(w);
+  if (nameable == Nameable::kUnknown) return true;
+  return nameable == Nameable::kThing && !WordNetFirstSenseIsAbstract(w);
+}
+
 bool NamesAttributeKind(const std::string& w) {
   return w == "colour" || w == "color" || w == "size" || w == "shape" || w == "material" ||
          w == "pattern" || w == "type" || w == "kind" || w == "brand" || w == "style";

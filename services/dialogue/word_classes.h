@@ -25,6 +25,16 @@ bool LexiconNoun(const std::string& w);
 // wrong"): it talks about the objects, it is none.
 bool NamesAttributeKind(const std::string& w);
 
+// A possessive determiner ("my", "your", "their"): after it a position word is
+// a noun ("my back hurts"), not a side.
+bool IsPossessive(const std::string& w);
+
+// A word that can name where something is: a noun the lists know, a word
+// WordNet lacks, or one with a physical sense whose first sense is no time,
+// quantity, act, event, phenomenon or state ("at three", "on the weather", "at
+// the meeting" name no landmark; "the label", "the garden" do).
+bool CanBeLandmark(const std::string& w);
+
 // True when the words before tokens[i] mark it as a noun: attribute words ("a
 // green bottle"), or a determiner, perhaps with a compound's modifier between
 // ("the allen key"), before a noun the lists know, or, when not answering

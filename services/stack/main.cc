@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
                                                           &language->analyzer().embeddings());
   }
   auto grounding = OrExit(grounding::NewServiceFromFlags(&metrics, vectors));
-  auto dialogue = OrExit(dialogue::NewServiceFromFlags());
+  // Dialogue reads answer words by meaning with the same vectors (soft_match.h).
+  auto dialogue = OrExit(dialogue::NewServiceFromFlags(vectors.get()));
   auto session = OrExit(session::NewServiceFromFlags(&metrics));
   auto console = OrExit(session::NewConsoleFromFlags(session.get(), options));  // Or nullptr.
   auto server = common::GrpcServer::Start(

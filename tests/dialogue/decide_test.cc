@@ -373,5 +373,18 @@ TEST(DecideTest, ACaptionLandmarkPicksUnlessTheReplyCorrects) {
   EXPECT_EQ(Read(State::kAOA, "the cup", cups, "the one on the windowsill").act, Act::kRephrase);
 }
 
+// A new description needs a physical thing: a position word after a
+// possessive is a body part ("my back"), a landmark that is a time, event or
+// phenomenon names no place ("on the weather", "at three").
+TEST(DecideTest, TalkThatNamesNoObjectDescribesNothing) {
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "ugh my back is killing me").act, Act::kUnclear);
+  Interpretation left = Read(State::kAA, "the cup", kRedWhite, "the one on your left");
+  EXPECT_EQ(left.act, Act::kSelect);
+  EXPECT_EQ(left.choice, 0);
+  EXPECT_EQ(Read(State::kNF, "the scissors", {}, "depends on the weather i suppose").act,
+            Act::kUnclear);
+  EXPECT_EQ(Read(State::kNF, "the scissors", {}, "try the drawer by the sink").act, Act::kRephrase);
+}
+
 }  // namespace
 }  // namespace dialogue

@@ -236,9 +236,14 @@ TEST(InterpretTest, RephraseFillsTheObjectFromTheArgument) {
   EXPECT_EQ(r.new_description, "the cup next to the sink");
 }
 
+// A description that fits one offered caption: pointing at it ("the one on the
+// shelf") selects it; correcting the request with it is a rephrase that fits it.
 TEST(InterpretTest, RephrasePicksACandidateWhenTheDescriptionFitsOne) {
   std::vector<Candidate> c = {Cand("a cup on the table", 10), Cand("a cup on the shelf", 300)};
   Interpretation r = Read(State::kAOA, "the cup", c, "the one on the shelf");
+  EXPECT_EQ(r.act, Act::kSelect);
+  EXPECT_EQ(r.choice, 1);
+  r = Read(State::kAOA, "the cup", c, "sorry, the one on the shelf");
   EXPECT_EQ(r.act, Act::kRephrase);
   EXPECT_EQ(r.choice, 1);
   EXPECT_EQ(r.new_description, "the cup on the shelf");

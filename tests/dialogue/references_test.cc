@@ -125,6 +125,15 @@ References FindAnnotated(const std::string& reply, const std::string& head,
   return FindReferences(tokens, TagCues(tokens, ctx), ctx);
 }
 
+// A word no resource knows ("tbh", "ugh", a brand) is a new object only where a
+// determiner or possessive marks it as a noun.
+TEST(ReferencesTest, AnUnknownWordNeedsADeterminerToBeANewObject) {
+  EXPECT_THAT(FindAnnotated("not sure tbh", "tbh", {}).novel_objects, IsEmpty());
+  EXPECT_THAT(FindAnnotated("ugh no", "ugh", {}).novel_objects, IsEmpty());
+  EXPECT_THAT(FindAnnotated("bring my airpodz instead", "airpodz", {}).novel_objects,
+              ElementsAre("airpodz"));
+}
+
 TEST(ReferencesTest, WordsThatNameNoThingAreNoNewObject) {
   // WordNet knows these words and no sense of them is a physical thing.
   EXPECT_THAT(Find("hmm good question", AnswerKind::kYesNo).novel_objects, IsEmpty());
