@@ -42,9 +42,60 @@ bool NovelAttribute(const References& refs, const AnswerContext& ctx, bool uniqu
   return false;
 }
 
-// A landmark the offered candidates' captions do not mention and the scene does not resolve.
-bool LandmarkUnmatched(const Reading& r, const AnswerContext& ctx) {
+// A correction of the request: a no or a correction word ("actually", "i
+// meant", "instead").
+bool Corrects(const Reading& r) {
+  const CueLexicon& cues = CueLexicon::Get();
+  if (r.tags.Has(Cue::kNo)) return true;
+  for (const std::string& t : r.tokens) {
+    if (cues.IsCorrection(t)) return true;
+  }
+  return false;
+}
+
+// "mine is on the desk", "it's in the sink", "they should be by the door": a
+// statement of where the wanted object is (a pronoun, then a verb) restates
+// the request rather than pointing at an option.
+bool StatesWhere(const std::vector<std::string>& tokens) {
+  const CueLexicon& cues = CueLexicon::Get();
+  size_t i = 0;
+  while (i < tokens.size() && (cues.IsGlue(tokens[i]) || IsPunct(tokens[i]))) ++i;
+  const std::string& subject = TokenAt(tokens, i);
+  const std::string& verb = TokenAt(tokens, i + 1);
+  const bool pronoun = cues.IsSubject(subject) || subject == "mine" || subject == "it" ||
+                       subject == "they" || subject == "ours" || subject == "hers" ||
+                       subject == "his" || subject == "theirs" || subject == "yours";
+  return pronoun && (verb == "'s" || verb == "is" || verb == "are" || verb == "'re" ||
+                     verb == "was" || verb == "were" || verb == "should" || verb == "must");
+}
+
+// A landmark the scene's boxes do not settle but the offered captions do
+// ("the one by the sink" beside "a cup in the sink"): answering "which one?"
+// without correcting the request, it picks that candidate.
+bool PicksByCaption(const Reading& r, const AnswerContext& ctx, bool unique) {
+  return unique && ctx.expected == AnswerKind::kChoice && !Corrects(r) && !StatesWhere(r.tokens);
+}
+
+// True when every landmark names an object the scene has (a region whose head
+// is that object): "the one by the fridge, red lid" with a fridge in view.
+bool LandmarksInView(const Reading& r, const AnswerContext& ctx) {
+  const std::vector<std::string> heads = RegionHeads(ctx.scene);
+  for (const LandmarkRef& l : r.refs.landmarks) {
+    bool seen = false;
+    for (const std::string& w : l.words) {
+      for (const std::string& h : heads) seen |= SameObject(w, h);
+    }
+    if (!seen) return false;
+  }
+  return true;
+}
+
+// A landmark the offered candidates' captions do not mention and the scene does
+// not resolve. When the reply's other words settle one candidate, a landmark
+// the scene has is where that candidate stands, not a new description.
+bool LandmarkUnmatched(const Reading& r, const AnswerContext& ctx, bool picks) {
   if (r.resolution.landmark_in_scene) return false;
+  if (picks && LandmarksInView(r, ctx)) return false;
   for (const LandmarkRef& l : r.refs.landmarks) {
     for (const std::string& w : l.words) {
       bool hit = false;
@@ -155,40 +206,6 @@ bool RejectsAll(const Reading& r) {
   return false;
 }
 
-
-// A correction of the request: a no or a correction word ("actually", "i
-// meant", "instead").
-bool Corrects(const Reading& r) {
-  const CueLexicon& cues = CueLexicon::Get();
-  if (r.tags.Has(Cue::kNo)) return true;
-  for (const std::string& t : r.tokens) {
-    if (cues.IsCorrection(t)) return true;
-  }
-  return false;
-}
-
-// "mine is on the desk", "it's in the sink", "they should be by the door": a
-// statement of where the wanted object is (a pronoun, then a verb) restates
-// the request rather than pointing at an option.
-bool StatesWhere(const std::vector<std::string>& tokens) {
-  const CueLexicon& cues = CueLexicon::Get();
-  size_t i = 0;
-  while (i < tokens.size() && (cues.IsGlue(tokens[i]) || IsPunct(tokens[i]))) ++i;
-  const std::string& subject = TokenAt(tokens, i);
-  const std::string& verb = TokenAt(tokens, i + 1);
-  const bool pronoun = cues.IsSubject(subject) || subject == "mine" || subject == "it" ||
-                       subject == "they" || subject == "ours" || subject == "hers" ||
-                       subject == "his" || subject == "theirs" || subject == "yours";
-  return pronoun && (verb == "'s" || verb == "is" || verb == "are" || verb == "'re" ||
-                     verb == "was" || verb == "were" || verb == "should" || verb == "must");
-}
-
-// A landmark the scene's boxes do not settle but the offered captions do
-// ("the one by the sink" beside "a cup in the sink"): answering "which one?"
-// without correcting the request, it picks that candidate.
-bool PicksByCaption(const Reading& r, const AnswerContext& ctx, bool unique) {
-  return unique && ctx.expected == AnswerKind::kChoice && !Corrects(r) && !StatesWhere(r.tokens);
-}
 
 // The acts that follow from what the references resolved to; kUnspecified when none.
 Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, float base) {
@@ -388,7 +405,7 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   const std::vector<int>& s = r.resolution.remaining;
   const bool unique = r.resolution.applied && s.size() == 1;
   const bool novel = !r.refs.novel_objects.empty() || NovelAttribute(r.refs, ctx, unique) ||
-                     LandmarkUnmatched(r, ctx);
+                     LandmarkUnmatched(r, ctx, PicksByCaption(r, ctx, unique));
   const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene &&
                         !PicksByCaption(r, ctx, unique);
   if (r.tags.Has(Cue::kAbort)) return Make(Act::kAbort, base);

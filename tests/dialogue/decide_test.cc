@@ -386,5 +386,25 @@ TEST(DecideTest, TalkThatNamesNoObjectDescribesNothing) {
   EXPECT_EQ(Read(State::kNF, "the scissors", {}, "try the drawer by the sink").act, Act::kRephrase);
 }
 
+// When the reply's words settle one offered candidate, a landmark the scene has
+// but whose relation the boxes do not show says where it stands: no new
+// description. One the scene lacks still is.
+TEST(DecideTest, ALandmarkInViewBesideASettlingAttributeIsASelect) {
+  InterpretInput in;
+  in.argument.text = "the lunch box";
+  in.candidates = {Cand("a lunch box with a blue lid", 80), Cand("a lunch box with a red lid", 300),
+                   Cand("a fridge", 560, 20, 70, 400)};
+  for (const Candidate& c : in.candidates) in.scene_regions.push_back({c.box, c.caption});
+  in.image_width = 640;
+  in.question.expected_answer = AnswerKind::kChoice;
+  in.question.options = {{0, ""}, {1, ""}};
+  in.answer = "the one by the fridge, red lid";
+  Interpretation r = Interpret(in, InterpretOptions());
+  EXPECT_EQ(r.act, Act::kSelect);
+  EXPECT_EQ(r.choice, 1);
+  in.answer = "the one by the oven, red lid";
+  EXPECT_EQ(Interpret(in, InterpretOptions()).act, Act::kRephrase);
+}
+
 }  // namespace
 }  // namespace dialogue
