@@ -249,6 +249,8 @@ bool UnsureAfterYes(const Reading& r) {
 Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float base) {
   const float weight = r.resolution.applied ? 0.7f : 1.0f;
   const Cue yes_no = YesNo(r);
+  // A bare yes answers no "which one?": it picks none of them ("yeah", "ok").
+  if (yes_no == Cue::kYes && ctx.expected == AnswerKind::kChoice) return Make(Act::kUnclear, 0.4f);
   if (yes_no == Cue::kYes && !UnsureAfterYes(r)) return Make(Act::kAffirm, base * weight);
   if (yes_no == Cue::kNo) return Make(Act::kDeny, base * weight);
   // A "not" that negated no reference after all ("not the one i meant") is a no.
@@ -278,11 +280,16 @@ bool OpensWithQuestionWord(const std::vector<std::string>& tokens) {
 // auxiliary asks back, whatever it names; "what about the blue one" does not.
 bool AsksWithAuxiliary(const std::vector<std::string>& tokens) {
   const CueLexicon& cues = CueLexicon::Get();
+  auto wh = [](const std::string& w) {
+    return w == "what" || w == "which" || w == "why" || w == "how" || w == "where" || w == "who";
+  };
   size_t i = 0;
-  while (i < tokens.size() && (cues.IsGlue(tokens[i]) || cues.IsFiller(tokens[i]) || IsPunct(tokens[i]))) ++i;
-  if (i >= tokens.size()) return false;
-  const std::string& w = tokens[i];
-  if (w != "what" && w != "which" && w != "why" && w != "how" && w != "where" && w != "who") return false;
+  // Fillers are skipped, but not the question word itself ("which", "how" are fillers too).
+  while (i < tokens.size() && !wh(tokens[i]) &&
+         (cues.IsGlue(tokens[i]) || cues.IsFiller(tokens[i]) || IsPunct(tokens[i]))) {
+    ++i;
+  }
+  if (i >= tokens.size() || !wh(tokens[i])) return false;
   for (size_t k = i + 1; k < tokens.size() && k <= i + 3; ++k) {
     const std::string& t = tokens[k];
     if (t == "is" || t == "are" || t == "was" || t == "were" || t == "do" || t == "does" ||
@@ -290,6 +297,40 @@ bool AsksWithAuxiliary(const std::vector<std::string>& tokens) {
       return true;
     }
     if (IsPunct(t) || t == "about" || t == "if") return false;
+  }
+  return false;
+}
+
+// The reply's references include a noun beyond the argument's object: a
+// landmark, another object, or a caption word that is no attribute ("the paint
+// can up on the top shelf"; not "the white cup").
+bool NamesMoreThanTheArgument(const Reading& r, const AnswerContext& ctx) {
+  if (!r.refs.landmarks.empty()) return true;
+  for (const std::string& o : r.refs.objects) {
+    if (!SameObject(o, ctx.argument.object_head)) return true;
+  }
+  for (const std::string& a : r.refs.attributes) {
+    if (AttributeKindOf(a) == common::AttributeKind::kUnspecified &&
+        ctx.argument.text.find(a) == std::string::npos) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// "how long is it", "which desk did you look at", "what colour is that": the
+// auxiliary of a question word is followed by a pronoun, so the reply asks
+// about the object or the robot, whatever it names.
+bool AsksAboutAPronoun(const std::vector<std::string>& tokens) {
+  for (size_t k = 0; k + 1 < tokens.size() && k < 5; ++k) {
+    const std::string& t = tokens[k];
+    if (t != "is" && t != "are" && t != "was" && t != "were" && t != "do" && t != "does" &&
+        t != "did" && t != "'s") {
+      continue;
+    }
+    const std::string& next = tokens[k + 1];
+    return next == "it" || next == "that" || next == "this" || next == "they" || next == "you" ||
+           next == "those";
   }
   return false;
 }
@@ -410,7 +451,7 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
                         !PicksByCaption(r, ctx, unique);
   if (r.tags.Has(Cue::kAbort)) return Make(Act::kAbort, base);
   if (IsCounterQuestion(r.tokens) || AsksAboutTheObject(r.tokens) ||
-      (AsksWithAuxiliary(r.tokens) && !unique)) {
+      (AsksWithAuxiliary(r.tokens) && (!unique || AsksAboutAPronoun(r.tokens)))) {
     return Make(Act::kUnclear, 0.5f);
   }
   // Asking back names nothing to fetch: unclear unless it settles a candidate
@@ -451,6 +492,13 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   if (r.refs.negated_clause && !unique) return Make(Act::kDeny, base * 0.9f);
   const int named = r.refs.AnyNegated() ? -1 : OtherObjectNamed(r, ctx);
   if (named >= 0) return Rephrase(r, ctx, base * 0.9f, named);
+  // "wait sorry, i actually meant the paint can up on the top shelf": a
+  // correction restating the request as a noun phrase (an object or a landmark,
+  // not just "the red one") that fits one offered candidate.
+  if (ctx.expected == AnswerKind::kChoice && unique && Corrects(r) && !r.refs.AnyNegated() &&
+      NamesMoreThanTheArgument(r, ctx)) {
+    return Rephrase(r, ctx, base * 0.9f, s[0]);
+  }
   Interpretation by_reference = DecideByReference(r, ctx, base);
   if (by_reference.act != Act::kUnspecified) return by_reference;
   return DecideByCues(r, ctx, base);

@@ -406,5 +406,31 @@ TEST(DecideTest, ALandmarkInViewBesideASettlingAttributeIsASelect) {
   EXPECT_EQ(Interpret(in, InterpretOptions()).act, Act::kRephrase);
 }
 
+// A yes answers no "which one?"; a question word whose auxiliary is followed
+// by a pronoun asks back even when it names a candidate's word.
+TEST(DecideTest, ABareYesToWhichOneAndQuestionsAboutItAreUnclear) {
+  for (const char* a : {"yeah", "ok", "sure"}) {
+    EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, a).act, Act::kUnclear) << a;
+  }
+  EXPECT_EQ(Read(State::kAM, "the red cup", kBlueCup, "how big is it").act, Act::kUnclear);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "which red did you mean").act, Act::kUnclear);
+  Interpretation r = Read(State::kAA, "the cup", kRedWhite, "the red one");
+  EXPECT_EQ(r.act, Act::kSelect);
+}
+
+// A correction that restates the request with a noun beyond the argument's
+// object is a rephrase fitting that candidate; an apology around a plain pick is not.
+TEST(DecideTest, ACorrectionRestatingTheRequestIsARephrase) {
+  const std::vector<Candidate> cans = {Cand("a paint can on the floor", 80, 380),
+                                       Cand("a paint can on the top shelf", 400, 40)};
+  Interpretation r = Read(State::kAOA, "the paint can", cans,
+                          "sorry, i actually meant the paint can on the top shelf");
+  EXPECT_EQ(r.act, Act::kRephrase);
+  EXPECT_EQ(r.choice, 1);
+  r = Read(State::kAA, "the cup", kRedWhite, "oh the white cup sorry");
+  EXPECT_EQ(r.act, Act::kSelect);
+  EXPECT_EQ(r.choice, 1);
+}
+
 }  // namespace
 }  // namespace dialogue
