@@ -14,7 +14,10 @@
 //   ttr-no-typos  the deployed path with typo correction off (ablation).
 // Candidates are the items' captions and boxes in both paths (the session's
 // come from grounding with heads and attributes; dialogue reads them from the
-// caption when empty). The deployed path needs the models under --models.
+// caption when empty). The scene regions are the candidates plus an item's
+// optional "regions" (other objects in view, landmarks). Soft matching gets the
+// language models' word vectors, as ttr-stack hands them to dialogue. The
+// deployed path needs the models under --models.
 // Reports act accuracy, per-act P/R/F1 and choice_accuracy: over the items with
 // a gold "choice", the share whose predicted choice equals it. --split keeps
 // the items whose "split" is S ("all" = every item; --answers_split is the
@@ -59,6 +62,7 @@ struct AnswerItem {
   std::string answer;
   std::string gold_act;
   int gold_choice = -1;  // -1 when the item gives none.
+  std::vector<dialogue::Region> regions;  // "regions": other objects in the scene, optional.
 };
 
 // One line as an item; "<field>: <why>" when a field is missing, mistyped or unknown.
@@ -86,6 +90,15 @@ absl::StatusOr<AnswerItem> ParseItem(const nlohmann::json& j) {
       c.caption = r.caption;
       c.box = {r.box.x, r.box.y, r.box.w, r.box.h};
       item.candidates.push_back(std::move(c));
+    }
+  }
+  // Optional: the scene's other regions (a window, a shelf), landmarks as the
+  // session would send them beside the candidates.
+  if (j.contains("regions")) {
+    TTR_ASSIGN_OR_RETURN(std::vector<common::JsonRegion> regions,
+                         common::RegionListFromJson(j["regions"], "regions"));
+    for (const common::JsonRegion& r : regions) {
+      item.regions.push_back({{r.box.x, r.box.y, r.box.w, r.box.h}, r.caption});
     }
   }
   TTR_ASSIGN_OR_RETURN(item.gold_choice, common::OptionalInt(j, "choice", -1));
@@ -136,6 +149,7 @@ absl::StatusOr<dialogue::InterpretInput> BuildInput(const AnswerItem& item,
   // What the robot sees is the item's candidates: they are the scene's regions too
   // (landmarks for "the one by the laptop"), as the session sends them.
   for (const dialogue::Candidate& c : item.candidates) ask.scene_regions.push_back({c.box, c.caption});
+  for (const dialogue::Region& r : item.regions) ask.scene_regions.push_back(r);
   TTR_ASSIGN_OR_RETURN(dialogue::AskResult asked, dialogue::Ask(ask, dialogue::AskOptions()));
   dialogue::InterpretInput in;
   in.answer = item.answer;
