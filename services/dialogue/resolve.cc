@@ -227,7 +227,14 @@ Resolution Resolve(const References& refs, const AnswerContext& ctx,
     std::vector<int> keep = ByLandmark(r.remaining, ref, ctx, heads, options, &in_scene);
     // The scene settles the landmark only when the relation narrows the set.
     r.landmark_in_scene &= in_scene && !keep.empty() && keep.size() < r.remaining.size();
-    if (keep.empty()) keep = ByCaptionLandmark(r.remaining, ref, ctx);
+    if (keep.empty()) {
+      keep = ByCaptionLandmark(r.remaining, ref, ctx);
+    } else if (keep.size() > 1) {
+      // The boxes leave several; a caption that names the landmark says which
+      // ("a notebook next to the laptop" among notebooks all near it).
+      std::vector<int> captioned = ByCaptionLandmark(keep, ref, ctx);
+      if (!captioned.empty()) keep = std::move(captioned);
+    }
     if (!keep.empty()) {
       r.landmark_resolved |= in_scene;
       r.remaining = keep;

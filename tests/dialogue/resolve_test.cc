@@ -49,6 +49,20 @@ TEST(ResolveTest, RelationsToSceneRegions) {
   EXPECT_THAT(Res("the one by the computer").remaining, ElementsAre(2));  // laptop ~ computer
 }
 
+// Several candidates stand near the laptop by their boxes; the one whose
+// caption names it is the one meant.
+TEST(ResolveTest, ACaptionNamingTheLandmarkNarrowsWhatTheBoxesLeave) {
+  std::vector<Candidate> books = {StageCand("a notebook", 170, 295, 92, 62),
+                                  StageCand("a notebook next to the laptop", 320, 300, 88, 58),
+                                  StageCand("a notebook", 470, 290, 95, 64)};
+  std::vector<Region> scene = {{{170, 295, 92, 62}, "a notebook"},
+                               {{320, 300, 88, 58}, "a notebook next to the laptop"},
+                               {{470, 290, 95, 64}, "a notebook"},
+                               {{300, 170, 150, 110}, "a laptop"}};
+  const AnswerContext ctx = StageContext("the notebook", books, AnswerKind::kChoice, scene);
+  EXPECT_THAT(Res("the one by the laptop", ctx).remaining, ElementsAre(1));
+}
+
 TEST(ResolveTest, ClosestToAndFurthestFromPickByDistance) {
   // A door between two jackets, nearer the right one; both are "near" it.
   std::vector<Candidate> jackets = {StageCand("a leather jacket", 20, 60, 160, 260),
