@@ -222,6 +222,12 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
     if (ctx.expected == AnswerKind::kChoice && rest.size() == 1 && !r.resolution.excluded.empty()) {
       return Make(Act::kSelect, base * 0.9f, rest[0]);
     }
+    // "not the one by the laptop" among four: it leaves several, so it picks
+    // none; a no to every candidate is a deny.
+    if (ctx.expected == AnswerKind::kChoice && rest.size() > 1 && !r.resolution.excluded.empty() &&
+        r.tags.LastYesNo() != Cue::kNo) {
+      return Make(Act::kUnclear, 0.4f);
+    }
     return Make(Act::kDeny, base * 0.9f);
   }
   if (!unique) return Make(Act::kUnspecified, 0);

@@ -251,7 +251,12 @@ Resolution Resolve(const References& refs, const AnswerContext& ctx,
   for (const LandmarkRef& ref : refs.landmarks) {
     if (!ref.negated) continue;
     bool in_scene = false;
-    for (int c : ByLandmark(ctx.considered, ref, ctx, heads, options, &in_scene)) {
+    std::vector<int> named = ByLandmark(ctx.considered, ref, ctx, heads, options, &in_scene);
+    if (named.size() > 1) {
+      std::vector<int> captioned = ByCaptionLandmark(named, ref, ctx);
+      if (!captioned.empty()) named = std::move(captioned);
+    }
+    for (int c : named) {
       if (std::find(r.excluded.begin(), r.excluded.end(), c) == r.excluded.end()) {
         r.excluded.push_back(c);
       }

@@ -432,5 +432,17 @@ TEST(DecideTest, ACorrectionRestatingTheRequestIsARephrase) {
   EXPECT_EQ(r.choice, 1);
 }
 
+// Taking one of three away picks none: the robot asks again rather than
+// dropping them all; a no to every candidate is still a deny.
+TEST(DecideTest, ANegatedReferenceLeavingSeveralIsUnclear) {
+  const std::vector<Candidate> three = {Cand("a red cup", 80), Cand("a white cup", 250),
+                                        Cand("a blue cup", 420)};
+  EXPECT_EQ(Read(State::kAA, "the cup", three, "not the red one").act, Act::kUnclear);
+  Interpretation r = Read(State::kAA, "the cup", three, "not the red or the white");
+  EXPECT_EQ(r.act, Act::kSelect);
+  EXPECT_EQ(r.choice, 2);
+  EXPECT_EQ(Read(State::kAA, "the cup", three, "none of them").act, Act::kDeny);
+}
+
 }  // namespace
 }  // namespace dialogue
