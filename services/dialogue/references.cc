@@ -121,14 +121,19 @@ bool TakeOrdinal(Scan* s, size_t* i) {
   if (ord == -1) return false;
   PositionalRef ref{RefKind::kOrdinal};
   ref.ordinal = ord;
-  const std::string& after = s->At(*i + 1);
-  const std::string& after2 = s->At(*i + 2);
+  // "second from the right", "the second one from the window".
+  const size_t skip = s->cues.IsOneWord(s->At(*i + 1)) ? 1 : 0;
+  const std::string& after = s->At(*i + 1 + skip);
+  const std::string& after2 = s->At(*i + 2 + skip);
   if (after == "from" && (after2 == "the" || after2 == "left" || after2 == "right")) {
-    const std::string& side = after2 == "the" ? s->At(*i + 3) : after2;
+    const std::string& side = after2 == "the" ? s->At(*i + 3 + skip) : after2;
     if (side == "left" || side == "right") {
       ref.from_side = true;
       ref.from_right = side == "right";
-      *i += after2 == "the" ? 3 : 2;
+      *i += (after2 == "the" ? 3 : 2) + skip;
+    } else if (after2 == "the" && !side.empty() && !IsPunct(side) && CanBeLandmark(Singular(side))) {
+      ref.from_landmark = Singular(side);  // "second from the window".
+      *i += 3 + skip;
     }
   }
   s->out.positional.push_back(ref);

@@ -26,6 +26,7 @@ struct PositionalRef {
   int ordinal = -1;                     // kOrdinal: 0-based; -2 for "last".
   bool from_side = false;               // "second from the left/right": by boxes.
   bool from_right = false;
+  std::string from_landmark;            // "second from the window": counted by distance to it.
 };
 
 // One relation phrase: "next to the silver laptop" -> {kNextTo, {"silver", "laptop"}}.

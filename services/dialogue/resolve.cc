@@ -109,8 +109,35 @@ std::vector<int> ByCaptionLandmark(const std::vector<int>& set, const LandmarkRe
   return keep;
 }
 
+// "second from the window": the candidates in order of their distance to the
+// nearest scene region of that object, the ordinal-th of them; every candidate
+// stays when the scene has no such region.
+std::vector<int> ByOrdinalFromLandmark(const std::vector<int>& set, const PositionalRef& ref,
+                                       const AnswerContext& ctx) {
+  const std::vector<std::string> heads = RegionHeads(ctx.scene);
+  std::vector<std::pair<float, int>> by_distance;
+  for (int c : set) {
+    float best = -1;
+    for (size_t k = 0; k < ctx.scene.size(); ++k) {
+      if (!SameObject(ref.from_landmark, heads[k])) continue;
+      const float d = BoxDistance(ctx.candidates[c].box, ctx.scene[k].box);
+      if (best < 0 || d < best) best = d;
+    }
+    if (best < 0) return set;
+    by_distance.push_back({best, c});
+  }
+  std::stable_sort(by_distance.begin(), by_distance.end());
+  const int n = static_cast<int>(by_distance.size());
+  const int pick = ref.ordinal == -2 ? n - 1 : ref.ordinal;
+  if (pick < 0 || pick >= n) return set;
+  return {by_distance[pick].second};
+}
+
 std::vector<int> ByPosition(const std::vector<int>& set, const PositionalRef& ref,
                             const AnswerContext& ctx) {
+  if (ref.kind == RefKind::kOrdinal && !ref.from_landmark.empty()) {
+    return ByOrdinalFromLandmark(set, ref, ctx);
+  }
   std::vector<Box> boxes;
   for (int c : set) boxes.push_back(ctx.candidates[c].box);
   int pick = -1;

@@ -63,6 +63,20 @@ TEST(ResolveTest, ACaptionNamingTheLandmarkNarrowsWhatTheBoxesLeave) {
   EXPECT_THAT(Res("the one by the laptop", ctx).remaining, ElementsAre(1));
 }
 
+// "second from the window" counts from the landmark, not from a side.
+TEST(ResolveTest, OrdinalsCountFromALandmark) {
+  std::vector<Candidate> glasses = {StageCand("a glass", 150, 200, 45, 70),
+                                    StageCand("a glass", 300, 205, 45, 68),
+                                    StageCand("a glass", 450, 200, 46, 70)};
+  std::vector<Region> scene = {{{560, 40, 80, 250}, "a window"}};
+  const AnswerContext ctx = StageContext("the glass", glasses, AnswerKind::kChoice, scene);
+  EXPECT_THAT(Res("second from the window", ctx).remaining, ElementsAre(1));
+  EXPECT_THAT(Res("the first one from the window", ctx).remaining, ElementsAre(2));
+  EXPECT_THAT(Res("second from the left", ctx).remaining, ElementsAre(1));
+  // No such region: the count says nothing.
+  EXPECT_THAT(Res("second from the door", ctx).remaining, ElementsAre(0, 1, 2));
+}
+
 TEST(ResolveTest, ClosestToAndFurthestFromPickByDistance) {
   // A door between two jackets, nearer the right one; both are "near" it.
   std::vector<Candidate> jackets = {StageCand("a leather jacket", 20, 60, 160, 260),
