@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "services/dialogue/answer_context.h"
+#include "services/dialogue/asks_back.h"
 #include "services/dialogue/cue_tagger.h"
 #include "services/dialogue/references.h"
 #include "services/dialogue/resolve.h"
@@ -27,10 +28,6 @@ struct Reading {
 };
 
 Interpretation Decide(const Reading& reading, const AnswerContext& ctx);
-
-// A question back ("are you sure it's brown?"): ends with "?" and opens, after
-// glue words, with an auxiliary or a wh-word.
-bool IsCounterQuestion(const std::vector<std::string>& tokens);
 
 // The whole reply is a hedge leaning to yes ("i guess", "probably"), answering
 // a yes/no question.

@@ -32,19 +32,6 @@ struct Scan {
   bool SideRight(size_t i) const { return tokens[i] == "right" && PositionalRight(ctx, tokens, i); }
 };
 
-// A word of some candidate's caption or some scene region's caption.
-bool InScene(const AnswerContext& ctx, const std::string& w) {
-  for (const std::set<std::string>& words : ctx.caption_words) {
-    if (words.count(w)) return true;
-  }
-  for (const Region& r : ctx.scene) {
-    for (const std::string& t : Tokenize(r.caption)) {
-      if (Singular(t) == w) return true;
-    }
-  }
-  return false;
-}
-
 // True for words the built-in lists give a meaning.
 bool KnownToLists(const std::string& w) {
   const CueLexicon& cues = CueLexicon::Get();
@@ -434,31 +421,6 @@ size_t ScanToken(Scan* s, size_t i) {
 }
 
 }  // namespace
-
-bool IsRelation(const std::vector<std::string>& tokens, size_t i) {
-  const CueLexicon& cues = CueLexicon::Get();
-  const std::string& t = tokens[i];
-  const RelationWord* relation = cues.RelationOf(t);
-  if (relation == nullptr) return false;
-  size_t k = i + 1;
-  if (relation->needs_of && (k >= tokens.size() || tokens[k] != "of")) return false;
-  bool saw_link = false;
-  while (k < tokens.size() && (tokens[k] == "to" || tokens[k] == "of" ||
-                               (relation->extreme != 0 && tokens[k] == "from") ||
-                               cues.IsDeterminer(tokens[k]) || IsAttributeWord(tokens[k]))) {
-    saw_link = true;
-    ++k;
-  }
-  Position p;
-  const bool position_like = cues.PositionOf(t, &p) || t == "next";
-  if (position_like && !saw_link && k < tokens.size() && cues.IsOneWord(tokens[k])) {
-    return false;  // "the near one", "the next one".
-  }
-  if (k >= tokens.size()) return false;
-  const std::string& head = tokens[k];
-  return !(head == "left" || head == "right" || cues.PositionOf(head, &p) || IsPunct(head) ||
-           cues.IsOneWord(head) || cues.IsFiller(head) || cues.OrdinalOf(head) != -1);
-}
 
 // Moves what the last token added to the positive lists into the negated ones.
 template <typename T>

@@ -15,6 +15,7 @@
 #include "services/dialogue/cue_tagger.h"
 #include "services/dialogue/geometry.h"
 #include "services/dialogue/relations.h"
+#include "services/dialogue/word_classes.h"
 
 namespace dialogue {
 
@@ -67,11 +68,6 @@ struct References {
 
 References FindReferences(const std::vector<std::string>& tokens, const CueTags& tags,
                           const AnswerContext& ctx);
-
-// True when tokens[i] opens a relation to a landmark (a noun follows after
-// optional "to"/"of"/determiners/attributes), as opposed to a position ("on the
-// left", "the near one", "in front").
-bool IsRelation(const std::vector<std::string>& tokens, size_t i);
 
 }  // namespace dialogue
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "services/dialogue/answer_context.h"
 #include "services/dialogue/dialogue_types.h"
 
 namespace dialogue {
@@ -40,6 +41,14 @@ bool CanBeLandmark(const std::string& w);
 // ("the allen key"), before a noun the lists know, or, when not answering
 // "which one?", a noun whose first WordNet sense is concrete ("the dishwasher").
 bool MarkedAsNoun(const std::vector<std::string>& tokens, size_t i, AnswerKind expected);
+
+// True when tokens[i] opens a relation to a landmark (a noun follows after
+// optional "to"/"of"/determiners/attributes), as opposed to a position ("on the
+// left", "the near one", "in front").
+bool IsRelation(const std::vector<std::string>& tokens, size_t i);
+
+// A word of some candidate's caption or some scene region's caption (singular).
+bool InScene(const AnswerContext& ctx, const std::string& w);
 
 }  // namespace dialogue
 
