@@ -343,6 +343,13 @@ def item(rng, n, state, act):
     d["act"] = act
     if choice is not None:
         d["choice"] = choice
+    # Labelled as data/dialogue/heldout/README.md defines the acts: select and
+    # any answer which-one questions; answering a yes/no question about one
+    # object, naming it ("the brown one i guess") or not caring ("you pick")
+    # accepts it. The replies (and the random stream) are unchanged.
+    if state in ("IMA", "AM", "ANF") and act in ("select", "any"):
+        d["act"] = "affirm"
+        d.pop("choice", None)
     return d
 
 

@@ -235,6 +235,11 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
   const Cue yes_no = YesNo(r);
   if (ctx.expected == AnswerKind::kYesNo && yes_no == Cue::kYes) return Make(Act::kAffirm, base);
   if (ctx.expected == AnswerKind::kYesNo && yes_no == Cue::kNo) return Make(Act::kDeny, base);
+  // "i can live with red", "blue will have to do": answering "should I
+  // continue?" about the one offered object, naming it accepts it.
+  if (ctx.expected == AnswerKind::kYesNo && ctx.considered.size() == 1 && s[0] == ctx.considered[0]) {
+    return Make(Act::kAffirm, base * 0.9f);
+  }
   return Make(Act::kSelect, base, s[0]);
 }
 
@@ -390,13 +395,19 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
     return Make(Act::kAny, base);
   }
   // A clause that only negates a reference ("the one that isn't red") picks by exclusion.
-  if (novel || relation || (r.refs.clause && !unique && !r.refs.AnyNegated())) {
+  // "its the only wallet in the house so yes": a yes about the offered object
+  // whose only unsettled words are where it is describes nothing new.
+  const bool yes_about_offer = ctx.expected == AnswerKind::kYesNo && YesNo(r) == Cue::kYes &&
+                               r.refs.novel_objects.empty() && !NovelAttribute(r.refs, ctx, unique);
+  if (!yes_about_offer && (novel || relation || (r.refs.clause && !unique && !r.refs.AnyNegated()))) {
     return Rephrase(r, ctx, base * 0.9f, unique && !novel ? s[0] : -1);
   }
   if (r.tags.Has(Cue::kAny) && !unique && !RejectsAll(r)) {
     // "ok whatever, that's fine", "whatever, bring it" answering "should I
     // continue?": the don't-care goes with a yes to the one offered object.
-    if (ctx.expected == AnswerKind::kYesNo && YesNo(r) == Cue::kYes) return Make(Act::kAffirm, base);
+    // A don't-care answers "which one?"; to "should I continue?" about one
+    // object ("colour doesn't matter", "whatever") it accepts that one.
+    if (ctx.expected == AnswerKind::kYesNo && YesNo(r) != Cue::kNo) return Make(Act::kAffirm, base);
     return Make(Act::kAny, base);
   }
   // "just grab one" answering "which one?": any of them.

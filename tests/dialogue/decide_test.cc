@@ -26,6 +26,14 @@ const std::vector<Candidate> kRedWhite = {Cand("a red cup", 80), Cand("a white c
 
 Act YesNo(const std::string& answer) { return Read(State::kIMA, "the cup", kBlueCup, answer).act; }
 
+// The act and choice `answer` gets (choice -1: any).
+void ExpectReading(State state, const std::string& argument, const std::vector<Candidate>& candidates,
+                   const std::string& answer, Act act, int choice = -1) {
+  const Interpretation r = Read(state, argument, candidates, answer);
+  EXPECT_EQ(r.act, act) << answer;
+  if (choice >= 0) EXPECT_EQ(r.choice, choice) << answer;
+}
+
 TEST(DecideTest, EmphaticYes) {
   for (const char* a : {"yes absolutely", "YES!", "yes yes yes", "oh yes, definitely",
                         "absolutely", "totally", "yup yup", "for sure", "100 percent",
@@ -359,16 +367,10 @@ TEST(DecideTest, ANegatedLandmarkSelectsTheOtherOfTwo) {
 // meant", a no) it restates the request: a rephrase that fits that candidate.
 TEST(DecideTest, ACaptionLandmarkPicksUnlessTheReplyCorrects) {
   const std::vector<Candidate> cups = {Cand("a cup on the counter", 80), Cand("a cup in the sink", 300)};
-  for (const char* a : {"the one by the sink", "the one in the sink please"}) {
-    Interpretation r = Read(State::kAOA, "the cup", cups, a);
-    EXPECT_EQ(r.act, Act::kSelect) << a;
-    EXPECT_EQ(r.choice, 1) << a;
-  }
-  for (const char* a : {"actually i meant the one in the sink", "no, the one on the counter instead"}) {
-    Interpretation r = Read(State::kAOA, "the cup", cups, a);
-    EXPECT_EQ(r.act, Act::kRephrase) << a;
-    EXPECT_EQ(r.choice, std::string(a).find("sink") != std::string::npos ? 1 : 0) << a;
-  }
+  ExpectReading(State::kAOA, "the cup", cups, "the one by the sink", Act::kSelect, 1);
+  ExpectReading(State::kAOA, "the cup", cups, "the one in the sink please", Act::kSelect, 1);
+  ExpectReading(State::kAOA, "the cup", cups, "actually i meant the one in the sink", Act::kRephrase, 1);
+  ExpectReading(State::kAOA, "the cup", cups, "no, the one on the counter instead", Act::kRephrase, 0);
   // A landmark no caption has is still a new description.
   EXPECT_EQ(Read(State::kAOA, "the cup", cups, "the one on the windowsill").act, Act::kRephrase);
 }
@@ -378,9 +380,7 @@ TEST(DecideTest, ACaptionLandmarkPicksUnlessTheReplyCorrects) {
 // phenomenon names no place ("on the weather", "at three").
 TEST(DecideTest, TalkThatNamesNoObjectDescribesNothing) {
   EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "ugh my back is killing me").act, Act::kUnclear);
-  Interpretation left = Read(State::kAA, "the cup", kRedWhite, "the one on your left");
-  EXPECT_EQ(left.act, Act::kSelect);
-  EXPECT_EQ(left.choice, 0);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "the one on your left", Act::kSelect, 0);
   EXPECT_EQ(Read(State::kNF, "the scissors", {}, "depends on the weather i suppose").act,
             Act::kUnclear);
   EXPECT_EQ(Read(State::kNF, "the scissors", {}, "try the drawer by the sink").act, Act::kRephrase);
@@ -398,12 +398,15 @@ TEST(DecideTest, ALandmarkInViewBesideASettlingAttributeIsASelect) {
   in.image_width = 640;
   in.question.expected_answer = AnswerKind::kChoice;
   in.question.options = {{0, ""}, {1, ""}};
-  in.answer = "the one by the fridge, red lid";
-  Interpretation r = Interpret(in, InterpretOptions());
-  EXPECT_EQ(r.act, Act::kSelect);
-  EXPECT_EQ(r.choice, 1);
-  in.answer = "the one by the oven, red lid";
-  EXPECT_EQ(Interpret(in, InterpretOptions()).act, Act::kRephrase);
+  const std::vector<std::pair<const char*, std::pair<Act, int>>> cases = {
+      {"the one by the fridge, red lid", {Act::kSelect, 1}},
+      {"the one by the oven, red lid", {Act::kRephrase, -1}}};
+  for (const auto& [answer, want] : cases) {
+    in.answer = answer;
+    const Interpretation r = Interpret(in, InterpretOptions());
+    EXPECT_EQ(r.act, want.first) << answer;
+    EXPECT_EQ(r.choice, want.second) << answer;
+  }
 }
 
 // A yes answers no "which one?"; a question word whose auxiliary is followed
@@ -414,8 +417,7 @@ TEST(DecideTest, ABareYesToWhichOneAndQuestionsAboutItAreUnclear) {
   }
   EXPECT_EQ(Read(State::kAM, "the red cup", kBlueCup, "how big is it").act, Act::kUnclear);
   EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "which red did you mean").act, Act::kUnclear);
-  Interpretation r = Read(State::kAA, "the cup", kRedWhite, "the red one");
-  EXPECT_EQ(r.act, Act::kSelect);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "the red one", Act::kSelect, 0);
 }
 
 // A correction that restates the request with a noun beyond the argument's
@@ -423,13 +425,9 @@ TEST(DecideTest, ABareYesToWhichOneAndQuestionsAboutItAreUnclear) {
 TEST(DecideTest, ACorrectionRestatingTheRequestIsARephrase) {
   const std::vector<Candidate> cans = {Cand("a paint can on the floor", 80, 380),
                                        Cand("a paint can on the top shelf", 400, 40)};
-  Interpretation r = Read(State::kAOA, "the paint can", cans,
-                          "sorry, i actually meant the paint can on the top shelf");
-  EXPECT_EQ(r.act, Act::kRephrase);
-  EXPECT_EQ(r.choice, 1);
-  r = Read(State::kAA, "the cup", kRedWhite, "oh the white cup sorry");
-  EXPECT_EQ(r.act, Act::kSelect);
-  EXPECT_EQ(r.choice, 1);
+  ExpectReading(State::kAOA, "the paint can", cans,
+                "sorry, i actually meant the paint can on the top shelf", Act::kRephrase, 1);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "oh the white cup sorry", Act::kSelect, 1);
 }
 
 // Taking one of three away picks none: the robot asks again rather than
@@ -437,11 +435,21 @@ TEST(DecideTest, ACorrectionRestatingTheRequestIsARephrase) {
 TEST(DecideTest, ANegatedReferenceLeavingSeveralIsUnclear) {
   const std::vector<Candidate> three = {Cand("a red cup", 80), Cand("a white cup", 250),
                                         Cand("a blue cup", 420)};
-  EXPECT_EQ(Read(State::kAA, "the cup", three, "not the red one").act, Act::kUnclear);
-  Interpretation r = Read(State::kAA, "the cup", three, "not the red or the white");
-  EXPECT_EQ(r.act, Act::kSelect);
-  EXPECT_EQ(r.choice, 2);
-  EXPECT_EQ(Read(State::kAA, "the cup", three, "none of them").act, Act::kDeny);
+  ExpectReading(State::kAA, "the cup", three, "not the red one", Act::kUnclear);
+  ExpectReading(State::kAA, "the cup", three, "not the red or the white", Act::kSelect, 2);
+  ExpectReading(State::kAA, "the cup", three, "none of them", Act::kDeny);
+}
+
+// Answering "should I continue?" about one object, naming it or not caring
+// accepts it (select and any answer which-one questions).
+TEST(DecideTest, NamingOrNotCaringAboutTheOfferedObjectAccepts) {
+  const std::vector<Candidate> red = {Cand("a red mug", 200)};
+  for (const char* a : {"i can live with red", "red will have to do", "colour doesn't matter",
+                        "whatever", "its the only mug in the house so yes"}) {
+    ExpectReading(State::kAM, "the blue mug", red, a, Act::kAffirm);
+  }
+  ExpectReading(State::kAM, "the blue mug", red, "no, the green one", Act::kRephrase);
+  ExpectReading(State::kAM, "the blue mug", red, "nope, has to be blue", Act::kDeny);
 }
 
 }  // namespace

@@ -150,8 +150,9 @@ TEST(InterpretTest, ADontCareWithAYesToAYesNoQuestionIsAffirm) {
   for (const char* answer : {"ok whatever, thats fine", "whatever, bring it", "sure whatever"}) {
     EXPECT_EQ(Read(State::kIMA, "the umbrella", one, answer).act, Act::kAffirm) << answer;
   }
-  // A bare don't-care stays any; to a which-one question a yes does not make it one.
-  EXPECT_EQ(Read(State::kIMA, "the umbrella", one, "whatever").act, Act::kAny);
+  // A bare don't-care accepts the one offered object too (any answers which-one
+  // questions); to a which-one question a yes does not make it one.
+  EXPECT_EQ(Read(State::kIMA, "the umbrella", one, "whatever").act, Act::kAffirm);
   EXPECT_EQ(Read(State::kAOA, "the cup", kRedWhite, "either is fine").act, Act::kAny);
 }
 
@@ -281,9 +282,8 @@ TEST(InterpretTest, UnreadableIsUnclear) {
 TEST(InterpretTest, YesWithTheOfferedCandidateIsAffirm) {
   EXPECT_EQ(Read(State::kAM, "the red cup", kBlueCup, "ok, the blue one is fine").act,
             Act::kAffirm);
-  Interpretation r = Read(State::kIMA, "the cup", kBlueCup, "that blue cup");
-  EXPECT_EQ(r.act, Act::kSelect);
-  EXPECT_EQ(r.choice, 0);
+  // Naming the one offered object accepts it.
+  EXPECT_EQ(Read(State::kIMA, "the cup", kBlueCup, "that blue cup").act, Act::kAffirm);
 }
 
 TEST(InterpretTest, MatchesWordsOfTheCandidatesAttributes) {

@@ -70,11 +70,11 @@ TEST(ResolveTest, OrdinalsCountFromALandmark) {
                                     StageCand("a glass", 450, 200, 46, 70)};
   std::vector<Region> scene = {{{560, 40, 80, 250}, "a window"}};
   const AnswerContext ctx = StageContext("the glass", glasses, AnswerKind::kChoice, scene);
-  EXPECT_THAT(Res("second from the window", ctx).remaining, ElementsAre(1));
-  EXPECT_THAT(Res("the first one from the window", ctx).remaining, ElementsAre(2));
-  EXPECT_THAT(Res("second from the left", ctx).remaining, ElementsAre(1));
-  // No such region: the count says nothing.
-  EXPECT_THAT(Res("second from the door", ctx).remaining, ElementsAre(0, 1, 2));
+  // No door: the count says nothing.
+  const std::vector<std::pair<const char*, std::vector<int>>> cases = {
+      {"second from the window", {1}}, {"the first one from the window", {2}},
+      {"second from the left", {1}}, {"second from the door", {0, 1, 2}}};
+  for (const auto& [reply, want] : cases) EXPECT_EQ(Res(reply, ctx).remaining, want) << reply;
 }
 
 TEST(ResolveTest, ClosestToAndFurthestFromPickByDistance) {
