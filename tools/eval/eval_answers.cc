@@ -166,28 +166,61 @@ absl::StatusOr<dialogue::InterpretInput> BuildInput(const AnswerItem& item,
   return in;
 }
 
+// One reader measured side by side.
+struct System {
+  std::string name;
+  dialogue::InterpretOptions options;
+  const language::Analyzer* analyzer;  // Null = raw text.
+};
+
+// ttr (deployed path), ttr-raw and ttr-no-typos; soft matching reads the
+// language models' word vectors, as ttr-stack hands them to dialogue.
+std::vector<System> Systems(const language::Analyzer& analyzer) {
+  std::vector<System> systems = {
+      {"ttr", {}, &analyzer}, {"ttr-raw", {}, nullptr}, {"ttr-no-typos", {}, &analyzer}};
+  systems[2].options.correct_typos = false;
+  if (analyzer.has_embeddings()) {
+    for (System& sys : systems) sys.options.similarity = &analyzer.embeddings();
+  }
+  return systems;
+}
+
+// --split, else the older --answers_split.
+std::string SplitFlag() {
+  return absl::GetFlag(FLAGS_split).empty() ? absl::GetFlag(FLAGS_answers_split)
+                                            : absl::GetFlag(FLAGS_split);
+}
+
+// The items of --data in --split with --answers_id_prefix; false (reported)
+// when unreadable. *skipped counts the bad lines reported and skipped.
+bool LoadItems(const std::string& data, std::vector<AnswerItem>* items, int* skipped) {
+  const std::string split = SplitFlag();
+  const std::string prefix = absl::GetFlag(FLAGS_answers_id_prefix);
+  absl::StatusOr<std::vector<AnswerItem>> all =
+      common::ReadJsonlItems(data, &ParseItem, &std::cerr, skipped);
+  if (!all.ok()) {
+    std::cerr << "ttr-eval answers: " << all.status() << "\n";
+    return false;
+  }
+  for (AnswerItem& item : *all) {
+    if (split != "all" && item.split != split) continue;
+    if (!prefix.empty() && item.id.rfind(prefix, 0) != 0) continue;
+    items->push_back(std::move(item));
+  }
+  return true;
+}
+
 int RunAnswers() {
   const std::string data = absl::GetFlag(FLAGS_data);
   if (data.empty()) {
     std::cerr << "ttr-eval answers: --data is required\n";
     return 2;
   }
-  const std::string split = absl::GetFlag(FLAGS_split).empty() ? absl::GetFlag(FLAGS_answers_split)
-                                                               : absl::GetFlag(FLAGS_split);
+  const std::string split = SplitFlag();
   const std::string prefix = absl::GetFlag(FLAGS_answers_id_prefix);
   int skipped = 0;
-  absl::StatusOr<std::vector<AnswerItem>> all =
-      common::ReadJsonlItems(data, &ParseItem, &std::cerr, &skipped);
-  if (!all.ok()) {
-    std::cerr << "ttr-eval answers: " << all.status() << "\n";
-    return 1;
-  }
   std::vector<AnswerItem> items;
-  for (AnswerItem& item : *all) {
-    if (split != "all" && item.split != split) continue;
-    if (!prefix.empty() && item.id.rfind(prefix, 0) != 0) continue;
-    items.push_back(std::move(item));
-  }
+  if (!LoadItems(data, &items, &skipped)) return 1;
   language::AnalyzerOptions aopt;
   aopt.models_dir = absl::GetFlag(FLAGS_models);
   auto analyzer = language::Analyzer::Load(aopt);
@@ -205,19 +238,7 @@ int RunAnswers() {
   }
   const std::vector<std::string> acts = {"affirm", "deny", "select", "any",
                                          "rephrase", "abort", "unclear"};
-  struct System {
-    std::string name;
-    dialogue::InterpretOptions options;
-    const language::Analyzer* analyzer;  // Null = raw text.
-  };
-  std::vector<System> systems = {{"ttr", {}, analyzer->get()},
-                                 {"ttr-raw", {}, nullptr},
-                                 {"ttr-no-typos", {}, analyzer->get()}};
-  systems[2].options.correct_typos = false;
-  // Soft matching reads the language service's word vectors, as ttr-stack hands them over.
-  if ((*analyzer)->has_embeddings()) {
-    for (System& sys : systems) sys.options.similarity = &(*analyzer)->embeddings();
-  }
+  const std::vector<System> systems = Systems(**analyzer);
   std::vector<SystemReport> reports;
   int ask_failures = 0;
   for (const System& sys : systems) {
