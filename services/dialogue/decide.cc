@@ -394,11 +394,11 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   if (ctx.expected == AnswerKind::kChoice && !unique && OpensWithDontCare(r) && !RejectsAll(r)) {
     return Make(Act::kAny, base);
   }
-  // A clause that only negates a reference ("the one that isn't red") picks by exclusion.
   // "its the only wallet in the house so yes": a yes about the offered object
   // whose only unsettled words are where it is describes nothing new.
   const bool yes_about_offer = ctx.expected == AnswerKind::kYesNo && YesNo(r) == Cue::kYes &&
                                r.refs.novel_objects.empty() && !NovelAttribute(r.refs, ctx, unique);
+  // A clause that only negates a reference ("the one that isn't red") picks by exclusion.
   if (!yes_about_offer && (novel || relation || (r.refs.clause && !unique && !r.refs.AnyNegated()))) {
     return Rephrase(r, ctx, base * 0.9f, unique && !novel ? s[0] : -1);
   }
