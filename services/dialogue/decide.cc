@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "services/dialogue/asks_back.h"
 #include "services/dialogue/rewrite.h"
 #include "services/dialogue/text.h"
 
@@ -42,9 +43,60 @@ bool NovelAttribute(const References& refs, const AnswerContext& ctx, bool uniqu
   return false;
 }
 
-// A landmark the offered candidates' captions do not mention and the scene does not resolve.
-bool LandmarkUnmatched(const Reading& r, const AnswerContext& ctx) {
+// A correction of the request: a no or a correction word ("actually", "i
+// meant", "instead").
+bool Corrects(const Reading& r) {
+  const CueLexicon& cues = CueLexicon::Get();
+  if (r.tags.Has(Cue::kNo)) return true;
+  for (const std::string& t : r.tokens) {
+    if (cues.IsCorrection(t)) return true;
+  }
+  return false;
+}
+
+// "mine is on the desk", "it's in the sink", "they should be by the door": a
+// statement of where the wanted object is (a pronoun, then a verb) restates
+// the request rather than pointing at an option.
+bool StatesWhere(const std::vector<std::string>& tokens) {
+  const CueLexicon& cues = CueLexicon::Get();
+  size_t i = 0;
+  while (i < tokens.size() && (cues.IsGlue(tokens[i]) || IsPunct(tokens[i]))) ++i;
+  const std::string& subject = TokenAt(tokens, i);
+  const std::string& verb = TokenAt(tokens, i + 1);
+  const bool pronoun = cues.IsSubject(subject) || subject == "mine" || subject == "it" ||
+                       subject == "they" || subject == "ours" || subject == "hers" ||
+                       subject == "his" || subject == "theirs" || subject == "yours";
+  return pronoun && (verb == "'s" || verb == "is" || verb == "are" || verb == "'re" ||
+                     verb == "was" || verb == "were" || verb == "should" || verb == "must");
+}
+
+// A landmark the scene's boxes do not settle but the offered captions do
+// ("the one by the sink" beside "a cup in the sink"): answering "which one?"
+// without correcting the request, it picks that candidate.
+bool PicksByCaption(const Reading& r, const AnswerContext& ctx, bool unique) {
+  return unique && ctx.expected == AnswerKind::kChoice && !Corrects(r) && !StatesWhere(r.tokens);
+}
+
+// True when every landmark names an object the scene has (a region whose head
+// is that object): "the one by the fridge, red lid" with a fridge in view.
+bool LandmarksInView(const Reading& r, const AnswerContext& ctx) {
+  const std::vector<std::string> heads = RegionHeads(ctx.scene);
+  for (const LandmarkRef& l : r.refs.landmarks) {
+    bool seen = false;
+    for (const std::string& w : l.words) {
+      for (const std::string& h : heads) seen |= SameObject(w, h);
+    }
+    if (!seen) return false;
+  }
+  return true;
+}
+
+// A landmark the offered candidates' captions do not mention and the scene does
+// not resolve. When the reply's other words settle one candidate, a landmark
+// the scene has is where that candidate stands, not a new description.
+bool LandmarkUnmatched(const Reading& r, const AnswerContext& ctx, bool picks) {
   if (r.resolution.landmark_in_scene) return false;
+  if (picks && LandmarksInView(r, ctx)) return false;
   for (const LandmarkRef& l : r.refs.landmarks) {
     for (const std::string& w : l.words) {
       bool hit = false;
@@ -171,12 +223,23 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
     if (ctx.expected == AnswerKind::kChoice && rest.size() == 1 && !r.resolution.excluded.empty()) {
       return Make(Act::kSelect, base * 0.9f, rest[0]);
     }
+    // "not the one by the laptop" among four: it leaves several, so it picks
+    // none; a no to every candidate is a deny.
+    if (ctx.expected == AnswerKind::kChoice && rest.size() > 1 && !r.resolution.excluded.empty() &&
+        r.tags.LastYesNo() != Cue::kNo) {
+      return Make(Act::kUnclear, 0.4f);
+    }
     return Make(Act::kDeny, base * 0.9f);
   }
   if (!unique) return Make(Act::kUnspecified, 0);
   const Cue yes_no = YesNo(r);
   if (ctx.expected == AnswerKind::kYesNo && yes_no == Cue::kYes) return Make(Act::kAffirm, base);
   if (ctx.expected == AnswerKind::kYesNo && yes_no == Cue::kNo) return Make(Act::kDeny, base);
+  // "i can live with red", "blue will have to do": answering "should I
+  // continue?" about the one offered object, naming it accepts it.
+  if (ctx.expected == AnswerKind::kYesNo && ctx.considered.size() == 1 && s[0] == ctx.considered[0]) {
+    return Make(Act::kAffirm, base * 0.9f);
+  }
   return Make(Act::kSelect, base, s[0]);
 }
 
@@ -198,6 +261,8 @@ bool UnsureAfterYes(const Reading& r) {
 Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float base) {
   const float weight = r.resolution.applied ? 0.7f : 1.0f;
   const Cue yes_no = YesNo(r);
+  // A bare yes answers no "which one?": it picks none of them ("yeah", "ok").
+  if (yes_no == Cue::kYes && ctx.expected == AnswerKind::kChoice) return Make(Act::kUnclear, 0.4f);
   if (yes_no == Cue::kYes && !UnsureAfterYes(r)) return Make(Act::kAffirm, base * weight);
   if (yes_no == Cue::kNo) return Make(Act::kDeny, base * weight);
   // A "not" that negated no reference after all ("not the one i meant") is a no.
@@ -210,54 +275,22 @@ Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float ba
   return Make(Act::kUnclear, 0.3f);
 }
 
-// "why do you ask", "who knows", "what are my options": a reply opening with a
-// question word asks back even without a question mark ("whichever" and
-// "whatever" are single words and never match).
-bool OpensWithQuestionWord(const std::vector<std::string>& tokens) {
-  const CueLexicon& cues = CueLexicon::Get();
-  for (const std::string& t : tokens) {
-    if (cues.IsGlue(t) || IsPunct(t)) continue;
-    return t == "what" || t == "why" || t == "who" || t == "how" || t == "where" || t == "when";
+// The reply's references include a noun beyond the argument's object: a
+// landmark, another object, or a caption word that is no attribute ("the paint
+// can up on the top shelf"; not "the white cup").
+bool NamesMoreThanTheArgument(const Reading& r, const AnswerContext& ctx) {
+  if (!r.refs.landmarks.empty()) return true;
+  for (const std::string& o : r.refs.objects) {
+    if (!SameObject(o, ctx.argument.object_head)) return true;
   }
-  return false;
-}
-
-// "what colour is the cap", "what do you mean you cant find it", "which one
-// is newer": a question word, perhaps a noun ("what colour"), then an
-// auxiliary asks back, whatever it names; "what about the blue one" does not.
-bool AsksWithAuxiliary(const std::vector<std::string>& tokens) {
-  const CueLexicon& cues = CueLexicon::Get();
-  size_t i = 0;
-  while (i < tokens.size() && (cues.IsGlue(tokens[i]) || cues.IsFiller(tokens[i]) || IsPunct(tokens[i]))) ++i;
-  if (i >= tokens.size()) return false;
-  const std::string& w = tokens[i];
-  if (w != "what" && w != "which" && w != "why" && w != "how" && w != "where" && w != "who") return false;
-  for (size_t k = i + 1; k < tokens.size() && k <= i + 3; ++k) {
-    const std::string& t = tokens[k];
-    if (t == "is" || t == "are" || t == "was" || t == "were" || t == "do" || t == "does" ||
-        t == "did" || t == "'s" || t == "'re") {
+  for (const std::string& a : r.refs.attributes) {
+    if (AttributeKindOf(a) == common::AttributeKind::kUnspecified &&
+        ctx.argument.text.find(a) == std::string::npos) {
       return true;
     }
-    if (IsPunct(t) || t == "about" || t == "if") return false;
   }
   return false;
 }
-
-// "does it have a handle", "is that the one from yesterday": a yes/no question
-// about the offered object (an auxiliary, then it / that / this / there) asks
-// back, whatever it names; "can you bring the mug" is a request.
-bool AsksAboutTheObject(const std::vector<std::string>& tokens) {
-  const CueLexicon& cues = CueLexicon::Get();
-  for (size_t i = 0; i + 1 < tokens.size(); ++i) {
-    const std::string& t = tokens[i];
-    if (cues.IsGlue(t) || IsPunct(t)) continue;
-    const std::string& next = tokens[i + 1];
-    return (t == "is" || t == "does" || t == "was" || t == "has" || t == "did") &&
-           (next == "it" || next == "that" || next == "this" || next == "there");
-  }
-  return false;
-}
-
 
 // "then just bring the frying pan", "bring the power bank instead": the reply
 // names another object of the scene that the question did not offer; its index
@@ -302,16 +335,6 @@ bool OpensWithDontCare(const Reading& r) {
 
 }  // namespace
 
-bool IsCounterQuestion(const std::vector<std::string>& tokens) {
-  if (tokens.empty() || tokens.back() != "?") return false;
-  const CueLexicon& cues = CueLexicon::Get();
-  for (const std::string& t : tokens) {
-    if (cues.IsGlue(t)) continue;
-    return cues.IsQuestionOpener(t);
-  }
-  return false;
-}
-
 bool IsBareHedge(const std::vector<std::string>& tokens, AnswerKind expected) {
   if (expected != AnswerKind::kYesNo) return false;
   const CueLexicon& cues = CueLexicon::Get();
@@ -354,11 +377,12 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   const std::vector<int>& s = r.resolution.remaining;
   const bool unique = r.resolution.applied && s.size() == 1;
   const bool novel = !r.refs.novel_objects.empty() || NovelAttribute(r.refs, ctx, unique) ||
-                     LandmarkUnmatched(r, ctx);
-  const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene;
+                     LandmarkUnmatched(r, ctx, PicksByCaption(r, ctx, unique));
+  const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene &&
+                        !PicksByCaption(r, ctx, unique);
   if (r.tags.Has(Cue::kAbort)) return Make(Act::kAbort, base);
   if (IsCounterQuestion(r.tokens) || AsksAboutTheObject(r.tokens) ||
-      (AsksWithAuxiliary(r.tokens) && !unique)) {
+      (AsksWithAuxiliary(r.tokens) && (!unique || AsksAboutAPronoun(r.tokens)))) {
     return Make(Act::kUnclear, 0.5f);
   }
   // Asking back names nothing to fetch: unclear unless it settles a candidate
@@ -370,14 +394,20 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   if (ctx.expected == AnswerKind::kChoice && !unique && OpensWithDontCare(r) && !RejectsAll(r)) {
     return Make(Act::kAny, base);
   }
+  // "its the only wallet in the house so yes": a yes about the offered object
+  // whose only unsettled words are where it is describes nothing new.
+  const bool yes_about_offer = ctx.expected == AnswerKind::kYesNo && YesNo(r) == Cue::kYes &&
+                               r.refs.novel_objects.empty() && !NovelAttribute(r.refs, ctx, unique);
   // A clause that only negates a reference ("the one that isn't red") picks by exclusion.
-  if (novel || relation || (r.refs.clause && !unique && !r.refs.AnyNegated())) {
+  if (!yes_about_offer && (novel || relation || (r.refs.clause && !unique && !r.refs.AnyNegated()))) {
     return Rephrase(r, ctx, base * 0.9f, unique && !novel ? s[0] : -1);
   }
   if (r.tags.Has(Cue::kAny) && !unique && !RejectsAll(r)) {
     // "ok whatever, that's fine", "whatever, bring it" answering "should I
     // continue?": the don't-care goes with a yes to the one offered object.
-    if (ctx.expected == AnswerKind::kYesNo && YesNo(r) == Cue::kYes) return Make(Act::kAffirm, base);
+    // A don't-care answers "which one?"; to "should I continue?" about one
+    // object ("colour doesn't matter", "whatever") it accepts that one.
+    if (ctx.expected == AnswerKind::kYesNo && YesNo(r) != Cue::kNo) return Make(Act::kAffirm, base);
     return Make(Act::kAny, base);
   }
   // "just grab one" answering "which one?": any of them.
@@ -399,6 +429,13 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   if (r.refs.negated_clause && !unique) return Make(Act::kDeny, base * 0.9f);
   const int named = r.refs.AnyNegated() ? -1 : OtherObjectNamed(r, ctx);
   if (named >= 0) return Rephrase(r, ctx, base * 0.9f, named);
+  // "wait sorry, i actually meant the paint can up on the top shelf": a
+  // correction restating the request as a noun phrase (an object or a landmark,
+  // not just "the red one") that fits one offered candidate.
+  if (ctx.expected == AnswerKind::kChoice && unique && Corrects(r) && !r.refs.AnyNegated() &&
+      NamesMoreThanTheArgument(r, ctx)) {
+    return Rephrase(r, ctx, base * 0.9f, s[0]);
+  }
   Interpretation by_reference = DecideByReference(r, ctx, base);
   if (by_reference.act != Act::kUnspecified) return by_reference;
   return DecideByCues(r, ctx, base);

@@ -108,14 +108,19 @@ bool TakeOrdinal(Scan* s, size_t* i) {
   if (ord == -1) return false;
   PositionalRef ref{RefKind::kOrdinal};
   ref.ordinal = ord;
-  const std::string& after = s->At(*i + 1);
-  const std::string& after2 = s->At(*i + 2);
+  // "second from the right", "the second one from the window".
+  const size_t skip = s->cues.IsOneWord(s->At(*i + 1)) ? 1 : 0;
+  const std::string& after = s->At(*i + 1 + skip);
+  const std::string& after2 = s->At(*i + 2 + skip);
   if (after == "from" && (after2 == "the" || after2 == "left" || after2 == "right")) {
-    const std::string& side = after2 == "the" ? s->At(*i + 3) : after2;
+    const std::string& side = after2 == "the" ? s->At(*i + 3 + skip) : after2;
     if (side == "left" || side == "right") {
       ref.from_side = true;
       ref.from_right = side == "right";
-      *i += after2 == "the" ? 3 : 2;
+      *i += (after2 == "the" ? 3 : 2) + skip;
+    } else if (after2 == "the" && !side.empty() && !IsPunct(side) && CanBeLandmark(Singular(side))) {
+      ref.from_landmark = Singular(side);  // "second from the window".
+      *i += 3 + skip;
     }
   }
   s->out.positional.push_back(ref);
@@ -131,11 +136,17 @@ bool TakePosition(Scan* s, size_t i) {
                       prev == "she" || prev == "he")) {
     return true;  // Consumed, no position.
   }
+
   Position p;
   if (s->SideRight(i)) {
     p = Position::kRight;
   } else if (!s->cues.PositionOf(t, &p)) {
     return false;
+  }
+  // "my back is killing me", "your front door": a noun after a possessive, no
+  // position; a side stays one ("on your left").
+  if (IsPossessive(prev) && t != "left" && t != "right" && !s->cues.IsOneWord(s->At(i + 1))) {
+    return true;  // Consumed, no position.
   }
   PositionalRef ref{RefKind::kPosition};
   ref.position = p;
@@ -236,11 +247,14 @@ void TakeContentWord(Scan* s, size_t i) {
   // The analyzer's head is a new object only when the word can name a concrete
   // thing: a noun the lists know, one whose first WordNet sense is concrete, or
   // a word WordNet lacks ("no, that's the wrong colour" names none).
+  // A word WordNet lacks counts only where a determiner or possessive marks it
+  // as a noun ("my airpods"); "not sure tbh", "ugh no" name nothing.
+  const bool determined = s->cues.IsDeterminer(before) || IsPossessive(before);
   const bool annotated_head =
       s->ctx.annotated.has_value() && SameObject(s_word, s->ctx.annotated->object_head) &&
       !IsFunctionWord(s_word) &&
       (LexiconNoun(s_word) || WordNetFirstSenseIsThing(s_word) ||
-       WordNetNameable(s_word) == Nameable::kUnknown);
+       (WordNetNameable(s_word) == Nameable::kUnknown && determined));
   if (!no_thing && (marked || annotated_head)) {
     s->out.novel_objects.push_back(s_word);
   } else {
@@ -408,31 +422,6 @@ size_t ScanToken(Scan* s, size_t i) {
 
 }  // namespace
 
-bool IsRelation(const std::vector<std::string>& tokens, size_t i) {
-  const CueLexicon& cues = CueLexicon::Get();
-  const std::string& t = tokens[i];
-  const RelationWord* relation = cues.RelationOf(t);
-  if (relation == nullptr) return false;
-  size_t k = i + 1;
-  if (relation->needs_of && (k >= tokens.size() || tokens[k] != "of")) return false;
-  bool saw_link = false;
-  while (k < tokens.size() && (tokens[k] == "to" || tokens[k] == "of" ||
-                               (relation->extreme != 0 && tokens[k] == "from") ||
-                               cues.IsDeterminer(tokens[k]) || IsAttributeWord(tokens[k]))) {
-    saw_link = true;
-    ++k;
-  }
-  Position p;
-  const bool position_like = cues.PositionOf(t, &p) || t == "next";
-  if (position_like && !saw_link && k < tokens.size() && cues.IsOneWord(tokens[k])) {
-    return false;  // "the near one", "the next one".
-  }
-  if (k >= tokens.size()) return false;
-  const std::string& head = tokens[k];
-  return !(head == "left" || head == "right" || cues.PositionOf(head, &p) || IsPunct(head) ||
-           cues.IsOneWord(head) || cues.IsFiller(head) || cues.OrdinalOf(head) != -1);
-}
-
 // Moves what the last token added to the positive lists into the negated ones.
 template <typename T>
 void MoveTail(std::vector<T>* from, size_t keep, std::vector<T>* to) {
@@ -475,9 +464,11 @@ References FindReferences(const std::vector<std::string>& tokens, const CueTags&
   // A relation phrase with no content word after it names no landmark.
   std::vector<LandmarkRef> kept;
   // Nor one whose words all name no physical thing ("hang on a sec", "in a minute").
+  // A landmark names a place or a thing ("at three", "on the weather" do not),
+  // or a word of the captions or the scene.
   for (LandmarkRef& l : scan.out.landmarks) {
     bool thing = false;
-    for (const std::string& w : l.words) thing |= KnownNoun(w) || !NamesNoThing(w);
+    for (const std::string& w : l.words) thing |= CanBeLandmark(w) || InScene(ctx, w);
     if (thing) kept.push_back(std::move(l));
   }
   scan.out.landmarks = std::move(kept);

@@ -109,8 +109,35 @@ std::vector<int> ByCaptionLandmark(const std::vector<int>& set, const LandmarkRe
   return keep;
 }
 
+// "second from the window": the candidates in order of their distance to the
+// nearest scene region of that object, the ordinal-th of them; every candidate
+// stays when the scene has no such region.
+std::vector<int> ByOrdinalFromLandmark(const std::vector<int>& set, const PositionalRef& ref,
+                                       const AnswerContext& ctx) {
+  const std::vector<std::string> heads = RegionHeads(ctx.scene);
+  std::vector<std::pair<float, int>> by_distance;
+  for (int c : set) {
+    float best = -1;
+    for (size_t k = 0; k < ctx.scene.size(); ++k) {
+      if (!SameObject(ref.from_landmark, heads[k])) continue;
+      const float d = BoxDistance(ctx.candidates[c].box, ctx.scene[k].box);
+      if (best < 0 || d < best) best = d;
+    }
+    if (best < 0) return set;
+    by_distance.push_back({best, c});
+  }
+  std::stable_sort(by_distance.begin(), by_distance.end());
+  const int n = static_cast<int>(by_distance.size());
+  const int pick = ref.ordinal == -2 ? n - 1 : ref.ordinal;
+  if (pick < 0 || pick >= n) return set;
+  return {by_distance[pick].second};
+}
+
 std::vector<int> ByPosition(const std::vector<int>& set, const PositionalRef& ref,
                             const AnswerContext& ctx) {
+  if (ref.kind == RefKind::kOrdinal && !ref.from_landmark.empty()) {
+    return ByOrdinalFromLandmark(set, ref, ctx);
+  }
   std::vector<Box> boxes;
   for (int c : set) boxes.push_back(ctx.candidates[c].box);
   int pick = -1;
@@ -227,7 +254,14 @@ Resolution Resolve(const References& refs, const AnswerContext& ctx,
     std::vector<int> keep = ByLandmark(r.remaining, ref, ctx, heads, options, &in_scene);
     // The scene settles the landmark only when the relation narrows the set.
     r.landmark_in_scene &= in_scene && !keep.empty() && keep.size() < r.remaining.size();
-    if (keep.empty()) keep = ByCaptionLandmark(r.remaining, ref, ctx);
+    if (keep.empty()) {
+      keep = ByCaptionLandmark(r.remaining, ref, ctx);
+    } else if (keep.size() > 1) {
+      // The boxes leave several; a caption that names the landmark says which
+      // ("a notebook next to the laptop" among notebooks all near it).
+      std::vector<int> captioned = ByCaptionLandmark(keep, ref, ctx);
+      if (!captioned.empty()) keep = std::move(captioned);
+    }
     if (!keep.empty()) {
       r.landmark_resolved |= in_scene;
       r.remaining = keep;
@@ -244,7 +278,12 @@ Resolution Resolve(const References& refs, const AnswerContext& ctx,
   for (const LandmarkRef& ref : refs.landmarks) {
     if (!ref.negated) continue;
     bool in_scene = false;
-    for (int c : ByLandmark(ctx.considered, ref, ctx, heads, options, &in_scene)) {
+    std::vector<int> named = ByLandmark(ctx.considered, ref, ctx, heads, options, &in_scene);
+    if (named.size() > 1) {
+      std::vector<int> captioned = ByCaptionLandmark(named, ref, ctx);
+      if (!captioned.empty()) named = std::move(captioned);
+    }
+    for (int c : named) {
       if (std::find(r.excluded.begin(), r.excluded.end(), c) == r.excluded.end()) {
         r.excluded.push_back(c);
       }

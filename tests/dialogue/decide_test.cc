@@ -26,6 +26,14 @@ const std::vector<Candidate> kRedWhite = {Cand("a red cup", 80), Cand("a white c
 
 Act YesNo(const std::string& answer) { return Read(State::kIMA, "the cup", kBlueCup, answer).act; }
 
+// The act and choice `answer` gets (choice -1: any).
+void ExpectReading(State state, const std::string& argument, const std::vector<Candidate>& candidates,
+                   const std::string& answer, Act act, int choice = -1) {
+  const Interpretation r = Read(state, argument, candidates, answer);
+  EXPECT_EQ(r.act, act) << answer;
+  if (choice >= 0) EXPECT_EQ(r.choice, choice) << answer;
+}
+
 TEST(DecideTest, EmphaticYes) {
   for (const char* a : {"yes absolutely", "YES!", "yes yes yes", "oh yes, definitely",
                         "absolutely", "totally", "yup yup", "for sure", "100 percent",
@@ -352,6 +360,96 @@ TEST(DecideTest, ANegatedLandmarkSelectsTheOtherOfTwo) {
     EXPECT_EQ(r.act, Act::kSelect) << a;
     EXPECT_EQ(r.choice, 0) << a;
   }
+}
+
+// A landmark word only one offered caption has picks that candidate when the
+// reply points ("the one by the sink"); with a correction ("actually", "i
+// meant", a no) it restates the request: a rephrase that fits that candidate.
+TEST(DecideTest, ACaptionLandmarkPicksUnlessTheReplyCorrects) {
+  const std::vector<Candidate> cups = {Cand("a cup on the counter", 80), Cand("a cup in the sink", 300)};
+  ExpectReading(State::kAOA, "the cup", cups, "the one by the sink", Act::kSelect, 1);
+  ExpectReading(State::kAOA, "the cup", cups, "the one in the sink please", Act::kSelect, 1);
+  ExpectReading(State::kAOA, "the cup", cups, "actually i meant the one in the sink", Act::kRephrase, 1);
+  ExpectReading(State::kAOA, "the cup", cups, "no, the one on the counter instead", Act::kRephrase, 0);
+  // A landmark no caption has is still a new description.
+  EXPECT_EQ(Read(State::kAOA, "the cup", cups, "the one on the windowsill").act, Act::kRephrase);
+}
+
+// A new description needs a physical thing: a position word after a
+// possessive is a body part ("my back"), a landmark that is a time, event or
+// phenomenon names no place ("on the weather", "at three").
+TEST(DecideTest, TalkThatNamesNoObjectDescribesNothing) {
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "ugh my back is killing me").act, Act::kUnclear);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "the one on your left", Act::kSelect, 0);
+  EXPECT_EQ(Read(State::kNF, "the scissors", {}, "depends on the weather i suppose").act,
+            Act::kUnclear);
+  EXPECT_EQ(Read(State::kNF, "the scissors", {}, "try the drawer by the sink").act, Act::kRephrase);
+}
+
+// When the reply's words settle one offered candidate, a landmark the scene has
+// but whose relation the boxes do not show says where it stands: no new
+// description. One the scene lacks still is.
+TEST(DecideTest, ALandmarkInViewBesideASettlingAttributeIsASelect) {
+  InterpretInput in;
+  in.argument.text = "the lunch box";
+  in.candidates = {Cand("a lunch box with a blue lid", 80), Cand("a lunch box with a red lid", 300),
+                   Cand("a fridge", 560, 20, 70, 400)};
+  for (const Candidate& c : in.candidates) in.scene_regions.push_back({c.box, c.caption});
+  in.image_width = 640;
+  in.question.expected_answer = AnswerKind::kChoice;
+  in.question.options = {{0, ""}, {1, ""}};
+  const std::vector<std::pair<const char*, std::pair<Act, int>>> cases = {
+      {"the one by the fridge, red lid", {Act::kSelect, 1}},
+      {"the one by the oven, red lid", {Act::kRephrase, -1}}};
+  for (const auto& [answer, want] : cases) {
+    in.answer = answer;
+    const Interpretation r = Interpret(in, InterpretOptions());
+    EXPECT_EQ(r.act, want.first) << answer;
+    EXPECT_EQ(r.choice, want.second) << answer;
+  }
+}
+
+// A yes answers no "which one?"; a question word whose auxiliary is followed
+// by a pronoun asks back even when it names a candidate's word.
+TEST(DecideTest, ABareYesToWhichOneAndQuestionsAboutItAreUnclear) {
+  for (const char* a : {"yeah", "ok", "sure"}) {
+    EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, a).act, Act::kUnclear) << a;
+  }
+  EXPECT_EQ(Read(State::kAM, "the red cup", kBlueCup, "how big is it").act, Act::kUnclear);
+  EXPECT_EQ(Read(State::kAA, "the cup", kRedWhite, "which red did you mean").act, Act::kUnclear);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "the red one", Act::kSelect, 0);
+}
+
+// A correction that restates the request with a noun beyond the argument's
+// object is a rephrase fitting that candidate; an apology around a plain pick is not.
+TEST(DecideTest, ACorrectionRestatingTheRequestIsARephrase) {
+  const std::vector<Candidate> cans = {Cand("a paint can on the floor", 80, 380),
+                                       Cand("a paint can on the top shelf", 400, 40)};
+  ExpectReading(State::kAOA, "the paint can", cans,
+                "sorry, i actually meant the paint can on the top shelf", Act::kRephrase, 1);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "oh the white cup sorry", Act::kSelect, 1);
+}
+
+// Taking one of three away picks none: the robot asks again rather than
+// dropping them all; a no to every candidate is still a deny.
+TEST(DecideTest, ANegatedReferenceLeavingSeveralIsUnclear) {
+  const std::vector<Candidate> three = {Cand("a red cup", 80), Cand("a white cup", 250),
+                                        Cand("a blue cup", 420)};
+  ExpectReading(State::kAA, "the cup", three, "not the red one", Act::kUnclear);
+  ExpectReading(State::kAA, "the cup", three, "not the red or the white", Act::kSelect, 2);
+  ExpectReading(State::kAA, "the cup", three, "none of them", Act::kDeny);
+}
+
+// Answering "should I continue?" about one object, naming it or not caring
+// accepts it (select and any answer which-one questions).
+TEST(DecideTest, NamingOrNotCaringAboutTheOfferedObjectAccepts) {
+  const std::vector<Candidate> red = {Cand("a red mug", 200)};
+  for (const char* a : {"i can live with red", "red will have to do", "colour doesn't matter",
+                        "whatever", "its the only mug in the house so yes"}) {
+    ExpectReading(State::kAM, "the blue mug", red, a, Act::kAffirm);
+  }
+  ExpectReading(State::kAM, "the blue mug", red, "no, the green one", Act::kRephrase);
+  ExpectReading(State::kAM, "the blue mug", red, "nope, has to be blue", Act::kDeny);
 }
 
 }  // namespace

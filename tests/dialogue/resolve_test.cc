@@ -49,6 +49,34 @@ TEST(ResolveTest, RelationsToSceneRegions) {
   EXPECT_THAT(Res("the one by the computer").remaining, ElementsAre(2));  // laptop ~ computer
 }
 
+// Several candidates stand near the laptop by their boxes; the one whose
+// caption names it is the one meant.
+TEST(ResolveTest, ACaptionNamingTheLandmarkNarrowsWhatTheBoxesLeave) {
+  std::vector<Candidate> books = {StageCand("a notebook", 170, 295, 92, 62),
+                                  StageCand("a notebook next to the laptop", 320, 300, 88, 58),
+                                  StageCand("a notebook", 470, 290, 95, 64)};
+  std::vector<Region> scene = {{{170, 295, 92, 62}, "a notebook"},
+                               {{320, 300, 88, 58}, "a notebook next to the laptop"},
+                               {{470, 290, 95, 64}, "a notebook"},
+                               {{300, 170, 150, 110}, "a laptop"}};
+  const AnswerContext ctx = StageContext("the notebook", books, AnswerKind::kChoice, scene);
+  EXPECT_THAT(Res("the one by the laptop", ctx).remaining, ElementsAre(1));
+}
+
+// "second from the window" counts from the landmark, not from a side.
+TEST(ResolveTest, OrdinalsCountFromALandmark) {
+  std::vector<Candidate> glasses = {StageCand("a glass", 150, 200, 45, 70),
+                                    StageCand("a glass", 300, 205, 45, 68),
+                                    StageCand("a glass", 450, 200, 46, 70)};
+  std::vector<Region> scene = {{{560, 40, 80, 250}, "a window"}};
+  const AnswerContext ctx = StageContext("the glass", glasses, AnswerKind::kChoice, scene);
+  // No door: the count says nothing.
+  const std::vector<std::pair<const char*, std::vector<int>>> cases = {
+      {"second from the window", {1}}, {"the first one from the window", {2}},
+      {"second from the left", {1}}, {"second from the door", {0, 1, 2}}};
+  for (const auto& [reply, want] : cases) EXPECT_EQ(Res(reply, ctx).remaining, want) << reply;
+}
+
 TEST(ResolveTest, ClosestToAndFurthestFromPickByDistance) {
   // A door between two jackets, nearer the right one; both are "near" it.
   std::vector<Candidate> jackets = {StageCand("a leather jacket", 20, 60, 160, 260),

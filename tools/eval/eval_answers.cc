@@ -14,7 +14,10 @@
 //   ttr-no-typos  the deployed path with typo correction off (ablation).
 // Candidates are the items' captions and boxes in both paths (the session's
 // come from grounding with heads and attributes; dialogue reads them from the
-// caption when empty). The deployed path needs the models under --models.
+// caption when empty). The scene regions are the candidates plus an item's
+// optional "regions" (other objects in view, landmarks). Soft matching gets the
+// language models' word vectors, as ttr-stack hands them to dialogue. The
+// deployed path needs the models under --models.
 // Reports act accuracy, per-act P/R/F1 and choice_accuracy: over the items with
 // a gold "choice", the share whose predicted choice equals it. --split keeps
 // the items whose "split" is S ("all" = every item; --answers_split is the
@@ -59,6 +62,7 @@ struct AnswerItem {
   std::string answer;
   std::string gold_act;
   int gold_choice = -1;  // -1 when the item gives none.
+  std::vector<dialogue::Region> regions;  // "regions": other objects in the scene, optional.
 };
 
 // One line as an item; "<field>: <why>" when a field is missing, mistyped or unknown.
@@ -86,6 +90,15 @@ absl::StatusOr<AnswerItem> ParseItem(const nlohmann::json& j) {
       c.caption = r.caption;
       c.box = {r.box.x, r.box.y, r.box.w, r.box.h};
       item.candidates.push_back(std::move(c));
+    }
+  }
+  // Optional: the scene's other regions (a window, a shelf), landmarks as the
+  // session would send them beside the candidates.
+  if (j.contains("regions")) {
+    TTR_ASSIGN_OR_RETURN(std::vector<common::JsonRegion> regions,
+                         common::RegionListFromJson(j["regions"], "regions"));
+    for (const common::JsonRegion& r : regions) {
+      item.regions.push_back({{r.box.x, r.box.y, r.box.w, r.box.h}, r.caption});
     }
   }
   TTR_ASSIGN_OR_RETURN(item.gold_choice, common::OptionalInt(j, "choice", -1));
@@ -136,6 +149,7 @@ absl::StatusOr<dialogue::InterpretInput> BuildInput(const AnswerItem& item,
   // What the robot sees is the item's candidates: they are the scene's regions too
   // (landmarks for "the one by the laptop"), as the session sends them.
   for (const dialogue::Candidate& c : item.candidates) ask.scene_regions.push_back({c.box, c.caption});
+  for (const dialogue::Region& r : item.regions) ask.scene_regions.push_back(r);
   TTR_ASSIGN_OR_RETURN(dialogue::AskResult asked, dialogue::Ask(ask, dialogue::AskOptions()));
   dialogue::InterpretInput in;
   in.answer = item.answer;
@@ -152,28 +166,61 @@ absl::StatusOr<dialogue::InterpretInput> BuildInput(const AnswerItem& item,
   return in;
 }
 
+// One reader measured side by side.
+struct System {
+  std::string name;
+  dialogue::InterpretOptions options;
+  const language::Analyzer* analyzer;  // Null = raw text.
+};
+
+// ttr (deployed path), ttr-raw and ttr-no-typos; soft matching reads the
+// language models' word vectors, as ttr-stack hands them to dialogue.
+std::vector<System> Systems(const language::Analyzer& analyzer) {
+  std::vector<System> systems = {
+      {"ttr", {}, &analyzer}, {"ttr-raw", {}, nullptr}, {"ttr-no-typos", {}, &analyzer}};
+  systems[2].options.correct_typos = false;
+  if (analyzer.has_embeddings()) {
+    for (System& sys : systems) sys.options.similarity = &analyzer.embeddings();
+  }
+  return systems;
+}
+
+// --split, else the older --answers_split.
+std::string SplitFlag() {
+  return absl::GetFlag(FLAGS_split).empty() ? absl::GetFlag(FLAGS_answers_split)
+                                            : absl::GetFlag(FLAGS_split);
+}
+
+// The items of --data in --split with --answers_id_prefix; false (reported)
+// when unreadable. *skipped counts the bad lines reported and skipped.
+bool LoadItems(const std::string& data, std::vector<AnswerItem>* items, int* skipped) {
+  const std::string split = SplitFlag();
+  const std::string prefix = absl::GetFlag(FLAGS_answers_id_prefix);
+  absl::StatusOr<std::vector<AnswerItem>> all =
+      common::ReadJsonlItems(data, &ParseItem, &std::cerr, skipped);
+  if (!all.ok()) {
+    std::cerr << "ttr-eval answers: " << all.status() << "\n";
+    return false;
+  }
+  for (AnswerItem& item : *all) {
+    if (split != "all" && item.split != split) continue;
+    if (!prefix.empty() && item.id.rfind(prefix, 0) != 0) continue;
+    items->push_back(std::move(item));
+  }
+  return true;
+}
+
 int RunAnswers() {
   const std::string data = absl::GetFlag(FLAGS_data);
   if (data.empty()) {
     std::cerr << "ttr-eval answers: --data is required\n";
     return 2;
   }
-  const std::string split = absl::GetFlag(FLAGS_split).empty() ? absl::GetFlag(FLAGS_answers_split)
-                                                               : absl::GetFlag(FLAGS_split);
+  const std::string split = SplitFlag();
   const std::string prefix = absl::GetFlag(FLAGS_answers_id_prefix);
   int skipped = 0;
-  absl::StatusOr<std::vector<AnswerItem>> all =
-      common::ReadJsonlItems(data, &ParseItem, &std::cerr, &skipped);
-  if (!all.ok()) {
-    std::cerr << "ttr-eval answers: " << all.status() << "\n";
-    return 1;
-  }
   std::vector<AnswerItem> items;
-  for (AnswerItem& item : *all) {
-    if (split != "all" && item.split != split) continue;
-    if (!prefix.empty() && item.id.rfind(prefix, 0) != 0) continue;
-    items.push_back(std::move(item));
-  }
+  if (!LoadItems(data, &items, &skipped)) return 1;
   language::AnalyzerOptions aopt;
   aopt.models_dir = absl::GetFlag(FLAGS_models);
   auto analyzer = language::Analyzer::Load(aopt);
@@ -191,15 +238,7 @@ int RunAnswers() {
   }
   const std::vector<std::string> acts = {"affirm", "deny", "select", "any",
                                          "rephrase", "abort", "unclear"};
-  struct System {
-    std::string name;
-    dialogue::InterpretOptions options;
-    const language::Analyzer* analyzer;  // Null = raw text.
-  };
-  std::vector<System> systems = {{"ttr", {}, analyzer->get()},
-                                 {"ttr-raw", {}, nullptr},
-                                 {"ttr-no-typos", {}, analyzer->get()}};
-  systems[2].options.correct_typos = false;
+  const std::vector<System> systems = Systems(**analyzer);
   std::vector<SystemReport> reports;
   int ask_failures = 0;
   for (const System& sys : systems) {
