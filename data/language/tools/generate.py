@@ -11,7 +11,7 @@ Output = hand-written items (handwritten/*.txt, parsed by markup.py) + generated
 items from the lexicons (lexicon.py) and the templates below, deduplicated and
 shuffled with a fixed seed. Running it twice gives byte-identical files.
 
-Usage: python3 data/language/tools/generate.py [--out DIR]
+Usage: python3 data/language/tools/generate.py [--out DIR] [--seed N]
 """
 
 import argparse
@@ -1304,8 +1304,12 @@ def main():
                     help="generated dense-caption style phrases (captions.py)")
     ap.add_argument("--instructions", type=int, default=880,
                     help="generated instructions")
+    ap.add_argument("--seed", type=int, default=SEED,
+                    help="seed of the generated items (default %d, the committed files); "
+                    "other seeds measure the spread due to the template draw" % SEED)
     args = ap.parse_args()
-    rng = random.Random(SEED)
+    seed = args.seed
+    rng = random.Random(seed)
 
     hand_ph = markup.read_phrases(os.path.join(ROOT, "handwritten", "phrases.txt"))
     vg_ph = markup.read_vg_phrases(os.path.join(ROOT, "handwritten", "vg_phrases.txt"))
@@ -1344,13 +1348,13 @@ def main():
         gen_in = dedupe(gen_in, lambda x: tuple(x["tokens"]))
     instructions = dedupe(hand_in + gen_in, lambda x: tuple(x["tokens"]))
 
-    rng2 = random.Random(SEED + 1)
+    rng2 = random.Random(seed + 1)
     rng2.shuffle(phrases)
     rng2.shuffle(instructions)
 
     # Caption-style phrases (people, animals, streets, nature) with their own
     # generator, so that adding them leaves instructions.jsonl unchanged.
-    rng3 = random.Random(SEED + 3)
+    rng3 = random.Random(seed + 3)
     cap_gen = captions.Gen(rng3, tokenize)
     seen = set(tuple(x["tokens"]) for x in phrases)
     gen_cap = []
