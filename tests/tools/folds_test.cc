@@ -34,5 +34,16 @@ TEST(FoldsTest, ExtraItemsLeaveOutTestAndTrainingSequences) {
   EXPECT_EQ(s.in_train, 1);
 }
 
+TEST(FoldsTest, ExtraItemsOfATestSceneAreLeftOut) {
+  const std::vector<Tokens> extra = {{"a", "cup"}, {"the", "mug"}, {"a", "bowl"}, {"red", "box"}};
+  const ExtraSelection s = SelectExtra(extra, /*extra_scenes=*/{7, 7, -1, 9},
+                                       /*test=*/{{"a", "cup"}}, /*test_scenes=*/{7, -1},
+                                       /*train=*/{{"red", "box"}});
+  EXPECT_THAT(s.keep, ElementsAre(2));  // "the mug" is another caption of test scene 7.
+  EXPECT_EQ(s.in_test, 1);
+  EXPECT_EQ(s.in_test_scene, 1);
+  EXPECT_EQ(s.in_train, 1);
+}
+
 }  // namespace
 }  // namespace eval

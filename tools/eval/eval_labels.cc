@@ -9,7 +9,9 @@
 // test (items without a scene keep i % K). --cv_train_extra E adds E's items to
 // every fold's training set, leaving out each one whose token sequence is a test
 // item of that fold, or already a training item from F (no double weight: E may
-// contain F, as phrases.jsonl contains vg_phrases.jsonl).
+// contain F, as phrases.jsonl contains vg_phrases.jsonl); with --cv_by_scene
+// also each one whose "scene" is a test scene of that fold (another caption of
+// the same picture), so F may be a subset of the scenes' captions in E.
 // --labels_errors prints to stderr the crf system's confusion matrix and every
 // item it gets wrong (in --cv: as predicted by the fold that held it out), one
 // line each: wrong tokens as word/gold>predicted, the rest as word/gold
@@ -32,7 +34,8 @@ ABSL_FLAG(bool, cv_by_scene, false,
           "scenes, mod K (items without a scene: index mod K)");
 ABSL_FLAG(std::string, cv_train_extra, "",
           "labels: with --cv, also train every fold on this file's items, except those whose "
-          "token sequence is in the fold's test items or already in its training items");
+          "token sequence is in the fold's test items or already in its training items, and "
+          "(with --cv_by_scene) those whose \"scene\" is one of the fold's test scenes");
 
 ABSL_FLAG(bool, cv_parse, true,
           "labels: with --cv, also train and report the crf+parse system (about half the time)");
@@ -124,28 +127,36 @@ int RunLabels() {
     for (const auto& item : items) scenes.push_back(item.scene);
     const std::vector<int> fold_of = AssignFolds(scenes, folds, absl::GetFlag(FLAGS_cv_by_scene));
     std::vector<Tokens> extra_tokens;
-    for (const auto& e : extra) extra_tokens.push_back(e.tokens);
+    std::vector<int> extra_scenes;  // -1 each unless scene-split: then their scenes.
+    const bool by_scene = absl::GetFlag(FLAGS_cv_by_scene);
+    for (const auto& e : extra) {
+      extra_tokens.push_back(e.tokens);
+      extra_scenes.push_back(by_scene ? e.scene : -1);
+    }
     for (int f = 0; f < folds; ++f) {
       std::vector<language::LabelledPhrase> train;
       std::vector<Tokens> test_tokens, train_tokens;
+      std::vector<int> test_scenes;
       std::vector<size_t> test;
       for (size_t i = 0; i < items.size(); ++i) {
         if (fold_of[i] == f) {
           test.push_back(i);
           test_tokens.push_back(items[i].tokens);
+          test_scenes.push_back(items[i].scene);
         } else {
           train.push_back(items[i]);
           train_tokens.push_back(items[i].tokens);
         }
       }
-      const ExtraSelection chosen = SelectExtra(extra_tokens, test_tokens, train_tokens);
+      const ExtraSelection chosen =
+          SelectExtra(extra_tokens, extra_scenes, test_tokens, test_scenes, train_tokens);
       for (size_t e : chosen.keep) train.push_back(extra[e]);
       std::cerr << "ttr-eval labels: fold " << f << ": " << test.size() << " test items, "
                 << train.size() << " training items";
       if (!extra.empty()) {
         std::cerr << " (" << chosen.keep.size() << " from " << extra_path << "; left out "
-                  << chosen.in_test << " in the test fold, " << chosen.in_train
-                  << " already training)";
+                  << chosen.in_test << " in the test fold, " << chosen.in_test_scene
+                  << " of its scenes, " << chosen.in_train << " already training)";
       }
       std::cerr << "\n";
       auto m_plain = language::TrainClassModel(**plain, train, options);

@@ -25,12 +25,22 @@ std::vector<int> AssignFolds(const std::vector<int>& scenes, int k, bool by_scen
 
 ExtraSelection SelectExtra(const std::vector<Tokens>& extra, const std::vector<Tokens>& test,
                            const std::vector<Tokens>& train) {
+  return SelectExtra(extra, std::vector<int>(extra.size(), -1), test, {}, train);
+}
+
+ExtraSelection SelectExtra(const std::vector<Tokens>& extra, const std::vector<int>& extra_scenes,
+                           const std::vector<Tokens>& test, const std::vector<int>& test_scenes,
+                           const std::vector<Tokens>& train) {
   const std::set<Tokens> test_set(test.begin(), test.end());
   const std::set<Tokens> train_set(train.begin(), train.end());
+  std::set<int> scene_set(test_scenes.begin(), test_scenes.end());
+  scene_set.erase(-1);
   ExtraSelection out;
   for (size_t i = 0; i < extra.size(); ++i) {
     if (test_set.count(extra[i])) {
       ++out.in_test;
+    } else if (scene_set.count(extra_scenes[i])) {
+      ++out.in_test_scene;
     } else if (train_set.count(extra[i])) {
       ++out.in_train;
     } else {

@@ -22,12 +22,20 @@ struct ExtraSelection {
   std::vector<size_t> keep;  // Indices into `extra` to add to the training set.
   int in_test = 0;           // Left out: the token sequence is a test item's.
   int in_train = 0;          // Left out: already in the training set (no double weight).
+  int in_test_scene = 0;     // Left out: another caption of a test scene (scene overload).
 };
 
 // The items of `extra` that may train a fold whose test items are `test` and
 // whose training items (from the data itself) are `train`: every one whose token
 // sequence (exact, case-sensitive) is in neither.
 ExtraSelection SelectExtra(const std::vector<Tokens>& extra, const std::vector<Tokens>& test,
+                           const std::vector<Tokens>& train);
+// The same for scene-split folds: also leaves out every extra item whose scene
+// (`extra_scenes[i]` >= 0) is one of `test_scenes`, since another caption of a
+// test scene describes the same objects again. Items without a scene (-1) are
+// judged by their tokens only. REQUIRES: extra_scenes.size() == extra.size().
+ExtraSelection SelectExtra(const std::vector<Tokens>& extra, const std::vector<int>& extra_scenes,
+                           const std::vector<Tokens>& test, const std::vector<int>& test_scenes,
                            const std::vector<Tokens>& train);
 
 }  // namespace eval
