@@ -1300,7 +1300,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=ROOT)
     ap.add_argument("--phrases", type=int, default=950, help="generated phrases")
-    ap.add_argument("--captions", type=int, default=1000,
+    ap.add_argument("--captions", type=int, default=2000,
                     help="generated dense-caption style phrases (captions.py)")
     ap.add_argument("--instructions", type=int, default=880,
                     help="generated instructions")
