@@ -30,4 +30,4 @@ ttr_cc_library(NAME dialogue_proto_convert SRCS proto_convert.cc
 ttr_cc_library(NAME dialogue_service SRCS dialogue_service.cc service_factory.cc
   DEPS dialogue_lib dialogue_proto_convert ttr_dialogue_proto ttr_common_status ttr_common_validation
        ttr_common_phrase ttr_common_worker_pool absl::flags)
-ttr_cc_binary(NAME ttr-dialogue SRCS main.cc DEPS dialogue_service ttr_common_server)
+ttr_cc_binary(NAME ttr-dialogue SRCS main.cc DEPS dialogue_service language_lib ttr_common_server)

@@ -1,7 +1,5 @@
 #include "services/grounding/service_factory.h"
 
-#include <cstdlib>
-
 #include "absl/flags/flag.h"
 #include "absl/strings/str_cat.h"
 #include "services/grounding/params.h"
@@ -28,23 +26,13 @@ namespace {
 
 // The vectors --grounding_vectors names (the language service's by default).
 absl::StatusOr<std::shared_ptr<const language::Embeddings>> VectorsFromFlags() {
-  std::string path = absl::GetFlag(FLAGS_grounding_vectors);
-  if (path == "none") return nullptr;
-  if (path.empty()) {
-    const char* models = std::getenv("TTR_LANGUAGE_MODELS_DIR");
-    path = absl::StrCat(models != nullptr && *models != '\0' ? models : "build/models",
-                        "/vectors.txt");
+  absl::StatusOr<std::shared_ptr<const language::Embeddings>> loaded =
+      language::LoadServiceVectors(absl::GetFlag(FLAGS_grounding_vectors), "grounding_vectors");
+  if (loaded.ok() && *loaded != nullptr) {
+    spdlog::info("grounding: {} word vectors of dimension {}", (*loaded)->size(),
+                 (*loaded)->dimension());
   }
-  absl::StatusOr<std::unique_ptr<language::Embeddings>> loaded = language::Embeddings::Load(path);
-  if (!loaded.ok()) {
-    return absl::Status(loaded.status().code(),
-                        absl::StrCat("--grounding_vectors: ", loaded.status().message(),
-                                     " (the language service's vectors.txt; \"none\" to go "
-                                     "without)"));
-  }
-  spdlog::info("grounding: {} word vectors of dimension {} from {}", (*loaded)->size(),
-               (*loaded)->dimension(), path);
-  return std::shared_ptr<const language::Embeddings>(*std::move(loaded));
+  return loaded;
 }
 
 }  // namespace

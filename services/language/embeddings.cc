@@ -156,4 +156,23 @@ float Embeddings::Cosine(const float* a, const float* b) const {
   return static_cast<float>(dot / std::sqrt(na * nb));
 }
 
+absl::StatusOr<std::shared_ptr<const Embeddings>> LoadServiceVectors(const std::string& path,
+                                                                     const std::string& flag) {
+  if (path == "none") return nullptr;
+  std::string file = path;
+  if (file.empty()) {
+    const char* models = std::getenv("TTR_LANGUAGE_MODELS_DIR");
+    file = absl::StrCat(models != nullptr && *models != '\0' ? models : "build/models",
+                        "/vectors.txt");
+  }
+  absl::StatusOr<std::unique_ptr<Embeddings>> loaded = Embeddings::Load(file);
+  if (!loaded.ok()) {
+    return absl::Status(loaded.status().code(),
+                        absl::StrCat("--", flag, ": ", loaded.status().message(),
+                                     " (the language service's vectors.txt; \"none\" to go "
+                                     "without)"));
+  }
+  return std::shared_ptr<const Embeddings>(*std::move(loaded));
+}
+
 }  // namespace language

@@ -58,6 +58,13 @@ class Embeddings : public lexicon::WordSimilarity {
   absl::flat_hash_map<std::string, int> index_;   // word -> row.
 };
 
+// The language service's vectors, for another service that reads words by
+// meaning (grounding's class vectors, dialogue's soft matching): the file at
+// `path`, or when `path` is "" $TTR_LANGUAGE_MODELS_DIR/vectors.txt, else
+// build/models/vectors.txt; nullptr when `path` is "none". Errors name `flag`.
+absl::StatusOr<std::shared_ptr<const Embeddings>> LoadServiceVectors(const std::string& path,
+                                                                     const std::string& flag);
+
 }  // namespace language
 
 #endif  // TTR_SERVICES_LANGUAGE_EMBEDDINGS_H_
