@@ -58,5 +58,22 @@ TEST(EmbeddingsTest, CosineOfZeroVectorIsZero) {
   EXPECT_FLOAT_EQ((*e)->Cosine((*e)->Find("a"), (*e)->Find("c")), 1.0f);
 }
 
+TEST(LoadServiceVectorsTest, NoneIsNoVectorsAPathLoadsAndAMissingFileNamesTheFlag) {
+  auto none = LoadServiceVectors("none", "dialogue_vectors");
+  ASSERT_TRUE(none.ok()) << none.status();
+  EXPECT_EQ(*none, nullptr);
+
+  auto loaded = LoadServiceVectors(Write("svc.txt", "cup 1 0\nmug 1 0.1\n"), "dialogue_vectors");
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  ASSERT_NE(*loaded, nullptr);
+  EXPECT_EQ((*loaded)->size(), 2u);
+
+  auto missing = LoadServiceVectors(::testing::TempDir() + "/no-such-vectors.txt", "grounding_vectors");
+  EXPECT_EQ(missing.status().code(), absl::StatusCode::kNotFound);
+  EXPECT_THAT(std::string(missing.status().message()),
+              ::testing::AllOf(::testing::HasSubstr("--grounding_vectors: "),
+                               ::testing::HasSubstr("\"none\" to go without")));
+}
+
 }  // namespace
 }  // namespace language
