@@ -22,7 +22,8 @@ AnswerContext MakeContext(const InterpretInput& in) {
   }
   for (const Candidate& c : ctx.candidates) {
     std::set<std::string>& words = ctx.caption_words.emplace_back();
-    for (const std::string& t : Tokenize(c.caption)) words.insert(Singular(t));
+    const std::vector<std::string>& caption = ReadCaption(c.caption)->singular_tokens;
+    words.insert(caption.begin(), caption.end());
     for (const common::Attribute& a : c.attributes) {
       for (const std::string& w : AttributeWords(a.text)) words.insert(w);
     }

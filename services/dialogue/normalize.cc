@@ -159,7 +159,7 @@ NormalizedAnswer Normalize(const std::vector<std::string>& raw, const AnswerCont
   std::vector<Target> targets;
   std::set<std::string> scene;
   auto add_scene = [&](const std::string& text) {
-    for (const std::string& t : Tokenize(text)) {
+    for (const std::string& t : ReadCaption(text)->description.tokens) {
       if (t.size() >= 3 && !IsFunctionWord(t) && scene.insert(t).second) targets.push_back({t, 0});
     }
   };

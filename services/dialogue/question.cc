@@ -114,7 +114,7 @@ bool NameIsUncertain(const Candidate& c, const std::vector<Region>& scene) {
   for (const Region& r : scene) {
     auto it = heads.find(key(r.box));
     if (it == heads.end()) continue;
-    const std::string head = Singular(ReadDescription(r.caption).object_head);
+    const std::string head = Singular(ReadCaption(r.caption)->description.object_head);
     if (head.empty()) continue;
     for (const std::string& other : it->second) {
       if (!SameObject(head, other)) return true;
@@ -427,9 +427,9 @@ int NumPhrasings(State state) { return state == State::kUnspecified ? 0 : 3; }
 
 Candidate CompleteCandidate(Candidate candidate) {
   if (candidate.object_head.empty() || candidate.attributes.empty()) {
-    Description d = ReadDescription(candidate.caption);
-    if (candidate.object_head.empty()) candidate.object_head = d.object_head;
-    if (candidate.attributes.empty()) candidate.attributes = d.attributes;
+    const std::shared_ptr<const CaptionReading> r = ReadCaption(candidate.caption);
+    if (candidate.object_head.empty()) candidate.object_head = r->description.object_head;
+    if (candidate.attributes.empty()) candidate.attributes = r->description.attributes;
   }
   for (Attribute& a : candidate.attributes) {
     if (a.kind == AttributeKind::kUnspecified) a.kind = AttributeKindOf(a.text);

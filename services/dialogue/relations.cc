@@ -144,7 +144,7 @@ bool IsBetween(const Box& s, const Box& a, const Box& b) {
 std::vector<std::string> RegionHeads(const std::vector<Region>& scene) {
   std::vector<std::string> heads;
   heads.reserve(scene.size());
-  for (const Region& r : scene) heads.push_back(ReadDescription(r.caption).object_head);
+  for (const Region& r : scene) heads.push_back(ReadCaption(r.caption)->description.object_head);
   return heads;
 }
 

@@ -24,7 +24,8 @@ std::set<std::string> SceneWords(const AnswerContext& ctx) {
   std::set<std::string> pool;
   for (const std::set<std::string>& words : ctx.caption_words) pool.insert(words.begin(), words.end());
   for (const Region& r : ctx.scene) {
-    for (const std::string& t : Tokenize(r.caption)) pool.insert(Singular(t));
+    const std::vector<std::string>& words = ReadCaption(r.caption)->singular_tokens;
+    pool.insert(words.begin(), words.end());
   }
   return pool;
 }

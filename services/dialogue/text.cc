@@ -7,6 +7,7 @@
 #include <set>
 
 #include "absl/strings/str_join.h"
+#include "common/lru_cache.h"
 #include "absl/strings/str_split.h"
 #include "lexicon/lexicon.h"
 #include "lexicon/tokenizer.h"
@@ -266,6 +267,21 @@ Description ReadDescription(absl::string_view text) {
     d.landmark = Singular(t);
   }
   return d;
+}
+
+std::shared_ptr<const CaptionReading> ReadCaption(absl::string_view caption) {
+  static auto* memo = new common::LruCache<std::shared_ptr<const CaptionReading>>(20000);
+  if (std::optional<std::shared_ptr<const CaptionReading>> hit = memo->Get(caption)) {
+    return *std::move(hit);
+  }
+  auto reading = std::make_shared<CaptionReading>();
+  reading->description = ReadDescription(caption);
+  reading->singular_tokens.reserve(reading->description.tokens.size());
+  for (const std::string& t : reading->description.tokens) {
+    reading->singular_tokens.push_back(Singular(t));
+  }
+  memo->Put(caption, reading);
+  return reading;
 }
 
 std::string JoinAttributes(const std::vector<common::Attribute>& attributes) {

@@ -6,6 +6,7 @@
 #ifndef TTR_SERVICES_DIALOGUE_TEXT_H_
 #define TTR_SERVICES_DIALOGUE_TEXT_H_
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -103,6 +104,19 @@ struct Description {
 // the last other content word before the first spatial preposition, the
 // landmark the last content word after it.
 Description ReadDescription(absl::string_view text);
+
+// What dialogue reads from a scene or candidate caption: its description and
+// the singular of each of its tokens, in order.
+struct CaptionReading {
+  Description description;
+  std::vector<std::string> singular_tokens;
+};
+
+// The reading of `caption`, computed once per distinct caption: a turn reads
+// the same scene captions in Ask and in Interpret, and the next turn again. A
+// bounded memo shared by all threads (the least recently used of 20,000
+// captions is dropped first); the same answer as ReadDescription and Singular.
+std::shared_ptr<const CaptionReading> ReadCaption(absl::string_view caption);
 
 // Orders attributes the English way (size, state, shape, colour, pattern,
 // material) and joins them: {"plastic", "red"} -> "red plastic"; two separate

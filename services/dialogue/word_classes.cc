@@ -81,8 +81,8 @@ bool InScene(const AnswerContext& ctx, const std::string& w) {
     if (words.count(w)) return true;
   }
   for (const Region& r : ctx.scene) {
-    for (const std::string& t : Tokenize(r.caption)) {
-      if (Singular(t) == w) return true;
+    for (const std::string& t : ReadCaption(r.caption)->singular_tokens) {
+      if (t == w) return true;
     }
   }
   return false;

@@ -66,6 +66,29 @@ TEST(TextTest, ReadsDescriptions) {
   EXPECT_EQ(ReadDescription("the cup in front of the tv").landmark, "tv");
 }
 
+TEST(TextTest, ReadsCaptionsOnceWithTheSameAnswer) {
+  for (const char* caption : {"two grey cups on the shelves", "a red and white plastic mug",
+                              "Boxes next to the TV", ""}) {
+    const Description d = ReadDescription(caption);
+    std::shared_ptr<const CaptionReading> r = ReadCaption(caption);
+    ASSERT_NE(r, nullptr);
+    EXPECT_EQ(r->description.tokens, d.tokens) << caption;
+    EXPECT_EQ(r->description.object_head, d.object_head) << caption;
+    EXPECT_EQ(r->description.landmark, d.landmark) << caption;
+    ASSERT_EQ(r->description.attributes.size(), d.attributes.size()) << caption;
+    for (size_t i = 0; i < d.attributes.size(); ++i) {
+      EXPECT_EQ(r->description.attributes[i].text, d.attributes[i].text) << caption;
+      EXPECT_EQ(r->description.attributes[i].kind, d.attributes[i].kind) << caption;
+    }
+    ASSERT_EQ(r->singular_tokens.size(), d.tokens.size()) << caption;
+    for (size_t i = 0; i < d.tokens.size(); ++i) {
+      EXPECT_EQ(r->singular_tokens[i], Singular(d.tokens[i])) << caption;
+    }
+    EXPECT_EQ(ReadCaption(caption), r) << "read again instead of remembered: " << caption;
+  }
+  EXPECT_EQ(ReadCaption("two grey cups on the shelves")->singular_tokens[2], "cup");
+}
+
 TEST(TextTest, MatchesAttributes) {
   EXPECT_TRUE(AttributeMatches("red", "red and white"));
   EXPECT_TRUE(AttributeMatches("grey", "gray"));
