@@ -28,13 +28,35 @@ namespace {
 
 bool Finite(float v) { return std::isfinite(v); }
 
-// "f=0.123 <= alpha=0.420" (snprintf: one note per pruned region, so most of a
-// scene, and absl::StrFormat costs several times more).
-std::string PrunedNote(float f, float alpha) {
-  char buf[64];
-  const int n = std::snprintf(buf, sizeof buf, "f=%.3f <= alpha=%.3f", f, alpha);
-  return std::string(buf, n > 0 ? std::min<size_t>(n, sizeof buf - 1) : 0);
+// Appends `v` as printf's "%.3f" does (the value times 1000 is exact in a
+// double and rounds to nearest, ties to even, as glibc's printf).
+void AppendFixed3(float v, std::string* out) {
+  const double scaled = std::nearbyint(std::fabs(static_cast<double>(v)) * 1000.0);
+  if (std::signbit(v)) out->push_back('-');
+  const auto n = static_cast<long long>(scaled);
+  absl::StrAppend(out, n / 1000, ".");
+  const int frac = static_cast<int>(n % 1000);
+  out->push_back(static_cast<char>('0' + frac / 100));
+  out->push_back(static_cast<char>('0' + frac / 10 % 10));
+  out->push_back(static_cast<char>('0' + frac % 10));
 }
+
+}  // namespace
+
+std::string PrunedNote(float f, float alpha) {
+  if (!std::isfinite(f) || !std::isfinite(alpha) || std::fabs(f) > 1e9f || std::fabs(alpha) > 1e9f) {
+    return absl::StrFormat("f=%.3f <= alpha=%.3f", f, alpha);
+  }
+  std::string note;
+  note.reserve(24);
+  note.append("f=");
+  AppendFixed3(f, &note);
+  note.append(" <= alpha=");
+  AppendFixed3(alpha, &note);
+  return note;
+}
+
+namespace {
 
 // SWI vector of a caption. A caption that names the argument's object under another
 // word of the same object (a "mug" for the argument's "cup", "couch" for "sofa")
@@ -195,26 +217,44 @@ absl::Status AddMentions(absl::Span<const Region> regions, const std::vector<int
 Grounder::Grounder(const Lexicon* lexicon, const ParamsByVariant& params, GrounderOptions options)
     : lexicon_(lexicon), params_(params), options_(options) {}
 
+namespace {
+
+// Whether `memo` holds the words DescribeObject reads of `phrase` (its text is
+// the memo's key).
+bool SameWords(const AnnotatedPhrase& memo, const AnnotatedPhrase& phrase) {
+  if (memo.object_head != phrase.object_head || memo.landmark != phrase.landmark ||
+      memo.attributes != phrase.attributes || memo.tokens.size() != phrase.tokens.size()) {
+    return false;
+  }
+  for (size_t i = 0; i < memo.tokens.size(); ++i) {
+    const common::Token& a = memo.tokens[i];
+    const common::Token& b = phrase.tokens[i];
+    if (a.text != b.text || a.lemma != b.lemma || a.semantic_class != b.semantic_class) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 ObjectDescription Grounder::Describe(const AnnotatedPhrase& phrase, bool* memoized) const {
   constexpr size_t kMaxEntries = 16384;  // ~ a few MB; cleared when full.
-  std::string key = absl::StrCat(phrase.text, "\x1f", phrase.object_head, "\x1f", phrase.landmark);
-  for (const auto& t : phrase.tokens) {
-    absl::StrAppend(&key, "\x1e", t.text, "\x1f", t.lemma, "\x1f",
-                    static_cast<int>(t.semantic_class));
-  }
-  for (const auto& a : phrase.attributes) {
-    absl::StrAppend(&key, "\x1d", a.text, "\x1f", static_cast<int>(a.kind));
-  }
   {
     absl::MutexLock lock(&memo_->mu);
-    auto it = memo_->entries.find(key);
-    *memoized = it != memo_->entries.end();
-    if (*memoized) return it->second;
+    auto it = memo_->entries.find(phrase.text);
+    *memoized = it != memo_->entries.end() && SameWords(it->second.words, phrase);
+    if (*memoized) return it->second.description;
   }
   ObjectDescription d = DescribeObject(phrase, *lexicon_);
+  DescriptionMemo::Entry entry;
+  entry.words.text = phrase.text;
+  entry.words.tokens = phrase.tokens;
+  entry.words.object_head = phrase.object_head;
+  entry.words.attributes = phrase.attributes;
+  entry.words.landmark = phrase.landmark;
+  entry.description = d;
   absl::MutexLock lock(&memo_->mu);
   if (memo_->entries.size() >= kMaxEntries) memo_->entries.clear();
-  memo_->entries.emplace(std::move(key), d);
+  memo_->entries.insert_or_assign(phrase.text, std::move(entry));
   return d;
 }
 

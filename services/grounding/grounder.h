@@ -64,9 +64,9 @@ class Grounder {
   const Lexicon& lexicon() const { return *lexicon_; }
 
  private:
-  // DescribeObject through a bounded memo keyed by everything it reads of the
-  // phrase (text, tokens, head, landmark, attributes): robots look at the same
-  // scenes again and again, and describing a caption is string work.
+  // DescribeObject through a bounded memo of everything it reads of the phrase
+  // (text, tokens, head, landmark, attributes): robots look at the same scenes
+  // again and again, and describing a caption is string work.
   // `memoized` says whether the memo had it.
   ObjectDescription Describe(const common::AnnotatedPhrase& phrase, bool* memoized) const;
   // The regions kept after pruning, best first, with their descriptions.
@@ -78,9 +78,15 @@ class Grounder {
                                                   std::vector<ObjectDescription>* described,
                                                   GroundResult* result) const;
 
+  // Keyed by the phrase's text; an entry holds the rest of what DescribeObject
+  // reads, compared on a hit (a text annotated two ways is described again).
   struct DescriptionMemo {
+    struct Entry {
+      common::AnnotatedPhrase words;  // Without class vectors.
+      ObjectDescription description;
+    };
     absl::Mutex mu;
-    absl::flat_hash_map<std::string, ObjectDescription> entries ABSL_GUARDED_BY(mu);
+    absl::flat_hash_map<std::string, Entry> entries ABSL_GUARDED_BY(mu);
   };
 
   const Lexicon* lexicon_;
@@ -88,6 +94,11 @@ class Grounder {
   GrounderOptions options_;
   std::shared_ptr<DescriptionMemo> memo_ = std::make_shared<DescriptionMemo>();
 };
+
+// The trace note of a region pruned by alpha: "f=0.123 <= alpha=0.420", each
+// number as printf's "%.3f" (one note per pruned region, so most of a scene:
+// formatted by hand, snprintf costs several times more).
+std::string PrunedNote(float f, float alpha);
 
 }  // namespace grounding
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "absl/strings/str_format.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "services/grounding/matching.h"
@@ -67,6 +68,22 @@ AmbiguityState Decide(const std::vector<Attribute>& arg, const std::vector<Candi
   EXPECT_FALSE(reason.empty());
   if (grounded) *grounded = g;
   return s;
+}
+
+TEST(PrunedNoteTest, PrintsAsPrintfDoes) {
+  // Ties (x.5 thousandths, exact in binary) round to even, as glibc's printf.
+  for (float v : {0.0625f, -0.0625f, 0.1875f, 0.5f, -0.0f, 0.0f, -0.0004f, 0.9995f, 1.0f, -1.0f,
+                  0.42f, 0.123456f, 12.3456f, -3.0005f}) {
+    EXPECT_EQ(PrunedNote(v, 0.42f), absl::StrFormat("f=%.3f <= alpha=%.3f", v, 0.42f)) << v;
+  }
+  uint32_t state = 12345;
+  for (int i = 0; i < 200000; ++i) {
+    state = state * 1664525u + 1013904223u;
+    const float v = static_cast<float>(static_cast<int32_t>(state)) / 2147483648.0f * 1.5f;
+    ASSERT_EQ(PrunedNote(v, -v), absl::StrFormat("f=%.3f <= alpha=%.3f", v, -v)) << v;
+  }
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(PrunedNote(nan, 0.5f), absl::StrFormat("f=%.3f <= alpha=%.3f", nan, 0.5f));
 }
 
 TEST(DecideStateTest, NoCandidateIsNotFound) {
@@ -135,6 +152,24 @@ TEST(DecideStateTest, TheAskedTypeChoosesAmongSeveralBeforeTheOtherAttributes) {
 }
 
 // --- The pipeline. ---
+
+// The description memo is keyed by the caption's text and checked against its
+// words: the same text annotated another way is described again, not recalled.
+TEST_F(GrounderTest, SameCaptionAnnotatedTwoWaysIsDescribedEachWay) {
+  const std::vector<Region> as_cup = {MakeRegion(0, 0, 50, 50, "a red cup", "xao")};
+  GroundResult first = Run("the cup", "xo", as_cup);
+  EXPECT_EQ(first.descriptions_computed + first.descriptions_memoized, 1);
+  GroundResult again = Run("the cup", "xo", as_cup);
+  EXPECT_EQ(again.descriptions_memoized, 1);
+  ASSERT_EQ(again.candidates.size(), 1u);
+  EXPECT_EQ(again.candidates[0].object_head, "cup");
+  // "red" read as the object and "cup" as an attribute: another description.
+  std::vector<Region> other = {MakeRegion(0, 0, 50, 50, "a red cup", "xoa")};
+  GroundResult changed = Run("the red", "xo", other);
+  EXPECT_EQ(changed.descriptions_memoized, 0);
+  ASSERT_EQ(changed.candidates.size(), 1u);
+  EXPECT_EQ(changed.candidates[0].object_head, "red");
+}
 
 TEST_F(GrounderTest, ZeroRegionsIsNotFound) {
   const GroundResult r = Run("the red cup", "xao", {});
