@@ -31,21 +31,25 @@ void InMemorySessionStore::SweepLocked(absl::Time now) {
   }
 }
 
-absl::StatusOr<std::optional<ttr::v1::StoredSession>> InMemorySessionStore::Get(
+absl::StatusOr<std::shared_ptr<const ttr::v1::StoredSession>> InMemorySessionStore::GetShared(
     const std::string& robot_id) {
   const absl::Time now = clock_->Now();
-  std::shared_ptr<const ttr::v1::StoredSession> stored;
-  {
-    absl::MutexLock lock(&mu_);
-    auto it = sessions_.find(robot_id);
-    if (it == sessions_.end()) return std::nullopt;
-    if (it->second.expires <= now) {
-      EraseExpiredLocked(it);
-      return std::nullopt;
-    }
-    stored = it->second.session;
+  absl::MutexLock lock(&mu_);
+  auto it = sessions_.find(robot_id);
+  if (it == sessions_.end()) return nullptr;
+  if (it->second.expires <= now) {
+    EraseExpiredLocked(it);
+    return nullptr;
   }
-  return *stored;  // Copied outside the lock; the stored one is never changed.
+  return it->second.session;
+}
+
+absl::StatusOr<std::optional<ttr::v1::StoredSession>> InMemorySessionStore::Get(
+    const std::string& robot_id) {
+  absl::StatusOr<std::shared_ptr<const ttr::v1::StoredSession>> stored = GetShared(robot_id);
+  if (!stored.ok()) return stored.status();
+  if (*stored == nullptr) return std::nullopt;
+  return **stored;  // Copied outside the lock; the stored one is never changed.
 }
 
 absl::StatusOr<bool> InMemorySessionStore::CompareAndSet(const std::string& robot_id,

@@ -19,6 +19,8 @@ class InMemorySessionStore final : public SessionStore {
   InMemorySessionStore(const SessionStoreOptions& options, common::Clock* clock);
 
   absl::StatusOr<std::optional<ttr::v1::StoredSession>> Get(const std::string& robot_id) override;
+  absl::StatusOr<std::shared_ptr<const ttr::v1::StoredSession>> GetShared(
+      const std::string& robot_id) override;
   absl::StatusOr<bool> CompareAndSet(const std::string& robot_id, int64_t expected_turn,
                                      ttr::v1::StoredSession session) override;
   absl::StatusOr<bool> Delete(const std::string& robot_id) override;

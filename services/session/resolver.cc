@@ -22,8 +22,8 @@ T CountStoreFailure(T result, const char* op, common::MetricRegistry* metrics) {
 
 // OK when `request` may be applied to the robot's session `stored` (at turn
 // `current`); FAILED_PRECONDITION naming the turn to send otherwise.
-absl::Status CheckTurn(const ttr::v1::ResolveRequest& request,
-                       const std::optional<StoredSession>& stored, int64_t current) {
+absl::Status CheckTurn(const ttr::v1::ResolveRequest& request, const StoredSession* stored,
+                       int64_t current) {
   const std::string& robot = request.robot_id();
   const bool may_start =
       !stored || request.turn() == current || (Finished(*stored) && request.turn() == 0);
@@ -90,16 +90,18 @@ absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::Resolv
   const absl::Time start = clock_->Now();
   const std::string request_bytes = request.SerializeAsString();
   for (int attempt = 0; attempt <= options_.max_store_retries; ++attempt) {
-    TTR_ASSIGN_OR_RETURN(std::optional<StoredSession> stored,
-                         CountStoreFailure(store_->Get(robot), "get", options_.metrics));
+    TTR_ASSIGN_OR_RETURN(std::shared_ptr<const StoredSession> stored,
+                         CountStoreFailure(store_->GetShared(robot), "get", options_.metrics));
     if (stored && stored->last_request() == request_bytes) return stored->last_response();
     const int64_t current = stored ? stored->turn() : 0;
-    TTR_RETURN_IF_ERROR(CheckTurn(request, stored, current));
+    TTR_RETURN_IF_ERROR(CheckTurn(request, stored.get(), current));
     Turn t;
     t.robot_id = robot;
     t.new_turn = current + 1;
     t.deadline = deadline;
-    if (stored) t.s = std::move(*stored);
+    // An instruct starts the conversation afresh (TurnRunner::Instruct clears
+    // the session): only the other turns read what is stored.
+    if (stored && !request.has_instruct()) t.s = *stored;
     if (absl::Status applied = runner_.Apply(request, t); !applied.ok()) {
       if (absl::IsDeadlineExceeded(applied)) return deadline_error(applied.message(), "applied");
       return applied;
@@ -133,8 +135,8 @@ absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::Resolv
 }
 
 absl::StatusOr<ttr::v1::SessionInfo> Resolver::GetSession(const std::string& robot_id) {
-  TTR_ASSIGN_OR_RETURN(std::optional<StoredSession> stored, store_->Get(robot_id));
-  if (!stored) {
+  TTR_ASSIGN_OR_RETURN(std::shared_ptr<const StoredSession> stored, store_->GetShared(robot_id));
+  if (stored == nullptr) {
     return absl::NotFoundError(absl::StrCat("robot ", robot_id, " has no live session"));
   }
   return ToSessionInfo(*stored, /*with_history=*/true);

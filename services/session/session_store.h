@@ -63,6 +63,17 @@ class SessionStore {
   // UNAVAILABLE when the backend cannot be reached.
   virtual absl::StatusOr<std::optional<ttr::v1::StoredSession>> Get(const std::string& robot_id) = 0;
 
+  // The same, shared and never changed (nullptr when there is none): the
+  // memory store hands out the message it holds, without a copy; others read
+  // one as Get does.
+  virtual absl::StatusOr<std::shared_ptr<const ttr::v1::StoredSession>> GetShared(
+      const std::string& robot_id) {
+    absl::StatusOr<std::optional<ttr::v1::StoredSession>> got = Get(robot_id);
+    if (!got.ok()) return got.status();
+    if (!got->has_value()) return nullptr;
+    return std::make_shared<const ttr::v1::StoredSession>(std::move(**got));
+  }
+
   // Stores `session` (keyed by session.robot_id(), expiring after the TTL) if the
   // stored session's turn is `expected_turn` (0: no live session). Returns false,
   // without writing, when another writer got there first; RESOURCE_EXHAUSTED when

@@ -57,6 +57,26 @@ TEST(InMemorySessionStoreTest, EveryWriteRestartsTheTtl) {
   EXPECT_TRUE(store.Get("r1")->has_value());
 }
 
+// GetShared hands out the stored message itself (no copy), which a later write
+// replaces and never changes; absent and expired sessions are nullptr.
+TEST(InMemorySessionStoreTest, GetSharedLendsTheStoredSessionUnchanged) {
+  testing_util::FakeClock clock;
+  SessionStoreOptions options;
+  options.ttl = absl::Seconds(10);
+  InMemorySessionStore store(options, &clock);
+  EXPECT_EQ(*store.GetShared("r1"), nullptr);
+  ASSERT_TRUE(*store.CompareAndSet("r1", 0, Session("r1", 1)));
+  std::shared_ptr<const ttr::v1::StoredSession> first = *store.GetShared("r1");
+  ASSERT_NE(first, nullptr);
+  EXPECT_EQ(*store.GetShared("r1"), first);  // The same message, not a copy.
+  EXPECT_EQ(first->turn(), 1);
+  ASSERT_TRUE(*store.CompareAndSet("r1", 1, Session("r1", 2)));
+  EXPECT_EQ(first->turn(), 1);  // The lent one is unchanged by the write.
+  EXPECT_EQ((*store.GetShared("r1"))->turn(), 2);
+  clock.Advance(absl::Seconds(10));
+  EXPECT_EQ(*store.GetShared("r1"), nullptr);
+}
+
 TEST(InMemorySessionStoreTest, DeleteAndListPages) {
   testing_util::FakeClock clock;
   InMemorySessionStore store(SessionStoreOptions{}, &clock);
