@@ -217,44 +217,12 @@ absl::Status AddMentions(absl::Span<const Region> regions, const std::vector<int
 Grounder::Grounder(const Lexicon* lexicon, const ParamsByVariant& params, GrounderOptions options)
     : lexicon_(lexicon), params_(params), options_(options) {}
 
-namespace {
-
-// Whether `memo` holds the words DescribeObject reads of `phrase` (its text is
-// the memo's key).
-bool SameWords(const AnnotatedPhrase& memo, const AnnotatedPhrase& phrase) {
-  if (memo.object_head != phrase.object_head || memo.landmark != phrase.landmark ||
-      memo.attributes != phrase.attributes || memo.tokens.size() != phrase.tokens.size()) {
-    return false;
-  }
-  for (size_t i = 0; i < memo.tokens.size(); ++i) {
-    const common::Token& a = memo.tokens[i];
-    const common::Token& b = phrase.tokens[i];
-    if (a.text != b.text || a.lemma != b.lemma || a.semantic_class != b.semantic_class) return false;
-  }
-  return true;
-}
-
-}  // namespace
-
 ObjectDescription Grounder::Describe(const AnnotatedPhrase& phrase, bool* memoized) const {
-  constexpr size_t kMaxEntries = 16384;  // ~ a few MB; cleared when full.
-  {
-    absl::MutexLock lock(&memo_->mu);
-    auto it = memo_->entries.find(phrase.text);
-    *memoized = it != memo_->entries.end() && SameWords(it->second.words, phrase);
-    if (*memoized) return it->second.description;
-  }
+  std::optional<ObjectDescription> hit = memo_->Find(phrase);
+  *memoized = hit.has_value();
+  if (hit) return *std::move(hit);
   ObjectDescription d = DescribeObject(phrase, *lexicon_);
-  DescriptionMemo::Entry entry;
-  entry.words.text = phrase.text;
-  entry.words.tokens = phrase.tokens;
-  entry.words.object_head = phrase.object_head;
-  entry.words.attributes = phrase.attributes;
-  entry.words.landmark = phrase.landmark;
-  entry.description = d;
-  absl::MutexLock lock(&memo_->mu);
-  if (memo_->entries.size() >= kMaxEntries) memo_->entries.clear();
-  memo_->entries.insert_or_assign(phrase.text, std::move(entry));
+  memo_->Put(phrase, d);
   return d;
 }
 

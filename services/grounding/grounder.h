@@ -26,6 +26,7 @@
 #include "common/stop.h"
 #include "services/grounding/describe.h"
 #include "services/grounding/lexicon.h"
+#include "services/grounding/phrase_memo.h"
 #include "services/grounding/matching.h"
 #include "services/grounding/state.h"
 #include "services/grounding/types.h"
@@ -78,21 +79,12 @@ class Grounder {
                                                   std::vector<ObjectDescription>* described,
                                                   GroundResult* result) const;
 
-  // Keyed by the phrase's text; an entry holds the rest of what DescribeObject
-  // reads, compared on a hit (a text annotated two ways is described again).
-  struct DescriptionMemo {
-    struct Entry {
-      common::AnnotatedPhrase words;  // Without class vectors.
-      ObjectDescription description;
-    };
-    absl::Mutex mu;
-    absl::flat_hash_map<std::string, Entry> entries ABSL_GUARDED_BY(mu);
-  };
-
   const Lexicon* lexicon_;
   ParamsByVariant params_;
   GrounderOptions options_;
-  std::shared_ptr<DescriptionMemo> memo_ = std::make_shared<DescriptionMemo>();
+  // ~ a few MB at most.
+  std::shared_ptr<PhraseMemo<ObjectDescription>> memo_ =
+      std::make_shared<PhraseMemo<ObjectDescription>>(16384);
 };
 
 // The trace note of a region pruned by alpha: "f=0.123 <= alpha=0.420", each

@@ -167,5 +167,42 @@ TEST_F(GroundingServiceTest, HandlesTenThousandRegionsAndRejectsMore) {
   EXPECT_THAT(s.error_message(), HasSubstr("exceeds the limit of 10000"));
 }
 
+
+// Captions sent without class vectors get them from the service's table; the
+// table's sums are remembered per caption and checked against its words, so the
+// same text annotated another way is summed again.
+TEST(GroundingServiceVectorsTest, SumsVectorsForCaptionsSentWithoutThemOncePerAnnotation) {
+  auto table = language::Embeddings::FromRows(
+      2, {{"cup", {1.0f, 0.0f}}, {"red", {0.0f, 1.0f}}, {"a", {0.5f, 0.5f}}});
+  ASSERT_TRUE(table.ok()) << table.status();
+  GroundingParams p;
+  p.alpha = -1.0f;  // Keep every caption: only the similarities are compared.
+  p.beta = 0.5f;
+  p.weights = {1.0f, 0.5f, 0.1f, 0.0f};
+  ParamsByVariant params;
+  params.fill(p);
+  GroundingServiceImpl service(std::make_unique<BuiltinLexicon>(), params, {}, nullptr, {},
+                               std::shared_ptr<const language::Embeddings>(std::move(*table)));
+  auto ground = [&](const std::string& caption_classes) {
+    ttr::v1::GroundRequest request;
+    common::ToProto(Phrase("the red cup", "xao", /*with_vectors=*/false), request.mutable_argument());
+    auto* r = request.add_regions();
+    r->mutable_region()->mutable_box()->set_w(10);
+    r->mutable_region()->mutable_box()->set_h(10);
+    r->mutable_region()->set_caption("a red cup");
+    common::ToProto(Phrase("a red cup", caption_classes, /*with_vectors=*/false), r->mutable_caption());
+    ttr::v1::GroundResponse response;
+    absl::Status status = absl::UnknownError("not done");
+    service.Ground(common::Stop(), request, &response, [&](absl::Status s) { status = s; });
+    EXPECT_TRUE(status.ok()) << status;
+    return response.trace_size() > 0 ? response.trace(0).similarity() : -9.0f;
+  };
+  const float first = ground("xao");
+  EXPECT_GT(first, 0.99f);  // Attribute "red" and object "cup", as the argument.
+  EXPECT_EQ(ground("xao"), first);  // Remembered: the same sums.
+  // "red" as an object and "cup" as an attribute: other sums, another similarity.
+  EXPECT_LT(ground("xoa"), first - 0.1f);
+}
+
 }  // namespace
 }  // namespace grounding
