@@ -157,6 +157,7 @@ void SoftMatch(const AnswerContext& ctx, const SoftMatchOptions& options, Refere
   std::vector<PositionalRef> negated_sizes;
   MatchAttributes(ctx, options, offered, &refs->negated_attributes, &negated_sizes);
   for (const PositionalRef& p : negated_sizes) refs->negated_positional.push_back(p);
+  if (refs->landmarks.empty()) return;  // The scene's words are for landmarks only.
   const std::set<std::string> scene = SceneWords(ctx);
   for (LandmarkRef& l : refs->landmarks) {
     for (std::string& w : l.words) {
