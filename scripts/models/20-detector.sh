@@ -8,7 +8,8 @@
 # photos (dog, horses, person; eagle, giraffe, kite for validation) into
 # <build>/testdata/darknet for the captioning tests, and photographs from Debian's
 # opencv-doc examples (the installed package's, else apt-get download + dpkg -x) into
-# <build>/testdata/opencv (data/captioning/photo_*.jsonl label them; never committed).
+# <build>/testdata/opencv, and sample photos of python3-skimage and python3-sklearn into
+# <build>/testdata/debian (data/captioning/photo_*.jsonl label them; never committed).
 # Honours TTR_BUILD_DIR (default build). Skips whatever is already cached.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -95,21 +96,22 @@ fi
 OPENCV_PHOTOS="$BUILD_DIR/testdata/opencv"
 OPENCV_NAMES="apple.jpg orange.jpg fruits.jpg messi5.jpg basketball1.png chicky_512.png left.jpg
   stuff.jpg home.jpg baboon.jpg squirrel_cls.jpg butterfly.jpg building.jpg rubberwhale1.png
-  ela_original.jpg smarties.png leuvenA.jpg aloeL.jpg"
+  ela_original.jpg smarties.png leuvenA.jpg aloeL.jpg board.jpg pca_test1.jpg graf1.png
+  licenseplate_motion.jpg aero1.jpg"
 opencv_photos_ok() {
   for f in $OPENCV_NAMES; do [ -s "$OPENCV_PHOTOS/$f" ] || return 1; done
 }
 if ! opencv_photos_ok; then
   src=/usr/share/doc/opencv-doc/examples/data
   tmp3=""
-  if [ ! -s "$src/aloeL.jpg" ]; then
+  if [ ! -s "$src/aero1.jpg" ]; then
     tmp3="$(mktemp -d)"
     if (cd "$tmp3" && apt-get download opencv-doc >/dev/null 2>&1); then
       dpkg -x "$tmp3"/opencv-doc_*.deb "$tmp3/x"
       src="$tmp3/x/usr/share/doc/opencv-doc/examples/data"
     fi
   fi
-  if [ -s "$src/aloeL.jpg" ]; then
+  if [ -s "$src/aero1.jpg" ]; then
     mkdir -p "$OPENCV_PHOTOS"
     for f in $OPENCV_NAMES; do cp "$src/$f" "$OPENCV_PHOTOS/"; done
     echo "20-detector: opencv-doc example photos in $OPENCV_PHOTOS"
@@ -119,3 +121,28 @@ if ! opencv_photos_ok; then
   fi
   if [ -n "$tmp3" ]; then rm -rf "$tmp3"; fi
 fi
+
+# Photographs shipped as sample data by Debian's python3-skimage (astronaut, chelsea,
+# coffee, motorcycle_left, rocket) and python3-sklearn (china, flower): apt-get download +
+# dpkg -x (about 21 MB and 2 MB, deleted afterwards), into <build>/testdata/debian.
+DEBIAN_PHOTOS="$BUILD_DIR/testdata/debian"
+DEBIAN_TABLE="
+python3-skimage usr/lib/python3/dist-packages/skimage/data astronaut.png chelsea.png coffee.png motorcycle_left.png rocket.jpg
+python3-sklearn usr/lib/python3/dist-packages/sklearn/datasets/images china.jpg flower.jpg
+"
+while read -r package dir names; do
+  [ -z "$package" ] && continue
+  missing=0
+  for f in $names; do [ -s "$DEBIAN_PHOTOS/$f" ] || missing=1; done
+  [ "$missing" = 0 ] && continue
+  tmp4="$(mktemp -d)"
+  if (cd "$tmp4" && apt-get download "$package" >/dev/null 2>&1); then
+    dpkg -x "$tmp4/${package}"_*.deb "$tmp4/x"
+    mkdir -p "$DEBIAN_PHOTOS"
+    for f in $names; do cp "$tmp4/x/$dir/$f" "$DEBIAN_PHOTOS/"; done
+    echo "20-detector: $package sample photos in $DEBIAN_PHOTOS"
+  else
+    echo "20-detector: WARNING: apt-get download $package failed; captioning photo tests will fail" >&2
+  fi
+  rm -rf "$tmp4"
+done <<< "$DEBIAN_TABLE"
