@@ -290,6 +290,7 @@ cv::Mat1b ForegroundMask(const Sample& s, const ColourOptions& options) {
     if (!fg.empty() && cv::countNonZero(fg) >= options.min_foreground_share * box.area()) {
       return fg;
     }
+
   }
   mask(box).setTo(1);
   return mask;
@@ -351,6 +352,43 @@ void ShadeGray(const std::array<double, 101>& lightness, const ColourOptions& op
   (*votes)[gray] = 0;
 }
 
+// The weighted mean CIELAB colour of some pixels.
+struct Tint {
+  double l = 0, a = 0, b = 0, weight = 0;
+  void Add(const Lab& p, double w) {
+    l += w * p.l;
+    a += w * p.a;
+    b += w * p.b;
+    weight += w;
+  }
+};
+
+// Haze and shade take the chroma out of a coloured surface pixel by pixel, but not its
+// hue: gray pixels whose mean colour has a consistent tint (mean chroma >=
+// options.tint_chroma; noise averages out) of a hue the object also shows outright
+// (that term holds >= options.tint_min_share of the votes) count as that hue (hazy
+// trees are green, not gray).
+void TintedGray(const Tint& tint, const ColourOptions& options,
+                std::array<double, kNumColourTerms>* votes) {
+  const int gray = static_cast<int>(ColourTerm::kGray);
+  if (options.tint_chroma <= 0 || tint.weight <= 0 || (*votes)[gray] <= 0) return;
+  const double a = tint.a / tint.weight, b = tint.b / tint.weight;
+  const double chroma = std::hypot(a, b);
+  if (chroma < options.tint_chroma) return;
+  // The same lightness and hue, just saturated enough to be named as a colour.
+  const double k = (kMinChroma + 1.0) / chroma;
+  const int hue = static_cast<int>(NearestTerm(
+      {static_cast<float>(tint.l / tint.weight), static_cast<float>(k * a), static_cast<float>(k * b)}));
+  double total = 0;
+  for (double v : *votes) total += v;
+  if (IsAchromaticTerm(static_cast<ColourTerm>(hue)) ||
+      (*votes)[hue] < options.tint_min_share * total) {
+    return;
+  }
+  (*votes)[hue] += (*votes)[gray];
+  (*votes)[gray] = 0;
+}
+
 }  // namespace
 
 ColourDescription DescribeColour(const cv::Mat& bgr, const cv::Rect2f& box,
@@ -370,6 +408,7 @@ ColourDescription DescribeColour(const cv::Mat& bgr, const cv::Rect2f& box,
   std::array<double, kNumColourTerms> inside{}, background{}, band{};
   double inside_total = 0, background_total = 0, band_total = 0;
   std::array<double, 101> achromatic_lightness{};  // Weighted L* histogram of white/gray/black.
+  Tint tint;  // The gray pixels' mean colour.
   const cv::Mat& small = sample.small;
   for (int y = 0; y < small.rows; ++y) {
     const cv::Vec3b* row = small.ptr<cv::Vec3b>(y);
@@ -394,6 +433,7 @@ ColourDescription DescribeColour(const cv::Mat& bgr, const cv::Rect2f& box,
         if (IsAchromaticTerm(static_cast<ColourTerm>(t))) {
           const Lab lab = RgbToLab(before[x][2], before[x][1], before[x][0]);
           achromatic_lightness[std::clamp(static_cast<int>(lab.l), 0, 100)] += w;
+          if (t == static_cast<int>(ColourTerm::kGray)) tint.Add(lab, w);
         }
       } else {
         background[t] += 1;
@@ -403,6 +443,7 @@ ColourDescription DescribeColour(const cv::Mat& bgr, const cv::Rect2f& box,
   }
   if (inside_total <= 0) return out;
   ShadeGray(achromatic_lightness, options, &inside);
+  TintedGray(tint, options, &inside);
   // No usable ring (box at the image border): the box's own edge band stands in.
   const bool use_band = background_total < 0.5 * band_total;
   const auto& bg = use_band ? band : background;

@@ -60,6 +60,11 @@ struct ColourOptions {
   float shade_quantile = 0.75f;
   int white_lightness = 80;
   int black_lightness = 30;
+  // Tinted grays: the object's gray pixels count as a hue when their mean colour has at
+  // least tint_chroma of it (0 = off) and that hue already holds tint_min_share of the
+  // object's votes (hazy trees are green).
+  float tint_chroma = 5.0f;
+  float tint_min_share = 0.2f;
   // No colour is claimed from fewer object pixels (in image pixels; 20 x 20).
   int min_pixels = 400;
 };

@@ -105,6 +105,29 @@ TEST(DescribeColourTest, DiscountsTheBackgroundAroundALooseBox) {
   EXPECT_EQ(DescribeColour(image, loose).text, "blue");
 }
 
+TEST(DescribeColourTest, HazyGrayGreenIsGreenAndNeutralGrayStaysGray) {
+  // Trees in haze: bands of clear green (about a third of the votes), the rest a grayish
+  // green whose chroma (about 11) is below that of a colour but whose tint is green:
+  // green (gray without TintedGray). The same bands on a neutral gray object: gray.
+  cv::Mat image(200, 300, CV_8UC3, cv::Scalar(150, 60, 40));
+  for (int i = 0; i < 2; ++i) {
+    const cv::Rect object(30 + 150 * i, 50, 100, 100);
+    const cv::Scalar rest = i == 0 ? cv::Scalar(115, 135, 125) : cv::Scalar(128, 128, 128);
+    cv::rectangle(image, object, rest, cv::FILLED);
+    for (int y = object.y; y < object.y + object.height; y += 30) {
+      cv::rectangle(image, cv::Rect(object.x, y, object.width, 8), cv::Scalar(50, 120, 50),
+                    cv::FILLED);
+    }
+  }
+  EXPECT_EQ(ColourTermName(NameBgrPixel(115, 135, 125)), std::string("gray"));
+  const ColourDescription hazy = DescribeColour(image, cv::Rect2f(25, 45, 110, 110));
+  ASSERT_FALSE(hazy.shares.empty());
+  EXPECT_EQ(hazy.shares[0].term, ColourTerm::kGreen) << hazy.text;
+  const ColourDescription gray = DescribeColour(image, cv::Rect2f(175, 45, 110, 110));
+  ASSERT_FALSE(gray.shares.empty());
+  EXPECT_EQ(gray.shares[0].term, ColourTerm::kGray) << gray.text;
+}
+
 TEST(DescribeColourTest, NamesTwoColourObjects) {
   // Left half red, right half white, on a dark background.
   cv::Mat image(120, 120, CV_8UC3, cv::Scalar(40, 40, 40));
