@@ -2,7 +2,7 @@
 # attributes, dense captions (library); the gRPC adapter and factory; main.
 ttr_cc_library(NAME captioning_lib
   SRCS coco_classes.cc detections.cc dnn_input.cc opencv_dnn_detector.cc centernet_detector.cc
-       colour.cc image_decode.cc captioner.cc
+       colour.cc colour_terms.cc image_decode.cc captioner.cc
   DEPS ${OpenCV_LIBS} absl::statusor absl::strings absl::span)
 ttr_cc_library(NAME captioning_service
   SRCS captioning_service.cc proto_convert.cc service_factory.cc

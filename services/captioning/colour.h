@@ -1,10 +1,10 @@
-// Colour attributes measured from pixels: the object's pixels (a GrabCut foreground
-// mask seeded by the box) after a per-image white balance; each gets one of the 11 basic colour
-// terms (nearest hand-picked prototype in CIELAB, lightness down-weighted so shading
-// keeps the hue), votes are weighted towards the box centre, and terms that also
-// dominate a ring just outside the box (the background) are discounted. The result is
-// the dominant term, or two terms ("red and white") when a second one holds a large
-// share. Pure functions; thread-safe (the lookup table is built once, on first use).
+// Colour attributes measured from pixels: the object's pixels (a contrast mask against
+// a ring just outside the box) after a per-image exposure gain and a per-object white
+// patch; each gets one of the 11 basic colour terms (colour_terms.h), votes are
+// weighted towards the box centre, shading and haze are allowed for (a white object's
+// shaded side, a hazy green), and terms that also dominate the ring (the background)
+// are discounted. The result is the dominant term, or two terms ("red and white") when
+// a second one holds a large share. Pure functions; thread-safe.
 #ifndef TTR_SERVICES_CAPTIONING_COLOUR_H_
 #define TTR_SERVICES_CAPTIONING_COLOUR_H_
 
@@ -12,19 +12,9 @@
 #include <vector>
 
 #include "opencv2/core.hpp"
+#include "services/captioning/colour_terms.h"
 
 namespace captioning {
-
-enum class ColourTerm {
-  kRed, kOrange, kYellow, kGreen, kBlue, kPurple, kPink, kBrown, kBlack, kWhite, kGray
-};
-inline constexpr int kNumColourTerms = 11;
-
-// "red", "orange", ..., "gray".
-const char* ColourTermName(ColourTerm term);
-
-// The basic colour term of one 8-bit sRGB pixel given as B, G, R.
-ColourTerm NameBgrPixel(unsigned char b, unsigned char g, unsigned char r);
 
 struct ColourOptions {
   float centre_sigma = 0.3f;         // Gaussian centre weight, as a fraction of box w/h.
