@@ -43,6 +43,13 @@ absl::Status CheckTurn(const ttr::v1::ResolveRequest& request, const StoredSessi
   return absl::OkStatus();
 }
 
+// The response to the session's last applied turn, for an identical retry:
+// as stored, or built again from the session as it was then (the memory store).
+ttr::v1::ResolveResponse LastResponse(const StoredSession& s) {
+  if (s.has_last_response()) return s.last_response();
+  return BuildResponse(s, s.last_say());
+}
+
 }  // namespace
 
 Resolver::Resolver(const ResolverOptions& options, const Backends* backends, SessionStore* store,
@@ -92,7 +99,7 @@ absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::Resolv
   for (int attempt = 0; attempt <= options_.max_store_retries; ++attempt) {
     TTR_ASSIGN_OR_RETURN(std::shared_ptr<const StoredSession> stored,
                          CountStoreFailure(store_->GetShared(robot), "get", options_.metrics));
-    if (stored && stored->last_request() == request_bytes) return stored->last_response();
+    if (stored && stored->last_request() == request_bytes) return LastResponse(*stored);
     const int64_t current = stored ? stored->turn() : 0;
     TTR_RETURN_IF_ERROR(CheckTurn(request, stored.get(), current));
     Turn t;
@@ -111,7 +118,15 @@ absl::StatusOr<ttr::v1::ResolveResponse> Resolver::Resolve(const ttr::v1::Resolv
     RecordTurn(request, t.say, {t.new_turn, clock_->Now(), options_.ttl, options_.max_history}, &s);
     ttr::v1::ResolveResponse response = BuildResponse(s, t.say);
     s.set_last_request(request_bytes);
-    *s.mutable_last_response() = response;
+    s.set_last_say(t.say);
+    // The memory store is this process's own: an identical retry is answered
+    // from the session (LastResponse), so the response is not stored twice.
+    // A shared store keeps it whole for replicas that read only that.
+    if (store_->InProcess()) {
+      s.clear_last_response();
+    } else {
+      *s.mutable_last_response() = response;
+    }
     // A caller whose deadline passed has been told DEADLINE_EXCEEDED: storing the turn
     // now would advance the session behind its back (its retry would be out of order).
     if (absl::Now() >= deadline) {
