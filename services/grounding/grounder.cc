@@ -44,7 +44,8 @@ void AppendFixed3(float v, std::string* out) {
 }  // namespace
 
 std::string PrunedNote(float f, float alpha) {
-  if (!std::isfinite(f) || !std::isfinite(alpha) || std::fabs(f) > 1e9f || std::fabs(alpha) > 1e9f) {
+  if (!std::isfinite(f) || !std::isfinite(alpha) || std::fabs(f) > 1e9f ||
+      std::fabs(alpha) > 1e9f) {
     return absl::StrFormat("f=%.3f <= alpha=%.3f", f, alpha);
   }
   std::string note;
