@@ -102,17 +102,13 @@ GroundingServiceImpl::GroundingServiceImpl(std::unique_ptr<Lexicon> lexicon,
 
 // A phrase sent without class vectors gets those of vectors_: Annotate
 // with_vectors computes the same sums with the same table.
-void GroundingServiceImpl::FillClassVectors(common::AnnotatedPhrase* phrase) {
+// (Measured: remembering the sums per caption costs as much as summing them.)
+void GroundingServiceImpl::FillClassVectors(common::AnnotatedPhrase* phrase) const {
   if (vectors_ == nullptr || phrase->tokens.empty()) return;
   for (const auto& v : phrase->class_vectors) {
     if (!v.empty()) return;  // Sent with the request: used as given.
   }
-  if (std::optional<ClassVectors> hit = class_vectors_memo_.Find(*phrase)) {
-    phrase->class_vectors = *std::move(hit);
-    return;
-  }
   vectors_->ClassVectors(phrase->tokens, &phrase->class_vectors);
-  class_vectors_memo_.Put(*phrase, phrase->class_vectors);
 }
 
 absl::Status GroundingServiceImpl::GroundNow(const common::Stop& stop,

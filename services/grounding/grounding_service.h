@@ -7,14 +7,10 @@
 #ifndef TTR_SERVICES_GROUNDING_GROUNDING_SERVICE_H_
 #define TTR_SERVICES_GROUNDING_GROUNDING_SERVICE_H_
 
-#include <array>
 #include <memory>
-#include <optional>
-#include <vector>
 
 #include "absl/status/status.h"
 #include "services/grounding/grounder.h"
-#include "services/grounding/phrase_memo.h"
 #include "services/grounding/lexicon.h"
 #include "services/language/embeddings.h"
 #include "common/arena_allocator.h"
@@ -76,13 +72,9 @@ class GroundingServiceImpl final : public ttr::v1::GroundingService::CallbackSer
   common::CacheCounters description_cache_;
   GroundLimits limits_;
   std::shared_ptr<const language::Embeddings> vectors_;
-  // The class vectors computed from vectors_ for a caption sent without them
-  // (the session sends none): robots send the same captions turn after turn.
-  using ClassVectors = std::array<std::vector<float>, common::kNumSemanticClasses>;
-  PhraseMemo<ClassVectors> class_vectors_memo_{8192};
   common::WorkerPool large_pool_;
   // `phrase`'s class vectors from vectors_ when it came without any.
-  void FillClassVectors(common::AnnotatedPhrase* phrase);
+  void FillClassVectors(common::AnnotatedPhrase* phrase) const;
   // Validates, grounds and fills `response`.
   absl::Status GroundNow(const common::Stop& stop, const ttr::v1::GroundRequest& request,
                          ttr::v1::GroundResponse* response);

@@ -168,10 +168,9 @@ TEST_F(GroundingServiceTest, HandlesTenThousandRegionsAndRejectsMore) {
 }
 
 
-// Captions sent without class vectors get them from the service's table; the
-// table's sums are remembered per caption and checked against its words, so the
-// same text annotated another way is summed again.
-TEST(GroundingServiceVectorsTest, SumsVectorsForCaptionsSentWithoutThemOncePerAnnotation) {
+// Captions sent without class vectors get them from the service's table, per
+// annotation: the same text annotated another way has other sums.
+TEST(GroundingServiceVectorsTest, SumsVectorsForCaptionsSentWithoutThemPerAnnotation) {
   auto table = language::Embeddings::FromRows(
       2, {{"cup", {1.0f, 0.0f}}, {"red", {0.0f, 1.0f}}, {"a", {0.5f, 0.5f}}});
   ASSERT_TRUE(table.ok()) << table.status();
@@ -199,7 +198,7 @@ TEST(GroundingServiceVectorsTest, SumsVectorsForCaptionsSentWithoutThemOncePerAn
   };
   const float first = ground("xao");
   EXPECT_GT(first, 0.99f);  // Attribute "red" and object "cup", as the argument.
-  EXPECT_EQ(ground("xao"), first);  // Remembered: the same sums.
+  EXPECT_EQ(ground("xao"), first);  // The same sums again.
   // "red" as an object and "cup" as an attribute: other sums, another similarity.
   EXPECT_LT(ground("xoa"), first - 0.1f);
 }
