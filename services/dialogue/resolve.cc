@@ -211,6 +211,45 @@ std::vector<int> ByExtreme(const std::vector<int>& set, const std::string& noun,
   return clear ? std::vector<int>{by_distance[0].second} : set;
 }
 
+// Where the boxes do not single one out (the relation holds for several or for
+// none, or the words name none the boxes check: "in the bowl", "at the sink"),
+// a place phrase still says "near that": the one candidate clearly nearest to
+// a scene region of that object, the runner-up a quarter farther and farther
+// by a tenth of the mean candidate side (two cups both standing on one table
+// are not told apart by a few pixels). Not for sides ("left of the plate"), which say
+// nothing of distance, nor for between. Sets *picked when one is chosen.
+std::vector<int> ByNearness(const std::vector<int>& set, const LandmarkRef& ref,
+                            const AnswerContext& ctx, const std::vector<std::string>& heads,
+                            const RelationOptions& options, bool* picked) {
+  *picked = false;
+  if (ctx.scene.empty() || set.size() < 2 || ref.extreme != 0) return set;
+  if (ref.relation.has_value() &&
+      (*ref.relation == Relation::kLeftOf || *ref.relation == Relation::kRightOf ||
+       *ref.relation == Relation::kBetween)) {
+    return set;
+  }
+  const std::string noun = LandmarkNoun(ref.words);
+  std::vector<std::pair<float, int>> by_distance;
+  float sides = 0;
+  for (int c : set) {
+    const Box& b = ctx.candidates[c].box;
+    sides += (b.w + b.h) / 2;
+    float best = -1;
+    for (const Landmark& l : FindLandmarks(ctx.candidates, c, ctx.scene, heads, options)) {
+      if (!SameObject(noun, l.head)) continue;
+      const float d = BoxDistance(b, ctx.scene[l.region].box);
+      if (best < 0 || d < best) best = d;
+    }
+    if (best < 0) return set;  // Not every candidate has that landmark in view.
+    by_distance.push_back({best, c});
+  }
+  std::sort(by_distance.begin(), by_distance.end());
+  const float first = by_distance[0].first, second = by_distance[1].first;
+  const float tenth_side = 0.1f * sides / static_cast<float>(set.size());
+  *picked = second >= 1.25f * first && second - first >= tenth_side;
+  return *picked ? std::vector<int>{by_distance[0].second} : set;
+}
+
 }  // namespace
 
 std::vector<int> ByLandmark(const std::vector<int>& set, const LandmarkRef& ref,
@@ -253,7 +292,7 @@ Resolution Resolve(const References& refs, const AnswerContext& ctx,
     bool in_scene = false;
     std::vector<int> keep = ByLandmark(r.remaining, ref, ctx, heads, options, &in_scene);
     // The scene settles the landmark only when the relation narrows the set.
-    r.landmark_in_scene &= in_scene && !keep.empty() && keep.size() < r.remaining.size();
+    bool settled = in_scene && !keep.empty() && keep.size() < r.remaining.size();
     if (keep.empty()) {
       keep = ByCaptionLandmark(r.remaining, ref, ctx);
     } else if (keep.size() > 1) {
@@ -262,6 +301,13 @@ Resolution Resolve(const References& refs, const AnswerContext& ctx,
       std::vector<int> captioned = ByCaptionLandmark(keep, ref, ctx);
       if (!captioned.empty()) keep = std::move(captioned);
     }
+    if (keep.size() != 1) {
+      bool near_one = false;
+      std::vector<int> nearest = ByNearness(keep.empty() ? r.remaining : keep, ref, ctx, heads,
+                                            options, &near_one);
+      if (near_one) keep = std::move(nearest), in_scene = settled = true;
+    }
+    r.landmark_in_scene &= settled;
     if (!keep.empty()) {
       r.landmark_resolved |= in_scene;
       r.remaining = keep;

@@ -93,6 +93,35 @@ TEST(ResolveTest, ClosestToAndFurthestFromPickByDistance) {
   EXPECT_THAT(Res("the one closest to the door", tie).remaining, ElementsAre(0, 1));
 }
 
+// A place phrase the boxes do not settle (the relation holds for none or for
+// several, or "in" / "at", which they do not check) still means "near that":
+// the candidate clearly nearest to the landmark; sides and near ties do not.
+TEST(ResolveTest, APlacePhraseTheBoxesDoNotSettlePicksTheNearest) {
+  std::vector<Candidate> keys = {StageCand("a key", 200, 400, 40, 20),
+                                 StageCand("a key", 500, 150, 40, 20)};
+  std::vector<Region> scene = {{{480, 120, 100, 70}, "a bowl"}, {{300, 150, 120, 100}, "a toolbox"}};
+  const AnswerContext ctx = StageContext("the key", keys, AnswerKind::kChoice, scene);
+  Resolution in = Res("the one in the bowl", ctx);
+  EXPECT_THAT(in.remaining, ElementsAre(1));
+  EXPECT_TRUE(in.landmark_in_scene);
+  EXPECT_THAT(Res("the one at the bowl", ctx).remaining, ElementsAre(1));
+  EXPECT_THAT(Res("the one away from the bowl", ctx).remaining, ElementsAre(0));
+  EXPECT_THAT(Res("the one further from the bowl", ctx).remaining, ElementsAre(0));
+  // In front of the toolbox by no box (neither touches it): the nearer one.
+  std::vector<Candidate> hammers = {StageCand("a hammer", 90, 330, 170, 60),
+                                    StageCand("a hammer", 330, 330, 170, 60)};
+  std::vector<Region> bench = {{{300, 150, 250, 150}, "a toolbox"}};
+  const AnswerContext work = StageContext("the hammer", hammers, AnswerKind::kChoice, bench);
+  EXPECT_THAT(Res("the one in front of the toolbox", work).remaining, ElementsAre(1));
+  // A side says nothing of distance; two as near as each other settle nothing.
+  EXPECT_THAT(Res("the one left of the toolbox", work).remaining, ElementsAre(0));
+  std::vector<Region> middle = {{{270, 150, 20, 20}, "a toolbox"}};
+  const AnswerContext tie = StageContext("the hammer", hammers, AnswerKind::kChoice, middle);
+  Resolution even = Res("the one in the toolbox", tie);
+  EXPECT_THAT(even.remaining, ElementsAre(0, 1));
+  EXPECT_FALSE(even.landmark_in_scene);
+}
+
 TEST(ResolveTest, BehindAndOnAreOneLookInTwoDimensions) {
   // The right stapler's box lies wholly inside the monitor's: the boxes say
   // "on", the person says "behind".
