@@ -12,7 +12,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TTR_LEXICON_FIL
 configure_file(lexicon_data.cc.in ${CMAKE_CURRENT_BINARY_DIR}/lexicon_data.cc @ONLY)
 
 ttr_cc_library(NAME ttr_lexicon
-  SRCS lexicon.cc tokenizer.cc ${CMAKE_CURRENT_BINARY_DIR}/lexicon_data.cc
+  SRCS lexicon.cc tokenizer.cc word_forms.cc ${CMAKE_CURRENT_BINARY_DIR}/lexicon_data.cc
   DEPS ttr_common_phrase absl::status absl::statusor absl::strings absl::span
        absl::flat_hash_map absl::flat_hash_set absl::synchronization)
 ttr_cc_library(NAME ttr_wordnet SRCS wordnet.cc

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "lexicon/lexicon.h"
+#include "lexicon/word_forms.h"
 #include "services/dialogue/cues.h"
 #include "services/dialogue/text.h"
 
@@ -37,6 +38,22 @@ std::string InPool(const std::string& word, const std::set<std::string>& pool) {
     if (SameObject(word, w)) return w;
   }
   return "";
+}
+
+// The one word of `pool` that `word` is a form of: a part of its closed
+// compound ("flat" of "flathead", "bench" of "workbench") or a comparative of
+// it ("newer" of "new"); "" when none or several are.
+std::string FormIn(const std::string& word, const std::set<std::string>& pool) {
+  std::string found;
+  const std::vector<std::string> bases = lexicon::ComparativeBases(word);
+  for (const std::string& w : pool) {
+    bool form = lexicon::IsCompoundPart(word, w);
+    for (const std::string& b : bases) form |= b == w;
+    if (!form || w == found) continue;
+    if (!found.empty()) return "";
+    found = w;
+  }
+  return found;
 }
 
 bool SomeOfferedHas(const AnswerContext& ctx, const std::string& attribute) {
@@ -98,7 +115,8 @@ void MatchAttributes(const AnswerContext& ctx, const SoftMatchOptions& options,
       kept.push_back(std::move(a));
       continue;
     }
-    const std::string closest = ClosestWord(a, pool, options);
+    std::string closest = FormIn(a, pool);
+    if (closest.empty()) closest = ClosestWord(a, pool, options);
     PositionalRef size;
     if (!closest.empty()) {
       kept.push_back(closest);
@@ -117,7 +135,8 @@ void MatchObjects(const AnswerContext& ctx, const SoftMatchOptions& options,
                   const std::set<std::string>& pool, References* refs) {
   std::vector<std::string> kept;
   for (std::string& o : refs->novel_objects) {
-    const std::string closest = ClosestWord(o, pool, options);
+    std::string closest = FormIn(o, pool);
+    if (closest.empty()) closest = ClosestWord(o, pool, options);
     if (closest.empty()) {
       kept.push_back(std::move(o));
     } else if (NamesAnObject(ctx, closest)) {
@@ -164,7 +183,8 @@ void SoftMatch(const AnswerContext& ctx, const SoftMatchOptions& options, Refere
         w = same;
         continue;
       }
-      const std::string closest = ClosestWord(w, scene, options);
+      std::string closest = FormIn(w, scene);
+      if (closest.empty()) closest = ClosestWord(w, scene, options);
       if (!closest.empty()) w = closest;
     }
   }

@@ -119,3 +119,34 @@ TEST(SoftMatchTest, LandmarkWordsBecomeTheCaptionWordTheyName) {
 
 }  // namespace
 }  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// Word forms need no vectors: a part of a caption's closed compound ("flat" of
+// "flathead", "bench" of "workbench") or a comparative ("newer" of "new") is
+// that caption word; a part of two caption words is none of them.
+TEST(SoftMatchTest, APartOfACompoundOrAComparativeIsTheCaptionWord) {
+  const AnswerContext drivers = StageContext(
+      "the screwdriver",
+      {StageCand("a flathead screwdriver", 70), StageCand("a phillips screwdriver", 290)},
+      AnswerKind::kChoice);
+  EXPECT_THAT(Picks("the flat one", drivers, nullptr), ElementsAre(0));
+  const AnswerContext hammers = StageContext(
+      "the hammer", {StageCand("a rusty hammer", 90), StageCand("a new hammer", 330)},
+      AnswerKind::kChoice);
+  EXPECT_THAT(Picks("the newer one", hammers, nullptr), ElementsAre(1));
+  const AnswerContext benches = StageContext(
+      "the hammer",
+      {StageCand("a hammer on the workbench", 60), StageCand("a hammer on the pegboard", 480)},
+      AnswerKind::kChoice);
+  EXPECT_THAT(Picks("the one on the bench", benches, nullptr), ElementsAre(0));
+  const AnswerContext two = StageContext(
+      "the screwdriver",
+      {StageCand("a flathead screwdriver", 70), StageCand("a flatblade screwdriver", 290)},
+      AnswerKind::kChoice);
+  EXPECT_THAT(Picks("the flat one", two, nullptr), ElementsAre(0, 1));
+}
+
+}  // namespace
+}  // namespace dialogue
