@@ -4,7 +4,7 @@ set(TTR_CUE_LISTS yes.txt no.txt any.txt abort.txt unsure.txt intensifiers.txt h
     fillers.txt glue.txt known_words.txt typo_targets.txt short_words.txt one_words.txt
     determiners.txt fetch_verbs.txt clause_openers.txt question_openers.txt trailers.txt ordinals.tsv
     numbers.tsv positions.tsv sizes.tsv relations.tsv subjects.txt answer_verbs.txt clause_breaks.txt
-    verb_adverbs.txt thanks.txt corrections.txt)
+    verb_adverbs.txt thanks.txt corrections.txt request_verbs.txt)
 set(TTR_CUE_ENTRIES "")
 set(TTR_CUE_FILES)
 foreach(list ${TTR_CUE_LISTS})

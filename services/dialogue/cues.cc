@@ -61,7 +61,8 @@ absl::Status CueLexicon::AddList(const std::string& name, const std::string& tex
       {"trailers.txt", &trailers_},       {"fetch_verbs.txt", &fetch_verbs_},       {"typo_targets.txt", nullptr},
       {"subjects.txt", &subjects_},       {"answer_verbs.txt", &answer_verbs_},
       {"clause_breaks.txt", &clause_breaks_}, {"verb_adverbs.txt", &verb_adverbs_},
-      {"thanks.txt", &thanks_},           {"corrections.txt", &corrections_}};
+      {"thanks.txt", &thanks_},           {"corrections.txt", &corrections_},
+      {"request_verbs.txt", &request_verbs_}};
   const Cue cue = PhraseCue(name);
   for (const auto& [n, line] : ListLines(text)) {
     auto bad = [&, n = n](absl::string_view why) {

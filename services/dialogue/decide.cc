@@ -107,6 +107,36 @@ bool LandmarkUnmatched(const Reading& r, const AnswerContext& ctx, bool picks) {
   return false;
 }
 
+// "the coffee one", "the one my mum gave me", "the one with the lipstick on
+// it": answering "which one?", a phrase headed by "one" after a determiner
+// points at one of the options. When it settles none, names no new object,
+// corrects nothing, restates no request (request_verbs.txt) and names no
+// place (one the scene lacks may be where grounding finds it), it is no new
+// description to ground again but a pointer the robot cannot follow: unclear,
+// so the question is asked again.
+bool PointsAtNoOption(const Reading& r, const AnswerContext& ctx, bool unique) {
+  if (ctx.expected != AnswerKind::kChoice || unique || !r.refs.novel_objects.empty() ||
+      r.refs.AnyNegated() || Corrects(r) || StatesWhere(r.tokens)) {
+    return false;
+  }
+  const CueLexicon& cues = CueLexicon::Get();
+  for (const std::string& t : r.tokens) {
+    if (cues.IsRequestVerb(t)) return false;  // "bring me the purple one": asked anew.
+  }
+  // A place ("the one on the windowsill") may be where grounding finds it.
+  for (const LandmarkRef& l : r.refs.landmarks) {
+    if (!l.feature) return false;
+  }
+  for (size_t i = 0; i < r.tokens.size(); ++i) {
+    if ((r.tokens[i] != "one" && r.tokens[i] != "ones") || TokenAt(r.tokens, i + 1) == "of") continue;
+    for (size_t k = i; k > 0 && k + 3 >= i && !IsPunct(r.tokens[k - 1]); --k) {
+      const std::string& d = r.tokens[k - 1];
+      if (d == "the" || d == "that" || d == "this" || d == "those") return true;
+    }
+  }
+  return false;
+}
+
 // The answer names an attribute of the argument that the one offered candidate
 // contradicts with another attribute of the same kind (AM).
 bool InsistsOnArgument(const References& refs, const AnswerContext& ctx) {
@@ -398,6 +428,9 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   // whose only unsettled words are where it is describes nothing new.
   const bool yes_about_offer = ctx.expected == AnswerKind::kYesNo && YesNo(r) == Cue::kYes &&
                                r.refs.novel_objects.empty() && !NovelAttribute(r.refs, ctx, unique);
+  if (PointsAtNoOption(r, ctx, unique) && (novel || relation || r.refs.clause)) {
+    return Make(Act::kUnclear, 0.4f);
+  }
   // A clause that only negates a reference ("the one that isn't red") picks by exclusion.
   if (!yes_about_offer && (novel || relation || (r.refs.clause && !unique && !r.refs.AnyNegated()))) {
     return Rephrase(r, ctx, base * 0.9f, unique && !novel ? s[0] : -1);

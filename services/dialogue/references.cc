@@ -401,6 +401,7 @@ size_t ScanToken(Scan* s, size_t i) {
     LandmarkRef ref;
     ref.relation = relation->relation;
     ref.extreme = relation->extreme;
+    ref.feature = t == "with";
     s->out.landmarks.push_back(ref);
     return i;
   }

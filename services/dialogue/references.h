@@ -36,6 +36,7 @@ struct LandmarkRef {
   std::vector<std::string> words;    // Content words after the preposition (singular).
   int extreme = 0;  // +1 "closest to the door": the candidate nearest it; -1 "furthest from".
   bool negated = false;  // "not the one by the lamp", "the one that isn't beside the bottle".
+  bool feature = false;  // "with a chip in it": something it has, not a place.
 };
 
 struct References {

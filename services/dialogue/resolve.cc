@@ -93,18 +93,22 @@ bool BetweenNamed(const AnswerContext& ctx, int c, const std::vector<std::string
   return false;
 }
 
-// Old reading without a scene: the landmark word in the candidate's caption
-// ("a cup on the shelf").
+// Old reading without a scene: the landmark words in the candidate's caption
+// ("a cup on the shelf"); of several, those whose captions have the most of
+// them ("with the blue lid" beside a blue lid and a red lid).
 std::vector<int> ByCaptionLandmark(const std::vector<int>& set, const LandmarkRef& ref,
                                    const AnswerContext& ctx) {
   std::vector<int> keep;
+  int most = 0;
   for (int c : set) {
-    bool hit = false;
+    int hits = 0;
     for (const std::string& l : ref.words) {
-      hit |= CandidateHasWord(ctx, c, l);
+      bool hit = CandidateHasWord(ctx, c, l);
       for (const std::string& w : ctx.caption_words[c]) hit |= SameObject(l, w);
+      hits += hit;
     }
-    if (hit) keep.push_back(c);
+    if (hits > most) most = hits, keep.clear();
+    if (hits == most && hits > 0) keep.push_back(c);
   }
   return keep;
 }

@@ -454,3 +454,28 @@ TEST(DecideTest, NamingOrNotCaringAboutTheOfferedObjectAccepts) {
 
 }  // namespace
 }  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// Answering "which one?", "the ... one" points at an option. One the
+// candidates do not settle, said without a correction, a new object or a
+// restated request, is a pointer the robot cannot follow (unclear: ask again),
+// not a new description; with any of those it is a new description.
+TEST(DecideTest, ATheOnePhraseThatSettlesNoOptionIsUnclearUnlessItCorrects) {
+  for (const char* a : {"the coffee one", "the one my gran gave me", "the one with the chip in it",
+                        "the shiny one i think"}) {
+    ExpectReading(State::kAA, "the cup", kRedWhite, a, Act::kUnclear);
+  }
+  for (const char* a : {"no, the one with the chip in it", "actually the one my gran gave me",
+                        "bring me the green one", "i need the one with the chip in it",
+                        "the green mug from the cupboard"}) {
+    ExpectReading(State::kAA, "the cup", kRedWhite, a, Act::kRephrase);
+  }
+  ExpectReading(State::kAA, "the cup", kRedWhite, "the white one", Act::kSelect, 1);
+  // Not on a yes/no question: there it describes another object.
+  EXPECT_EQ(YesNo("the one my gran gave me"), Act::kRephrase);
+}
+
+}  // namespace
+}  // namespace dialogue

@@ -163,6 +163,16 @@ TEST(ResolveTest, WithoutASceneTheCaptionNamesTheLandmark) {
   EXPECT_FALSE(r.landmark_in_scene);
 }
 
+// Both captions have a lid; the one with more of the reply's words is meant.
+TEST(ResolveTest, TheCaptionWithMostOfTheLandmarkWordsIsMeant) {
+  const AnswerContext ctx = StageContext("the lunch box",
+                                         {StageCand("a lunch box with a red lid", 10),
+                                          StageCand("a lunch box with a blue lid", 300)},
+                                         AnswerKind::kChoice);
+  EXPECT_THAT(Res("the one with the blue lid", ctx).remaining, ElementsAre(1));
+  EXPECT_THAT(Res("the one with the lid", ctx).remaining, ElementsAre(0, 1));
+}
+
 TEST(ResolveTest, NegatedReferencesExclude) {
   EXPECT_THAT(Res("not the red one").excluded, ElementsAre(0));
   EXPECT_THAT(Res("not the one on the left").excluded, ElementsAre(0));
