@@ -108,8 +108,9 @@ bool LandmarkUnmatched(const Reading& r, const AnswerContext& ctx, bool picks) {
 }
 
 // "the coffee one", "the one my mum gave me", "the one with the lipstick on
-// it": answering "which one?", a phrase headed by "one" after a determiner
-// points at one of the options. When it settles none, names no new object,
+// it", "the claw hammer" among hammers: answering "which one?", a phrase
+// headed by "one" or the argument's object after a determiner points at one
+// of the options. When it settles none, names no new object,
 // corrects nothing, restates no request (request_verbs.txt) and names no
 // place (one the scene lacks may be where grounding finds it), it is no new
 // description to ground again but a pointer the robot cannot follow: unclear,
@@ -128,7 +129,9 @@ bool PointsAtNoOption(const Reading& r, const AnswerContext& ctx, bool unique) {
     if (!l.feature) return false;
   }
   for (size_t i = 0; i < r.tokens.size(); ++i) {
-    if ((r.tokens[i] != "one" && r.tokens[i] != "ones") || TokenAt(r.tokens, i + 1) == "of") continue;
+    const bool head = r.tokens[i] == "one" || r.tokens[i] == "ones" ||
+                      SameObject(Singular(r.tokens[i]), ctx.argument.object_head);
+    if (!head || TokenAt(r.tokens, i + 1) == "of") continue;
     for (size_t k = i; k > 0 && k + 3 >= i && !IsPunct(r.tokens[k - 1]); --k) {
       const std::string& d = r.tokens[k - 1];
       if (d == "the" || d == "that" || d == "this" || d == "those") return true;
