@@ -4,7 +4,7 @@ set(TTR_CUE_LISTS yes.txt no.txt any.txt abort.txt unsure.txt intensifiers.txt h
     fillers.txt glue.txt known_words.txt typo_targets.txt short_words.txt one_words.txt
     determiners.txt fetch_verbs.txt clause_openers.txt question_openers.txt trailers.txt ordinals.tsv
     numbers.tsv positions.tsv sizes.tsv relations.tsv subjects.txt answer_verbs.txt clause_breaks.txt
-    verb_adverbs.txt thanks.txt corrections.txt request_verbs.txt)
+    verb_adverbs.txt thanks.txt corrections.txt request_verbs.txt easy_criteria.txt)
 set(TTR_CUE_ENTRIES "")
 set(TTR_CUE_FILES)
 foreach(list ${TTR_CUE_LISTS})
@@ -21,7 +21,7 @@ configure_file(cues_data.cc.in ${CMAKE_CURRENT_BINARY_DIR}/cues_data.cc @ONLY)
 ttr_cc_library(NAME dialogue_lib
   SRCS dialogue_types.cc text.cc geometry.cc relations.cc question.cc option_labels.cc
        cues.cc ${CMAKE_CURRENT_BINARY_DIR}/cues_data.cc answer_context.cc normalize.cc
-       cue_tagger.cc word_classes.cc clauses.cc references.cc soft_match.cc resolve.cc asks_back.cc decide.cc rewrite.cc interpret.cc sayings.cc
+       cue_tagger.cc word_classes.cc clauses.cc references.cc soft_match.cc resolve.cc asks_back.cc criteria.cc decide.cc rewrite.cc interpret.cc sayings.cc
   DEPS ttr_common_phrase ttr_lexicon ttr_wordnet absl::status absl::statusor absl::strings
        absl::flat_hash_map absl::flat_hash_set)
 ttr_cc_library(NAME dialogue_proto_convert SRCS proto_convert.cc

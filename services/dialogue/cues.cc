@@ -62,7 +62,7 @@ absl::Status CueLexicon::AddList(const std::string& name, const std::string& tex
       {"subjects.txt", &subjects_},       {"answer_verbs.txt", &answer_verbs_},
       {"clause_breaks.txt", &clause_breaks_}, {"verb_adverbs.txt", &verb_adverbs_},
       {"thanks.txt", &thanks_},           {"corrections.txt", &corrections_},
-      {"request_verbs.txt", &request_verbs_}};
+      {"request_verbs.txt", &request_verbs_}, {"easy_criteria.txt", &easy_criteria_}};
   const Cue cue = PhraseCue(name);
   for (const auto& [n, line] : ListLines(text)) {
     auto bad = [&, n = n](absl::string_view why) {

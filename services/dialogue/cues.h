@@ -74,6 +74,7 @@ class CueLexicon {
   bool IsThanks(const std::string& w) const { return thanks_.contains(w); }
   bool IsCorrection(const std::string& w) const { return corrections_.contains(w); }
   bool IsRequestVerb(const std::string& w) const { return request_verbs_.contains(w); }
+  bool IsEasyCriterion(const std::string& w) const { return easy_criteria_.contains(w); }
   const std::vector<std::string>& typo_targets() const { return typo_targets_; }
   const absl::flat_hash_set<std::string>& known_words() const { return known_; }
   const absl::flat_hash_set<std::string>& fillers() const { return fillers_; }
@@ -102,7 +103,7 @@ class CueLexicon {
   absl::flat_hash_set<std::string> cue_words_, fillers_, glue_, hedges_, intensifiers_, known_,
       short_words_, one_words_, determiners_, clause_openers_, question_openers_, trailers_, fetch_verbs_,
       subjects_, answer_verbs_, clause_breaks_, verb_adverbs_, thanks_, corrections_,
-      request_verbs_;
+      request_verbs_, easy_criteria_;
   std::vector<std::string> typo_targets_;
   absl::flat_hash_map<std::string, int> ordinals_, numbers_;
   absl::flat_hash_map<std::string, Position> positions_, sizes_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "services/dialogue/asks_back.h"
+#include "services/dialogue/criteria.h"
 #include "services/dialogue/rewrite.h"
 #include "services/dialogue/text.h"
 
@@ -422,6 +423,12 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   // ("what about the blue one") or describes a new object ("how about the mug").
   if (OpensWithQuestionWord(r.tokens) && !unique && !novel && !relation &&
       r.tags.LastYesNo() == Cue::kNone) {
+    return Make(Act::kUnclear, 0.4f);
+  }
+  // "whichever is full": a property the references do not settle; a position
+  // or size that ties ("whichever's closest" of two as close) leaves any.
+  if (ctx.expected == AnswerKind::kChoice && !unique && r.refs.positional.empty() &&
+      DontCareCriterion(r.tokens, r.tags) == Criterion::kProperty) {
     return Make(Act::kUnclear, 0.4f);
   }
   if (ctx.expected == AnswerKind::kChoice && !unique && OpensWithDontCare(r) && !RejectsAll(r)) {

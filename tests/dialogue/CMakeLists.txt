@@ -16,6 +16,6 @@ ttr_cc_test(NAME dialogue_option_labels_test SRCS option_labels_test.cc DEPS dia
 ttr_cc_test(NAME dialogue_spatial_dialogue_test SRCS spatial_dialogue_test.cc DEPS dialogue_lib
   LABELS unit)
 ttr_cc_test(NAME dialogue_decide_test SRCS decide_test.cc DEPS dialogue_lib LABELS unit)
-foreach(stage cues normalize cue_tagger clauses references soft_match resolve rewrite)
+foreach(stage cues normalize cue_tagger clauses references soft_match resolve rewrite criteria)
   ttr_cc_test(NAME dialogue_${stage}_test SRCS ${stage}_test.cc DEPS dialogue_lib LABELS unit)
 endforeach()

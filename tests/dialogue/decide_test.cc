@@ -485,3 +485,18 @@ TEST(DecideTest, ATheOnePhraseThatSettlesNoOptionIsUnclearUnlessItCorrects) {
 
 }  // namespace
 }  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// "whichever is full" names a property the robot cannot see: unclear; one the
+// references settle picks; one left to the robot is any.
+TEST(DecideTest, ACriterionAfterADontCareWord) {
+  ExpectReading(State::kAA, "the cup", kRedWhite, "whichever is full", Act::kUnclear);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "whichever one is white", Act::kSelect, 1);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "whichever you can reach", Act::kAny);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "whichever, they're both clean", Act::kAny);
+}
+
+}  // namespace
+}  // namespace dialogue
