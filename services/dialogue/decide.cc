@@ -5,6 +5,7 @@
 #include "services/dialogue/asks_back.h"
 #include "services/dialogue/criteria.h"
 #include "services/dialogue/rewrite.h"
+#include "services/dialogue/yes_no.h"
 #include "services/dialogue/text.h"
 
 namespace dialogue {
@@ -180,68 +181,6 @@ int OtherCandidate(const Reading& r, const AnswerContext& ctx) {
   return 1 - ctx.considered[0];
 }
 
-// Strong negation: an intensified no ("absolutely not", "definitely not that")
-// outweighs a later yes-like phrase ("absolutely not, that's my sister's"); a
-// plain no still yields to a later yes ("no wait, yes", "no no, that's fine").
-bool StrongNo(const Reading& r) {
-  const CueLexicon& cues = CueLexicon::Get();
-  for (const auto& [pos, cue] : r.tags.cues) {
-    if (cue != Cue::kNo) continue;
-    if (pos > 0 && cues.IsIntensifier(r.tokens[pos - 1]) && r.tokens[pos - 1] != "just" &&
-        r.tokens[pos - 1] != "actually") {
-      return true;
-    }
-  }
-  return false;
-}
-
-// "that's the ...", "that's my ...", "it's the ..." (not "that's the one"):
-// a yes only by naming the offered object. After a no it says what the offered
-// object is ("no, that's my dad's", "no, that's the polyester one").
-bool NamingYes(const Reading& r, size_t pos) {
-  auto at = [&](size_t k) -> const std::string& { return TokenAt(r.tokens, k); };
-  const std::string& verb = at(pos + 1);
-  const std::string& det = at(pos + 2);
-  return (at(pos) == "that" || at(pos) == "it") && (verb == "'s" || verb == "is") &&
-         (det == "the" || det == "my") && at(pos + 3) != "one" && !at(pos + 3).empty();
-}
-
-// "no, that's the one for the bins", "no that's for the air con": after a no,
-// a yes phrase on "that" / "it" that the clause goes on past says what the
-// offered object is; "no wait, that's the one" ends there and is a yes.
-bool CommentAfterNo(const Reading& r, size_t pos) {
-  const std::string& first = r.tokens[pos];
-  if (first != "that" && first != "it" && first != "this") return false;
-  size_t k = pos;
-  while (k < r.tokens.size() && r.tags.per_token[k] == Cue::kYes) ++k;
-  return k < r.tokens.size() && !IsPunct(r.tokens[k]);
-}
-
-Cue YesNo(const Reading& r) {
-  if (StrongNo(r)) return Cue::kNo;
-  Cue last = Cue::kNone;
-  bool saw_no = false;
-  for (const auto& [pos, cue] : r.tags.cues) {
-    if (cue == Cue::kNo) saw_no = true;
-    if (cue == Cue::kYes && saw_no && (NamingYes(r, pos) || CommentAfterNo(r, pos))) continue;
-    if (cue == Cue::kYes || cue == Cue::kNo) last = cue;
-  }
-  return last;
-}
-
-// "neither, they're both wrong", "none of them, any other cup": a no that
-// rejects every offered candidate outweighs a don't-care word, unless a yes follows.
-bool RejectsAll(const Reading& r) {
-  if (YesNo(r) == Cue::kYes) return false;
-  for (const auto& [pos, cue] : r.tags.cues) {
-    if (cue != Cue::kNo) continue;
-    const std::string& t = r.tokens[pos];
-    if (t == "neither" || t == "none" || t == "wrong") return true;
-  }
-  return false;
-}
-
-
 // The acts that follow from what the references resolved to; kUnspecified when none.
 Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, float base) {
   const std::vector<int>& s = r.resolution.remaining;
@@ -266,7 +205,7 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
     return Make(Act::kDeny, base * 0.9f);
   }
   if (!unique) return Make(Act::kUnspecified, 0);
-  const Cue yes_no = YesNo(r);
+  const Cue yes_no = YesNo(r.tokens, r.tags);
   if (ctx.expected == AnswerKind::kYesNo && yes_no == Cue::kYes) return Make(Act::kAffirm, base);
   if (ctx.expected == AnswerKind::kYesNo && yes_no == Cue::kNo) return Make(Act::kDeny, base);
   // "i can live with red", "blue will have to do": answering "should I
@@ -277,27 +216,13 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
   return Make(Act::kSelect, base, s[0]);
 }
 
-// An unsure phrase at or after the last yes ("yes, i'm not sure", "sure? no
-// idea") holds the yes back; one before it ("let me think... please do",
-// "hang on, yes that's it") was a pause before the answer.
-bool UnsureAfterYes(const Reading& r) {
-  size_t last_yes = 0;
-  for (const auto& [pos, cue] : r.tags.cues) {
-    if (cue == Cue::kYes) last_yes = pos;
-  }
-  for (const auto& [pos, cue] : r.tags.cues) {
-    if (cue == Cue::kUnsure && pos >= last_yes) return true;
-  }
-  return false;
-}
-
 // Yes, no, hedge or unclear once no reference settled the answer.
 Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float base) {
   const float weight = r.resolution.applied ? 0.7f : 1.0f;
-  const Cue yes_no = YesNo(r);
+  const Cue yes_no = YesNo(r.tokens, r.tags);
   // A bare yes answers no "which one?": it picks none of them ("yeah", "ok").
   if (yes_no == Cue::kYes && ctx.expected == AnswerKind::kChoice) return Make(Act::kUnclear, 0.4f);
-  if (yes_no == Cue::kYes && !UnsureAfterYes(r)) return Make(Act::kAffirm, base * weight);
+  if (yes_no == Cue::kYes && !UnsureAfterYes(r.tags)) return Make(Act::kAffirm, base * weight);
   if (yes_no == Cue::kNo) return Make(Act::kDeny, base * weight);
   // A "not" that negated no reference after all ("not the one i meant") is a no.
   if (yes_no == Cue::kNone && r.tags.negated_reference && !r.refs.AnyNegated()) {
@@ -431,12 +356,12 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
       DontCareCriterion(r.tokens, r.tags) == Criterion::kProperty) {
     return Make(Act::kUnclear, 0.4f);
   }
-  if (ctx.expected == AnswerKind::kChoice && !unique && OpensWithDontCare(r) && !RejectsAll(r)) {
+  if (ctx.expected == AnswerKind::kChoice && !unique && OpensWithDontCare(r) && !RejectsAll(r.tokens, r.tags)) {
     return Make(Act::kAny, base);
   }
   // "its the only wallet in the house so yes": a yes about the offered object
   // whose only unsettled words are where it is describes nothing new.
-  const bool yes_about_offer = ctx.expected == AnswerKind::kYesNo && YesNo(r) == Cue::kYes &&
+  const bool yes_about_offer = ctx.expected == AnswerKind::kYesNo && YesNo(r.tokens, r.tags) == Cue::kYes &&
                                r.refs.novel_objects.empty() && !NovelAttribute(r.refs, ctx, unique);
   if (PointsAtNoOption(r, ctx, unique) && (novel || relation || r.refs.clause)) {
     return Make(Act::kUnclear, 0.4f);
@@ -445,12 +370,12 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   if (!yes_about_offer && (novel || relation || (r.refs.clause && !unique && !r.refs.AnyNegated()))) {
     return Rephrase(r, ctx, base * 0.9f, unique && !novel ? s[0] : -1);
   }
-  if (r.tags.Has(Cue::kAny) && !unique && !RejectsAll(r)) {
+  if (r.tags.Has(Cue::kAny) && !unique && !RejectsAll(r.tokens, r.tags)) {
     // "ok whatever, that's fine", "whatever, bring it" answering "should I
     // continue?": the don't-care goes with a yes to the one offered object.
     // A don't-care answers "which one?"; to "should I continue?" about one
     // object ("colour doesn't matter", "whatever") it accepts that one.
-    if (ctx.expected == AnswerKind::kYesNo && YesNo(r) != Cue::kNo) return Make(Act::kAffirm, base);
+    if (ctx.expected == AnswerKind::kYesNo && YesNo(r.tokens, r.tags) != Cue::kNo) return Make(Act::kAffirm, base);
     return Make(Act::kAny, base);
   }
   // "just grab one" answering "which one?": any of them.
