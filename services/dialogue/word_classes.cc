@@ -41,6 +41,16 @@ bool NamesAttributeKind(const std::string& w) {
          w == "pattern" || w == "type" || w == "kind" || w == "brand" || w == "style";
 }
 
+// The determiner at tokens[d] follows a verb that asks for an object ("bring
+// me the", "i meant the", "grab a"): what it opens is a thing to fetch.
+bool AfterRequest(const std::vector<std::string>& tokens, size_t d) {
+  const CueLexicon& cues = CueLexicon::Get();
+  auto asks = [&](const std::string& w) { return cues.IsRequestVerb(w) || cues.IsCorrection(w); };
+  if (d == 0) return false;
+  if (asks(tokens[d - 1])) return true;
+  return d >= 2 && tokens[d - 1] == "me" && asks(tokens[d - 2]);
+}
+
 bool MarkedAsNoun(const std::vector<std::string>& tokens, size_t i, AnswerKind expected) {
   const CueLexicon& cues = CueLexicon::Get();
   const std::string& t = tokens[i];
@@ -69,7 +79,10 @@ bool MarkedAsNoun(const std::vector<std::string>& tokens, size_t i, AnswerKind e
       (KnownNoun(s_word) ||
        // Not answering "which one?", where a brand or nickname ("the mac") may name a
        // candidate: a noun whose first WordNet sense is concrete ("the dishwasher").
-       (expected != AnswerKind::kChoice && WordNetFirstSenseIsThing(s_word)))) {
+       (expected != AnswerKind::kChoice && WordNetFirstSenseIsThing(s_word)) ||
+       // Asked for ("bring me the yardstick", "i meant the dustpan"): any physical sense.
+       (expected != AnswerKind::kChoice && AfterRequest(tokens, k - 1) &&
+        WordNetNameable(s_word) == Nameable::kThing))) {
     marked = true;
   }
   return marked;

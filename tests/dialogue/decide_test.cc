@@ -500,3 +500,21 @@ TEST(DecideTest, ACriterionAfterADontCareWord) {
 
 }  // namespace
 }  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// A noun asked for by a request or correction verb is a thing to fetch when
+// any of its WordNet senses is physical, though its first is not ("yardstick":
+// a standard first, a ruler second; "dustpan": a quantity first).
+TEST(DecideTest, ANounAskedForWithSomePhysicalSenseIsANewObject) {
+  EXPECT_EQ(Read(State::kNF, "the tape measure", {}, "then bring me the yardstick").act,
+            Act::kRephrase);
+  EXPECT_EQ(Read(State::kIMA, "the cup", kBlueCup, "i meant the dustpan actually").act,
+            Act::kRephrase);
+  // Not asked for: the first sense decides ("the yardstick" alone names a standard).
+  EXPECT_EQ(Read(State::kNF, "the tape measure", {}, "what a yardstick").act, Act::kUnclear);
+}
+
+}  // namespace
+}  // namespace dialogue
