@@ -21,7 +21,8 @@ bool ParsePosition(absl::string_view name, Position* out) {
       {"middle", Position::kMiddle},   {"closest", Position::kClosest},
       {"farthest", Position::kFarthest}, {"top", Position::kTop},
       {"bottom", Position::kBottom},   {"big", Position::kBiggest},
-      {"small", Position::kSmallest}};
+      {"small", Position::kSmallest},  {"upright", Position::kUpright},
+      {"lying", Position::kLying}};
   auto it = names->find(name);
   if (it == names->end()) return false;
   *out = it->second;

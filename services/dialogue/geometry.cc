@@ -35,6 +35,27 @@ int ArgMin(const std::vector<double>& keys) {
   return best;
 }
 
+// The one box clearly taller than wide (upright) or wider than tall: it alone
+// stands that way and its ratio beats the runner-up's by half again.
+int PickByOrientation(const std::vector<Box>& boxes, bool upright) {
+  int best = -1;
+  double best_ratio = 0, second = 0;
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    const Box& b = boxes[i];
+    if (b.w <= 0 || b.h <= 0) return -1;
+    const double ratio = upright ? b.h / b.w : b.w / b.h;
+    if (ratio > best_ratio) {
+      second = best_ratio;
+      best_ratio = ratio;
+      best = static_cast<int>(i);
+    } else if (ratio > second) {
+      second = ratio;
+    }
+  }
+  const bool alone = best_ratio > 1.0 && second <= 1.0;
+  return best >= 0 && alone && best_ratio >= 1.5 * std::max(second, 1e-9) ? best : -1;
+}
+
 }  // namespace
 
 std::vector<std::string> PositionPhrases(const std::vector<Box>& boxes) {
@@ -64,6 +85,9 @@ std::vector<std::string> PositionPhrases(const std::vector<Box>& boxes) {
 }
 
 int PickByPosition(const std::vector<Box>& boxes, Position position, int image_width) {
+  if (position == Position::kUpright || position == Position::kLying) {
+    return PickByOrientation(boxes, position == Position::kUpright);
+  }
   std::vector<double> keys;
   double mid = 0;
   if (position == Position::kMiddle) {
@@ -90,6 +114,8 @@ int PickByPosition(const std::vector<Box>& boxes, Position position, int image_w
       case Position::kBottom: keys.push_back(-b.bottom()); break;
       case Position::kBiggest: keys.push_back(-b.area()); break;
       case Position::kSmallest: keys.push_back(b.area()); break;
+      case Position::kUpright:
+      case Position::kLying: break;  // PickByOrientation.
     }
   }
   return ArgMin(keys);

@@ -20,14 +20,18 @@ std::vector<std::string> PositionPhrases(const std::vector<Box>& boxes);
 
 // Where an answer points among boxes.
 enum class Position {
-  kLeft, kRight, kMiddle, kClosest, kFarthest, kTop, kBottom, kBiggest, kSmallest
+  kLeft, kRight, kMiddle, kClosest, kFarthest, kTop, kBottom, kBiggest, kSmallest,
+  kUpright,  // "the upright one", "the one hanging up": the one box clearly taller than wide.
+  kLying     // "the one lying down": the one box clearly wider than tall.
 };
 
 // Index (into `boxes`) of the box a position word picks: leftmost / rightmost
 // centre, the centre nearest the middle of the others (or of the image when
 // image_width > 0), closest = lowest bottom edge then largest area, farthest =
-// the opposite, top / bottom by edges, biggest / smallest by area. -1 when
-// `boxes` is empty or the best two tie exactly.
+// the opposite, top / bottom by edges, biggest / smallest by area, upright /
+// lying by height over width (only when that box alone stands that way and its
+// ratio is at least 1.5 times the runner-up's). -1 when `boxes` is empty or
+// the best two tie exactly.
 int PickByPosition(const std::vector<Box>& boxes, Position position, int image_width);
 
 // Index of the `n`-th box (0-based) counted from the left (from_right false) or

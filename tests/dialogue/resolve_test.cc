@@ -173,6 +173,29 @@ TEST(ResolveTest, TheCaptionWithMostOfTheLandmarkWordsIsMeant) {
   EXPECT_THAT(Res("the one with the lid", ctx).remaining, ElementsAre(0, 1));
 }
 
+// How a box stands: the one clearly taller than wide is "upright" or "hanging",
+// the one clearly wider than tall "lying"; when two stand alike, neither.
+TEST(ResolveTest, UprightAndLyingByTheBoxes) {
+  const AnswerContext ctx = StageContext("the hammer",
+                                         {StageCand("a hammer", 60, 260, 130, 50),
+                                          StageCand("a hammer", 250, 270, 125, 48),
+                                          StageCand("a hammer", 480, 80, 60, 140)},
+                                         AnswerKind::kChoice);
+  EXPECT_THAT(Res("the hanging one", ctx).remaining, ElementsAre(2));
+  EXPECT_THAT(Res("the one standing upright", ctx).remaining, ElementsAre(2));
+  EXPECT_THAT(Res("the one lying down", ctx).remaining, ElementsAre(0, 1, 2));  // Two lie.
+  const AnswerContext two = StageContext(
+      "the hammer", {StageCand("a hammer", 60, 260, 130, 50), StageCand("a hammer", 480, 80, 60, 140)},
+      AnswerKind::kChoice);
+  EXPECT_THAT(Res("the one lying flat", two).remaining, ElementsAre(0));
+  // "underneath", "above" with nothing after them are positions.
+  const AnswerContext stack = StageContext(
+      "the folder", {StageCand("a red folder", 60, 250, 180, 40), StageCand("a blue folder", 60, 300, 180, 40)},
+      AnswerKind::kChoice);
+  EXPECT_THAT(Res("the one underneath", stack).remaining, ElementsAre(1));
+  EXPECT_THAT(Res("the one above", stack).remaining, ElementsAre(0));
+}
+
 TEST(ResolveTest, NegatedReferencesExclude) {
   EXPECT_THAT(Res("not the red one").excluded, ElementsAre(0));
   EXPECT_THAT(Res("not the one on the left").excluded, ElementsAre(0));
