@@ -8,16 +8,33 @@ namespace {
 
 bool IsNegation(const std::string& t) { return t == "not" || t == "n't" || t == "never"; }
 
-// Tokens phrase `p` covers from tokens[i], letting intensifiers sit inside it
-// ("don't really care", "doesn't actually matter"); 0 when it does not match.
+// A token standing for a phrase's word: the word itself, another pronoun for
+// the offered object opening the phrase ("it'll do" as "that'll do"; not
+// inside it: "leave that one" is not "leave it"), or the full or contracted
+// form of an auxiliary ("that would do" as "that'd do").
+bool SameCueWord(const std::string& word, const std::string& token, bool opening = true) {
+  if (word == token) return true;
+  auto group = [opening](const std::string& w) {
+    if (opening && (w == "that" || w == "it" || w == "this")) return 1;
+    if (w == "'ll" || w == "will") return 2;
+    if (w == "'d" || w == "would") return 3;
+    return 0;
+  };
+  return group(word) != 0 && group(word) == group(token);
+}
+
+// Tokens phrase `p` covers from tokens[i], letting intensifiers and hedges sit
+// inside it ("don't really care", "doesn't actually matter", "that's probably
+// it"); 0 when it does not match.
 size_t Covers(const CuePhrase& p, const std::vector<std::string>& tokens, size_t i) {
   const CueLexicon& cues = CueLexicon::Get();
   size_t t = i;
   for (size_t k = 0; k < p.words.size(); ++k, ++t) {
-    while (k > 0 && t < tokens.size() && tokens[t] != p.words[k] && cues.IsIntensifier(tokens[t])) {
+    while (k > 0 && t < tokens.size() && !SameCueWord(p.words[k], tokens[t], false) &&
+           (cues.IsIntensifier(tokens[t]) || cues.IsHedge(tokens[t]))) {
       ++t;
     }
-    if (t >= tokens.size() || tokens[t] != p.words[k]) return 0;
+    if (t >= tokens.size() || !SameCueWord(p.words[k], tokens[t], k == 0)) return 0;
   }
   return t - i;
 }
@@ -36,10 +53,19 @@ bool PlacesIt(const CuePhrase& p, const std::vector<std::string>& tokens, size_t
 const CuePhrase* MatchAt(const std::vector<std::string>& tokens, size_t i,
                          const AnswerContext& ctx, CueTags* tags, size_t* covered) {
   const CueLexicon& cues = CueLexicon::Get();
-  const std::vector<int>* starting = cues.PhrasesStartingWith(tokens[i]);
-  if (starting == nullptr) return nullptr;
+  std::vector<int> starting;
+  for (const char* first : {"that", "it", "this"}) {
+    if (!SameCueWord(first, tokens[i])) continue;
+    const std::vector<int>* more = cues.PhrasesStartingWith(first);
+    if (more != nullptr) starting.insert(starting.end(), more->begin(), more->end());
+  }
+  if (starting.empty()) {
+    const std::vector<int>* own = cues.PhrasesStartingWith(tokens[i]);
+    if (own == nullptr) return nullptr;
+    starting = *own;
+  }
   const CuePhrase* best = nullptr;
-  for (int index : *starting) {
+  for (int index : starting) {
     const CuePhrase& p = cues.phrases()[index];
     const size_t n = Covers(p, tokens, i);
     if (n == 0 || PlacesIt(p, tokens, i + n)) continue;

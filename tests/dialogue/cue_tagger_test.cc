@@ -53,6 +53,19 @@ TEST(CueTaggerTest, NotBeforeAReferenceNegatesTheReference) {
   EXPECT_FALSE(Tag("not right").negated_reference);  // Agreement, not a side.
 }
 
+// A phrase may open with another pronoun for the offered object and use the
+// full or contracted auxiliary; a hedge may sit inside it. Inside a phrase a
+// pronoun is not swapped ("leave that one" is no "leave it").
+TEST(CueTaggerTest, PronounAndAuxiliaryFormsOfAPhrase) {
+  for (const char* reply : {"it'll do", "this'll do", "that will do", "thats probably it",
+                            "it'll have to do"}) {
+    EXPECT_EQ(Tag(reply).LastYesNo(), Cue::kYes) << reply;
+  }
+  EXPECT_FALSE(Tag("leave that one").Has(Cue::kAbort));
+  EXPECT_TRUE(Tag("leave it").Has(Cue::kAbort));
+  EXPECT_EQ(Tag("it's freezing out there").LastYesNo(), Cue::kNone);
+}
+
 TEST(CueTaggerTest, AbortAnyAndUnsure) {
   EXPECT_TRUE(Tag("forget it").Has(Cue::kAbort));
   EXPECT_TRUE(Tag("never mind, thanks").Has(Cue::kAbort));
