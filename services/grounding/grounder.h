@@ -26,6 +26,7 @@
 #include "common/stop.h"
 #include "services/grounding/describe.h"
 #include "services/grounding/lexicon.h"
+#include "services/grounding/phrase_memo.h"
 #include "services/grounding/matching.h"
 #include "services/grounding/state.h"
 #include "services/grounding/types.h"
@@ -64,9 +65,9 @@ class Grounder {
   const Lexicon& lexicon() const { return *lexicon_; }
 
  private:
-  // DescribeObject through a bounded memo keyed by everything it reads of the
-  // phrase (text, tokens, head, landmark, attributes): robots look at the same
-  // scenes again and again, and describing a caption is string work.
+  // DescribeObject through a bounded memo of everything it reads of the phrase
+  // (text, tokens, head, landmark, attributes): robots look at the same scenes
+  // again and again, and describing a caption is string work.
   // `memoized` says whether the memo had it.
   ObjectDescription Describe(const common::AnnotatedPhrase& phrase, bool* memoized) const;
   // The regions kept after pruning, best first, with their descriptions.
@@ -78,16 +79,18 @@ class Grounder {
                                                   std::vector<ObjectDescription>* described,
                                                   GroundResult* result) const;
 
-  struct DescriptionMemo {
-    absl::Mutex mu;
-    absl::flat_hash_map<std::string, ObjectDescription> entries ABSL_GUARDED_BY(mu);
-  };
-
   const Lexicon* lexicon_;
   ParamsByVariant params_;
   GrounderOptions options_;
-  std::shared_ptr<DescriptionMemo> memo_ = std::make_shared<DescriptionMemo>();
+  // ~ a few MB at most.
+  std::shared_ptr<PhraseMemo<ObjectDescription>> memo_ =
+      std::make_shared<PhraseMemo<ObjectDescription>>(16384);
 };
+
+// The trace note of a region pruned by alpha: "f=0.123 <= alpha=0.420", each
+// number as printf's "%.3f" (one note per pruned region, so most of a scene:
+// formatted by hand, snprintf costs several times more).
+std::string PrunedNote(float f, float alpha);
 
 }  // namespace grounding
 
