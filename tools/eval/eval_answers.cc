@@ -15,8 +15,8 @@
 // Candidates are the items' captions and boxes in both paths (the session's
 // come from grounding with heads and attributes; dialogue reads them from the
 // caption when empty). The scene regions are the candidates plus an item's
-// optional "regions" (other objects in view, landmarks). Soft matching gets the
-// language models' word vectors, as ttr-stack hands them to dialogue. The
+// optional "regions" or "scene_objects" (other objects in view, landmarks).
+// Soft matching gets the language models' word vectors, as ttr-stack hands them to dialogue. The
 // deployed path needs the models under --models.
 // Reports act accuracy, per-act P/R/F1 and choice_accuracy: over the items with
 // a gold "choice", the share whose predicted choice equals it. --split keeps
@@ -93,10 +93,12 @@ absl::StatusOr<AnswerItem> ParseItem(const nlohmann::json& j) {
     }
   }
   // Optional: the scene's other regions (a window, a shelf), landmarks as the
-  // session would send them beside the candidates.
-  if (j.contains("regions")) {
+  // session would send them beside the candidates; "scene_objects" (dev7's
+  // name for the same list) is read alike.
+  for (const char* field : {"regions", "scene_objects"}) {
+    if (!j.contains(field)) continue;
     TTR_ASSIGN_OR_RETURN(std::vector<common::JsonRegion> regions,
-                         common::RegionListFromJson(j["regions"], "regions"));
+                         common::RegionListFromJson(j[field], field));
     for (const common::JsonRegion& r : regions) {
       item.regions.push_back({{r.box.x, r.box.y, r.box.w, r.box.h}, r.caption});
     }
