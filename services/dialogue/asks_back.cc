@@ -22,7 +22,8 @@ bool OpensWithQuestionWord(const std::vector<std::string>& tokens) {
   const CueLexicon& cues = CueLexicon::Get();
   for (const std::string& t : tokens) {
     if (cues.IsGlue(t) || IsPunct(t)) continue;
-    return t == "what" || t == "why" || t == "who" || t == "how" || t == "where" || t == "when";
+    return t == "what" || t == "why" || t == "who" || t == "how" || t == "where" || t == "when" ||
+           t == "which";
   }
   return false;
 }
@@ -70,9 +71,10 @@ bool AsksAboutAPronoun(const std::vector<std::string>& tokens) {
   return false;
 }
 
-// "does it have a handle", "is that the one from yesterday": a yes/no question
-// about the offered object (an auxiliary, then it / that / this / there) asks
-// back, whatever it names; "can you bring the mug" is a request.
+// "does it have a handle", "is that the one from yesterday", "is the white one
+// clean": a yes/no question about the offered object (an auxiliary, then it /
+// that / this / there or a determiner) asks back, whatever it names; "can you
+// bring the mug" is a request.
 bool AsksAboutTheObject(const std::vector<std::string>& tokens) {
   const CueLexicon& cues = CueLexicon::Get();
   for (size_t i = 0; i + 1 < tokens.size(); ++i) {
@@ -80,7 +82,8 @@ bool AsksAboutTheObject(const std::vector<std::string>& tokens) {
     if (cues.IsGlue(t) || IsPunct(t)) continue;
     const std::string& next = tokens[i + 1];
     return (t == "is" || t == "does" || t == "was" || t == "has" || t == "did") &&
-           (next == "it" || next == "that" || next == "this" || next == "there");
+           (next == "it" || next == "that" || next == "this" || next == "there" ||
+            next == "the" || next == "either" || next == "any");
   }
   return false;
 }

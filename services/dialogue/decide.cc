@@ -251,6 +251,16 @@ bool NamesMoreThanTheArgument(const Reading& r, const AnswerContext& ctx) {
   return false;
 }
 
+// "oh wait i meant a plastic one", "the red one instead": the reply says what
+// the request should have been ("meant", "instead"), not which option it takes
+// ("red. no wait, green" corrects only the reply and is a select).
+bool RestatesTheRequest(const std::vector<std::string>& tokens) {
+  for (const std::string& t : tokens) {
+    if (t == "meant" || t == "instead") return true;
+  }
+  return false;
+}
+
 // "then just bring the frying pan", "bring the power bank instead": the reply
 // names another object of the scene that the question did not offer; its index
 // when exactly one candidate is that object, else -1.
@@ -346,8 +356,10 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   }
   // Asking back names nothing to fetch: unclear unless it settles a candidate
   // ("what about the blue one") or describes a new object ("how about the mug").
-  if (OpensWithQuestionWord(r.tokens) && !unique && !novel && !relation &&
-      r.tags.LastYesNo() == Cue::kNone) {
+  // Answering "should I continue?" about one object, naming it settles nothing:
+  // "who used it last", "which tap" still ask back.
+  if (OpensWithQuestionWord(r.tokens) && (!unique || ctx.expected == AnswerKind::kYesNo) &&
+      !novel && !relation && r.tags.LastYesNo() == Cue::kNone) {
     return Make(Act::kUnclear, 0.4f);
   }
   // "whichever is full": a property the references do not settle; a position
@@ -401,7 +413,7 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   // correction restating the request as a noun phrase (an object or a landmark,
   // not just "the red one") that fits one offered candidate.
   if (ctx.expected == AnswerKind::kChoice && unique && Corrects(r) && !r.refs.AnyNegated() &&
-      NamesMoreThanTheArgument(r, ctx)) {
+      (NamesMoreThanTheArgument(r, ctx) || RestatesTheRequest(r.tokens))) {
     return Rephrase(r, ctx, base * 0.9f, s[0]);
   }
   Interpretation by_reference = DecideByReference(r, ctx, base);

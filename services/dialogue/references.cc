@@ -102,7 +102,8 @@ bool TakeOrdinal(Scan* s, size_t* i) {
   if (ord == -1 && (t == "number" || t == "option")) {
     ord = next == "one" ? 0 : s->cues.NumberOf(next);
     if (ord != -1) ++*i;
-  } else if (ord == -1 && (next == "one" || next.empty() || IsPunct(next))) {
+  } else if (ord == -1 && (next == "one" || next.empty() || IsPunct(next)) &&
+             !(prev == "the" && prev2 == "of")) {  // "any of the three": a count.
     ord = s->cues.NumberOf(t);
   }
   if (ord == -1) return false;

@@ -41,10 +41,18 @@ std::string InPool(const std::string& word, const std::set<std::string>& pool) {
   return "";
 }
 
-// The one word of `pool` that `word` is a form of: a part of its closed
-// compound ("flat" of "flathead", "bench" of "workbench") or a comparative of
-// it ("newer" of "new"); "" when none or several are.
+// The one word of `pool` that `word` is a form of: the head of two pool words
+// it joins ("flowerbed" -> bed of "flower bed"), a part of its closed compound
+// ("flat" of "flathead", "bench" of "workbench") or a comparative of it
+// ("newer" of "new"); "" when none or several are.
 std::string FormIn(const std::string& word, const std::set<std::string>& pool) {
+  // "flowerbed" for "flower bed": two words of the pool joined; the second names it.
+  for (const std::string& w : pool) {
+    if (w.size() >= 3 && word.size() > w.size() + 2 && word.compare(word.size() - w.size(), w.size(), w) == 0 &&
+        pool.count(word.substr(0, word.size() - w.size()))) {
+      return w;
+    }
+  }
   std::string found;
   const std::vector<std::string> bases = lexicon::ComparativeBases(word);
   for (const std::string& w : pool) {

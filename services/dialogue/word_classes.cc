@@ -81,8 +81,7 @@ bool MarkedAsNoun(const std::vector<std::string>& tokens, size_t i, AnswerKind e
        // candidate: a noun whose first WordNet sense is concrete ("the dishwasher").
        (expected != AnswerKind::kChoice && WordNetFirstSenseIsThing(s_word)) ||
        // Asked for ("bring me the yardstick", "i meant the dustpan"): any physical sense.
-       (expected != AnswerKind::kChoice && AfterRequest(tokens, k - 1) &&
-        WordNetNameable(s_word) == Nameable::kThing))) {
+       (AfterRequest(tokens, k - 1) && WordNetNameable(s_word) == Nameable::kThing))) {
     marked = true;
   }
   return marked;

@@ -518,3 +518,41 @@ TEST(DecideTest, ANounAskedForWithSomePhysicalSenseIsANewObject) {
 
 }  // namespace
 }  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// Questions back: an auxiliary before a determiner ("is the white one clean"),
+// and, answering "should I continue?", a wh-question even when it names the
+// offered object ("which cup", "who used it last").
+TEST(DecideTest, QuestionsBackThatNameACandidate) {
+  ExpectReading(State::kAA, "the cup", kRedWhite, "is the white one clean", Act::kUnclear);
+  EXPECT_EQ(YesNo("which cup"), Act::kUnclear);
+  EXPECT_EQ(YesNo("who used it last"), Act::kUnclear);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "which? the white one", Act::kSelect, 1);
+}
+
+// "any of the three" counts the options; it picks none.
+TEST(DecideTest, ANumberAfterOfTheIsACount) {
+  const std::vector<Candidate> three = {Cand("a cup", 80), Cand("a cup", 300), Cand("a cup", 500)};
+  ExpectReading(State::kAOA, "the cup", three, "honestly any of the three", Act::kAny);
+  ExpectReading(State::kAOA, "the cup", three, "the third", Act::kSelect, 2);
+}
+
+// "i meant ..." / "... instead" says what the request should have been: a
+// rephrase, with the choice when it fits one option; "no wait" corrects only the reply.
+TEST(DecideTest, MeantRestatesTheRequest) {
+  ExpectReading(State::kAA, "the cup", kRedWhite, "oh wait i meant a white one actually",
+                Act::kRephrase, 1);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "red. no wait, white", Act::kSelect, 1);
+}
+
+// "flowerbed" is "flower bed" of a caption.
+TEST(DecideTest, AJoinedCompoundIsTheCaptionsTwoWords) {
+  const std::vector<Candidate> trowels = {Cand("a trowel in the flower bed", 80),
+                                          Cand("a trowel on the bench", 300)};
+  ExpectReading(State::kAOA, "the trowel", trowels, "flowerbed one", Act::kSelect, 0);
+}
+
+}  // namespace
+}  // namespace dialogue
