@@ -21,7 +21,8 @@ configure_file(cues_data.cc.in ${CMAKE_CURRENT_BINARY_DIR}/cues_data.cc @ONLY)
 ttr_cc_library(NAME dialogue_lib
   SRCS dialogue_types.cc text.cc geometry.cc relations.cc question.cc option_labels.cc
        cues.cc ${CMAKE_CURRENT_BINARY_DIR}/cues_data.cc answer_context.cc normalize.cc
-       cue_tagger.cc word_classes.cc clauses.cc references.cc soft_match.cc resolve.cc asks_back.cc criteria.cc yes_no.cc decide.cc rewrite.cc interpret.cc sayings.cc
+       cue_tagger.cc word_classes.cc clauses.cc references.cc soft_match.cc resolve.cc asks_back.cc
+       criteria.cc yes_no.cc decide.cc rewrite.cc interpret.cc sayings.cc
   DEPS ttr_common_phrase ttr_lexicon ttr_wordnet absl::status absl::statusor absl::strings
        absl::flat_hash_map absl::flat_hash_set)
 ttr_cc_library(NAME dialogue_proto_convert SRCS proto_convert.cc

@@ -302,6 +302,31 @@ bool OpensWithDontCare(const Reading& r) {
   return (any || fetch_one) && i < r.tokens.size() && i + 1 < r.tokens.size();
 }
 
+// A question back, or a criterion the robot cannot check ("whichever is
+// full"): the confidence of an unclear reading; 0 when the reply is neither.
+float UnclearBeforeAnswer(const Reading& r, const AnswerContext& ctx, bool unique, bool novel,
+                          bool relation) {
+  if (IsCounterQuestion(r.tokens) || AsksAboutTheObject(r.tokens) ||
+      (AsksWithAuxiliary(r.tokens) && (!unique || AsksAboutAPronoun(r.tokens)))) {
+    return 0.5f;
+  }
+  // Asking back names nothing to fetch: unclear unless it settles a candidate
+  // ("what about the blue one") or describes a new object ("how about the mug").
+  // Answering "should I continue?" about one object, naming it settles nothing:
+  // "who used it last", "which tap" still ask back.
+  if (OpensWithQuestionWord(r.tokens) && (!unique || ctx.expected == AnswerKind::kYesNo) &&
+      !novel && !relation && r.tags.LastYesNo() == Cue::kNone) {
+    return 0.4f;
+  }
+  // "whichever is full": a property the references do not settle; a position
+  // or size that ties ("whichever's closest" of two as close) leaves any.
+  if (ctx.expected == AnswerKind::kChoice && !unique && r.refs.positional.empty() &&
+      DontCareCriterion(r.tokens, r.tags) == Criterion::kProperty) {
+    return 0.4f;
+  }
+  return 0;
+}
+
 }  // namespace
 
 bool IsBareHedge(const std::vector<std::string>& tokens, AnswerKind expected) {
@@ -350,30 +375,17 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene &&
                         !PicksByCaption(r, ctx, unique);
   if (r.tags.Has(Cue::kAbort)) return Make(Act::kAbort, base);
-  if (IsCounterQuestion(r.tokens) || AsksAboutTheObject(r.tokens) ||
-      (AsksWithAuxiliary(r.tokens) && (!unique || AsksAboutAPronoun(r.tokens)))) {
-    return Make(Act::kUnclear, 0.5f);
+  if (const float c = UnclearBeforeAnswer(r, ctx, unique, novel, relation); c > 0) {
+    return Make(Act::kUnclear, c);
   }
-  // Asking back names nothing to fetch: unclear unless it settles a candidate
-  // ("what about the blue one") or describes a new object ("how about the mug").
-  // Answering "should I continue?" about one object, naming it settles nothing:
-  // "who used it last", "which tap" still ask back.
-  if (OpensWithQuestionWord(r.tokens) && (!unique || ctx.expected == AnswerKind::kYesNo) &&
-      !novel && !relation && r.tags.LastYesNo() == Cue::kNone) {
-    return Make(Act::kUnclear, 0.4f);
-  }
-  // "whichever is full": a property the references do not settle; a position
-  // or size that ties ("whichever's closest" of two as close) leaves any.
-  if (ctx.expected == AnswerKind::kChoice && !unique && r.refs.positional.empty() &&
-      DontCareCriterion(r.tokens, r.tags) == Criterion::kProperty) {
-    return Make(Act::kUnclear, 0.4f);
-  }
-  if (ctx.expected == AnswerKind::kChoice && !unique && OpensWithDontCare(r) && !RejectsAll(r.tokens, r.tags)) {
+  if (ctx.expected == AnswerKind::kChoice && !unique && OpensWithDontCare(r) &&
+      !RejectsAll(r.tokens, r.tags)) {
     return Make(Act::kAny, base);
   }
   // "its the only wallet in the house so yes": a yes about the offered object
   // whose only unsettled words are where it is describes nothing new.
-  const bool yes_about_offer = ctx.expected == AnswerKind::kYesNo && YesNo(r.tokens, r.tags) == Cue::kYes &&
+  const bool yes_about_offer = ctx.expected == AnswerKind::kYesNo &&
+                               YesNo(r.tokens, r.tags) == Cue::kYes &&
                                r.refs.novel_objects.empty() && !NovelAttribute(r.refs, ctx, unique);
   if (PointsAtNoOption(r, ctx, unique) && (novel || relation || r.refs.clause)) {
     return Make(Act::kUnclear, 0.4f);
@@ -387,7 +399,9 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
     // continue?": the don't-care goes with a yes to the one offered object.
     // A don't-care answers "which one?"; to "should I continue?" about one
     // object ("colour doesn't matter", "whatever") it accepts that one.
-    if (ctx.expected == AnswerKind::kYesNo && YesNo(r.tokens, r.tags) != Cue::kNo) return Make(Act::kAffirm, base);
+    if (ctx.expected == AnswerKind::kYesNo && YesNo(r.tokens, r.tags) != Cue::kNo) {
+      return Make(Act::kAffirm, base);
+    }
     return Make(Act::kAny, base);
   }
   // "just grab one" answering "which one?": any of them.

@@ -208,8 +208,9 @@ void TakeContentWord(Scan* s, size_t i) {
   // "my rain jacket", "the travel mug": a noun modifying the object word after
   // it, marked by a determiner, possessive or attribute before it.
   const std::string& prev = i > 0 ? s->tokens[i - 1] : "";
-  const bool before_object = IsObjectWord(s->ctx, s->At(i + 1)) &&
-                             (s->cues.IsDeterminer(prev) || IsPossessive(prev) || IsAttributeWord(prev));
+  const bool before_object =
+      IsObjectWord(s->ctx, s->At(i + 1)) &&
+      (s->cues.IsDeterminer(prev) || IsPossessive(prev) || IsAttributeWord(prev));
   if (!s->after_preposition && (before_one || before_object) && !IsObjectWord(s->ctx, t)) {
     s->out.attributes.push_back(t);
     return;

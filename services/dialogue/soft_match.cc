@@ -1,5 +1,6 @@
 #include "services/dialogue/soft_match.h"
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -48,8 +49,9 @@ std::string InPool(const std::string& word, const std::set<std::string>& pool) {
 std::string FormIn(const std::string& word, const std::set<std::string>& pool) {
   // "flowerbed" for "flower bed": two words of the pool joined; the second names it.
   for (const std::string& w : pool) {
-    if (w.size() >= 3 && word.size() > w.size() + 2 && word.compare(word.size() - w.size(), w.size(), w) == 0 &&
-        pool.count(word.substr(0, word.size() - w.size()))) {
+    const size_t rest = word.size() - std::min(word.size(), w.size());
+    if (w.size() >= 3 && rest >= 3 && word.compare(rest, w.size(), w) == 0 &&
+        pool.count(word.substr(0, rest))) {
       return w;
     }
   }

@@ -17,7 +17,8 @@ Criterion Of(const std::string& reply) {
 
 TEST(CriteriaTest, APropertyOfTheObject) {
   for (const char* r : {"whichever is full", "whatever one has tea in it", "whichever's cleaner",
-                        "whichever one isn't chipped", "whichever my son used", "whichevers warmer"}) {
+                        "whichever one isn't chipped", "whichever my son used",
+                        "whichevers warmer"}) {
     EXPECT_EQ(Of(r), Criterion::kProperty) << r;
   }
 }

@@ -476,7 +476,8 @@ TEST(DecideTest, ATheOnePhraseThatSettlesNoOptionIsUnclearUnlessItCorrects) {
   // Headed by the argument's object, the same: "the travel cup" among cups.
   ExpectReading(State::kAA, "the cup", kRedWhite, "the travel cup", Act::kUnclear);
   // A noun modifying the object after a no or neither is a new description.
-  ExpectReading(State::kAA, "the cup", kRedWhite, "neither, i wanted my travel cup", Act::kRephrase);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "neither, i wanted my travel cup",
+                Act::kRephrase);
   ExpectReading(State::kAA, "the cup", kRedWhite, "no, the travel cup", Act::kRephrase);
   EXPECT_EQ(Read(State::kIMA, "the cup", kBlueCup, "no, grab my travel cup").act, Act::kRephrase);
   // Not on a yes/no question: there it describes another object.

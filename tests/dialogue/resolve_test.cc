@@ -99,7 +99,8 @@ TEST(ResolveTest, ClosestToAndFurthestFromPickByDistance) {
 TEST(ResolveTest, APlacePhraseTheBoxesDoNotSettlePicksTheNearest) {
   std::vector<Candidate> keys = {StageCand("a key", 200, 400, 40, 20),
                                  StageCand("a key", 500, 150, 40, 20)};
-  std::vector<Region> scene = {{{480, 120, 100, 70}, "a bowl"}, {{300, 150, 120, 100}, "a toolbox"}};
+  std::vector<Region> scene = {{{480, 120, 100, 70}, "a bowl"},
+                               {{300, 150, 120, 100}, "a toolbox"}};
   const AnswerContext ctx = StageContext("the key", keys, AnswerKind::kChoice, scene);
   Resolution in = Res("the one in the bowl", ctx);
   EXPECT_THAT(in.remaining, ElementsAre(1));
@@ -185,12 +186,14 @@ TEST(ResolveTest, UprightAndLyingByTheBoxes) {
   EXPECT_THAT(Res("the one standing upright", ctx).remaining, ElementsAre(2));
   EXPECT_THAT(Res("the one lying down", ctx).remaining, ElementsAre(0, 1, 2));  // Two lie.
   const AnswerContext two = StageContext(
-      "the hammer", {StageCand("a hammer", 60, 260, 130, 50), StageCand("a hammer", 480, 80, 60, 140)},
+      "the hammer",
+      {StageCand("a hammer", 60, 260, 130, 50), StageCand("a hammer", 480, 80, 60, 140)},
       AnswerKind::kChoice);
   EXPECT_THAT(Res("the one lying flat", two).remaining, ElementsAre(0));
   // "underneath", "above" with nothing after them are positions.
   const AnswerContext stack = StageContext(
-      "the folder", {StageCand("a red folder", 60, 250, 180, 40), StageCand("a blue folder", 60, 300, 180, 40)},
+      "the folder",
+      {StageCand("a red folder", 60, 250, 180, 40), StageCand("a blue folder", 60, 300, 180, 40)},
       AnswerKind::kChoice);
   EXPECT_THAT(Res("the one underneath", stack).remaining, ElementsAre(1));
   EXPECT_THAT(Res("the one above", stack).remaining, ElementsAre(0));
