@@ -198,8 +198,10 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
     }
     // "not the one by the laptop" among four: it leaves several, so it picks
     // none; a no to every candidate is a deny.
+    // "not the one by the window, the other one" among four: "the other" is no
+    // no to all of them.
     if (ctx.expected == AnswerKind::kChoice && rest.size() > 1 && !r.resolution.excluded.empty() &&
-        r.tags.LastYesNo() != Cue::kNo) {
+        (r.tags.LastYesNo() != Cue::kNo || r.tags.other_one)) {
       return Make(Act::kUnclear, 0.4f);
     }
     return Make(Act::kDeny, base * 0.9f);

@@ -557,3 +557,18 @@ TEST(DecideTest, AJoinedCompoundIsTheCaptionsTwoWords) {
 
 }  // namespace
 }  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// "not X, the other one" picks the rest: among two that is one option, among
+// more it settles none (unclear), and it is no no to all of them.
+TEST(DecideTest, TheOtherOneAfterANegatedReference) {
+  ExpectReading(State::kAA, "the cup", kRedWhite, "not the red one, the other one", Act::kSelect, 1);
+  const std::vector<Candidate> four = {Cand("a red cup", 20), Cand("a white cup", 170),
+                                       Cand("a blue cup", 330), Cand("a green cup", 470)};
+  ExpectReading(State::kAA, "the cup", four, "not the red one, the other one", Act::kUnclear);
+}
+
+}  // namespace
+}  // namespace dialogue
