@@ -109,6 +109,16 @@ bool NounThenVerb(const std::vector<std::string>& tokens, size_t i, const Answer
   const CueLexicon& cues = CueLexicon::Get();
   const std::string& next = TokenAt(tokens, i + 1);
   const std::string& next2 = TokenAt(tokens, i + 2);
+  // "a pencil would be better", "the mallet would do": a preference naming what
+  // to bring, not a statement about something else.
+  const std::string& next3 = TokenAt(tokens, i + 3);
+  if ((next == "would" || next == "'d" || next == "will" || next == "'ll") &&
+      (next2 == "do" || next2 == "work" ||
+       (next2 == "be" && (next3 == "better" || next3 == "best" || next3 == "fine" ||
+                          next3 == "good" || next3 == "great" || next3 == "perfect") &&
+        TokenAt(tokens, i + 4) != "off"))) {  // "would be better off": about it.
+    return false;
+  }
   if (next == "is" || next == "are" || next == "was" || next == "were" || next == "'re" ||
       next == "has" || next == "have" || next == "had" || next == "got" || next == "will" ||
       next == "'ll" || next == "wo" || next == "ca" || next == "can" || next == "should" ||

@@ -572,3 +572,16 @@ TEST(DecideTest, TheOtherOneAfterANegatedReference) {
 
 }  // namespace
 }  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// "a jug would be better", "a jug'd do" name what to bring (without the
+// preference they read as a statement about something else, unclear).
+TEST(DecideTest, APreferenceNamesWhatToBring) {
+  ExpectReading(State::kAA, "the cup", kRedWhite, "a jug would be better actually", Act::kRephrase);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "a jug'd do", Act::kRephrase);
+}
+
+}  // namespace
+}  // namespace dialogue
