@@ -281,6 +281,23 @@ int OtherObjectNamed(const Reading& r, const AnswerContext& ctx) {
   return found;
 }
 
+// "forget the hammer, bring the toolbox", "just bring the torch, i'll swap them
+// myself": an imperative request verb with an object other than the
+// argument's drops only the old request; the stop phrase is no abort ("forget
+// it, i'll get the mug myself" still is).
+bool AsksForAnother(const Reading& r, const AnswerContext& ctx) {
+  // An imperative: the verb opens its clause ("forget it, i'll take the bus" and
+  // "no need" are no requests).
+  bool request = false;
+  for (size_t i = 0; i < r.tokens.size(); ++i) {
+    const std::string& prev = i > 0 ? r.tokens[i - 1] : ",";
+    const bool opens = IsPunct(prev) || prev == "just" || prev == "then" || prev == "and" ||
+                       prev == "please";
+    request |= opens && CueLexicon::Get().IsRequestVerb(r.tokens[i]) && r.tokens[i] != "need";
+  }
+  return request && (!r.refs.novel_objects.empty() || OtherObjectNamed(r, ctx) >= 0);
+}
+
 // "either, the dog doesnt care", "just grab one, theyre all new": a first
 // clause that is only a don't-care ("either", "whichever one", "just grab one")
 // answers the question; what follows it says why.
@@ -376,7 +393,7 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
                      LandmarkUnmatched(r, ctx, PicksByCaption(r, ctx, unique));
   const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene &&
                         !PicksByCaption(r, ctx, unique);
-  if (r.tags.Has(Cue::kAbort)) return Make(Act::kAbort, base);
+  if (r.tags.Has(Cue::kAbort) && !AsksForAnother(r, ctx)) return Make(Act::kAbort, base);
   if (const float c = UnclearBeforeAnswer(r, ctx, unique, novel, relation); c > 0) {
     return Make(Act::kUnclear, c);
   }

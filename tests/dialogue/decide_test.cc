@@ -585,3 +585,21 @@ TEST(DecideTest, APreferenceNamesWhatToBring) {
 
 }  // namespace
 }  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// A stop phrase with an imperative asking for another object replaces the
+// request; a statement about oneself ("i'll take the bus") leaves the abort.
+TEST(DecideTest, AStopWithARequestForAnotherObjectIsARephrase) {
+  std::vector<Candidate> tools = {Cand("a rusty hammer", 80), Cand("a new hammer", 300),
+                                  Cand("a toolbox", 500)};
+  tools[2].matches_argument = false;  // Grounding's flag: in view, not offered.
+  ExpectReading(State::kAA, "the hammer", tools, "forget the hammer, bring the toolbox",
+                Act::kRephrase, 2);
+  ExpectReading(State::kAA, "the hammer", tools, "forget it, i'll take the bus", Act::kAbort);
+  ExpectReading(State::kAA, "the hammer", tools, "forget it", Act::kAbort);
+}
+
+}  // namespace
+}  // namespace dialogue
