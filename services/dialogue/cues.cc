@@ -72,9 +72,20 @@ absl::Status CueLexicon::AddList(const std::string& name, const std::string& tex
     if (cue != Cue::kNone) {
       CuePhrase phrase{lexicon::Tokenize(line), cue};
       if (phrase.words.empty()) return bad("empty phrase");
-      by_first_[phrase.words[0]].push_back(static_cast<int>(phrases_.size()));
-      cue_words_.insert(phrase.words.begin(), phrase.words.end());
-      phrases_.push_back(std::move(phrase));
+      // "nuh-uh" is also typed "nuh uh": the hyphenated words split, as a second phrase.
+      CuePhrase split{{}, cue};
+      for (const std::string& w : phrase.words) {
+        for (absl::string_view part : absl::StrSplit(w, '-', absl::SkipEmpty())) {
+          split.words.emplace_back(part);
+        }
+      }
+      const bool hyphenated = split.words.size() != phrase.words.size();
+      for (CuePhrase* p : {&phrase, &split}) {
+        if (p == &split && !hyphenated) break;
+        by_first_[p->words[0]].push_back(static_cast<int>(phrases_.size()));
+        cue_words_.insert(p->words.begin(), p->words.end());
+        phrases_.push_back(std::move(*p));
+      }
       continue;
     }
     auto set = sets.find(name);

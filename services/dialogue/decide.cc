@@ -281,6 +281,23 @@ int OtherObjectNamed(const Reading& r, const AnswerContext& ctx) {
   return found;
 }
 
+// "any clean one", "any old towel": a don't-care "any" before a condition no
+// caption settles (any of them may meet it) and the argument's object or
+// "one" picks any of them.
+bool AnyWithCondition(const Reading& r, const AnswerContext& ctx) {
+  size_t i = 0;
+  while (i < r.tokens.size() && CueLexicon::Get().IsGlue(r.tokens[i])) ++i;
+  if (TokenAt(r.tokens, i) != "any" || r.tags.per_token[i] != Cue::kAny) return false;
+  if (!r.refs.novel_objects.empty() || !r.refs.landmarks.empty()) return false;
+  for (size_t k = i + 1; k < r.tokens.size() && k <= i + 3; ++k) {
+    const std::string& t = r.tokens[k];
+    if (CueLexicon::Get().IsOneWord(t) || SameObject(Singular(t), ctx.argument.object_head)) {
+      return k > i + 1;
+    }
+  }
+  return false;
+}
+
 // "forget the hammer, bring the toolbox", "just bring the torch, i'll swap them
 // myself": an imperative request verb with an object other than the
 // argument's drops only the old request; the stop phrase is no abort ("forget
@@ -406,6 +423,9 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   const bool yes_about_offer = ctx.expected == AnswerKind::kYesNo &&
                                YesNo(r.tokens, r.tags) == Cue::kYes &&
                                r.refs.novel_objects.empty() && !NovelAttribute(r.refs, ctx, unique);
+  if (ctx.expected == AnswerKind::kChoice && !unique && AnyWithCondition(r, ctx)) {
+    return Make(Act::kAny, base * 0.9f);
+  }
   if (PointsAtNoOption(r, ctx, unique) && (novel || relation || r.refs.clause)) {
     return Make(Act::kUnclear, 0.4f);
   }

@@ -603,3 +603,24 @@ TEST(DecideTest, AStopWithARequestForAnotherObjectIsARephrase) {
 
 }  // namespace
 }  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// "any clean one": any of them, whatever the condition; one the captions
+// settle still picks ("any red one" of a red and a white cup).
+TEST(DecideTest, AnyBeforeAConditionTheCaptionsDoNotSettle) {
+  const std::vector<Candidate> towels = {Cand("a white towel", 80), Cand("a white towel", 300)};
+  ExpectReading(State::kAOA, "the towel", towels, "any clean one", Act::kAny);
+  ExpectReading(State::kAOA, "the towel", towels, "any old towel", Act::kAny);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "any red one", Act::kSelect, 0);
+}
+
+// A hyphenated cue phrase also matches its words typed apart.
+TEST(DecideTest, AHyphenatedNoTypedApart) {
+  EXPECT_EQ(YesNo("nuh uh"), Act::kDeny);
+  EXPECT_EQ(YesNo("nuh-uh"), Act::kDeny);
+}
+
+}  // namespace
+}  // namespace dialogue
