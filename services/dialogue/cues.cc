@@ -21,7 +21,8 @@ bool ParsePosition(absl::string_view name, Position* out) {
       {"middle", Position::kMiddle},   {"closest", Position::kClosest},
       {"farthest", Position::kFarthest}, {"top", Position::kTop},
       {"bottom", Position::kBottom},   {"big", Position::kBiggest},
-      {"small", Position::kSmallest}};
+      {"small", Position::kSmallest},  {"upright", Position::kUpright},
+      {"lying", Position::kLying}};
   auto it = names->find(name);
   if (it == names->end()) return false;
   *out = it->second;
@@ -61,7 +62,8 @@ absl::Status CueLexicon::AddList(const std::string& name, const std::string& tex
       {"trailers.txt", &trailers_},       {"fetch_verbs.txt", &fetch_verbs_},       {"typo_targets.txt", nullptr},
       {"subjects.txt", &subjects_},       {"answer_verbs.txt", &answer_verbs_},
       {"clause_breaks.txt", &clause_breaks_}, {"verb_adverbs.txt", &verb_adverbs_},
-      {"thanks.txt", &thanks_},           {"corrections.txt", &corrections_}};
+      {"thanks.txt", &thanks_},           {"corrections.txt", &corrections_},
+      {"request_verbs.txt", &request_verbs_}, {"easy_criteria.txt", &easy_criteria_}};
   const Cue cue = PhraseCue(name);
   for (const auto& [n, line] : ListLines(text)) {
     auto bad = [&, n = n](absl::string_view why) {
@@ -70,9 +72,20 @@ absl::Status CueLexicon::AddList(const std::string& name, const std::string& tex
     if (cue != Cue::kNone) {
       CuePhrase phrase{lexicon::Tokenize(line), cue};
       if (phrase.words.empty()) return bad("empty phrase");
-      by_first_[phrase.words[0]].push_back(static_cast<int>(phrases_.size()));
-      cue_words_.insert(phrase.words.begin(), phrase.words.end());
-      phrases_.push_back(std::move(phrase));
+      // "nuh-uh" is also typed "nuh uh": the hyphenated words split, as a second phrase.
+      CuePhrase split{{}, cue};
+      for (const std::string& w : phrase.words) {
+        for (absl::string_view part : absl::StrSplit(w, '-', absl::SkipEmpty())) {
+          split.words.emplace_back(part);
+        }
+      }
+      const bool hyphenated = split.words.size() != phrase.words.size();
+      for (CuePhrase* p : {&phrase, &split}) {
+        if (p == &split && !hyphenated) break;
+        by_first_[p->words[0]].push_back(static_cast<int>(phrases_.size()));
+        cue_words_.insert(p->words.begin(), p->words.end());
+        phrases_.push_back(std::move(*p));
+      }
       continue;
     }
     auto set = sets.find(name);

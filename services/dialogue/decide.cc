@@ -3,7 +3,9 @@
 #include <algorithm>
 
 #include "services/dialogue/asks_back.h"
+#include "services/dialogue/criteria.h"
 #include "services/dialogue/rewrite.h"
+#include "services/dialogue/yes_no.h"
 #include "services/dialogue/text.h"
 
 namespace dialogue {
@@ -107,6 +109,39 @@ bool LandmarkUnmatched(const Reading& r, const AnswerContext& ctx, bool picks) {
   return false;
 }
 
+// "the coffee one", "the one my mum gave me", "the one with the lipstick on
+// it", "the claw hammer" among hammers: answering "which one?", a phrase
+// headed by "one" or the argument's object after a determiner points at one
+// of the options. When it settles none, names no new object,
+// corrects nothing, restates no request (request_verbs.txt) and names no
+// place (one the scene lacks may be where grounding finds it), it is no new
+// description to ground again but a pointer the robot cannot follow: unclear,
+// so the question is asked again.
+bool PointsAtNoOption(const Reading& r, const AnswerContext& ctx, bool unique) {
+  if (ctx.expected != AnswerKind::kChoice || unique || !r.refs.novel_objects.empty() ||
+      r.refs.AnyNegated() || Corrects(r) || StatesWhere(r.tokens)) {
+    return false;
+  }
+  const CueLexicon& cues = CueLexicon::Get();
+  for (const std::string& t : r.tokens) {
+    if (cues.IsRequestVerb(t)) return false;  // "bring me the purple one": asked anew.
+  }
+  // A place ("the one on the windowsill") may be where grounding finds it.
+  for (const LandmarkRef& l : r.refs.landmarks) {
+    if (!l.feature) return false;
+  }
+  for (size_t i = 0; i < r.tokens.size(); ++i) {
+    const bool head = r.tokens[i] == "one" || r.tokens[i] == "ones" ||
+                      SameObject(Singular(r.tokens[i]), ctx.argument.object_head);
+    if (!head || TokenAt(r.tokens, i + 1) == "of") continue;
+    for (size_t k = i; k > 0 && k + 3 >= i && !IsPunct(r.tokens[k - 1]); --k) {
+      const std::string& d = r.tokens[k - 1];
+      if (d == "the" || d == "that" || d == "this" || d == "those") return true;
+    }
+  }
+  return false;
+}
+
 // The answer names an attribute of the argument that the one offered candidate
 // contradicts with another attribute of the same kind (AM).
 bool InsistsOnArgument(const References& refs, const AnswerContext& ctx) {
@@ -146,68 +181,6 @@ int OtherCandidate(const Reading& r, const AnswerContext& ctx) {
   return 1 - ctx.considered[0];
 }
 
-// Strong negation: an intensified no ("absolutely not", "definitely not that")
-// outweighs a later yes-like phrase ("absolutely not, that's my sister's"); a
-// plain no still yields to a later yes ("no wait, yes", "no no, that's fine").
-bool StrongNo(const Reading& r) {
-  const CueLexicon& cues = CueLexicon::Get();
-  for (const auto& [pos, cue] : r.tags.cues) {
-    if (cue != Cue::kNo) continue;
-    if (pos > 0 && cues.IsIntensifier(r.tokens[pos - 1]) && r.tokens[pos - 1] != "just" &&
-        r.tokens[pos - 1] != "actually") {
-      return true;
-    }
-  }
-  return false;
-}
-
-// "that's the ...", "that's my ...", "it's the ..." (not "that's the one"):
-// a yes only by naming the offered object. After a no it says what the offered
-// object is ("no, that's my dad's", "no, that's the polyester one").
-bool NamingYes(const Reading& r, size_t pos) {
-  auto at = [&](size_t k) -> const std::string& { return TokenAt(r.tokens, k); };
-  const std::string& verb = at(pos + 1);
-  const std::string& det = at(pos + 2);
-  return (at(pos) == "that" || at(pos) == "it") && (verb == "'s" || verb == "is") &&
-         (det == "the" || det == "my") && at(pos + 3) != "one" && !at(pos + 3).empty();
-}
-
-// "no, that's the one for the bins", "no that's for the air con": after a no,
-// a yes phrase on "that" / "it" that the clause goes on past says what the
-// offered object is; "no wait, that's the one" ends there and is a yes.
-bool CommentAfterNo(const Reading& r, size_t pos) {
-  const std::string& first = r.tokens[pos];
-  if (first != "that" && first != "it" && first != "this") return false;
-  size_t k = pos;
-  while (k < r.tokens.size() && r.tags.per_token[k] == Cue::kYes) ++k;
-  return k < r.tokens.size() && !IsPunct(r.tokens[k]);
-}
-
-Cue YesNo(const Reading& r) {
-  if (StrongNo(r)) return Cue::kNo;
-  Cue last = Cue::kNone;
-  bool saw_no = false;
-  for (const auto& [pos, cue] : r.tags.cues) {
-    if (cue == Cue::kNo) saw_no = true;
-    if (cue == Cue::kYes && saw_no && (NamingYes(r, pos) || CommentAfterNo(r, pos))) continue;
-    if (cue == Cue::kYes || cue == Cue::kNo) last = cue;
-  }
-  return last;
-}
-
-// "neither, they're both wrong", "none of them, any other cup": a no that
-// rejects every offered candidate outweighs a don't-care word, unless a yes follows.
-bool RejectsAll(const Reading& r) {
-  if (YesNo(r) == Cue::kYes) return false;
-  for (const auto& [pos, cue] : r.tags.cues) {
-    if (cue != Cue::kNo) continue;
-    const std::string& t = r.tokens[pos];
-    if (t == "neither" || t == "none" || t == "wrong") return true;
-  }
-  return false;
-}
-
-
 // The acts that follow from what the references resolved to; kUnspecified when none.
 Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, float base) {
   const std::vector<int>& s = r.resolution.remaining;
@@ -225,14 +198,16 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
     }
     // "not the one by the laptop" among four: it leaves several, so it picks
     // none; a no to every candidate is a deny.
+    // "not the one by the window, the other one" among four: "the other" is no
+    // no to all of them.
     if (ctx.expected == AnswerKind::kChoice && rest.size() > 1 && !r.resolution.excluded.empty() &&
-        r.tags.LastYesNo() != Cue::kNo) {
+        (r.tags.LastYesNo() != Cue::kNo || r.tags.other_one)) {
       return Make(Act::kUnclear, 0.4f);
     }
     return Make(Act::kDeny, base * 0.9f);
   }
   if (!unique) return Make(Act::kUnspecified, 0);
-  const Cue yes_no = YesNo(r);
+  const Cue yes_no = YesNo(r.tokens, r.tags);
   if (ctx.expected == AnswerKind::kYesNo && yes_no == Cue::kYes) return Make(Act::kAffirm, base);
   if (ctx.expected == AnswerKind::kYesNo && yes_no == Cue::kNo) return Make(Act::kDeny, base);
   // "i can live with red", "blue will have to do": answering "should I
@@ -243,27 +218,13 @@ Interpretation DecideByReference(const Reading& r, const AnswerContext& ctx, flo
   return Make(Act::kSelect, base, s[0]);
 }
 
-// An unsure phrase at or after the last yes ("yes, i'm not sure", "sure? no
-// idea") holds the yes back; one before it ("let me think... please do",
-// "hang on, yes that's it") was a pause before the answer.
-bool UnsureAfterYes(const Reading& r) {
-  size_t last_yes = 0;
-  for (const auto& [pos, cue] : r.tags.cues) {
-    if (cue == Cue::kYes) last_yes = pos;
-  }
-  for (const auto& [pos, cue] : r.tags.cues) {
-    if (cue == Cue::kUnsure && pos >= last_yes) return true;
-  }
-  return false;
-}
-
 // Yes, no, hedge or unclear once no reference settled the answer.
 Interpretation DecideByCues(const Reading& r, const AnswerContext& ctx, float base) {
   const float weight = r.resolution.applied ? 0.7f : 1.0f;
-  const Cue yes_no = YesNo(r);
+  const Cue yes_no = YesNo(r.tokens, r.tags);
   // A bare yes answers no "which one?": it picks none of them ("yeah", "ok").
   if (yes_no == Cue::kYes && ctx.expected == AnswerKind::kChoice) return Make(Act::kUnclear, 0.4f);
-  if (yes_no == Cue::kYes && !UnsureAfterYes(r)) return Make(Act::kAffirm, base * weight);
+  if (yes_no == Cue::kYes && !UnsureAfterYes(r.tags)) return Make(Act::kAffirm, base * weight);
   if (yes_no == Cue::kNo) return Make(Act::kDeny, base * weight);
   // A "not" that negated no reference after all ("not the one i meant") is a no.
   if (yes_no == Cue::kNone && r.tags.negated_reference && !r.refs.AnyNegated()) {
@@ -292,6 +253,16 @@ bool NamesMoreThanTheArgument(const Reading& r, const AnswerContext& ctx) {
   return false;
 }
 
+// "oh wait i meant a plastic one", "the red one instead": the reply says what
+// the request should have been ("meant", "instead"), not which option it takes
+// ("red. no wait, green" corrects only the reply and is a select).
+bool RestatesTheRequest(const std::vector<std::string>& tokens) {
+  for (const std::string& t : tokens) {
+    if (t == "meant" || t == "instead") return true;
+  }
+  return false;
+}
+
 // "then just bring the frying pan", "bring the power bank instead": the reply
 // names another object of the scene that the question did not offer; its index
 // when exactly one candidate is that object, else -1.
@@ -308,6 +279,40 @@ int OtherObjectNamed(const Reading& r, const AnswerContext& ctx) {
     }
   }
   return found;
+}
+
+// "any clean one", "any old towel": a don't-care "any" before a condition no
+// caption settles (any of them may meet it) and the argument's object or
+// "one" picks any of them.
+bool AnyWithCondition(const Reading& r, const AnswerContext& ctx) {
+  size_t i = 0;
+  while (i < r.tokens.size() && CueLexicon::Get().IsGlue(r.tokens[i])) ++i;
+  if (TokenAt(r.tokens, i) != "any" || r.tags.per_token[i] != Cue::kAny) return false;
+  if (!r.refs.novel_objects.empty() || !r.refs.landmarks.empty()) return false;
+  for (size_t k = i + 1; k < r.tokens.size() && k <= i + 3; ++k) {
+    const std::string& t = r.tokens[k];
+    if (CueLexicon::Get().IsOneWord(t) || SameObject(Singular(t), ctx.argument.object_head)) {
+      return k > i + 1;
+    }
+  }
+  return false;
+}
+
+// "forget the hammer, bring the toolbox", "just bring the torch, i'll swap them
+// myself": an imperative request verb with an object other than the
+// argument's drops only the old request; the stop phrase is no abort ("forget
+// it, i'll get the mug myself" still is).
+bool AsksForAnother(const Reading& r, const AnswerContext& ctx) {
+  // An imperative: the verb opens its clause ("forget it, i'll take the bus" and
+  // "no need" are no requests).
+  bool request = false;
+  for (size_t i = 0; i < r.tokens.size(); ++i) {
+    const std::string& prev = i > 0 ? r.tokens[i - 1] : ",";
+    const bool opens = IsPunct(prev) || prev == "just" || prev == "then" || prev == "and" ||
+                       prev == "please";
+    request |= opens && CueLexicon::Get().IsRequestVerb(r.tokens[i]) && r.tokens[i] != "need";
+  }
+  return request && (!r.refs.novel_objects.empty() || OtherObjectNamed(r, ctx) >= 0);
 }
 
 // "either, the dog doesnt care", "just grab one, theyre all new": a first
@@ -331,6 +336,31 @@ bool OpensWithDontCare(const Reading& r) {
   }
   const bool fetch_one = r.refs.fetch_one && r.tags.LastYesNo() == Cue::kNone;
   return (any || fetch_one) && i < r.tokens.size() && i + 1 < r.tokens.size();
+}
+
+// A question back, or a criterion the robot cannot check ("whichever is
+// full"): the confidence of an unclear reading; 0 when the reply is neither.
+float UnclearBeforeAnswer(const Reading& r, const AnswerContext& ctx, bool unique, bool novel,
+                          bool relation) {
+  if (IsCounterQuestion(r.tokens) || AsksAboutTheObject(r.tokens) ||
+      (AsksWithAuxiliary(r.tokens) && (!unique || AsksAboutAPronoun(r.tokens)))) {
+    return 0.5f;
+  }
+  // Asking back names nothing to fetch: unclear unless it settles a candidate
+  // ("what about the blue one") or describes a new object ("how about the mug").
+  // Answering "should I continue?" about one object, naming it settles nothing:
+  // "who used it last", "which tap" still ask back.
+  if (OpensWithQuestionWord(r.tokens) && (!unique || ctx.expected == AnswerKind::kYesNo) &&
+      !novel && !relation && r.tags.LastYesNo() == Cue::kNone) {
+    return 0.4f;
+  }
+  // "whichever is full": a property the references do not settle; a position
+  // or size that ties ("whichever's closest" of two as close) leaves any.
+  if (ctx.expected == AnswerKind::kChoice && !unique && r.refs.positional.empty() &&
+      DontCareCriterion(r.tokens, r.tags) == Criterion::kProperty) {
+    return 0.4f;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -380,34 +410,37 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
                      LandmarkUnmatched(r, ctx, PicksByCaption(r, ctx, unique));
   const bool relation = !r.refs.landmarks.empty() && !r.resolution.landmark_in_scene &&
                         !PicksByCaption(r, ctx, unique);
-  if (r.tags.Has(Cue::kAbort)) return Make(Act::kAbort, base);
-  if (IsCounterQuestion(r.tokens) || AsksAboutTheObject(r.tokens) ||
-      (AsksWithAuxiliary(r.tokens) && (!unique || AsksAboutAPronoun(r.tokens)))) {
-    return Make(Act::kUnclear, 0.5f);
+  if (r.tags.Has(Cue::kAbort) && !AsksForAnother(r, ctx)) return Make(Act::kAbort, base);
+  if (const float c = UnclearBeforeAnswer(r, ctx, unique, novel, relation); c > 0) {
+    return Make(Act::kUnclear, c);
   }
-  // Asking back names nothing to fetch: unclear unless it settles a candidate
-  // ("what about the blue one") or describes a new object ("how about the mug").
-  if (OpensWithQuestionWord(r.tokens) && !unique && !novel && !relation &&
-      r.tags.LastYesNo() == Cue::kNone) {
-    return Make(Act::kUnclear, 0.4f);
-  }
-  if (ctx.expected == AnswerKind::kChoice && !unique && OpensWithDontCare(r) && !RejectsAll(r)) {
+  if (ctx.expected == AnswerKind::kChoice && !unique && OpensWithDontCare(r) &&
+      !RejectsAll(r.tokens, r.tags)) {
     return Make(Act::kAny, base);
   }
   // "its the only wallet in the house so yes": a yes about the offered object
   // whose only unsettled words are where it is describes nothing new.
-  const bool yes_about_offer = ctx.expected == AnswerKind::kYesNo && YesNo(r) == Cue::kYes &&
+  const bool yes_about_offer = ctx.expected == AnswerKind::kYesNo &&
+                               YesNo(r.tokens, r.tags) == Cue::kYes &&
                                r.refs.novel_objects.empty() && !NovelAttribute(r.refs, ctx, unique);
+  if (ctx.expected == AnswerKind::kChoice && !unique && AnyWithCondition(r, ctx)) {
+    return Make(Act::kAny, base * 0.9f);
+  }
+  if (PointsAtNoOption(r, ctx, unique) && (novel || relation || r.refs.clause)) {
+    return Make(Act::kUnclear, 0.4f);
+  }
   // A clause that only negates a reference ("the one that isn't red") picks by exclusion.
   if (!yes_about_offer && (novel || relation || (r.refs.clause && !unique && !r.refs.AnyNegated()))) {
     return Rephrase(r, ctx, base * 0.9f, unique && !novel ? s[0] : -1);
   }
-  if (r.tags.Has(Cue::kAny) && !unique && !RejectsAll(r)) {
+  if (r.tags.Has(Cue::kAny) && !unique && !RejectsAll(r.tokens, r.tags)) {
     // "ok whatever, that's fine", "whatever, bring it" answering "should I
     // continue?": the don't-care goes with a yes to the one offered object.
     // A don't-care answers "which one?"; to "should I continue?" about one
     // object ("colour doesn't matter", "whatever") it accepts that one.
-    if (ctx.expected == AnswerKind::kYesNo && YesNo(r) != Cue::kNo) return Make(Act::kAffirm, base);
+    if (ctx.expected == AnswerKind::kYesNo && YesNo(r.tokens, r.tags) != Cue::kNo) {
+      return Make(Act::kAffirm, base);
+    }
     return Make(Act::kAny, base);
   }
   // "just grab one" answering "which one?": any of them.
@@ -433,7 +466,7 @@ Interpretation Decide(const Reading& r, const AnswerContext& ctx) {
   // correction restating the request as a noun phrase (an object or a landmark,
   // not just "the red one") that fits one offered candidate.
   if (ctx.expected == AnswerKind::kChoice && unique && Corrects(r) && !r.refs.AnyNegated() &&
-      NamesMoreThanTheArgument(r, ctx)) {
+      (NamesMoreThanTheArgument(r, ctx) || RestatesTheRequest(r.tokens))) {
     return Rephrase(r, ctx, base * 0.9f, s[0]);
   }
   Interpretation by_reference = DecideByReference(r, ctx, base);

@@ -102,7 +102,8 @@ bool TakeOrdinal(Scan* s, size_t* i) {
   if (ord == -1 && (t == "number" || t == "option")) {
     ord = next == "one" ? 0 : s->cues.NumberOf(next);
     if (ord != -1) ++*i;
-  } else if (ord == -1 && (next == "one" || next.empty() || IsPunct(next))) {
+  } else if (ord == -1 && (next == "one" || next.empty() || IsPunct(next)) &&
+             !(prev == "the" && prev2 == "of")) {  // "any of the three": a count.
     ord = s->cues.NumberOf(t);
   }
   if (ord == -1) return false;
@@ -204,7 +205,13 @@ void TakeContentWord(Scan* s, size_t i) {
   // "the mauve one", "the shiny metal one" (stacked before an attribute and "one").
   const bool before_one = s->cues.IsOneWord(s->At(i + 1)) ||
                           (IsAttributeWord(s->At(i + 1)) && s->cues.IsOneWord(s->At(i + 2)));
-  if (!s->after_preposition && before_one && !IsObjectWord(s->ctx, t)) {
+  // "my rain jacket", "the travel mug": a noun modifying the object word after
+  // it, marked by a determiner, possessive or attribute before it.
+  const std::string& prev = i > 0 ? s->tokens[i - 1] : "";
+  const bool before_object =
+      IsObjectWord(s->ctx, s->At(i + 1)) &&
+      (s->cues.IsDeterminer(prev) || IsPossessive(prev) || IsAttributeWord(prev));
+  if (!s->after_preposition && (before_one || before_object) && !IsObjectWord(s->ctx, t)) {
     s->out.attributes.push_back(t);
     return;
   }
@@ -401,6 +408,7 @@ size_t ScanToken(Scan* s, size_t i) {
     LandmarkRef ref;
     ref.relation = relation->relation;
     ref.extreme = relation->extreme;
+    ref.feature = t == "with";
     s->out.landmarks.push_back(ref);
     return i;
   }

@@ -454,3 +454,173 @@ TEST(DecideTest, NamingOrNotCaringAboutTheOfferedObjectAccepts) {
 
 }  // namespace
 }  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// Answering "which one?", "the ... one" points at an option. One the
+// candidates do not settle, said without a correction, a new object or a
+// restated request, is a pointer the robot cannot follow (unclear: ask again),
+// not a new description; with any of those it is a new description.
+TEST(DecideTest, ATheOnePhraseThatSettlesNoOptionIsUnclearUnlessItCorrects) {
+  for (const char* a : {"the coffee one", "the one my gran gave me", "the one with the chip in it",
+                        "the shiny one i think"}) {
+    ExpectReading(State::kAA, "the cup", kRedWhite, a, Act::kUnclear);
+  }
+  for (const char* a : {"no, the one with the chip in it", "actually the one my gran gave me",
+                        "bring me the green one", "i need the one with the chip in it",
+                        "the green mug from the cupboard"}) {
+    ExpectReading(State::kAA, "the cup", kRedWhite, a, Act::kRephrase);
+  }
+  ExpectReading(State::kAA, "the cup", kRedWhite, "the white one", Act::kSelect, 1);
+  // Headed by the argument's object, the same: "the travel cup" among cups.
+  ExpectReading(State::kAA, "the cup", kRedWhite, "the travel cup", Act::kUnclear);
+  // A noun modifying the object after a no or neither is a new description.
+  ExpectReading(State::kAA, "the cup", kRedWhite, "neither, i wanted my travel cup",
+                Act::kRephrase);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "no, the travel cup", Act::kRephrase);
+  EXPECT_EQ(Read(State::kIMA, "the cup", kBlueCup, "no, grab my travel cup").act, Act::kRephrase);
+  // Not on a yes/no question: there it describes another object.
+  EXPECT_EQ(YesNo("the one my gran gave me"), Act::kRephrase);
+}
+
+}  // namespace
+}  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// "whichever is full" names a property the robot cannot see: unclear; one the
+// references settle picks; one left to the robot is any.
+TEST(DecideTest, ACriterionAfterADontCareWord) {
+  ExpectReading(State::kAA, "the cup", kRedWhite, "whichever is full", Act::kUnclear);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "whichever one is white", Act::kSelect, 1);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "whichever you can reach", Act::kAny);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "whichever, they're both clean", Act::kAny);
+}
+
+}  // namespace
+}  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// A noun asked for by a request or correction verb is a thing to fetch when
+// any of its WordNet senses is physical, though its first is not ("yardstick":
+// a standard first, a ruler second; "dustpan": a quantity first).
+TEST(DecideTest, ANounAskedForWithSomePhysicalSenseIsANewObject) {
+  EXPECT_EQ(Read(State::kNF, "the tape measure", {}, "then bring me the yardstick").act,
+            Act::kRephrase);
+  EXPECT_EQ(Read(State::kIMA, "the cup", kBlueCup, "i meant the dustpan actually").act,
+            Act::kRephrase);
+  // Not asked for: the first sense decides ("the yardstick" alone names a standard).
+  EXPECT_EQ(Read(State::kNF, "the tape measure", {}, "what a yardstick").act, Act::kUnclear);
+}
+
+}  // namespace
+}  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// Questions back: an auxiliary before a determiner ("is the white one clean"),
+// and, answering "should I continue?", a wh-question even when it names the
+// offered object ("which cup", "who used it last").
+TEST(DecideTest, QuestionsBackThatNameACandidate) {
+  ExpectReading(State::kAA, "the cup", kRedWhite, "is the white one clean", Act::kUnclear);
+  EXPECT_EQ(YesNo("which cup"), Act::kUnclear);
+  EXPECT_EQ(YesNo("who used it last"), Act::kUnclear);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "which? the white one", Act::kSelect, 1);
+}
+
+// "any of the three" counts the options; it picks none.
+TEST(DecideTest, ANumberAfterOfTheIsACount) {
+  const std::vector<Candidate> three = {Cand("a cup", 80), Cand("a cup", 300), Cand("a cup", 500)};
+  ExpectReading(State::kAOA, "the cup", three, "honestly any of the three", Act::kAny);
+  ExpectReading(State::kAOA, "the cup", three, "the third", Act::kSelect, 2);
+}
+
+// "i meant ..." / "... instead" says what the request should have been: a
+// rephrase, with the choice when it fits one option; "no wait" corrects only the reply.
+TEST(DecideTest, MeantRestatesTheRequest) {
+  ExpectReading(State::kAA, "the cup", kRedWhite, "oh wait i meant a white one actually",
+                Act::kRephrase, 1);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "red. no wait, white", Act::kSelect, 1);
+}
+
+// "flowerbed" is "flower bed" of a caption.
+TEST(DecideTest, AJoinedCompoundIsTheCaptionsTwoWords) {
+  const std::vector<Candidate> trowels = {Cand("a trowel in the flower bed", 80),
+                                          Cand("a trowel on the bench", 300)};
+  ExpectReading(State::kAOA, "the trowel", trowels, "flowerbed one", Act::kSelect, 0);
+}
+
+}  // namespace
+}  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// "not X, the other one" picks the rest: among two that is one option, among
+// more it settles none (unclear), and it is no no to all of them.
+TEST(DecideTest, TheOtherOneAfterANegatedReference) {
+  ExpectReading(State::kAA, "the cup", kRedWhite, "not the red one, the other one", Act::kSelect, 1);
+  const std::vector<Candidate> four = {Cand("a red cup", 20), Cand("a white cup", 170),
+                                       Cand("a blue cup", 330), Cand("a green cup", 470)};
+  ExpectReading(State::kAA, "the cup", four, "not the red one, the other one", Act::kUnclear);
+}
+
+}  // namespace
+}  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// "a jug would be better", "a jug'd do" name what to bring (without the
+// preference they read as a statement about something else, unclear).
+TEST(DecideTest, APreferenceNamesWhatToBring) {
+  ExpectReading(State::kAA, "the cup", kRedWhite, "a jug would be better actually", Act::kRephrase);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "a jug'd do", Act::kRephrase);
+}
+
+}  // namespace
+}  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// A stop phrase with an imperative asking for another object replaces the
+// request; a statement about oneself ("i'll take the bus") leaves the abort.
+TEST(DecideTest, AStopWithARequestForAnotherObjectIsARephrase) {
+  std::vector<Candidate> tools = {Cand("a rusty hammer", 80), Cand("a new hammer", 300),
+                                  Cand("a toolbox", 500)};
+  tools[2].matches_argument = false;  // Grounding's flag: in view, not offered.
+  ExpectReading(State::kAA, "the hammer", tools, "forget the hammer, bring the toolbox",
+                Act::kRephrase, 2);
+  ExpectReading(State::kAA, "the hammer", tools, "forget it, i'll take the bus", Act::kAbort);
+  ExpectReading(State::kAA, "the hammer", tools, "forget it", Act::kAbort);
+}
+
+}  // namespace
+}  // namespace dialogue
+
+namespace dialogue {
+namespace {
+
+// "any clean one": any of them, whatever the condition; one the captions
+// settle still picks ("any red one" of a red and a white cup).
+TEST(DecideTest, AnyBeforeAConditionTheCaptionsDoNotSettle) {
+  const std::vector<Candidate> towels = {Cand("a white towel", 80), Cand("a white towel", 300)};
+  ExpectReading(State::kAOA, "the towel", towels, "any clean one", Act::kAny);
+  ExpectReading(State::kAOA, "the towel", towels, "any old towel", Act::kAny);
+  ExpectReading(State::kAA, "the cup", kRedWhite, "any red one", Act::kSelect, 0);
+}
+
+// A hyphenated cue phrase also matches its words typed apart.
+TEST(DecideTest, AHyphenatedNoTypedApart) {
+  EXPECT_EQ(YesNo("nuh uh"), Act::kDeny);
+  EXPECT_EQ(YesNo("nuh-uh"), Act::kDeny);
+}
+
+}  // namespace
+}  // namespace dialogue
