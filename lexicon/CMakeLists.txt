@@ -1,7 +1,8 @@
 # The shared lexicon: word lists from data/lexicon/ compiled in (re-run on edit),
 # the tokenizer, and the thread-safe WordNet wrapper (its own library).
 set(TTR_LEXICON_LISTS attributes colour_modifiers connectors synonyms hypernyms plurals
-    contractions function_words spatial_words group_words determiners close_colours)
+    contractions function_words spatial_words group_words determiners close_colours
+    position_words)
 set(TTR_LEXICON_FILES)
 foreach(list ${TTR_LEXICON_LISTS})
   file(GLOB path ${PROJECT_SOURCE_DIR}/data/lexicon/${list}.*)

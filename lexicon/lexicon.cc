@@ -107,6 +107,7 @@ absl::StatusOr<std::unique_ptr<Lexicon>> Lexicon::Parse(const LexiconSources& s)
   for (const auto& [n, line] : ListLines(s.connectors)) lex->connectors_.insert(line);
   for (const auto& [n, line] : ListLines(s.function_words)) lex->function_words_.insert(line);
   for (const auto& [n, line] : ListLines(s.spatial_words)) lex->spatial_words_.insert(line);
+  for (const auto& [n, line] : ListLines(s.position_words)) lex->position_words_.insert(line);
   for (const auto& [n, line] : ListLines(s.group_words)) lex->group_words_.insert(line);
   for (const auto& [n, line] : ListLines(s.determiners)) lex->determiners_.insert(line);
   for (const auto& [n, line] : ListLines(s.synonyms)) {
@@ -443,6 +444,7 @@ bool Lexicon::KnowsCompound(absl::string_view compound) const {
 bool Lexicon::IsFunctionWord(absl::string_view word) const { return function_words_.contains(word); }
 
 bool Lexicon::IsSpatialWord(absl::string_view word) const { return spatial_words_.contains(word); }
+bool Lexicon::IsPositionWord(absl::string_view word) const { return position_words_.contains(word); }
 
 bool Lexicon::IsDeterminer(absl::string_view word) const { return determiners_.contains(word); }
 

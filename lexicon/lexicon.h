@@ -45,6 +45,7 @@ struct LexiconSources {
   std::string group_words;       // group_words.txt
   std::string determiners;       // determiners.txt
   std::string close_colours;     // close_colours.tsv
+  std::string position_words;    // position_words.txt
 };
 
 // The lists compiled in from data/lexicon/ at build time.
@@ -138,6 +139,8 @@ class Lexicon {
   // --- Closed word classes.
   bool IsFunctionWord(absl::string_view word) const;
   bool IsSpatialWord(absl::string_view word) const;
+  // Where a thing is among its like ("left", "rear", "side"): before a noun, no type.
+  bool IsPositionWord(absl::string_view word) const;
   // A count or collective word that makes a caption about several objects
   // ("two", "several", "row"); digits from 2 up count too.
   bool IsGroupWord(absl::string_view word) const;
@@ -173,6 +176,7 @@ class Lexicon {
   absl::flat_hash_map<std::string, std::vector<std::string>> contractions_;
   absl::flat_hash_set<std::string> function_words_;
   absl::flat_hash_set<std::string> spatial_words_;
+  absl::flat_hash_set<std::string> position_words_;
   absl::flat_hash_set<std::string> group_words_;
   absl::flat_hash_set<std::string> determiners_;
   // Close colour pairs, both orders, "a\x1fb"; "a\x1f*" for a colour close to every colour.

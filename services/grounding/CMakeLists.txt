@@ -1,6 +1,6 @@
 # Pure algorithm (no generated code except proto_convert), adapter, factory, main.
 ttr_cc_library(NAME grounding_lib
-  SRCS types.cc lexicon.cc matching.cc similarity.cc describe.cc state.cc identity.cc grounder.cc
+  SRCS types.cc lexicon.cc matching.cc similarity.cc describe.cc state.cc clusters.cc identity.cc grounder.cc
        params.cc
   DEPS ttr_common_phrase ttr_lexicon absl::status absl::statusor absl::strings absl::str_format absl::span absl::flat_hash_map
        nlohmann_json::nlohmann_json)

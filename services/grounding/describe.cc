@@ -195,6 +195,7 @@ ObjectDescription DescribeObject(const AnnotatedPhrase& phrase, const Lexicon& l
     // noun of no kind, or a compound the lexicon knows, names the object's type.
     if (m.semantic_class == SemanticClass::kAttribute &&
         KindOf({m.text, AttributeKind::kUnspecified}) == AttributeKind::kUnspecified &&
+        !lexicon::Lexicon::Get().IsPositionWord(absl::AsciiStrToLower(m.text)) &&
         (m.pos == "n" || lexicon.KnowsCompound(mod + "_" + d.object.head))) {
       d.object.modifier = NormaliseCompound(m.text);
       folded = m.text;

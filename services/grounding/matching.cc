@@ -1,5 +1,6 @@
 #include "services/grounding/matching.h"
 
+#include "absl/strings/ascii.h"
 #include "absl/strings/str_join.h"
 #include "lexicon/lexicon.h"
 
@@ -30,6 +31,8 @@ ObjectTerm ObjectOf(const common::AnnotatedPhrase& phrase) {
       if (m.semantic_class != SemanticClass::kObject) break;
       // "wicker basket" labelled object object: wicker is a material, not part of the name.
       if (KindOf({m.text, AttributeKind::kUnspecified}) != AttributeKind::kUnspecified) break;
+      // "left headlight", "side window": a position among look-alikes, not a kind.
+      if (lexicon::Lexicon::Get().IsPositionWord(absl::AsciiStrToLower(m.text))) break;
       mods.insert(mods.begin(), m.text);  // As said: "washing" machine, not "wash".
     }
     term.modifier = absl::StrJoin(mods, "_");
