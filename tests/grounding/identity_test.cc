@@ -286,6 +286,57 @@ TEST_F(IdentityTest, AnObjectOnlyMentionedIsStillThere) {
   EXPECT_EQ(r.candidates[0].object_head, "backpack");
 }
 
+// One fence framed four times along its length: the first two boxes barely
+// touch (containment 0.36, IoU 0.17), so taken best first they open two
+// clusters, and each later caption joins one of them. The later two overlap
+// (IoU 0.44): the second pass makes the two clusters one fence.
+TEST_F(IdentityTest, ClustersThatLaterCaptionsShowToBeOneObjectAreJoined) {
+  params_[static_cast<int>(Variant::kTtr)].beta = 0.3f;  // The tuned value.
+  const std::vector<Region> fence = {
+      MakeRegion(285, 310, 90, 32, "a fence", "xo"),
+      MakeRegion(178, 308, 147, 28, "a green fence", "xao"),
+      MakeRegion(264, 306, 108, 33, "green fence by the building", "aoxxl"),
+      MakeRegion(189, 305, 165, 37, "green fence near the building", "aoxxl")};
+  const GroundResult r = Run("the fence", "xo", fence);
+  ASSERT_EQ(r.candidates.size(), 1u) << r.candidates[0].caption;
+  EXPECT_EQ(r.candidates[0].region_indices.size(), 4u);
+  EXPECT_EQ(r.state, AmbiguityState::kIMA) << StateName(r.state);
+  EXPECT_EQ(Run("the red fence", "xao", fence).state, AmbiguityState::kAM);
+  bool traced = false;
+  for (const TraceEntry& e : r.trace) {
+    traced |= e.action == "merged" && e.into_candidate == 0 &&
+              e.note.find("later captions of both are on one place") != std::string::npos;
+  }
+  EXPECT_TRUE(traced);
+  // Two fences side by side, each framed twice, stay two.
+  const std::vector<Region> two = {MakeRegion(0, 300, 100, 30, "a fence", "xo"),
+                                   MakeRegion(10, 302, 90, 30, "a green fence", "xao"),
+                                   MakeRegion(200, 300, 100, 30, "a fence", "xo"),
+                                   MakeRegion(205, 301, 95, 30, "a green fence", "xao")};
+  EXPECT_EQ(Run("the fence", "xo", two).candidates.size(), 2u);
+  // A colour contradiction keeps them apart when no two boxes fill one place.
+  const std::vector<Region> apart = {MakeRegion(285, 310, 90, 32, "a fence", "xo"),
+                                     MakeRegion(178, 308, 147, 28, "a green fence", "xao"),
+                                     MakeRegion(264, 306, 108, 33, "red fence by the building", "aoxxl"),
+                                     MakeRegion(189, 305, 165, 37, "green fence near the building", "aoxxl")};
+  EXPECT_EQ(Run("the fence", "xo", apart).candidates.size(), 2u);
+}
+
+// "left" and "right" say where a headlight is, not what kind: two alike
+// headlights are AOA, not told apart by a type (GUIDELINES.md section 3).
+TEST_F(IdentityTest, APositionBeforeTheNounIsNoType) {
+  const std::vector<Region> lights = {MakeRegion(0, 0, 20, 15, "the left headlight", "xoo"),
+                                      MakeRegion(80, 0, 20, 15, "the right headlight", "xoo")};
+  const GroundResult r = Run("the headlight", "xo", lights);
+  EXPECT_EQ(r.state, AmbiguityState::kAOA) << StateName(r.state);
+  for (const Candidate& c : r.candidates) EXPECT_EQ(c.object_head, "headlight");
+  EXPECT_EQ(Run("the window", "xo",
+                {MakeRegion(0, 0, 50, 40, "a side window", "xoo"),
+                 MakeRegion(80, 0, 50, 40, "a window", "xo")})
+                .state,
+            AmbiguityState::kAOA);
+}
+
 TEST_F(IdentityTest, TheTraceSaysWhichCaptionsBecameOneObject) {
   const GroundResult r = Run("the bus", "xo", OneBusThreeTimes());
   int merged = 0;

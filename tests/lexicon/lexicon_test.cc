@@ -174,6 +174,10 @@ TEST(LexiconTest, ClosedClassesAndContractions) {
   EXPECT_FALSE(Lex().IsFunctionWord("cup"));
   EXPECT_TRUE(Lex().IsSpatialWord("behind"));
   EXPECT_TRUE(Lex().IsGroupWord("several"));
+  EXPECT_TRUE(Lex().IsPositionWord("left"));
+  EXPECT_TRUE(Lex().IsPositionWord("rear"));
+  EXPECT_FALSE(Lex().IsPositionWord("top"));  // "top hat" is a kind
+  EXPECT_FALSE(Lex().IsPositionWord("steak"));
   EXPECT_TRUE(Lex().IsGroupWord("5"));
   EXPECT_FALSE(Lex().IsGroupWord("1"));
   EXPECT_FALSE(Lex().IsGroupWord("cup"));
