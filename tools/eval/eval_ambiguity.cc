@@ -6,7 +6,10 @@
 // instruction is parsed by the language library (task type, argument, role).
 // An item whose argument cannot be found or grounded counts as predicted "ERR".
 #include "absl/algorithm/container.h"
+#include <algorithm>
+#include <cstdint>
 #include <iostream>
+#include <random>
 
 #include "absl/flags/flag.h"
 #include "services/grounding/params.h"
@@ -23,9 +26,30 @@ ABSL_FLAG(std::vector<std::string>, ambiguity_trace, {},
           "ambiguity: item ids whose whole grounding trace (every region's fate) --variant prints to stderr");
 ABSL_FLAG(std::string, eval_grounding_params, "data/params/grounding.json",
           "ambiguity: tuned grounding parameters");
+ABSL_FLAG(double, ambiguity_box_jitter, 0,
+          "ambiguity: move and resize every region box by up to this fraction of its size "
+          "(uniform, per side), as a detector's boxes differ from people's: a robustness check");
+ABSL_FLAG(uint32_t, ambiguity_jitter_seed, 1, "ambiguity: seed of --ambiguity_box_jitter");
 
 namespace eval {
 namespace {
+
+// Moves each box by up to `fraction` of its width/height and scales each side by
+// 1 +- `fraction` (uniform), from a mt19937 seeded with `seed`: the same boxes on
+// every platform (the engine's output is standardised; no std distribution).
+void JitterBoxes(double fraction, uint32_t seed, std::vector<grounding_tools::AmbiguityItem>* items) {
+  std::mt19937 rng(seed);
+  auto u = [&] { return fraction * (2.0 * (static_cast<double>(rng()) / 4294967296.0) - 1.0); };
+  for (auto& item : *items) {
+    for (grounding::Region& r : item.regions) {
+      grounding::Box& b = r.box;
+      b.x += static_cast<float>(u() * b.w);
+      b.y += static_cast<float>(u() * b.h);
+      b.w = std::max(1.0f, static_cast<float>(b.w * (1 + u())));
+      b.h = std::max(1.0f, static_cast<float>(b.h * (1 + u())));
+    }
+  }
+}
 
 int RunAmbiguity() {
   const std::string data = absl::GetFlag(FLAGS_data);
@@ -58,6 +82,9 @@ int RunAmbiguity() {
   if (!items.ok()) {
     std::cerr << "ttr-eval ambiguity: " << items.status() << "\n";
     return 1;
+  }
+  if (const double f = absl::GetFlag(FLAGS_ambiguity_box_jitter); f > 0) {
+    JitterBoxes(f, absl::GetFlag(FLAGS_ambiguity_jitter_seed), &*items);
   }
   grounding::WordNetLexicon lexicon(&(*analyzer)->wordnet());
   grounding::Grounder grounder(&lexicon, *params);
