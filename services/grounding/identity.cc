@@ -8,6 +8,7 @@
 
 #include "absl/container/flat_hash_map.h"
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_replace.h"
@@ -169,6 +170,29 @@ void TakeArgumentType(const ObjectTerm& arg, const std::vector<const Cluster*>& 
   }
 }
 
+// A closed compound under the argument's name ("teaspoon", "tablespoon" for
+// "the spoon"; "armchair" for "the chair") says its type in its own name, as
+// "steak knife" does with two words: the part before the argument's head is
+// its type, so a teaspoon and a tablespoon are told apart (AA), two teaspoons
+// are not (AOA). A candidate that already has a type keeps it.
+void ClosedCompoundTypes(const ObjectTerm& arg, ObjectsResult* out) {
+  for (int index : out->matching) {
+    Candidate& cand = out->candidates[index];
+    const std::string& head = cand.object_head;
+    if (head.size() < arg.head.size() + 2 || !absl::EndsWith(head, arg.head)) continue;
+    if (std::any_of(cand.attributes.begin(), cand.attributes.end(), [](const common::Attribute& a) {
+          return KindOf(a) == common::AttributeKind::kType;
+        })) {
+      continue;
+    }
+    std::string type = head.substr(0, head.size() - arg.head.size());
+    while (!type.empty() && (type.back() == '_' || type.back() == '-')) type.pop_back();
+    if (type.size() < 2) continue;
+    cand.attributes.insert(cand.attributes.begin(),
+                           {absl::StrReplaceAll(type, {{"_", " "}}), common::AttributeKind::kType});
+  }
+}
+
 }  // namespace
 
 absl::StatusOr<ObjectsResult> IdentifyObjects(absl::Span<const Region> regions,
@@ -235,6 +259,7 @@ absl::StatusOr<ObjectsResult> IdentifyObjects(absl::Span<const Region> regions,
     if (none) out.matching.push_back(out.matching.back());
   }
   TakeArgumentType(arg_object, by_candidate, lexicon, &out);
+  ClosedCompoundTypes(arg_object, &out);
   return out;
 }
 

@@ -337,6 +337,23 @@ TEST_F(IdentityTest, APositionBeforeTheNounIsNoType) {
             AmbiguityState::kAOA);
 }
 
+// A closed compound names its type in one word (data/lexicon/hypernyms.tsv:
+// teaspoon, tablespoon -> spoon): a teaspoon and a tablespoon are told apart,
+// two teaspoons are alike, and "the tea spoon" is the teaspoon.
+TEST_F(IdentityTest, AClosedCompoundSaysItsType) {
+  const std::vector<Region> spoons = {MakeRegion(0, 0, 40, 10, "a teaspoon", "xo"),
+                                      MakeRegion(200, 0, 50, 12, "a tablespoon", "xo")};
+  EXPECT_EQ(Run("the spoon", "xo", spoons).state, AmbiguityState::kAA);
+  EXPECT_EQ(Run("the tea spoon", "xoo", spoons).state, AmbiguityState::kNQ);
+  EXPECT_EQ(Run("the spoon", "xo",
+                {MakeRegion(0, 0, 40, 10, "a teaspoon", "xo"),
+                 MakeRegion(200, 0, 40, 10, "a teaspoon", "xo")})
+                .state,
+            AmbiguityState::kAOA);
+  // One alone: a type neither asks nor adds an attribute.
+  EXPECT_EQ(Run("the spoon", "xo", {spoons[0]}).state, AmbiguityState::kNQ);
+}
+
 TEST_F(IdentityTest, TheTraceSaysWhichCaptionsBecameOneObject) {
   const GroundResult r = Run("the bus", "xo", OneBusThreeTimes());
   int merged = 0;
