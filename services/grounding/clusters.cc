@@ -191,11 +191,11 @@ bool BoxesJoin(const Cluster& a, const Cluster& b, const GroundingParams& p) {
 // attributes do not contradict (or that fill the same place); the later
 // cluster goes into the earlier. Clusters sorted by left edge, so a scene of
 // thousands of look-alikes side by side compares only neighbours.
-void JoinSplitClusters(absl::Span<const Region> regions, absl::Span<const float> sim,
-                       const GroundingParams& p, const Lexicon& lexicon,
-                       std::vector<Cluster>* clusters,
-                       std::vector<TraceEntry>* trace) {
-  if (!(p.beta >= 0) || clusters->size() < 2) return;
+absl::Status JoinSplitClusters(absl::Span<const Region> regions, absl::Span<const float> sim,
+                               const GroundingParams& p, const Lexicon& lexicon,
+                               const common::Stop& stop, std::vector<Cluster>* clusters,
+                               std::vector<TraceEntry>* trace) {
+  if (!(p.beta >= 0) || clusters->size() < 2) return absl::OkStatus();
   std::vector<bool> gone(clusters->size(), false);
   std::vector<int> by_x(clusters->size());
   for (size_t i = 0; i < by_x.size(); ++i) by_x[i] = static_cast<int>(i);
@@ -205,6 +205,9 @@ void JoinSplitClusters(absl::Span<const Region> regions, absl::Span<const float>
     std::sort(by_x.begin(), by_x.end(),
               [&](int a, int b) { return (*clusters)[a].box.x < (*clusters)[b].box.x; });
     for (size_t s = 0; s < by_x.size(); ++s) {
+      if (s % kRegionsPerCheck == 0) {
+        if (absl::Status status = stop.Check(); !status.ok()) return status;
+      }
       if (gone[by_x[s]]) continue;
       for (size_t t = s + 1; t < by_x.size() && !gone[by_x[s]]; ++t) {
         const Cluster& a = (*clusters)[by_x[s]];
@@ -257,6 +260,7 @@ void JoinSplitClusters(absl::Span<const Region> regions, absl::Span<const float>
     if (!gone[i]) kept.push_back(std::move((*clusters)[i]));
   }
   *clusters = std::move(kept);
+  return absl::OkStatus();
 }
 
 }  // namespace
@@ -321,7 +325,9 @@ absl::StatusOr<std::vector<Cluster>> BuildClusters(
                       absl::StrCat("'", regions[i].caption.text, "' is the same object as '",
                                    regions[into.members[0]].caption.text, "'")});
   }
-  JoinSplitClusters(regions, sim, p, lexicon, &clusters, trace);
+  if (absl::Status s = JoinSplitClusters(regions, sim, p, lexicon, stop, &clusters, trace); !s.ok()) {
+    return s;
+  }
   return clusters;
 }
 
