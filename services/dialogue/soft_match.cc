@@ -24,7 +24,8 @@ std::set<std::string> SceneWords(const AnswerContext& ctx) {
   std::set<std::string> pool;
   for (const std::set<std::string>& words : ctx.caption_words) pool.insert(words.begin(), words.end());
   for (const Region& r : ctx.scene) {
-    for (const std::string& t : Tokenize(r.caption)) pool.insert(Singular(t));
+    const std::vector<std::string>& words = ReadCaption(r.caption)->singular_tokens;
+    pool.insert(words.begin(), words.end());
   }
   return pool;
 }
@@ -156,6 +157,7 @@ void SoftMatch(const AnswerContext& ctx, const SoftMatchOptions& options, Refere
   std::vector<PositionalRef> negated_sizes;
   MatchAttributes(ctx, options, offered, &refs->negated_attributes, &negated_sizes);
   for (const PositionalRef& p : negated_sizes) refs->negated_positional.push_back(p);
+  if (refs->landmarks.empty()) return;  // The scene's words are for landmarks only.
   const std::set<std::string> scene = SceneWords(ctx);
   for (LandmarkRef& l : refs->landmarks) {
     for (std::string& w : l.words) {
