@@ -1,18 +1,13 @@
 #include "services/grounding/identity.h"
 
 #include <algorithm>
-#include <array>
-#include <cmath>
-#include <cstdint>
 #include <string>
 
 #include "absl/container/flat_hash_map.h"
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_join.h"
 #include "absl/strings/str_replace.h"
-#include "absl/strings/str_split.h"
 #include "lexicon/lexicon.h"
 #include "services/grounding/clusters.h"
 #include "services/grounding/state.h"
