@@ -1,251 +1,20 @@
 #include "services/grounding/identity.h"
 
 #include <algorithm>
-#include <array>
-#include <cmath>
-#include <cstdint>
 #include <string>
 
 #include "absl/container/flat_hash_map.h"
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_join.h"
 #include "absl/strings/str_replace.h"
-#include "absl/strings/str_split.h"
 #include "lexicon/lexicon.h"
+#include "services/grounding/clusters.h"
 #include "services/grounding/state.h"
 
 namespace grounding {
 
 namespace {
-
-struct Cluster {
-  std::vector<int> members;  // Region indices, best first.
-  // Other object heads captions on the same box gave it (a captioner unsure of the name).
-  std::vector<std::string> other_heads;
-  Box box;                   // Union of the members' boxes.
-  std::vector<Box> boxes;    // The members' boxes.
-  ObjectDescription description;
-  float best_score = 0;      // Highest captioner score among the members.
-};
-
-// The type words of a description that say something the object's name does
-// not: "taxi" in "taxi cab" is dropped when the object is a taxi, "city taxi" in
-// "city taxi cab" becomes "city"; an object keeps one type (its best caption's).
-std::vector<common::Attribute> UsefulTypes(const std::vector<common::Attribute>& attributes,
-                                           const ObjectTerm& object, bool has_type,
-                                           const Lexicon& lexicon) {
-  std::vector<common::Attribute> out;
-  for (common::Attribute a : attributes) {
-    if (KindOf(a) == common::AttributeKind::kType) {
-      std::vector<std::string> words = absl::StrSplit(a.text, ' ', absl::SkipEmpty());
-      while (!words.empty() && lexicon.SameObject(words.back(), object.head)) words.pop_back();
-      if (words.empty() || has_type) continue;
-      a.text = absl::StrJoin(words, " ");
-      has_type = true;
-    }
-    out.push_back(std::move(a));
-  }
-  return out;
-}
-
-bool HasType(const std::vector<common::Attribute>& attributes) {
-  for (const common::Attribute& a : attributes) {
-    if (KindOf(a) == common::AttributeKind::kType) return true;
-  }
-  return false;
-}
-
-// The clusters by what they name, so that a region is compared only with the
-// clusters of objects its own names: a scene of thousands of distinct captions
-// names a few dozen kinds of object, and comparing every region with every
-// cluster (NamesObject and AttributesCompatible are string work) took tens of
-// seconds at 10,000 regions. NamesObject is asked once per pair of object terms.
-class ClusterIndex {
- public:
-  explicit ClusterIndex(const Lexicon& lexicon) : lexicon_(lexicon) {}
-
-  // Id of the (object term, group flag) of `d`, which must outlive the index.
-  int IdOf(const ObjectDescription& d) {
-    std::string key = absl::StrCat(d.group ? "g" : "s", d.object.head, "\x1f", d.object.modifier);
-    auto [it, inserted] = ids_.try_emplace(std::move(key), static_cast<int>(terms_.size()));
-    if (inserted) {
-      terms_.push_back({&d.object, d.group, {}});
-    }
-    return it->second;
-  }
-  // Keeps each term's clusters in creation order (a cluster may join a second term).
-  void Add(int term, int cluster) {
-    std::vector<int>& c = terms_[term].clusters;
-    auto at = std::lower_bound(c.begin(), c.end(), cluster);
-    if (at == c.end() || *at != cluster) c.insert(at, cluster);
-  }
-
-  // The clusters, in creation order, whose description has the group flag of
-  // `term` and an object naming it (NamesObject(cluster's object, term's object)).
-  void Candidates(int term, std::vector<int>* out) {
-    out->clear();
-    for (size_t t = 0; t < terms_.size(); ++t) {
-      const Term& other = terms_[t];
-      if (other.clusters.empty() || other.group != terms_[term].group) continue;
-      const uint64_t pair = (static_cast<uint64_t>(t) << 32) | static_cast<uint32_t>(term);
-      auto [it, inserted] = names_.try_emplace(pair, false);
-      if (inserted) it->second = NamesObject(*other.object, *terms_[term].object, lexicon_);
-      if (!it->second) continue;
-      // Each term's clusters are in creation order: merge, do not sort.
-      const size_t before = out->size();
-      out->insert(out->end(), other.clusters.begin(), other.clusters.end());
-      std::inplace_merge(out->begin(), out->begin() + before, out->end());
-    }
-  }
-
- private:
-  struct Term {
-    const ObjectTerm* object;
-    bool group;
-    std::vector<int> clusters;  // Clusters whose description has this term.
-  };
-  const Lexicon& lexicon_;
-  absl::flat_hash_map<std::string, int> ids_;
-  std::vector<Term> terms_;                    // By id.
-  absl::flat_hash_map<uint64_t, bool> names_;  // (cluster's term, region's term) -> NamesObject.
-};
-
-// IoU with a box already described as the object at which a description is the
-// same object whatever its colour or material words say.
-constexpr float kSamePlace = 0.7f;
-
-// Index of the cluster region `i` belongs to; -1 for a new object. `candidates`:
-// ClusterIndex::Candidates for the region (the clusters that could take it).
-// The checks are the identity rule's, cheapest first: the boxes overlap, then
-// the attributes do not contradict.
-int FindCluster(const std::vector<Cluster>& clusters, const std::vector<int>& candidates,
-                const Region& region, const ObjectDescription& d, const GroundingParams& p,
-                float* overlap) {
-  int best = -1;
-  *overlap = 0;
-  // A box that does not overlap a cluster's union box overlaps none of its
-  // members: IoU is 0 and containment at most a rounding error of the union
-  // (so the test needs containment >= 0.001), which passes neither threshold.
-  // Scenes of thousands of look-alikes side by side need it.
-  const bool disjoint_fails = p.containment >= 1e-3f && p.beta >= 0;
-  const Box& r = region.box;
-  for (int c : candidates) {
-    const Cluster& cluster = clusters[c];
-    const Box& u = cluster.box;
-    if (disjoint_fails && !(std::min(r.x + r.w, u.x + u.w) > std::max(r.x, u.x) &&
-                            std::min(r.y + r.h, u.y + u.h) > std::max(r.y, u.y))) {
-      continue;
-    }
-    float inside = 0;
-    for (const Box& b : cluster.boxes) inside = std::max(inside, Containment(b, region.box));
-    const float iou = IoU(cluster.box, region.box);
-    if (!(inside > p.containment) && !(iou > p.beta)) continue;
-    const float score = std::max(inside, iou);
-    if (!(score > *overlap)) continue;
-    // Two things of one name cannot fill the same box: there people gave one
-    // object two colours ("grey car", "silver car"), and it keeps both.
-    if (!AttributesCompatible(cluster.description.attributes, d.attributes) &&
-        std::none_of(cluster.boxes.begin(), cluster.boxes.end(),
-                     [&](const Box& b) { return IoU(b, region.box) >= kSamePlace; })) {
-      continue;
-    }
-    *overlap = score;
-    best = c;
-  }
-  return best;
-}
-
-// A box to the pixel, as a key: a dense captioner's alternatives for one detection
-// share its box exactly.
-using BoxKey = std::array<int, 4>;
-BoxKey KeyOf(const Box& b) {
-  return {static_cast<int>(std::lround(b.x)), static_cast<int>(std::lround(b.y)),
-          static_cast<int>(std::lround(b.w)), static_cast<int>(std::lround(b.h))};
-}
-using ClustersByBox = absl::flat_hash_map<BoxKey, std::vector<int>>;
-
-// The cluster with a member on the same box as `region` (to the pixel) that names
-// another object (one detection the captioner was unsure how to name: "a white cow"
-// and "a white horse" on one box), attributes compatible; -1 when none. A hash
-// lookup: scenes of thousands of distinct captions must not compare every pair.
-int FindSameBoxCluster(const std::vector<Cluster>& clusters, const ClustersByBox& by_box,
-                       const Region& region, const ObjectDescription& d) {
-  auto it = by_box.find(KeyOf(region.box));
-  if (it == by_box.end()) return -1;
-  for (int c : it->second) {
-    const Cluster& cluster = clusters[c];
-    if (cluster.description.group != d.group) continue;
-    if (AttributesCompatible(cluster.description.attributes, d.attributes)) return c;
-  }
-  return -1;
-}
-
-// Regions between two looks at the Stop (each may be compared with hundreds of clusters).
-constexpr size_t kRegionsPerCheck = 128;
-
-absl::StatusOr<std::vector<Cluster>> BuildClusters(
-    absl::Span<const Region> regions, absl::Span<const int> order,
-    absl::Span<const ObjectDescription> described, absl::Span<const float> sim,
-    const GroundingParams& p, const Lexicon& lexicon, const common::Stop& stop,
-    std::vector<TraceEntry>* trace) {
-  std::vector<Cluster> clusters;
-  ClusterIndex index(lexicon);
-  ClustersByBox by_box;
-  std::vector<int> candidates;
-  for (size_t k = 0; k < order.size(); ++k) {
-    if (k % kRegionsPerCheck == 0) {
-      if (absl::Status s = stop.Check(); !s.ok()) return s;
-    }
-    const int i = order[k];
-    const ObjectDescription& d = described[i];
-    if (d.object.empty()) {
-      trace->push_back({i, "pruned", -1, sim[i], 0, 0, "names no object"});
-      continue;
-    }
-    const int term = index.IdOf(d);
-    index.Candidates(term, &candidates);
-    float overlap = 0;
-    int c = FindCluster(clusters, candidates, regions[i], d, p, &overlap);
-    if (c < 0 && (c = FindSameBoxCluster(clusters, by_box, regions[i], d)) >= 0) {
-      // Another name for the same detection: one object whose name is uncertain.
-      overlap = 1;
-      index.Add(term, c);
-      std::vector<std::string>& other = clusters[c].other_heads;
-      if (d.object.head != clusters[c].description.object.head &&
-          std::find(other.begin(), other.end(), d.object.head) == other.end()) {
-        other.push_back(d.object.head);
-      }
-    }
-    if (c < 0) {
-      Cluster nc;
-      nc.members = {i};
-      nc.box = regions[i].box;
-      nc.boxes = {regions[i].box};
-      nc.description = d;
-      nc.description.attributes = UsefulTypes(d.attributes, d.object, false, lexicon);
-      nc.best_score = regions[i].score;
-      index.Add(term, static_cast<int>(clusters.size()));
-      by_box[KeyOf(regions[i].box)].push_back(static_cast<int>(clusters.size()));
-      clusters.push_back(std::move(nc));
-      continue;
-    }
-    std::vector<int>& on_box = by_box[KeyOf(regions[i].box)];
-    if (std::find(on_box.begin(), on_box.end(), c) == on_box.end()) on_box.push_back(c);
-    Cluster& into = clusters[c];
-    into.members.push_back(i);
-    into.box = UnionBox(into.box, regions[i].box);
-    into.boxes.push_back(regions[i].box);
-    MergeAttributes(UsefulTypes(d.attributes, into.description.object,
-                                HasType(into.description.attributes), lexicon),
-                    &into.description.attributes);
-    into.best_score = std::max(into.best_score, regions[i].score);
-    trace->push_back({i, "merged", -1, sim[i], overlap, 0,
-                      absl::StrCat("'", regions[i].caption.text, "' is the same object as '",
-                                   regions[into.members[0]].caption.text, "'")});
-  }
-  return clusters;
-}
 
 Candidate ToCandidate(const Cluster& c, absl::Span<const Region> regions,
                       absl::Span<const float> sim) {
@@ -396,6 +165,29 @@ void TakeArgumentType(const ObjectTerm& arg, const std::vector<const Cluster*>& 
   }
 }
 
+// A closed compound under the argument's name ("teaspoon", "tablespoon" for
+// "the spoon"; "armchair" for "the chair") says its type in its own name, as
+// "steak knife" does with two words: the part before the argument's head is
+// its type, so a teaspoon and a tablespoon are told apart (AA), two teaspoons
+// are not (AOA). A candidate that already has a type keeps it.
+void ClosedCompoundTypes(const ObjectTerm& arg, ObjectsResult* out) {
+  for (int index : out->matching) {
+    Candidate& cand = out->candidates[index];
+    const std::string& head = cand.object_head;
+    if (head.size() < arg.head.size() + 2 || !absl::EndsWith(head, arg.head)) continue;
+    if (std::any_of(cand.attributes.begin(), cand.attributes.end(), [](const common::Attribute& a) {
+          return KindOf(a) == common::AttributeKind::kType;
+        })) {
+      continue;
+    }
+    std::string type = head.substr(0, head.size() - arg.head.size());
+    while (!type.empty() && (type.back() == '_' || type.back() == '-')) type.pop_back();
+    if (type.size() < 2) continue;
+    cand.attributes.insert(cand.attributes.begin(),
+                           {absl::StrReplaceAll(type, {{"_", " "}}), common::AttributeKind::kType});
+  }
+}
+
 }  // namespace
 
 absl::StatusOr<ObjectsResult> IdentifyObjects(absl::Span<const Region> regions,
@@ -462,6 +254,7 @@ absl::StatusOr<ObjectsResult> IdentifyObjects(absl::Span<const Region> regions,
     if (none) out.matching.push_back(out.matching.back());
   }
   TakeArgumentType(arg_object, by_candidate, lexicon, &out);
+  ClosedCompoundTypes(arg_object, &out);
   return out;
 }
 
