@@ -200,8 +200,15 @@ absl::Status JoinSplitClusters(absl::Span<const Region> regions, absl::Span<cons
   std::vector<int> by_x(clusters->size());
   for (size_t i = 0; i < by_x.size(); ++i) by_x[i] = static_cast<int>(i);
   absl::flat_hash_map<uint64_t, bool> names;  // (cluster, cluster) -> NamesObject.
+  // The last pass in which each cluster took another in (0: none). A pair of
+  // clusters neither of which changed since the previous pass began was
+  // compared in it as it is now and did not join: it is not compared again.
+  // (Boxes only grow, so the sweep still reaches every pair that overlaps.)
+  std::vector<int> changed_in(clusters->size(), 0);
+  int pass = 0;
   for (bool joined = true; joined;) {
     joined = false;
+    ++pass;
     std::sort(by_x.begin(), by_x.end(),
               [&](int a, int b) { return (*clusters)[a].box.x < (*clusters)[b].box.x; });
     for (size_t s = 0; s < by_x.size(); ++s) {
@@ -214,6 +221,7 @@ absl::Status JoinSplitClusters(absl::Span<const Region> regions, absl::Span<cons
         const Cluster& b = (*clusters)[by_x[t]];
         if (b.box.x >= a.box.x + a.box.w) break;  // No later one overlaps a.
         if (gone[by_x[t]] || a.description.group || b.description.group) continue;
+        if (changed_in[by_x[s]] < pass - 1 && changed_in[by_x[t]] < pass - 1) continue;
         const int first = std::min(by_x[s], by_x[t]), later = std::max(by_x[s], by_x[t]);
         Cluster& into = (*clusters)[first];
         const Cluster& from = (*clusters)[later];
@@ -251,6 +259,7 @@ absl::Status JoinSplitClusters(absl::Span<const Region> regions, absl::Span<cons
         }
         into.best_score = std::max(into.best_score, from.best_score);
         gone[later] = true;
+        changed_in[first] = pass;
         joined = true;
       }
     }
