@@ -45,6 +45,16 @@ absl::Status ValidatePhrase(absl::FunctionRef<std::string()> field,
   return absl::OkStatus();
 }
 
+// A phrase sent without class vectors (the session sends none) gets those of
+// `vectors`: Annotate with_vectors computes the same sums with the same table.
+void FillClassVectors(const language::Embeddings* vectors, common::AnnotatedPhrase* phrase) {
+  if (vectors == nullptr || phrase->tokens.empty()) return;
+  for (const auto& v : phrase->class_vectors) {
+    if (!v.empty()) return;  // Sent with the request: used as given.
+  }
+  vectors->ClassVectors(phrase->tokens, &phrase->class_vectors);
+}
+
 }  // namespace
 
 absl::Status ValidateGroundRequest(const ttr::v1::GroundRequest& request, size_t max_regions) {
@@ -100,17 +110,6 @@ GroundingServiceImpl::GroundingServiceImpl(std::unique_ptr<Lexicon> lexicon,
   SetMessageAllocatorFor_Ground(&ground_allocator_);
 }
 
-// A phrase sent without class vectors gets those of vectors_: Annotate
-// with_vectors computes the same sums with the same table.
-// (Measured: remembering the sums per caption costs as much as summing them.)
-void GroundingServiceImpl::FillClassVectors(common::AnnotatedPhrase* phrase) const {
-  if (vectors_ == nullptr || phrase->tokens.empty()) return;
-  for (const auto& v : phrase->class_vectors) {
-    if (!v.empty()) return;  // Sent with the request: used as given.
-  }
-  vectors_->ClassVectors(phrase->tokens, &phrase->class_vectors);
-}
-
 absl::Status GroundingServiceImpl::GroundNow(const common::Stop& stop,
                                              const ttr::v1::GroundRequest& request,
                                              ttr::v1::GroundResponse* response) {
@@ -121,8 +120,8 @@ absl::Status GroundingServiceImpl::GroundNow(const common::Stop& stop,
   TTR_RETURN_IF_ERROR(stop.Check());  // A large request may have waited for its thread.
   std::vector<Region> regions = RegionsFromProto(request);
   common::AnnotatedPhrase argument = common::FromProto(request.argument());
-  FillClassVectors(&argument);
-  for (Region& r : regions) FillClassVectors(&r.caption);
+  FillClassVectors(vectors_.get(), &argument);
+  for (Region& r : regions) FillClassVectors(vectors_.get(), &r.caption);
   auto result = grounder_.Ground(argument, regions, variant, /*params=*/nullptr, stop);
   if (!result.ok()) return result.status();
   ToProto(*result, response);

@@ -73,8 +73,6 @@ class GroundingServiceImpl final : public ttr::v1::GroundingService::CallbackSer
   GroundLimits limits_;
   std::shared_ptr<const language::Embeddings> vectors_;
   common::WorkerPool large_pool_;
-  // `phrase`'s class vectors from vectors_ when it came without any.
-  void FillClassVectors(common::AnnotatedPhrase* phrase) const;
   // Validates, grounds and fills `response`.
   absl::Status GroundNow(const common::Stop& stop, const ttr::v1::GroundRequest& request,
                          ttr::v1::GroundResponse* response);
